@@ -1,0 +1,124 @@
+//! Parsing a robot file into its description, with located, path-naming errors.
+
+use super::RobotDesc;
+use crate::diagnostics::{Diagnostic, Location};
+use crate::suggest::did_you_mean;
+use std::cell::RefCell;
+
+/// Why a robot file could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    /// The file could not be read.
+    #[error("cannot read `{path}`: {reason}")]
+    Io {
+        /// The path as given.
+        path: String,
+        /// What the operating system said, or why the file was refused.
+        reason: String,
+    },
+    /// The file was read but is not a valid description; every problem found is listed.
+    #[error("{}", crate::diagnostics::render_all(.diagnostics, .source_name, .source_text))]
+    Invalid {
+        /// The file name shown in messages.
+        source_name: String,
+        /// The file's text (for excerpts).
+        source_text: String,
+        /// The problems, sorted by location.
+        diagnostics: Vec<Diagnostic>,
+    },
+}
+
+/// Parses YAML text into a [`RobotDesc`].
+///
+/// Syntax and type errors (the parser stops at the first one) come back as one
+/// [`Diagnostic`] with the line, column and field path; unknown fields and unknown values get a
+/// did-you-mean. The parser is panic-free and enforces budgets against alias bombs, deep
+/// nesting and huge inputs; duplicate keys are rejected.
+///
+/// # Errors
+/// The diagnostic of the first syntax or type error.
+pub fn from_str(text: &str) -> Result<RobotDesc, Diagnostic> {
+    let options = serde_saphyr::options! { with_snippet: false };
+    let path = RefCell::new(String::new());
+    let result = serde_saphyr::with_deserializer_from_str_with_options(text, options, |de| {
+        serde_path_to_error::deserialize(de).map_err(|e| {
+            *path.borrow_mut() = e.path().to_string();
+            e.into_inner()
+        })
+    });
+    result.map_err(|e| {
+        let location = e.location().as_ref().and_then(Location::from_yaml);
+        // `Spanned<T>` shows up as a `.value` segment; the user never wrote it.
+        let path = path.into_inner().replace(".value", "");
+        let path = if path == "." { String::new() } else { path };
+        diagnostic_from_parser(&e.to_string(), path, location)
+    })
+}
+
+/// Turns the parser's message into ours: the location prefix is dropped (the renderer prints
+/// it), and serde's "unknown field/variant ..., expected one of ..." gets a did-you-mean.
+fn diagnostic_from_parser(raw: &str, path: String, location: Option<Location>) -> Diagnostic {
+    let message = strip_location_prefix(raw.lines().next().unwrap_or(raw)).to_string();
+    let mut diagnostic = Diagnostic::new(path, message.clone()).at(location);
+    if let Some((word, expected)) = unknown_word_and_expected(&message) {
+        let candidates: Vec<&str> = expected
+            .split(',')
+            .map(|c| c.trim().trim_matches('`'))
+            .filter(|c| !c.is_empty())
+            .collect();
+        if let Some(best) = did_you_mean(word, candidates.iter().copied()) {
+            diagnostic = diagnostic.help(format!("did you mean `{best}`?"));
+        }
+    }
+    if message.contains("end of input") || message.is_empty() {
+        diagnostic = diagnostic.help("a robot file needs at least `name:` and one part, see docs/robot-format.md");
+    }
+    diagnostic
+}
+
+fn strip_location_prefix(message: &str) -> &str {
+    // The parser prefixes "line N column M: " when it knows the position.
+    if let Some(rest) = message.strip_prefix("line ")
+        && let Some((_, tail)) = rest.split_once(": ")
+        && rest.split_whitespace().nth(1) == Some("column")
+    {
+        return tail;
+    }
+    message
+}
+
+/// From "unknown field `alpah`, expected one of `a`, `b`" returns ("alpah", "`a`, `b`").
+fn unknown_word_and_expected(message: &str) -> Option<(&str, &str)> {
+    let rest = message
+        .strip_prefix("unknown field `")
+        .or_else(|| message.strip_prefix("unknown variant `"))?;
+    let (word, rest) = rest.split_once('`')?;
+    let expected = rest
+        .strip_prefix(", expected one of ")
+        .or_else(|| rest.strip_prefix(", expected "))?;
+    Some((word, expected))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unknown_field_gets_path_line_and_suggestion() {
+        let text = "name: r\nserial:\n  - name: arm\n    gravity: [0, 0, -9.81]\n    joints:\n      - name: q1\n        type: revolute\n        alpah: 0\n";
+        let d = from_str(text).unwrap_err();
+        assert!(d.message.contains("unknown field `alpah`"), "{d:?}");
+        assert_eq!(d.location, Some(Location { line: 8, column: 9 }));
+        assert_eq!(d.path, "serial[0].joints[0].alpah");
+        assert_eq!(d.help.as_deref(), Some("did you mean `alpha`?"));
+    }
+
+    #[test]
+    fn unknown_joint_type_suggests_the_nearest() {
+        let text = "name: r\nserial:\n  - name: arm\n    gravity: [0, 0, -9.81]\n    joints:\n      - name: q1\n        type: revolut\n";
+        let d = from_str(text).unwrap_err();
+        assert!(d.message.contains("unknown variant `revolut`"), "{d:?}");
+        assert_eq!(d.help.as_deref(), Some("did you mean `revolute`?"));
+        assert_eq!(d.location.map(|l| l.line), Some(7));
+    }
+}

@@ -1,0 +1,21 @@
+//! The robot description as the user wrote it: serde types that mirror the YAML one to one.
+//!
+//! No logic and no hidden defaults live here: [`crate::model`] turns a description into a
+//! checked model. Values that a later check may reject are wrapped in [`Spanned`] so that the
+//! error can still point at their line. The format is documented in `docs/robot-format.md`.
+
+mod load;
+mod quantity;
+mod robot;
+mod serial;
+
+pub use load::{LoadError, from_str};
+pub use quantity::{Quantity, Unit};
+pub use robot::RobotDesc;
+pub use serial::{
+    BodyDesc, Elbow, IgmDesc, IgmMethodDesc, JointDesc, JointKindDesc, SerialPartDesc, TaskAxis,
+    TaskCoordinateDesc,
+};
+
+/// A value together with where it is written in the YAML file.
+pub type Spanned<T> = serde_saphyr::Spanned<T>;

@@ -1,0 +1,142 @@
+//! Serial parts: a DH chain, its links' inertial data, gravity, task coordinates, IGM method.
+
+use super::{Quantity, Spanned};
+use serde::Deserialize;
+
+/// A serial part (a DH chain whose joints are all actuated).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SerialPartDesc {
+    /// The part's name, unique in the robot (`arm`).
+    pub name: Spanned<String>,
+    /// Gravitational acceleration in the part's base frame F_0, m/s² (3 numbers).
+    pub gravity: Spanned<Vec<f64>>,
+    /// The DH rows, from the base to the flange.
+    pub joints: Spanned<Vec<JointDesc>>,
+    /// A point mass (or body) carried by the flange frame F_n.
+    #[serde(default)]
+    pub payload: Option<BodyDesc>,
+    /// The task coordinates: which rows of the 6-row Jacobian the IIGM uses.
+    #[serde(default)]
+    pub task: Option<Spanned<Vec<TaskCoordinateDesc>>>,
+    /// How the IGM is solved.
+    #[serde(default)]
+    pub igm: Option<IgmDesc>,
+}
+
+/// The type of a DH joint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum JointKindDesc {
+    /// Rotation about the joint axis z_{i-1}; the variable is `theta`.
+    Revolute,
+    /// Translation along the joint axis z_{i-1}; the variable is `d`.
+    Prismatic,
+}
+
+/// One row of a standard DH table, `T = Rz(theta) Tz(d) Tx(a) Rx(alpha)`, and the link it moves.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointDesc {
+    /// The joint variable's name (`theta1`, `d1`), unique in the part.
+    pub name: Spanned<String>,
+    /// `revolute` or `prismatic`.
+    #[serde(rename = "type")]
+    pub kind: Spanned<JointKindDesc>,
+    /// Fixed rotation about z_{i-1} (prismatic joints only; the variable of a revolute joint).
+    #[serde(default)]
+    pub theta: Option<Spanned<Quantity>>,
+    /// Fixed offset along z_{i-1} in m (revolute joints only; the variable of a prismatic one).
+    #[serde(default)]
+    pub d: Option<Spanned<Quantity>>,
+    /// Link length along x_i in m.
+    #[serde(default)]
+    pub a: Option<Spanned<Quantity>>,
+    /// Link twist about x_i.
+    #[serde(default)]
+    pub alpha: Option<Spanned<Quantity>>,
+    /// A constant added to the joint variable (rad for revolute, m for prismatic joints).
+    #[serde(default)]
+    pub offset: Option<Spanned<Quantity>>,
+    /// The inertial data of link i (the body between this joint and the next).
+    #[serde(default)]
+    pub link: Option<BodyDesc>,
+}
+
+/// A rigid body's mass properties, in the frame of the link that carries it.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodyDesc {
+    /// Mass in kg.
+    pub mass: Spanned<f64>,
+    /// Centre of gravity in the link frame, m (3 numbers; default the frame origin).
+    #[serde(default)]
+    pub cg: Option<Spanned<Vec<f64>>>,
+    /// Inertia about the centre of gravity in the link frame's axes, kg m² (3 rows of 3).
+    #[serde(default)]
+    pub inertia: Option<Spanned<Vec<Vec<f64>>>>,
+}
+
+/// A component of the flange's motion that the IIGM controls.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TaskAxis {
+    /// x of the flange origin in F_0.
+    X,
+    /// y of the flange origin in F_0.
+    Y,
+    /// z of the flange origin in F_0.
+    Z,
+    /// Rotation about the x axis of F_0.
+    Rx,
+    /// Rotation about the y axis of F_0.
+    Ry,
+    /// Rotation about the z axis of F_0.
+    Rz,
+}
+
+/// One task coordinate.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TaskCoordinateDesc {
+    /// Which component of the flange motion.
+    pub axis: Spanned<TaskAxis>,
+    /// The name printed for it (default: the axis name).
+    #[serde(default)]
+    pub name: Option<Spanned<String>>,
+    /// For rotations: the flange angle at which the coordinate is zero.
+    #[serde(default)]
+    pub zero: Option<Spanned<Quantity>>,
+}
+
+/// The IGM solver of a serial part.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IgmMethodDesc {
+    /// The closed form of the paper's eqs. 5–8: a prismatic joint followed by three revolute
+    /// joints whose axes are parallel to it (the AGEBOT arm).
+    PlanarPrrr,
+    /// Damped least squares with a line search, for any chain.
+    Numeric,
+}
+
+/// The sign of `sin(theta2)` that selects the elbow branch of the closed-form IGM.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Elbow {
+    /// `sin(theta2) >= 0`.
+    Positive,
+    /// `sin(theta2) < 0`.
+    Negative,
+}
+
+/// How the IGM is solved.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IgmDesc {
+    /// `planar_prrr` (closed form) or `numeric`.
+    pub method: Spanned<IgmMethodDesc>,
+    /// The default elbow branch of the closed form.
+    #[serde(default)]
+    pub elbow: Option<Spanned<Elbow>>,
+}

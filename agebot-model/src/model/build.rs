@@ -1,0 +1,437 @@
+//! Validation: from a description to a checked model, reporting every problem found.
+//!
+//! One function per concept; each rule carries a comment with the rule and the YAML it rejects.
+//! Problems go into a [`Diagnostics`] accumulator, so one run reports all of a file's errors.
+
+use super::task::{TaskAxis, TaskCoordinate};
+use super::{Body, Dh, IgmMethod, Joint, JointKind, Robot, SerialModel};
+use crate::description::{
+    self as desc, BodyDesc, Elbow, IgmMethodDesc, JointDesc, JointKindDesc, Quantity, RobotDesc,
+    SerialPartDesc, Spanned,
+};
+use crate::diagnostics::{Diagnostic, Diagnostics, Location};
+use nalgebra::{Matrix3, Vector3};
+use std::collections::HashMap;
+
+fn at<T>(s: &Spanned<T>) -> Option<Location> {
+    Location::from_yaml(&s.defined)
+}
+
+/// Builds the checked robot, or returns every problem of the description.
+pub(super) fn robot(d: &RobotDesc) -> Result<Robot, Vec<Diagnostic>> {
+    let mut cx = Diagnostics::default();
+    // Rule: the robot has a name. `name: ""` is rejected.
+    if d.name.value.trim().is_empty() {
+        cx.push(Diagnostic::new("name", "the robot's name is empty").at(at(&d.name)));
+    }
+    // Rule: a robot has at least one part; `serial: []` alone describes nothing.
+    if d.serial.is_empty() {
+        cx.push(
+            Diagnostic::new("serial", "the robot has no parts")
+                .at(at(&d.name))
+                .help("add a serial part under `serial:` (see docs/robot-format.md)"),
+        );
+    }
+    check_unique_names(
+        &mut cx,
+        d.serial.iter().enumerate().map(|(i, p)| (format!("serial[{i}].name"), &p.name)),
+        "part",
+    );
+    let serial: Vec<_> = d
+        .serial
+        .iter()
+        .enumerate()
+        .map(|(i, p)| serial_part(&mut cx, &format!("serial[{i}]"), p))
+        .collect();
+    if !cx.is_empty() {
+        return Err(cx.into_sorted());
+    }
+    Ok(Robot {
+        name: d.name.value.clone(),
+        description: d.description.clone(),
+        serial: serial.into_iter().flatten().collect(),
+    })
+}
+
+/// Rule: names are unique in their scope (parts in a robot, joints in a part):
+/// two joints named `theta1` are rejected at the second one.
+fn check_unique_names<'a>(
+    cx: &mut Diagnostics,
+    names: impl Iterator<Item = (String, &'a Spanned<String>)>,
+    what: &str,
+) {
+    let mut seen: HashMap<&str, Option<Location>> = HashMap::new();
+    for (path, name) in names {
+        if name.value.trim().is_empty() {
+            cx.push(Diagnostic::new(path, format!("the {what} name is empty")).at(at(name)));
+            continue;
+        }
+        if let Some(first) = seen.get(name.value.as_str()) {
+            let first = first.map_or(String::new(), |l| format!(" (first defined at line {})", l.line));
+            cx.push(
+                Diagnostic::new(path, format!("duplicate {what} name `{}`{first}", name.value))
+                    .at(at(name))
+                    .help(format!("give each {what} its own name")),
+            );
+        } else {
+            seen.insert(name.value.as_str(), at(name));
+        }
+    }
+}
+
+fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<SerialModel> {
+    let errors_before = count(cx);
+    let gravity = gravity(cx, &format!("{path}.gravity"), &p.gravity);
+    // Rule: a serial part has at least one joint. `joints: []` is rejected.
+    if p.joints.value.is_empty() {
+        cx.push(Diagnostic::new(format!("{path}.joints"), "the part has no joints").at(at(&p.joints)));
+    }
+    check_unique_names(
+        cx,
+        p.joints
+            .value
+            .iter()
+            .enumerate()
+            .map(|(j, joint)| (format!("{path}.joints[{j}].name"), &joint.name)),
+        "joint",
+    );
+    let mut joints = Vec::new();
+    let mut links = Vec::new();
+    for (j, jd) in p.joints.value.iter().enumerate() {
+        let jpath = format!("{path}.joints[{j}]");
+        joints.push(joint(cx, &jpath, jd));
+        links.push(jd.link.as_ref().map_or_else(Body::massless, |b| body(cx, &format!("{jpath}.link"), b)));
+    }
+    let payload = p
+        .payload
+        .as_ref()
+        .map_or_else(Body::massless, |b| body(cx, &format!("{path}.payload"), b));
+    let task = task(cx, &format!("{path}.task"), p.task.as_ref(), joints.len());
+    let igm = igm(cx, path, p, &joints, &task);
+    if count(cx) > errors_before {
+        return None;
+    }
+    let model = SerialModel {
+        name: p.name.value.clone(),
+        joints,
+        links,
+        payload,
+        gravity: gravity?,
+        task,
+        igm,
+    };
+    check_task_controllable(cx, &format!("{path}.task"), p.task.as_ref(), &model);
+    (count(cx) == errors_before).then_some(model)
+}
+
+fn count(cx: &Diagnostics) -> usize {
+    cx.len()
+}
+
+/// Rule: gravity is 3 finite numbers, not all zero (`gravity: [0, -9.81]` and
+/// `gravity: [0, 0, 0]` are rejected: statics would be meaningless).
+fn gravity(cx: &mut Diagnostics, path: &str, g: &Spanned<Vec<f64>>) -> Option<Vector3<f64>> {
+    let v = vector3(cx, path, g, "gravity (m/s²)")?;
+    if v.norm() == 0.0 {
+        cx.push(
+            Diagnostic::new(path, "gravity is zero")
+                .at(at(g))
+                .help("give the gravitational acceleration in the part's base frame, e.g. `[0, -9.81, 0]` when y points up"),
+        );
+        return None;
+    }
+    Some(v)
+}
+
+/// Rule: a 3-vector has exactly 3 finite numbers (`cg: [0.1, 0]` is rejected).
+fn vector3(cx: &mut Diagnostics, path: &str, v: &Spanned<Vec<f64>>, what: &str) -> Option<Vector3<f64>> {
+    if v.value.len() != 3 {
+        cx.push(
+            Diagnostic::new(path, format!("{what} needs 3 numbers, found {}", v.value.len())).at(at(v)),
+        );
+        return None;
+    }
+    if let Some(bad) = v.value.iter().find(|x| !x.is_finite()) {
+        cx.push(Diagnostic::new(path, format!("{what} has a non-finite number `{bad}`")).at(at(v)));
+        return None;
+    }
+    Some(Vector3::new(v.value[0], v.value[1], v.value[2]))
+}
+
+/// What a DH field measures, for unit checks.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Dimension {
+    Length,
+    Angle,
+}
+
+/// Rule: a number is finite, and carries an angle unit only if it is an angle
+/// (`a: 90deg` is rejected; `alpha: 90deg` and `alpha: 1.5707963267948966` are fine).
+fn scalar(cx: &mut Diagnostics, path: &str, q: Option<&Spanned<Quantity>>, dim: Dimension) -> f64 {
+    let Some(q) = q else { return 0.0 };
+    if !q.value.value.is_finite() {
+        cx.push(Diagnostic::new(path, format!("`{}` is not a finite number", q.value.value)).at(at(q)));
+        return 0.0;
+    }
+    if dim == Dimension::Length && q.value.unit.is_some() {
+        cx.push(
+            Diagnostic::new(path, "a length cannot have an angle unit")
+                .at(at(q))
+                .help("lengths are plain numbers in metres"),
+        );
+    }
+    if dim == Dimension::Angle && q.value.unit.is_none() && q.value.value.abs() > 2.0 * std::f64::consts::TAU {
+        cx.push(
+            Diagnostic::new(path, format!("angle {} rad is more than two turns; it looks like degrees", q.value.value))
+                .at(at(q))
+                .help(format!("angles are in radians; write `{}deg` for degrees", q.value.value)),
+        );
+    }
+    q.value.si()
+}
+
+fn joint(cx: &mut Diagnostics, path: &str, j: &JointDesc) -> Joint {
+    let kind = match j.kind.value {
+        JointKindDesc::Revolute => JointKind::Revolute,
+        JointKindDesc::Prismatic => JointKind::Prismatic,
+    };
+    // Rule: the variable's own DH field is not written; a constant is an `offset`.
+    // `type: revolute` with `theta: 10deg` is rejected (is it a fixed angle or an offset?).
+    let (variable_field, variable) = match kind {
+        JointKind::Revolute => ("theta", j.theta.as_ref()),
+        JointKind::Prismatic => ("d", j.d.as_ref()),
+    };
+    if let Some(v) = variable {
+        cx.push(
+            Diagnostic::new(
+                format!("{path}.{variable_field}"),
+                format!("`{variable_field}` is the variable of a {} joint", kind_name(kind)),
+            )
+            .at(at(v))
+            .help(format!("write a constant added to the variable as `offset:`, e.g. `offset: {}`", if kind == JointKind::Revolute { "90deg" } else { "0.1" })),
+        );
+    }
+    let offset_dim = if kind == JointKind::Revolute { Dimension::Angle } else { Dimension::Length };
+    let offset = scalar(cx, &format!("{path}.offset"), j.offset.as_ref(), offset_dim);
+    let mut dh = Dh {
+        theta: scalar(cx, &format!("{path}.theta"), j.theta.as_ref(), Dimension::Angle),
+        d: scalar(cx, &format!("{path}.d"), j.d.as_ref(), Dimension::Length),
+        a: scalar(cx, &format!("{path}.a"), j.a.as_ref(), Dimension::Length),
+        alpha: scalar(cx, &format!("{path}.alpha"), j.alpha.as_ref(), Dimension::Angle),
+    };
+    match kind {
+        JointKind::Revolute => dh.theta = offset,
+        JointKind::Prismatic => dh.d = offset,
+    }
+    Joint::new(j.name.value.clone(), kind, dh)
+}
+
+fn kind_name(kind: JointKind) -> &'static str {
+    match kind {
+        JointKind::Revolute => "revolute",
+        JointKind::Prismatic => "prismatic",
+    }
+}
+
+/// Rules: mass is finite and `>= 0` (`mass: -3` is rejected); the centre of gravity is a
+/// 3-vector; the inertia, if given, is 3x3, finite, symmetric and positive definite
+/// (`inertia: [[1, 2, 0], [0, 1, 0], [0, 0, 1]]` is rejected as non-symmetric).
+fn body(cx: &mut Diagnostics, path: &str, b: &BodyDesc) -> Body {
+    let mass_path = format!("{path}.mass");
+    let mass = b.mass.value;
+    if !mass.is_finite() {
+        cx.push(Diagnostic::new(mass_path, format!("mass `{mass}` is not a finite number")).at(at(&b.mass)));
+    } else if mass < 0.0 {
+        cx.push(
+            Diagnostic::new(mass_path, format!("mass {mass} kg is negative"))
+                .at(at(&b.mass))
+                .help("masses are in kg and cannot be negative; a massless link omits `link:`"),
+        );
+    }
+    let cg = b
+        .cg
+        .as_ref()
+        .and_then(|cg| vector3(cx, &format!("{path}.cg"), cg, "a centre of gravity (m)"))
+        .unwrap_or_else(Vector3::zeros);
+    let inertia = b
+        .inertia
+        .as_ref()
+        .and_then(|i| inertia(cx, &format!("{path}.inertia"), i))
+        .unwrap_or_else(Matrix3::zeros);
+    Body { mass, cg, inertia }
+}
+
+fn inertia(cx: &mut Diagnostics, path: &str, i: &Spanned<Vec<Vec<f64>>>) -> Option<Matrix3<f64>> {
+    let rows = &i.value;
+    if rows.len() != 3 || rows.iter().any(|r| r.len() != 3) {
+        let shape: Vec<String> = rows.iter().map(|r| r.len().to_string()).collect();
+        cx.push(
+            Diagnostic::new(path, format!("an inertia is 3 rows of 3 numbers, found {} rows of [{}]", rows.len(), shape.join(", ")))
+                .at(at(i))
+                .help("write `inertia: [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]` in kg m²"),
+        );
+        return None;
+    }
+    if rows.iter().flatten().any(|x| !x.is_finite()) {
+        cx.push(Diagnostic::new(path, "the inertia has a non-finite number").at(at(i)));
+        return None;
+    }
+    let m = Matrix3::from_fn(|r, c| rows[r][c]);
+    let scale = m.abs().max().max(f64::MIN_POSITIVE);
+    let asymmetry = (m - m.transpose()).abs().max();
+    if asymmetry > 1e-9 * scale {
+        cx.push(
+            Diagnostic::new(path, format!("the inertia is not symmetric (largest |I[r][c] - I[c][r]| = {asymmetry:e})"))
+                .at(at(i))
+                .help("an inertia matrix about the centre of gravity is symmetric: I[0][1] = I[1][0], ..."),
+        );
+        return None;
+    }
+    let eig = m.symmetric_eigen().eigenvalues;
+    let smallest = eig.min();
+    if smallest <= 0.0 {
+        cx.push(
+            Diagnostic::new(path, format!("the inertia is not positive definite (smallest eigenvalue {smallest:e} kg m²)"))
+                .at(at(i))
+                .help("a physical body has positive principal moments; check signs of the products of inertia"),
+        );
+        return None;
+    }
+    Some(m)
+}
+
+/// Rules: task axes are distinct, at most one per joint, and a rotation's `zero` is an angle
+/// (`task: [{axis: x}, {axis: x}]` is rejected; so is `zero:` on a position axis).
+fn task(
+    cx: &mut Diagnostics,
+    path: &str,
+    t: Option<&Spanned<Vec<desc::TaskCoordinateDesc>>>,
+    nq: usize,
+) -> Vec<TaskCoordinate> {
+    let Some(t) = t else { return Vec::new() };
+    if t.value.len() > nq {
+        cx.push(
+            Diagnostic::new(path, format!("{} task coordinates for {nq} joints", t.value.len()))
+                .at(at(t))
+                .help("a chain controls at most as many task coordinates as it has joints"),
+        );
+    }
+    let mut out: Vec<TaskCoordinate> = Vec::new();
+    for (k, c) in t.value.iter().enumerate() {
+        let axis = match c.axis.value {
+            desc::TaskAxis::X => TaskAxis::X,
+            desc::TaskAxis::Y => TaskAxis::Y,
+            desc::TaskAxis::Z => TaskAxis::Z,
+            desc::TaskAxis::Rx => TaskAxis::Rx,
+            desc::TaskAxis::Ry => TaskAxis::Ry,
+            desc::TaskAxis::Rz => TaskAxis::Rz,
+        };
+        let cpath = format!("{path}[{k}]");
+        if out.iter().any(|o| o.axis == axis) {
+            cx.push(Diagnostic::new(format!("{cpath}.axis"), format!("task axis `{}` is listed twice", axis.as_str())).at(at(&c.axis)));
+        }
+        if let (Some(z), false) = (&c.zero, axis.is_rotation()) {
+            cx.push(Diagnostic::new(format!("{cpath}.zero"), "`zero` only applies to rotation axes (rx, ry, rz)").at(at(z)));
+        }
+        let zero = scalar(cx, &format!("{cpath}.zero"), c.zero.as_ref(), Dimension::Angle);
+        let name = c.name.as_ref().map_or_else(|| axis.as_str().to_string(), |n| n.value.clone());
+        out.push(TaskCoordinate { axis, name, zero });
+    }
+    out
+}
+
+/// Rule: every task coordinate can be moved by the chain, independently of the others. Checked
+/// on the Jacobian's task rows at a handful of pseudo-random configurations: a chain whose
+/// joint axes are all parallel to z cannot control `rx`, and is rejected with the axis named.
+fn check_task_controllable(
+    cx: &mut Diagnostics,
+    path: &str,
+    t: Option<&Spanned<Vec<desc::TaskCoordinateDesc>>>,
+    model: &SerialModel,
+) {
+    let Some(t) = t else { return };
+    if model.task.is_empty() || model.task.len() > model.nq() {
+        return;
+    }
+    let rows = model.task_rows();
+    let mut data = crate::runtime::SerialData::<f64>::new(model);
+    let mut best_rank = 0;
+    let mut moved = vec![false; rows.len()];
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    for _ in 0..8 {
+        let q: Vec<f64> = (0..model.nq())
+            .map(|_| {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                #[allow(clippy::cast_precision_loss, reason = "a uniform sample in [-1, 1)")]
+                let u = (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+                2.5 * u
+            })
+            .collect();
+        let j = crate::runtime::compute_jacobian(model, &mut data, &q);
+        let task_j = nalgebra::DMatrix::from_fn(rows.len(), model.nq(), |r, c| j[(rows[r], c)]);
+        for (r, m) in moved.iter_mut().enumerate() {
+            *m |= task_j.row(r).norm() > 1e-9;
+        }
+        let sv = task_j.svd(false, false).singular_values;
+        let scale = sv.max().max(f64::MIN_POSITIVE);
+        best_rank = best_rank.max(sv.iter().filter(|s| **s > 1e-9 * scale).count());
+    }
+    for (k, m) in moved.iter().enumerate() {
+        if !m {
+            cx.push(
+                Diagnostic::new(format!("{path}[{k}].axis"), format!("the chain cannot move its flange along task axis `{}`", model.task[k].axis.as_str()))
+                    .at(at(&t.value[k].axis))
+                    .help("choose task axes the joints can move, e.g. `rz` for a planar arm whose joint axes are along z"),
+            );
+        }
+    }
+    if moved.iter().all(|m| *m) && best_rank < rows.len() {
+        cx.push(
+            Diagnostic::new(path, format!("the task coordinates are not independent: their Jacobian rows have rank {best_rank} < {}", rows.len()))
+                .at(at(t))
+                .help("remove a task coordinate the others already determine"),
+        );
+    }
+}
+
+/// Rules: the closed-form IGM `planar_prrr` needs the structure it solves (paper eqs. 5–8):
+/// joints P, R, R, R, every `alpha` zero (all axes parallel), and the task `[x, y, z, rz]`;
+/// `elbow:` only applies to it.
+fn igm(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc, joints: &[Joint], task: &[TaskCoordinate]) -> IgmMethod {
+    let Some(igm) = &p.igm else { return IgmMethod::Numeric };
+    let mpath = format!("{path}.igm.method");
+    match igm.method.value {
+        IgmMethodDesc::Numeric => {
+            if let Some(e) = &igm.elbow {
+                cx.push(Diagnostic::new(format!("{path}.igm.elbow"), "`elbow` only applies to the closed-form `planar_prrr` IGM").at(at(e)));
+            }
+            IgmMethod::Numeric
+        }
+        IgmMethodDesc::PlanarPrrr => {
+            let kinds: Vec<JointKind> = joints.iter().map(|j| j.kind).collect();
+            let structure_ok = kinds == [JointKind::Prismatic, JointKind::Revolute, JointKind::Revolute, JointKind::Revolute];
+            let parallel = joints.iter().all(|j| j.sin_cos_alpha == (0.0, 1.0));
+            let mut axes: Vec<&str> = task.iter().map(|t| t.axis.as_str()).collect();
+            axes.sort_unstable();
+            let task_ok = axes == ["rz", "x", "y", "z"];
+            if !(structure_ok && parallel && task_ok) {
+                let why = if !structure_ok {
+                    "it needs joints prismatic, revolute, revolute, revolute"
+                } else if !parallel {
+                    "it needs every `alpha` to be zero (all joint axes parallel)"
+                } else {
+                    "it needs the task coordinates x, y, z and rz"
+                };
+                cx.push(
+                    Diagnostic::new(mpath, format!("the closed-form IGM `planar_prrr` does not apply to this chain: {why}"))
+                        .at(at(&igm.method))
+                        .help("use `method: numeric` for other chains"),
+                );
+            }
+            let elbow_positive = igm.elbow.as_ref().is_none_or(|e| e.value == Elbow::Positive);
+            IgmMethod::PlanarPrrr { elbow_positive }
+        }
+    }
+}

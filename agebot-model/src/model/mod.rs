@@ -1,0 +1,21 @@
+//! The checked model: what every algorithm reads.
+//!
+//! A [`Robot`] is built only through validation ([`Robot::from_str`], [`Robot::from_path`]),
+//! so its invariants hold by construction: every number is finite and in SI units (angles in
+//! radians), masses are non-negative, inertias are symmetric positive definite, names are
+//! unique, gravity is non-zero, and every part has at least one joint. The model is immutable
+//! and holds no caches (`Send + Sync`, shared between threads); per-call scratch space lives in
+//! the runtime's `Data` types.
+
+mod body;
+mod build;
+mod joint;
+mod robot;
+mod serial;
+mod task;
+
+pub use body::Body;
+pub use joint::{Dh, Joint, JointKind};
+pub use robot::Robot;
+pub use serial::{IgmMethod, SerialModel};
+pub use task::{TaskAxis, TaskCoordinate};

@@ -1,0 +1,60 @@
+//! The checked model of a serial part.
+
+use super::{Body, Joint, TaskCoordinate};
+use nalgebra::Vector3;
+
+/// How the IGM of a serial part is solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IgmMethod {
+    /// The closed form of paper eqs. 5–8 for a prismatic joint followed by three revolute
+    /// joints with parallel axes; `elbow_positive` selects `sin(theta2) >= 0` by default.
+    PlanarPrrr {
+        /// The default branch: `true` for `sin(theta2) >= 0`.
+        elbow_positive: bool,
+    },
+    /// Damped least squares with a line search.
+    Numeric,
+}
+
+/// A serial part: an open DH chain whose joints are all actuated.
+///
+/// Invariants (checked when the robot is loaded): at least one joint; `links.len() ==
+/// joints.len()`; joint names unique; the task coordinates distinct, at most `nq` of them,
+/// and controllable (their Jacobian rows have full rank at generic configurations).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SerialModel {
+    /// The part's name.
+    pub name: String,
+    /// The DH rows from the base to the flange; `joints[j - 1]` is the paper's joint `j`.
+    pub joints: Vec<Joint>,
+    /// `links[i]` is the body moved by `joints[i]`, in frame F_{i+1} (1-based F_i of the paper).
+    pub links: Vec<Body>,
+    /// The payload carried by the flange frame F_n.
+    pub payload: Body,
+    /// Gravitational acceleration in the base frame F_0, m/s².
+    pub gravity: Vector3<f64>,
+    /// The task coordinates (may be empty: then no IIGM or IGM).
+    pub task: Vec<TaskCoordinate>,
+    /// The IGM solver.
+    pub igm: IgmMethod,
+}
+
+impl SerialModel {
+    /// The number of joints (degrees of freedom).
+    #[must_use]
+    pub fn nq(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The total mass of the moving links and the payload, kg.
+    #[must_use]
+    pub fn moving_mass(&self) -> f64 {
+        self.links.iter().map(|b| b.mass).sum::<f64>() + self.payload.mass
+    }
+
+    /// The task coordinates' rows of the 6-row geometric Jacobian.
+    #[must_use]
+    pub fn task_rows(&self) -> Vec<usize> {
+        self.task.iter().map(|t| t.axis.jacobian_row()).collect()
+    }
+}

@@ -1,0 +1,46 @@
+//! Why a numeric request has no answer.
+
+/// A request that the model cannot answer at this configuration. Never NaN: an error instead.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum KinematicsError {
+    /// The target pose is out of the chain's reach.
+    #[error("the target is out of reach: {reason} ({margin:.6} m beyond the reachable boundary)")]
+    Unreachable {
+        /// Which constraint fails and the geometry involved.
+        reason: String,
+        /// How far beyond the reachable set the target is, in m (> 0).
+        margin: f64,
+    },
+    /// The task Jacobian is singular (or nearly): the velocities are not determined.
+    #[error("the task Jacobian is singular at this configuration (condition number {})", format_condition(*.condition))]
+    Singular {
+        /// sigma_max / sigma_min of the task Jacobian (infinite when sigma_min is 0).
+        condition: f64,
+    },
+    /// An iterative solver did not converge.
+    #[error("no solution found: {reason} after {iterations} iterations (residual {residual:.3e})")]
+    NoConvergence {
+        /// Why it stopped.
+        reason: String,
+        /// Iterations spent.
+        iterations: usize,
+        /// The norm of the remaining residual.
+        residual: f64,
+    },
+    /// The request does not apply to this part (e.g. an IIGM without a square task).
+    #[error("{reason}")]
+    Unsupported {
+        /// Why.
+        reason: String,
+    },
+    /// An input is NaN or infinite.
+    #[error("input `{name}` has a non-finite value")]
+    NonFinite {
+        /// The input's name.
+        name: String,
+    },
+}
+
+fn format_condition(c: f64) -> String {
+    if c.is_finite() { format!("{c:.3e}") } else { "infinite: the Jacobian loses rank".into() }
+}

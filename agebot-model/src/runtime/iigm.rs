@@ -1,0 +1,99 @@
+//! DIGM/IIGM on the task rows: velocities and accelerations (paper eqs. 12–15).
+
+use super::{KinematicsError, SerialData, compute_jacobian, compute_jacobian_dot};
+use crate::model::SerialModel;
+use faer::Mat;
+use faer::linalg::solvers::Solve;
+use nalgebra::{DVector, Matrix6xX};
+
+/// Above this condition number the task Jacobian is treated as singular: joint velocities
+/// would be amplified 1e10 times the task velocities, which no actuator follows.
+pub const SINGULAR_CONDITION: f64 = 1e10;
+
+/// The task Jacobian: the rows of the 6 x nq geometric Jacobian selected by the part's task
+/// coordinates (m x nq; paper footnote 3: "reduced appropriately to [n x n]").
+#[must_use]
+pub fn task_jacobian(model: &SerialModel, jacobian: &Matrix6xX<f64>) -> Mat<f64> {
+    let rows = model.task_rows();
+    Mat::from_fn(rows.len(), jacobian.ncols(), |r, c| jacobian[(rows[r], c)])
+}
+
+/// The 2-norm condition number `sigma_max / sigma_min` of `m` (infinite when rank-deficient).
+#[must_use]
+pub fn condition_number(m: &Mat<f64>) -> f64 {
+    match m.singular_values() {
+        Ok(sv) if !sv.is_empty() => {
+            let max = sv.iter().copied().fold(0.0, f64::max);
+            let min = sv.iter().copied().fold(f64::INFINITY, f64::min);
+            if min > 0.0 { max / min } else { f64::INFINITY }
+        }
+        _ => f64::INFINITY,
+    }
+}
+
+fn check_square(model: &SerialModel) -> Result<(), KinematicsError> {
+    if model.task.len() == model.nq() {
+        Ok(())
+    } else {
+        Err(KinematicsError::Unsupported {
+            reason: format!(
+                "the IIGM needs as many task coordinates as joints; part `{}` has {} task coordinates and {} joints",
+                model.name,
+                model.task.len(),
+                model.nq()
+            ),
+        })
+    }
+}
+
+fn solve(j: &Mat<f64>, rhs: &[f64]) -> Result<DVector<f64>, KinematicsError> {
+    let condition = condition_number(j);
+    if condition.is_nan() || condition > SINGULAR_CONDITION {
+        return Err(KinematicsError::Singular { condition });
+    }
+    let b = Mat::from_fn(rhs.len(), 1, |i, _| rhs[i]);
+    let x = j.partial_piv_lu().solve(&b);
+    Ok(DVector::from_fn(rhs.len(), |i, _| x[(i, 0)]))
+}
+
+/// IIGM for velocities, `qd = J^-1 xd` (paper eq. 14) on the task rows.
+///
+/// `xd`: task velocities in the order of the part's task coordinates (m/s, rad/s).
+///
+/// # Errors
+/// [`KinematicsError::Singular`] with the condition number when the task Jacobian is
+/// singular; [`KinematicsError::Unsupported`] when the task is not square.
+pub fn task_velocities(
+    model: &SerialModel,
+    data: &mut SerialData<f64>,
+    q: &[f64],
+    xd: &[f64],
+) -> Result<DVector<f64>, KinematicsError> {
+    check_square(model)?;
+    let j = task_jacobian(model, compute_jacobian(model, data, q));
+    solve(&j, xd)
+}
+
+/// IIGM for accelerations, `qdd = J^-1 (xdd - Jd qd)` (paper eq. 15) on the task rows.
+///
+/// # Errors
+/// As [`task_velocities`].
+pub fn task_accelerations(
+    model: &SerialModel,
+    data: &mut SerialData<f64>,
+    q: &[f64],
+    qd: &[f64],
+    xdd: &[f64],
+) -> Result<DVector<f64>, KinematicsError> {
+    check_square(model)?;
+    let rows = model.task_rows();
+    let jd = compute_jacobian_dot(model, data, q, qd);
+    let bias: Vec<f64> = rows
+        .iter()
+        .zip(xdd)
+        .map(|(&r, &a)| a - (0..qd.len()).map(|c| jd[(r, c)] * qd[c]).sum::<f64>())
+        .collect();
+    super::jacobian::fill_jacobian(model, data);
+    let j = task_jacobian(model, &data.jacobian);
+    solve(&j, &bias)
+}

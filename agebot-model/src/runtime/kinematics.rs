@@ -1,0 +1,43 @@
+//! Direct geometric model (DGM) of a serial chain.
+
+use super::SerialData;
+use crate::math::{Real, dh_transform};
+use crate::model::{JointKind, SerialModel};
+
+/// Computes the frames `t_0_k` of every link and the link centres of gravity, and returns the
+/// flange pose `t_0_n` (paper eq. 3: `T_n^0 = prod T_k^{k-1}(q_k)`).
+///
+/// `q` has `nq` entries: rad for revolute joints, m for prismatic ones. Also fills the
+/// centres of gravity in F_0 (paper eq. 19), which gravity and the energy use.
+///
+/// # Panics
+/// If `q.len() != model.nq()` or `data` was made for another model (programming errors).
+#[track_caller]
+pub fn forward_kinematics<'d, T: Real>(
+    model: &SerialModel,
+    data: &'d mut SerialData<T>,
+    q: &[T],
+) -> &'d crate::math::Frame<T> {
+    assert_eq!(q.len(), model.nq(), "q has {} entries, the part has {} joints", q.len(), model.nq());
+    debug_assert!(data.fits(model), "the workspace was made for another model");
+    for (k, joint) in model.joints.iter().enumerate() {
+        let c = T::from_f64;
+        let (sa, ca) = joint.sin_cos_alpha;
+        let link = match joint.kind {
+            JointKind::Revolute => {
+                let (st, ct) = (c(joint.dh.theta) + q[k]).sin_cos();
+                dh_transform(st, ct, c(joint.dh.d), c(joint.dh.a), c(sa), c(ca))
+            }
+            JointKind::Prismatic => {
+                let (st, ct) = joint.sin_cos_theta;
+                dh_transform(c(st), c(ct), c(joint.dh.d) + q[k], c(joint.dh.a), c(sa), c(ca))
+            }
+        };
+        data.frames[k + 1] = data.frames[k].compose(&link);
+        let cg = model.links[k].cg.map(T::from_f64);
+        data.cg[k] = data.frames[k + 1].transform_point(&cg);
+    }
+    let n = model.nq();
+    data.cg[n] = data.frames[n].transform_point(&model.payload.cg.map(T::from_f64));
+    &data.frames[n]
+}

@@ -1,0 +1,45 @@
+//! The runtime interpreter: the reference implementation of every model.
+//!
+//! Every algorithm has the shape `compute_x(&model, &mut data, inputs) -> &x` (Pinocchio's
+//! `computeX`): the model is immutable and shared, `data` is a workspace allocated once by
+//! [`SerialData::new`] and reused, so a call allocates nothing. Results stay readable in `data`.
+//!
+//! The geometric algorithms are generic over [`crate::math::Real`] and branch only on the
+//! model's structure (joint types, task axes), never on values: the code generator can trace
+//! them instead of restating the mathematics. Solves, decompositions and iterations (IIGM, IGM,
+//! condition numbers) work on `f64` only.
+//!
+//! Frames, units and signs, once for all outputs:
+//! - everything is expressed in the part's base frame F_0, SI units, angles in radians;
+//! - the Jacobian's rows are `[v_x, v_y, v_z, w_x, w_y, w_z]`: the velocity of the flange
+//!   origin and the flange's angular velocity (Pinocchio's `LOCAL_WORLD_ALIGNED`);
+//! - gravity compensation is what the actuators apply to hold the part still, `tau = dV/dq`;
+//! - the potential energy is `V = -sum m_i g . p_cg,i`, zero with every mass at the base origin.
+
+mod energy;
+mod error;
+mod gravity;
+#[cfg(feature = "numeric")]
+mod iigm;
+#[cfg(feature = "numeric")]
+mod igm;
+mod jacobian;
+mod jacobian_dot;
+mod kinematics;
+mod serial_data;
+mod task;
+mod wrench;
+
+pub use energy::potential_energy;
+pub use error::KinematicsError;
+pub use gravity::compute_gravity;
+#[cfg(feature = "numeric")]
+pub use iigm::{condition_number, task_accelerations, task_jacobian, task_velocities};
+#[cfg(feature = "numeric")]
+pub use igm::{igm, igm_numeric, igm_planar_prrr};
+pub use jacobian::compute_jacobian;
+pub use jacobian_dot::compute_jacobian_dot;
+pub use kinematics::forward_kinematics;
+pub use serial_data::SerialData;
+pub use task::task_coordinates;
+pub use wrench::compute_joint_forces;
