@@ -1,1 +1,28 @@
-fn main() {}
+//! `agebot`: check robot descriptions and evaluate their kineto-static models.
+//!
+//! Exit status: 0 on success; 1 when the description is invalid or a request has no answer
+//! (unreachable, singular); 2 for usage errors (clap's convention) and internal errors.
+
+mod check;
+mod cli;
+mod eval;
+mod report;
+mod vector_arg;
+
+use clap::Parser as _;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let cli = cli::Cli::parse();
+    let result = match &cli.command {
+        cli::Command::Check(args) => check::run(args),
+        cli::Command::Eval(args) => eval::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            eprintln!("{failure}");
+            failure.exit_code()
+        }
+    }
+}

@@ -58,7 +58,8 @@ pub fn from_str(text: &str) -> Result<RobotDesc, Diagnostic> {
 /// Turns the parser's message into ours: the location prefix is dropped (the renderer prints
 /// it), and serde's "unknown field/variant ..., expected one of ..." gets a did-you-mean.
 fn diagnostic_from_parser(raw: &str, path: String, location: Option<Location>) -> Diagnostic {
-    let message = strip_location_prefix(raw.lines().next().unwrap_or(raw)).to_string();
+    let first_line = raw.lines().next().unwrap_or(raw);
+    let message = strip_location_suffix(strip_location_prefix(first_line)).to_string();
     let mut diagnostic = Diagnostic::new(path, message.clone()).at(location);
     if let Some((word, expected)) = unknown_word_and_expected(&message) {
         let candidates: Vec<&str> = expected
@@ -83,6 +84,17 @@ fn strip_location_prefix(message: &str) -> &str {
         && rest.split_whitespace().nth(1) == Some("column")
     {
         return tail;
+    }
+    message
+}
+
+fn strip_location_suffix(message: &str) -> &str {
+    // ... and sometimes appends " at line N, column M" (or " at line N").
+    if let Some(i) = message.rfind(" at line ") {
+        let tail = &message[i + " at line ".len()..];
+        if tail.chars().all(|c| c.is_ascii_digit() || c == ',' || c == ' ' || "column".contains(c)) {
+            return &message[..i];
+        }
     }
     message
 }

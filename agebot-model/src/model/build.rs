@@ -151,8 +151,8 @@ fn vector3(cx: &mut Diagnostics, path: &str, v: &Spanned<Vec<f64>>, what: &str) 
         );
         return None;
     }
-    if let Some(bad) = v.value.iter().find(|x| !x.is_finite()) {
-        cx.push(Diagnostic::new(path, format!("{what} has a non-finite number `{bad}`")).at(at(v)));
+    if let Some((k, bad)) = v.value.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        cx.push(Diagnostic::new(format!("{path}[{k}]"), format!("{what}: `{bad}` is not a finite number")).at(at(v)));
         return None;
     }
     Some(Vector3::new(v.value[0], v.value[1], v.value[2]))

@@ -16,6 +16,6 @@ mod task;
 
 pub use body::Body;
 pub use joint::{Dh, Joint, JointKind};
-pub use robot::Robot;
+pub use robot::{MAX_FILE_BYTES, Robot};
 pub use serial::{IgmMethod, SerialModel};
 pub use task::{TaskAxis, TaskCoordinate};

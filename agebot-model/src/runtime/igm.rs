@@ -84,7 +84,10 @@ pub fn igm_planar_prrr(model: &SerialModel, x: &[f64], elbow_positive: bool) -> 
             margin,
         });
     }
-    let c2 = c2.clamp(-1.0, 1.0);
+    // Within 1e-12 of the boundary the target is on it (the arm stretched or folded): the
+    // rounding of |w| would otherwise turn theta2 = 0 into sqrt(eps) = 1e-8 rad and hide the
+    // singularity from the IIGM.
+    let c2 = if c2.abs() > 1.0 - 1e-12 { c2.signum() } else { c2 };
     let s2 = (1.0 - c2 * c2).sqrt() * if elbow_positive { 1.0 } else { -1.0 };
     let phi2 = s2.atan2(c2);
     let phi1 = wy.atan2(wx) - (l3 * s2).atan2(l2 + l3 * c2);

@@ -6,9 +6,11 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 use nalgebra::{DVector, Matrix6xX};
 
-/// Above this condition number the task Jacobian is treated as singular: joint velocities
-/// would be amplified 1e10 times the task velocities, which no actuator follows.
-pub const SINGULAR_CONDITION: f64 = 1e10;
+/// Above this condition number the task Jacobian is treated as singular. At `1/sqrt(eps)`
+/// = 1e8 a solve keeps fewer than half of the 16 digits of `f64`, and joint velocities are
+/// amplified by up to 1e8 against the task's: no actuator follows that, and the numbers would
+/// not be a reliable answer.
+pub const SINGULAR_CONDITION: f64 = 1e8;
 
 /// The task Jacobian: the rows of the 6 x nq geometric Jacobian selected by the part's task
 /// coordinates (m x nq; paper footnote 3: "reduced appropriately to [n x n]").

@@ -34,9 +34,13 @@ pub use energy::potential_energy;
 pub use error::KinematicsError;
 pub use gravity::compute_gravity;
 #[cfg(feature = "numeric")]
-pub use iigm::{condition_number, task_accelerations, task_jacobian, task_velocities};
+pub use iigm::{
+    SINGULAR_CONDITION, condition_number, task_accelerations, task_jacobian, task_velocities,
+};
 #[cfg(feature = "numeric")]
-pub use igm::{igm, igm_numeric, igm_planar_prrr};
+pub use igm::{
+    NUMERIC_IGM_MAX_ITERATIONS, NUMERIC_IGM_TOLERANCE, igm, igm_numeric, igm_planar_prrr,
+};
 pub use jacobian::compute_jacobian;
 pub use jacobian_dot::compute_jacobian_dot;
 pub use kinematics::forward_kinematics;

@@ -1,0 +1,109 @@
+//! Command-line arguments.
+
+use crate::vector_arg::Values;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// Kineto-static models of serio-parallel robot manipulators, from YAML descriptions.
+///
+/// Units: SI throughout (m, rad, kg, N, N m); angles in radians. Frames: every vector and
+/// matrix is expressed in the part's base frame. See docs/robot-format.md and docs/eval-json.md.
+#[derive(Debug, Parser)]
+#[command(name = "agebot", version, about, long_about = None, arg_required_else_help = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Validate a robot description and summarise it (parts, joints, DoF, moving mass).
+    ///
+    /// Exit status 0 when valid, 1 with every error found on stderr when not.
+    Check(CheckArgs),
+    /// Evaluate the models of one part at one configuration.
+    ///
+    /// Serial part: give the joint coordinates with --q (or task coordinates with --x to run
+    /// the IGM first). With --json, stdout holds exactly one JSON object (docs/eval-json.md).
+    Eval(EvalArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// The robot description (YAML).
+    pub file: PathBuf,
+}
+
+/// Which implementation computes the numbers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Backend {
+    /// The runtime interpreter of the YAML (the reference).
+    Interpreted,
+}
+
+/// The elbow branch of a closed-form IGM.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Elbow {
+    /// sin(theta2) >= 0.
+    Positive,
+    /// sin(theta2) < 0.
+    Negative,
+}
+
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// The robot description (YAML).
+    pub file: PathBuf,
+    /// The part to evaluate (default: the only part, when there is one).
+    #[arg(long)]
+    pub part: Option<String>,
+    /// The implementation that computes the numbers.
+    #[arg(long, value_enum, default_value_t = Backend::Interpreted)]
+    pub backend: Backend,
+    /// Joint coordinates, comma-separated (rad for revolute, m for prismatic joints).
+    #[arg(long, allow_hyphen_values = true, value_name = "V,V,...")]
+    pub q: Option<Values>,
+    /// Joint velocities (default zeros).
+    #[arg(long, allow_hyphen_values = true, value_name = "V,V,...")]
+    pub qd: Option<Values>,
+    /// Joint accelerations (default zeros).
+    #[arg(long, allow_hyphen_values = true, value_name = "V,V,...")]
+    pub qdd: Option<Values>,
+    /// Task coordinates (serial part: runs the IGM, then the IIGM for --xd/--xdd).
+    #[arg(long, allow_hyphen_values = true, value_name = "V,V,...", conflicts_with_all = ["q", "qd", "qdd"])]
+    pub x: Option<Values>,
+    /// Task velocities (default zeros), with --x.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "V,V,...",
+        requires = "x"
+    )]
+    pub xd: Option<Values>,
+    /// Task accelerations (default zeros), with --x.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "V,V,...",
+        requires = "x"
+    )]
+    pub xdd: Option<Values>,
+    /// The elbow branch of a closed-form IGM (default: the description's), with --x.
+    #[arg(long, value_enum, requires = "x")]
+    pub elbow: Option<Elbow>,
+    /// The start of a numeric solver (IGM), with --x.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "V,V,...",
+        requires = "x"
+    )]
+    pub seed: Option<Values>,
+    /// A wrench [f_x, f_y, f_z, m_x, m_y, m_z] (N, N m) exerted by the flange, in the base
+    /// frame; adds `joint_forces` = J^T F.
+    #[arg(long, allow_hyphen_values = true, value_name = "F,F,F,M,M,M")]
+    pub wrench: Option<Values>,
+    /// Print one JSON object on stdout instead of a readable report.
+    #[arg(long)]
+    pub json: bool,
+}

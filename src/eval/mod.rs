@@ -1,0 +1,62 @@
+//! `agebot eval`: the stable JSON contract (docs/eval-json.md) and its readable form.
+//!
+//! Keys are never renamed or removed; new ones are only added.
+
+mod output;
+mod serial;
+
+use crate::cli::EvalArgs;
+use crate::report::Failure;
+use agebot_model::model::Robot;
+use agebot_model::suggest::did_you_mean;
+
+pub fn run(args: &EvalArgs) -> Result<(), Failure> {
+    let robot = Robot::from_path(&args.file)?;
+    let name = resolve_part(&robot, args.part.as_deref())?;
+    let object = if let Some(part) = robot.serial_part(name) {
+        serial::evaluate(part, args)?
+    } else {
+        return Err(Failure::Request(format!(
+            "part `{name}` cannot be evaluated"
+        )));
+    };
+    output::print(&object, args.json)
+}
+
+/// The part named by `--part`, or the only part when the robot has one.
+fn resolve_part<'r>(robot: &'r Robot, requested: Option<&str>) -> Result<&'r str, Failure> {
+    let names = robot.part_names();
+    let list = names
+        .iter()
+        .map(|n| format!("`{n}`"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    match requested {
+        Some(name) => names.iter().copied().find(|n| *n == name).ok_or_else(|| {
+            let hint = did_you_mean(name, names.iter().copied())
+                .map_or(String::new(), |s| format!("; did you mean `{s}`?"));
+            Failure::Request(format!(
+                "robot `{}` has no part `{name}` (its parts: {list}){hint}",
+                robot.name
+            ))
+        }),
+        None if names.len() == 1 => Ok(names[0]),
+        None => Err(Failure::Request(format!(
+            "robot `{}` has several parts ({list}): choose one with --part",
+            robot.name
+        ))),
+    }
+}
+
+/// Checks the number of values of an input vector.
+fn expect_len(name: &str, values: &[f64], n: usize, what: &str) -> Result<(), Failure> {
+    if values.len() == n {
+        Ok(())
+    } else {
+        Err(Failure::Request(format!(
+            "--{name} has {} value{}, the part has {n} {what}",
+            values.len(),
+            if values.len() == 1 { "" } else { "s" }
+        )))
+    }
+}

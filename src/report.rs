@@ -1,0 +1,40 @@
+//! Command failures and their exit codes.
+
+use std::fmt;
+use std::process::ExitCode;
+
+/// Why a command failed; printed on stderr.
+#[derive(Debug)]
+pub enum Failure {
+    /// The description is invalid or a request has no answer: exit 1.
+    Rejected(String),
+    /// The command was used wrongly (unknown part, wrong number of values): exit 1, as
+    /// the contract asks for errors of the request.
+    Request(String),
+}
+
+impl Failure {
+    pub fn exit_code(&self) -> ExitCode {
+        match self {
+            Self::Rejected(_) | Self::Request(_) => ExitCode::from(1),
+        }
+    }
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Rejected(m) => f.write_str(m),
+            Self::Request(m) => write!(f, "error: {m}"),
+        }
+    }
+}
+
+impl From<agebot_model::description::LoadError> for Failure {
+    fn from(e: agebot_model::description::LoadError) -> Self {
+        match e {
+            agebot_model::description::LoadError::Io { .. } => Self::Request(e.to_string()),
+            agebot_model::description::LoadError::Invalid { .. } => Self::Rejected(e.to_string()),
+        }
+    }
+}

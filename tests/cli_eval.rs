@@ -1,0 +1,262 @@
+//! The command line's contract: `agebot check` and `agebot eval --json` (docs/eval-json.md).
+
+mod common;
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn agebot(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_agebot"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the agebot binary runs")
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = agebot(args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
+}
+
+fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+fn shape(v: &Value) -> (usize, usize) {
+    let rows = v.as_array().unwrap();
+    (rows.len(), rows[0].as_array().unwrap().len())
+}
+
+#[test]
+fn check_summarises_a_valid_file() {
+    let out = agebot(&["check", "robots/agebot.yaml"]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("serial part `arm`: 4 joints"), "{text}");
+    assert!(text.contains("539.000 kg"), "{text}");
+}
+
+#[test]
+fn check_rejects_an_invalid_file_with_status_1_and_located_errors() {
+    let dir = std::env::temp_dir().join(format!("agebot-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.yaml");
+    std::fs::write(&path, "name: r\nserial:\n  - name: arm\n    gravity: [0, 0]\n    joints:\n      - {name: q, type: revolute, link: {mass: -1}}\n").unwrap();
+    let out = agebot(&["check", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("bad.yaml:4:"), "{err}");
+    assert!(err.contains("bad.yaml:6:"), "{err}");
+    assert!(err.contains("2 errors"), "{err}");
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn usage_errors_exit_2_and_missing_files_exit_1() {
+    assert_eq!(agebot(&["check"]).status.code(), Some(2));
+    assert_eq!(agebot(&["frobnicate"]).status.code(), Some(2));
+    let out = agebot(&["check", "robots/none.yaml"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("robots/none.yaml"));
+    let out = agebot(&["check", "robots"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("panicked"));
+}
+
+#[test]
+fn eval_json_has_the_contract_keys_and_shapes() {
+    let v = json(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "arm",
+        "--q",
+        "-0.1,0.3,-0.5,0.2",
+        "--json",
+    ]);
+    assert_eq!(v["part"], "arm");
+    assert_eq!(v["kind"], "serial");
+    assert_eq!(numbers(&v["q"]), [-0.1, 0.3, -0.5, 0.2]);
+    assert_eq!(numbers(&v["qd"]), [0.0; 4]);
+    assert_eq!(numbers(&v["qdd"]), [0.0; 4]);
+    assert_eq!(shape(&v["pose"]), (4, 4));
+    assert_eq!(numbers(&v["x"]).len(), 4);
+    assert_eq!(shape(&v["jacobian"]), (6, 4));
+    assert_eq!(shape(&v["jacobian_dot"]), (6, 4));
+    assert_eq!(numbers(&v["gravity"]).len(), 4);
+    assert!(v["potential_energy"].is_number());
+    // The values are the model's: x = [x, y, z, phi] by AGEBOT.md's closed form.
+    let (t1, t12, t123) = (0.3f64, -0.2f64, 0.0f64);
+    let x = numbers(&v["x"]);
+    let expected = [
+        -0.67 * t1.sin() - 0.44 * t12.sin() - 0.84 * t123.sin(),
+        0.26 + 0.67 * t1.cos() + 0.44 * t12.cos() + 0.84 * t123.cos(),
+        -0.1,
+        0.0,
+    ];
+    assert!(common::max_abs_diff(&x, &expected) < 1e-12, "{x:?}");
+}
+
+#[test]
+fn eval_accepts_negative_values_in_both_spellings() {
+    let a = json(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "arm",
+        "--q",
+        "-0.1,0.2,0.3,-0.4",
+        "--qd=-1,0,0,0",
+        "--json",
+    ]);
+    let b = json(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part=arm",
+        "--q=-0.1,0.2,0.3,-0.4",
+        "--qd",
+        "-1,0,0,0",
+        "--json",
+    ]);
+    assert_eq!(a, b);
+    assert_eq!(numbers(&a["qd"]), [-1.0, 0.0, 0.0, 0.0]);
+}
+
+#[test]
+fn eval_from_task_coordinates_runs_the_igm_and_iigm() {
+    let v = json(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "arm",
+        "--x",
+        "0.5,1.2,0.3,0.1",
+        "--xd",
+        "0.1,0,0,0",
+        "--json",
+    ]);
+    assert!(common::max_abs_diff(&numbers(&v["x"]), &[0.5, 1.2, 0.3, 0.1]) < 1e-12);
+    assert!(common::max_abs_diff(&numbers(&v["xd"]), &[0.1, 0.0, 0.0, 0.0]) < 1e-12);
+    let neg = json(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "arm",
+        "--x",
+        "0.5,1.2,0.3,0.1",
+        "--elbow",
+        "negative",
+        "--json",
+    ]);
+    assert!(numbers(&neg["q"])[2] < 0.0 && numbers(&v["q"])[2] > 0.0);
+}
+
+#[test]
+fn eval_errors_go_to_stderr_with_status_1_and_no_json() {
+    for args in [
+        &[
+            "eval",
+            "robots/agebot.yaml",
+            "--part",
+            "arm",
+            "--q",
+            "1,2,3",
+            "--json",
+        ][..],
+        &[
+            "eval",
+            "robots/agebot.yaml",
+            "--part",
+            "elbow",
+            "--q",
+            "0,0,0,0",
+            "--json",
+        ],
+        &[
+            "eval",
+            "robots/agebot.yaml",
+            "--part",
+            "arm",
+            "--x",
+            "0,4,0,0",
+            "--json",
+        ],
+        &[
+            "eval",
+            "robots/agebot.yaml",
+            "--part",
+            "arm",
+            "--x",
+            "0,2.21,0,0",
+            "--xd",
+            "1,0,0,0",
+            "--json",
+        ],
+        &[
+            "eval",
+            "robots/missing.yaml",
+            "--part",
+            "arm",
+            "--q",
+            "0,0,0,0",
+            "--json",
+        ],
+    ] {
+        let out = agebot(args);
+        assert_eq!(
+            out.status.code(),
+            Some(1),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(out.stdout.is_empty(), "{args:?}");
+        assert!(!out.stderr.is_empty());
+    }
+    let out = agebot(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "arm",
+        "--x",
+        "0,4,0,0",
+        "--json",
+    ]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("out of reach"));
+    let out = agebot(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "arm",
+        "--x",
+        "0,2.21,0,0",
+        "--json",
+    ]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("condition number"));
+}
+
+#[test]
+fn eval_without_json_prints_a_readable_report() {
+    let out = agebot(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "arm",
+        "--q",
+        "0,0.1,0.2,0.3",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("jacobian:") && text.contains("gravity:"),
+        "{text}"
+    );
+}

@@ -1,0 +1,164 @@
+//! Fixtures and independent numerical oracles shared by the integration tests.
+#![allow(dead_code, reason = "each test binary uses a different subset")]
+
+use agebot_model::model::{Robot, SerialModel};
+use agebot_model::runtime::{SerialData, forward_kinematics, potential_energy};
+use nalgebra::{DMatrix, Matrix3, Vector3};
+use std::path::PathBuf;
+
+/// A file of the repository.
+pub fn repo_path(relative: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(relative)
+}
+
+/// The bundled AGEBOT description.
+pub fn agebot() -> Robot {
+    Robot::from_path(repo_path("robots/agebot.yaml")).expect("robots/agebot.yaml is valid")
+}
+
+/// The AGEBOT arm.
+pub fn arm() -> SerialModel {
+    agebot().serial_part("arm").expect("the arm part").clone()
+}
+
+/// Step of the central differences: balances truncation (h²) and round-off (eps/h).
+pub const H: f64 = 1e-6;
+
+/// `vee` of a skew-symmetric matrix.
+fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        m[(2, 1)] - m[(1, 2)],
+        m[(0, 2)] - m[(2, 0)],
+        m[(1, 0)] - m[(0, 1)],
+    ) * 0.5
+}
+
+/// The 6 x n Jacobian by central differences of the DGM only: the linear rows from the flange
+/// position, the angular rows from `dR/dq_j R^T = S(w_j)`.
+pub fn jacobian_by_differences(model: &SerialModel, q: &[f64]) -> DMatrix<f64> {
+    let mut data = SerialData::new(model);
+    let r0 = forward_kinematics(model, &mut data, q).rot;
+    let mut j = DMatrix::zeros(6, q.len());
+    for c in 0..q.len() {
+        let mut qp = q.to_vec();
+        let mut qm = q.to_vec();
+        qp[c] += H;
+        qm[c] -= H;
+        let fp = *forward_kinematics(model, &mut data, &qp);
+        let fm = *forward_kinematics(model, &mut data, &qm);
+        let v = (fp.pos - fm.pos) / (2.0 * H);
+        let w = vee(&((fp.rot - fm.rot) / (2.0 * H) * r0.transpose()));
+        for r in 0..3 {
+            j[(r, c)] = v[r];
+            j[(r + 3, c)] = w[r];
+        }
+    }
+    j
+}
+
+/// The gradient of the potential energy by central differences.
+pub fn energy_gradient(model: &SerialModel, q: &[f64]) -> Vec<f64> {
+    let mut data = SerialData::new(model);
+    (0..q.len())
+        .map(|c| {
+            let mut qp = q.to_vec();
+            let mut qm = q.to_vec();
+            qp[c] += H;
+            qm[c] -= H;
+            (potential_energy(model, &mut data, &qp) - potential_energy(model, &mut data, &qm))
+                / (2.0 * H)
+        })
+        .collect()
+}
+
+/// Largest absolute difference between two equally long sequences.
+pub fn max_abs_diff<'a>(
+    a: impl IntoIterator<Item = &'a f64>,
+    b: impl IntoIterator<Item = &'a f64>,
+) -> f64 {
+    a.into_iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Difference of two angles, wrapped to (-pi, pi].
+pub fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    if d > std::f64::consts::PI {
+        d - std::f64::consts::TAU
+    } else {
+        d
+    }
+}
+
+/// One joint of a random serial robot.
+#[derive(Clone, Debug)]
+pub struct RandomJoint {
+    pub prismatic: bool,
+    pub theta: f64,
+    pub d: f64,
+    pub a: f64,
+    pub alpha: f64,
+    pub offset: f64,
+    pub mass: f64,
+    pub cg: [f64; 3],
+}
+
+/// The YAML text of a random serial robot (random DH rows, P and R joints, non-zero alpha),
+/// so the loader is exercised too. Task: the flange position (x, y, z) when n >= 3.
+pub fn random_robot_yaml(joints: &[RandomJoint], gravity: [f64; 3]) -> String {
+    let mut y = format!(
+        "name: random\nserial:\n  - name: chain\n    gravity: [{}, {}, {}]\n    joints:\n",
+        gravity[0], gravity[1], gravity[2]
+    );
+    for (i, j) in joints.iter().enumerate() {
+        let fixed = if j.prismatic {
+            format!("theta: {}", j.theta)
+        } else {
+            format!("d: {}", j.d)
+        };
+        y += &format!(
+            "      - {{name: q{}, type: {}, {fixed}, a: {}, alpha: {}, offset: {}, link: {{mass: {}, cg: [{}, {}, {}]}}}}\n",
+            i + 1,
+            if j.prismatic { "prismatic" } else { "revolute" },
+            j.a,
+            j.alpha,
+            j.offset,
+            j.mass,
+            j.cg[0],
+            j.cg[1],
+            j.cg[2]
+        );
+    }
+    y += "    payload: {mass: 1.5, cg: [0.01, -0.02, 0.03]}\n";
+    y
+}
+
+/// A proptest strategy for random serial robots of 2 to 6 joints.
+pub fn random_joints() -> impl proptest::strategy::Strategy<Value = Vec<RandomJoint>> {
+    use proptest::prelude::*;
+    let joint = (
+        any::<bool>(),
+        -3.0..3.0f64,
+        -0.5..0.5f64,
+        -0.8..0.8f64,
+        -3.0..3.0f64,
+        -0.5..0.5f64,
+        0.1..20.0f64,
+        prop::array::uniform3(-0.3..0.3f64),
+    )
+        .prop_map(
+            |(prismatic, theta, d, a, alpha, offset, mass, cg)| RandomJoint {
+                prismatic,
+                theta,
+                d,
+                a,
+                alpha,
+                offset,
+                mass,
+                cg,
+            },
+        );
+    prop::collection::vec(joint, 2..=6)
+}

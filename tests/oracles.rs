@@ -1,0 +1,190 @@
+//! The serial interpreter against independent physics: finite differences of the DGM and of
+//! the potential energy, on the AGEBOT arm and on random serial robots (P and R joints,
+//! non-zero alpha), so the interpreter is not only right for one planar arm.
+
+mod common;
+
+use agebot_model::model::{Robot, SerialModel};
+use agebot_model::runtime::{
+    SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot, compute_joint_forces,
+    condition_number, forward_kinematics, igm_numeric, task_accelerations, task_coordinates,
+    task_jacobian, task_velocities,
+};
+use common::*;
+use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+
+fn random_model(joints: &[RandomJoint]) -> SerialModel {
+    let yaml = random_robot_yaml(joints, [0.3, -9.81, 1.2]);
+    let robot = Robot::from_str("random.yaml", &yaml).unwrap_or_else(|e| panic!("{e}\n{yaml}"));
+    robot.serial[0].clone()
+}
+
+fn config(n: usize, values: &[f64]) -> Vec<f64> {
+    values.iter().copied().cycle().take(n).collect()
+}
+
+/// J (eq. 16) against central differences of the DGM; the truncation error of the
+/// differences is ~h² |d³p/dq³| ~ 1e-12 and the round-off ~eps/h ~ 1e-10 for these sizes.
+fn check_jacobian(model: &SerialModel, q: &[f64]) {
+    let mut data = SerialData::new(model);
+    let j = compute_jacobian(model, &mut data, q).clone();
+    let fd = jacobian_by_differences(model, q);
+    let err = (j - &fd).abs().max();
+    assert!(
+        err < 1e-7,
+        "J differs from the differences of the DGM by {err:e} at q = {q:?}"
+    );
+}
+
+/// Jd (eq. 17) against central differences of J along qd: dJ/dt = (J(q + h qd) - J(q - h qd)) / 2h.
+fn check_jacobian_dot(model: &SerialModel, q: &[f64], qd: &[f64]) {
+    let mut data = SerialData::new(model);
+    let jd = compute_jacobian_dot(model, &mut data, q, qd).clone();
+    let shifted =
+        |sign: f64| -> Vec<f64> { q.iter().zip(qd).map(|(a, b)| a + sign * H * b).collect() };
+    let jp = compute_jacobian(model, &mut data, &shifted(1.0)).clone();
+    let jm = compute_jacobian(model, &mut data, &shifted(-1.0)).clone();
+    let fd = (jp - jm) / (2.0 * H);
+    let err = (jd - &fd).abs().max();
+    assert!(
+        err < 1e-6,
+        "Jd differs from the differences of J by {err:e} at q = {q:?}, qd = {qd:?}"
+    );
+}
+
+/// Gravity compensation against the gradient of the potential energy, tau = dV/dq.
+fn check_gravity(model: &SerialModel, q: &[f64]) {
+    let mut data = SerialData::new(model);
+    let tau: Vec<f64> = compute_gravity(model, &mut data, q)
+        .iter()
+        .copied()
+        .collect();
+    let grad = energy_gradient(model, q);
+    let scale = grad.iter().fold(1.0, |m: f64, g| m.max(g.abs()));
+    let err = max_abs_diff(&tau, &grad);
+    assert!(
+        err < 1e-7 * scale,
+        "gravity differs from dV/dq by {err:e} (scale {scale}) at q = {q:?}"
+    );
+}
+
+/// Virtual work (eq. 18): tau . qd equals F . (J qd) for the wrench's power, computed from
+/// the differences of the DGM, not from J.
+fn check_wrench(model: &SerialModel, q: &[f64], qd: &[f64]) {
+    let mut data = SerialData::new(model);
+    let wrench = [3.0, -2.0, 5.0, 0.7, -1.1, 0.4];
+    let tau = compute_joint_forces(model, &mut data, q, &wrench).clone();
+    let twist = jacobian_by_differences(model, q) * nalgebra::DVector::from_column_slice(qd);
+    let power_joints: f64 = tau.iter().zip(qd).map(|(t, v)| t * v).sum();
+    let power_flange: f64 = wrench.iter().zip(twist.iter()).map(|(f, v)| f * v).sum();
+    assert!(
+        (power_joints - power_flange).abs() < 1e-6,
+        "{power_joints} != {power_flange}"
+    );
+}
+
+#[test]
+fn arm_jacobian_matches_finite_differences_of_the_dgm() {
+    let arm = arm();
+    for q in [
+        [0.1, 0.3, -0.7, 1.2],
+        [-0.4, 2.0, 1.0, -2.5],
+        [0.0, 0.0, 0.0, 0.0],
+    ] {
+        check_jacobian(&arm, &q);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    #[test]
+    fn arm_oracles_hold_at_random_configurations(q in prop::array::uniform4(-3.0..3.0f64), qd in prop::array::uniform4(-2.0..2.0f64)) {
+        let arm = arm();
+        check_jacobian(&arm, &q);
+        check_jacobian_dot(&arm, &q, &qd);
+        check_gravity(&arm, &q);
+        check_wrench(&arm, &q, &qd);
+    }
+
+    #[test]
+    fn random_robot_oracles_hold(joints in random_joints(), q in prop::collection::vec(-3.0..3.0f64, 6), qd in prop::collection::vec(-2.0..2.0f64, 6)) {
+        let model = random_model(&joints);
+        let n = model.nq();
+        let (q, qd) = (config(n, &q), config(n, &qd));
+        check_jacobian(&model, &q);
+        check_jacobian_dot(&model, &q, &qd);
+        check_gravity(&model, &q);
+        check_wrench(&model, &q, &qd);
+    }
+
+    /// IIGM∘DIGM: task velocities and accelerations made from joint ones (with J and Jd)
+    /// come back through eqs. 14–15, away from singularities.
+    #[test]
+    fn arm_iigm_inverts_digm(q in prop::array::uniform4(-3.0..3.0f64), qd in prop::array::uniform4(-2.0..2.0f64), qdd in prop::array::uniform4(-2.0..2.0f64)) {
+        let arm = arm();
+        let mut data = SerialData::new(&arm);
+        let j = compute_jacobian(&arm, &mut data, &q).clone();
+        let jt = task_jacobian(&arm, &j);
+        prop_assume!(condition_number(&jt) < 1e4);
+        // DIGM from the finite-difference Jacobian, so the round trip does not lean on eq. 16.
+        let jfd = jacobian_by_differences(&arm, &q);
+        let rows = arm.task_rows();
+        let xd: Vec<f64> = rows.iter().map(|&r| (0..4).map(|c| jfd[(r, c)] * qd[c]).sum()).collect();
+        let back = task_velocities(&arm, &mut data, &q, &xd).unwrap();
+        prop_assert!(max_abs_diff(back.iter(), &qd) < 1e-6, "{back} vs {qd:?}");
+        let jd = compute_jacobian_dot(&arm, &mut data, &q, &qd).clone();
+        let xdd: Vec<f64> = rows.iter().map(|&r| (0..4).map(|c| j[(r, c)] * qdd[c] + jd[(r, c)] * qd[c]).sum()).collect();
+        let back = task_accelerations(&arm, &mut data, &q, &qd, &xdd).unwrap();
+        prop_assert!(max_abs_diff(back.iter(), &qdd) < 1e-8, "{back} vs {qdd:?}");
+    }
+}
+
+/// The numeric IGM on random 3-joint robots with task (x, y, z): from a seed near a known
+/// solution it converges to a configuration whose DGM is the target.
+#[test]
+fn numeric_igm_reaches_targets_of_random_robots() {
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = (
+        prop::collection::vec(
+            random_joints().prop_map(|mut j| {
+                j.truncate(3);
+                j
+            }),
+            1,
+        ),
+        prop::array::uniform3(-2.0..2.0f64),
+    );
+    let mut solved = 0;
+    for _ in 0..100 {
+        let (joints, q_star) = strategy.new_tree(&mut runner).unwrap().current();
+        let joints = &joints[0];
+        if joints.len() < 3 {
+            continue;
+        }
+        let yaml = random_robot_yaml(joints, [0.0, 0.0, -9.81]).replace(
+            "    payload:",
+            "    task: [{axis: x}, {axis: y}, {axis: z}]\n    igm: {method: numeric}\n    payload:",
+        );
+        let Ok(robot) = Robot::from_str("r.yaml", &yaml) else {
+            continue;
+        }; // some random chains cannot move along x, y, z
+        let model = &robot.serial[0];
+        let mut data = SerialData::new(model);
+        let jt = task_jacobian(model, compute_jacobian(model, &mut data, &q_star));
+        if condition_number(&jt) > 1e3 {
+            continue;
+        }
+        let flange = *forward_kinematics(model, &mut data, &q_star);
+        let mut x = vec![0.0; 3];
+        task_coordinates(model, &flange, &mut x);
+        let seed: Vec<f64> = q_star.iter().map(|v| v + 0.05).collect();
+        let q = igm_numeric(model, &mut data, &x, Some(&seed))
+            .unwrap_or_else(|e| panic!("{e} for {yaml}"));
+        let reached = *forward_kinematics(model, &mut data, &q);
+        assert!((reached.pos - flange.pos).norm() < 1e-10);
+        solved += 1;
+    }
+    assert!(solved >= 30, "only {solved} random robots were tried");
+}
