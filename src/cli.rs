@@ -25,7 +25,7 @@ pub enum Command {
     ///
     /// Serial part: give the joint coordinates with --q (or task coordinates with --x to run
     /// the IGM first). With --json, stdout holds exactly one JSON object (docs/eval-json.md).
-    Eval(EvalArgs),
+    Eval(Box<EvalArgs>),
 }
 
 #[derive(Debug, Args)]

@@ -279,7 +279,7 @@ fn alias_bombs_and_deep_nesting_are_refused_quickly() {
     let mut bomb = String::from("a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n");
     for i in 1..12 {
         let prev = format!("*a{}", i - 1);
-        bomb += &format!("a{i}: &a{i} [{}]\n", vec![prev.as_str(); 10].join(", "));
+        bomb += &format!("a{i}: &a{i} [{}]\n", [prev.as_str(); 10].join(", "));
     }
     bomb += "name: r\n";
     let start = std::time::Instant::now();

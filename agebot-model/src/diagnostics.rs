@@ -139,8 +139,10 @@ impl Diagnostics {
     /// The problems, sorted by where they are written (unlocated ones last).
     #[must_use]
     pub fn into_sorted(mut self) -> Vec<Diagnostic> {
-        self.items
-            .sort_by_key(|d| d.location.map_or((u32::MAX, u32::MAX), |l| (l.line, l.column)));
+        self.items.sort_by_key(|d| {
+            d.location
+                .map_or((u32::MAX, u32::MAX), |l| (l.line, l.column))
+        });
         self.items.dedup();
         self.items
     }

@@ -26,6 +26,8 @@
 //! # Ok::<(), agebot_model::description::LoadError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod description;
 pub mod diagnostics;
 pub mod math;

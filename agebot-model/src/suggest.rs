@@ -5,7 +5,10 @@
 /// Closeness is the Jaro–Winkler similarity (from `strsim`), which favours shared prefixes, the
 /// common shape of typos in field names (`alpah` for `alpha`, `mas` for `mass`).
 #[must_use]
-pub fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+pub fn did_you_mean<'a>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<&'a str> {
     candidates
         .into_iter()
         .map(|c| (strsim::jaro_winkler(word, c), c))

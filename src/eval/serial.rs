@@ -109,7 +109,7 @@ pub fn evaluate(part: &SerialModel, args: &EvalArgs) -> Result<Object, Failure> 
         // `task_singular: true` and no condition number.
         out.insert(
             "task_singular".into(),
-            (!(condition <= runtime::SINGULAR_CONDITION)).into(),
+            (condition.is_nan() || condition > runtime::SINGULAR_CONDITION).into(),
         );
         if condition.is_finite() {
             out.insert("task_condition_number".into(), condition.into());

@@ -72,7 +72,8 @@ fn diagnostic_from_parser(raw: &str, path: String, location: Option<Location>) -
         }
     }
     if message.contains("end of input") || message.is_empty() {
-        diagnostic = diagnostic.help("a robot file needs at least `name:` and one part, see docs/robot-format.md");
+        diagnostic = diagnostic
+            .help("a robot file needs at least `name:` and one part, see docs/robot-format.md");
     }
     diagnostic
 }
@@ -92,7 +93,10 @@ fn strip_location_suffix(message: &str) -> &str {
     // ... and sometimes appends " at line N, column M" (or " at line N").
     if let Some(i) = message.rfind(" at line ") {
         let tail = &message[i + " at line ".len()..];
-        if tail.chars().all(|c| c.is_ascii_digit() || c == ',' || c == ' ' || "column".contains(c)) {
+        if tail
+            .chars()
+            .all(|c| c.is_ascii_digit() || c == ',' || c == ' ' || "column".contains(c))
+        {
             return &message[..i];
         }
     }

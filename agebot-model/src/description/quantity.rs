@@ -55,18 +55,32 @@ impl<'de> Deserialize<'de> for Quantity {
         impl Visitor<'_> for QuantityVisitor {
             type Value = Quantity;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a number (SI units) or an angle with its unit, like `90deg` or `1.57rad`")
+                f.write_str(
+                    "a number (SI units) or an angle with its unit, like `90deg` or `1.57rad`",
+                )
             }
             fn visit_f64<E: de::Error>(self, value: f64) -> Result<Quantity, E> {
                 Ok(Quantity { value, unit: None })
             }
             fn visit_i64<E: de::Error>(self, v: i64) -> Result<Quantity, E> {
-                #[allow(clippy::cast_precision_loss, reason = "a DH value of 2^53 m is not a robot")]
-                Ok(Quantity { value: v as f64, unit: None })
+                #[allow(
+                    clippy::cast_precision_loss,
+                    reason = "a DH value of 2^53 m is not a robot"
+                )]
+                Ok(Quantity {
+                    value: v as f64,
+                    unit: None,
+                })
             }
             fn visit_u64<E: de::Error>(self, v: u64) -> Result<Quantity, E> {
-                #[allow(clippy::cast_precision_loss, reason = "a DH value of 2^53 m is not a robot")]
-                Ok(Quantity { value: v as f64, unit: None })
+                #[allow(
+                    clippy::cast_precision_loss,
+                    reason = "a DH value of 2^53 m is not a robot"
+                )]
+                Ok(Quantity {
+                    value: v as f64,
+                    unit: None,
+                })
             }
             fn visit_str<E: de::Error>(self, text: &str) -> Result<Quantity, E> {
                 Quantity::parse(text).ok_or_else(|| {
@@ -86,8 +100,14 @@ mod tests {
 
     #[test]
     fn parses_units() {
-        assert_eq!(Quantity::parse("90deg").map(|q| q.si()), Some(90f64.to_radians()));
-        assert_eq!(Quantity::parse("-45 deg").map(|q| q.unit), Some(Some(Unit::Degree)));
+        assert_eq!(
+            Quantity::parse("90deg").map(|q| q.si()),
+            Some(90f64.to_radians())
+        );
+        assert_eq!(
+            Quantity::parse("-45 deg").map(|q| q.unit),
+            Some(Some(Unit::Degree))
+        );
         assert_eq!(Quantity::parse("1.5rad").map(|q| q.si()), Some(1.5));
         assert_eq!(Quantity::parse("0.44m"), None);
     }

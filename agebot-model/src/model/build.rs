@@ -34,7 +34,10 @@ pub(super) fn robot(d: &RobotDesc) -> Result<Robot, Vec<Diagnostic>> {
     }
     check_unique_names(
         &mut cx,
-        d.serial.iter().enumerate().map(|(i, p)| (format!("serial[{i}].name"), &p.name)),
+        d.serial
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (format!("serial[{i}].name"), &p.name)),
         "part",
     );
     let serial: Vec<_> = d
@@ -67,11 +70,16 @@ fn check_unique_names<'a>(
             continue;
         }
         if let Some(first) = seen.get(name.value.as_str()) {
-            let first = first.map_or(String::new(), |l| format!(" (first defined at line {})", l.line));
+            let first = first.map_or(String::new(), |l| {
+                format!(" (first defined at line {})", l.line)
+            });
             cx.push(
-                Diagnostic::new(path, format!("duplicate {what} name `{}`{first}", name.value))
-                    .at(at(name))
-                    .help(format!("give each {what} its own name")),
+                Diagnostic::new(
+                    path,
+                    format!("duplicate {what} name `{}`{first}", name.value),
+                )
+                .at(at(name))
+                .help(format!("give each {what} its own name")),
             );
         } else {
             seen.insert(name.value.as_str(), at(name));
@@ -84,7 +92,9 @@ fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<S
     let gravity = gravity(cx, &format!("{path}.gravity"), &p.gravity);
     // Rule: a serial part has at least one joint. `joints: []` is rejected.
     if p.joints.value.is_empty() {
-        cx.push(Diagnostic::new(format!("{path}.joints"), "the part has no joints").at(at(&p.joints)));
+        cx.push(
+            Diagnostic::new(format!("{path}.joints"), "the part has no joints").at(at(&p.joints)),
+        );
     }
     check_unique_names(
         cx,
@@ -100,7 +110,11 @@ fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<S
     for (j, jd) in p.joints.value.iter().enumerate() {
         let jpath = format!("{path}.joints[{j}]");
         joints.push(joint(cx, &jpath, jd));
-        links.push(jd.link.as_ref().map_or_else(Body::massless, |b| body(cx, &format!("{jpath}.link"), b)));
+        links.push(
+            jd.link
+                .as_ref()
+                .map_or_else(Body::massless, |b| body(cx, &format!("{jpath}.link"), b)),
+        );
     }
     let payload = p
         .payload
@@ -144,15 +158,30 @@ fn gravity(cx: &mut Diagnostics, path: &str, g: &Spanned<Vec<f64>>) -> Option<Ve
 }
 
 /// Rule: a 3-vector has exactly 3 finite numbers (`cg: [0.1, 0]` is rejected).
-fn vector3(cx: &mut Diagnostics, path: &str, v: &Spanned<Vec<f64>>, what: &str) -> Option<Vector3<f64>> {
+fn vector3(
+    cx: &mut Diagnostics,
+    path: &str,
+    v: &Spanned<Vec<f64>>,
+    what: &str,
+) -> Option<Vector3<f64>> {
     if v.value.len() != 3 {
         cx.push(
-            Diagnostic::new(path, format!("{what} needs 3 numbers, found {}", v.value.len())).at(at(v)),
+            Diagnostic::new(
+                path,
+                format!("{what} needs 3 numbers, found {}", v.value.len()),
+            )
+            .at(at(v)),
         );
         return None;
     }
     if let Some((k, bad)) = v.value.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-        cx.push(Diagnostic::new(format!("{path}[{k}]"), format!("{what}: `{bad}` is not a finite number")).at(at(v)));
+        cx.push(
+            Diagnostic::new(
+                format!("{path}[{k}]"),
+                format!("{what}: `{bad}` is not a finite number"),
+            )
+            .at(at(v)),
+        );
         return None;
     }
     Some(Vector3::new(v.value[0], v.value[1], v.value[2]))
@@ -170,7 +199,9 @@ enum Dimension {
 fn scalar(cx: &mut Diagnostics, path: &str, q: Option<&Spanned<Quantity>>, dim: Dimension) -> f64 {
     let Some(q) = q else { return 0.0 };
     if !q.value.value.is_finite() {
-        cx.push(Diagnostic::new(path, format!("`{}` is not a finite number", q.value.value)).at(at(q)));
+        cx.push(
+            Diagnostic::new(path, format!("`{}` is not a finite number", q.value.value)).at(at(q)),
+        );
         return 0.0;
     }
     if dim == Dimension::Length && q.value.unit.is_some() {
@@ -180,11 +211,23 @@ fn scalar(cx: &mut Diagnostics, path: &str, q: Option<&Spanned<Quantity>>, dim: 
                 .help("lengths are plain numbers in metres"),
         );
     }
-    if dim == Dimension::Angle && q.value.unit.is_none() && q.value.value.abs() > 2.0 * std::f64::consts::TAU {
+    if dim == Dimension::Angle
+        && q.value.unit.is_none()
+        && q.value.value.abs() > 2.0 * std::f64::consts::TAU
+    {
         cx.push(
-            Diagnostic::new(path, format!("angle {} rad is more than two turns; it looks like degrees", q.value.value))
-                .at(at(q))
-                .help(format!("angles are in radians; write `{}deg` for degrees", q.value.value)),
+            Diagnostic::new(
+                path,
+                format!(
+                    "angle {} rad is more than two turns; it looks like degrees",
+                    q.value.value
+                ),
+            )
+            .at(at(q))
+            .help(format!(
+                "angles are in radians; write `{}deg` for degrees",
+                q.value.value
+            )),
         );
     }
     q.value.si()
@@ -205,19 +248,43 @@ fn joint(cx: &mut Diagnostics, path: &str, j: &JointDesc) -> Joint {
         cx.push(
             Diagnostic::new(
                 format!("{path}.{variable_field}"),
-                format!("`{variable_field}` is the variable of a {} joint", kind_name(kind)),
+                format!(
+                    "`{variable_field}` is the variable of a {} joint",
+                    kind_name(kind)
+                ),
             )
             .at(at(v))
-            .help(format!("write a constant added to the variable as `offset:`, e.g. `offset: {}`", if kind == JointKind::Revolute { "90deg" } else { "0.1" })),
+            .help(format!(
+                "write a constant added to the variable as `offset:`, e.g. `offset: {}`",
+                if kind == JointKind::Revolute {
+                    "90deg"
+                } else {
+                    "0.1"
+                }
+            )),
         );
     }
-    let offset_dim = if kind == JointKind::Revolute { Dimension::Angle } else { Dimension::Length };
+    let offset_dim = if kind == JointKind::Revolute {
+        Dimension::Angle
+    } else {
+        Dimension::Length
+    };
     let offset = scalar(cx, &format!("{path}.offset"), j.offset.as_ref(), offset_dim);
     let mut dh = Dh {
-        theta: scalar(cx, &format!("{path}.theta"), j.theta.as_ref(), Dimension::Angle),
+        theta: scalar(
+            cx,
+            &format!("{path}.theta"),
+            j.theta.as_ref(),
+            Dimension::Angle,
+        ),
         d: scalar(cx, &format!("{path}.d"), j.d.as_ref(), Dimension::Length),
         a: scalar(cx, &format!("{path}.a"), j.a.as_ref(), Dimension::Length),
-        alpha: scalar(cx, &format!("{path}.alpha"), j.alpha.as_ref(), Dimension::Angle),
+        alpha: scalar(
+            cx,
+            &format!("{path}.alpha"),
+            j.alpha.as_ref(),
+            Dimension::Angle,
+        ),
     };
     match kind {
         JointKind::Revolute => dh.theta = offset,
@@ -240,7 +307,10 @@ fn body(cx: &mut Diagnostics, path: &str, b: &BodyDesc) -> Body {
     let mass_path = format!("{path}.mass");
     let mass = b.mass.value;
     if !mass.is_finite() {
-        cx.push(Diagnostic::new(mass_path, format!("mass `{mass}` is not a finite number")).at(at(&b.mass)));
+        cx.push(
+            Diagnostic::new(mass_path, format!("mass `{mass}` is not a finite number"))
+                .at(at(&b.mass)),
+        );
     } else if mass < 0.0 {
         cx.push(
             Diagnostic::new(mass_path, format!("mass {mass} kg is negative"))
@@ -248,11 +318,10 @@ fn body(cx: &mut Diagnostics, path: &str, b: &BodyDesc) -> Body {
                 .help("masses are in kg and cannot be negative; a massless link omits `link:`"),
         );
     }
-    let cg = b
-        .cg
-        .as_ref()
-        .and_then(|cg| vector3(cx, &format!("{path}.cg"), cg, "a centre of gravity (m)"))
-        .unwrap_or_else(Vector3::zeros);
+    let cg =
+        b.cg.as_ref()
+            .and_then(|cg| vector3(cx, &format!("{path}.cg"), cg, "a centre of gravity (m)"))
+            .unwrap_or_else(Vector3::zeros);
     let inertia = b
         .inertia
         .as_ref()
@@ -266,9 +335,16 @@ fn inertia(cx: &mut Diagnostics, path: &str, i: &Spanned<Vec<Vec<f64>>>) -> Opti
     if rows.len() != 3 || rows.iter().any(|r| r.len() != 3) {
         let shape: Vec<String> = rows.iter().map(|r| r.len().to_string()).collect();
         cx.push(
-            Diagnostic::new(path, format!("an inertia is 3 rows of 3 numbers, found {} rows of [{}]", rows.len(), shape.join(", ")))
-                .at(at(i))
-                .help("write `inertia: [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]` in kg m²"),
+            Diagnostic::new(
+                path,
+                format!(
+                    "an inertia is 3 rows of 3 numbers, found {} rows of [{}]",
+                    rows.len(),
+                    shape.join(", ")
+                ),
+            )
+            .at(at(i))
+            .help("write `inertia: [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]` in kg m²"),
         );
         return None;
     }
@@ -311,9 +387,12 @@ fn task(
     let Some(t) = t else { return Vec::new() };
     if t.value.len() > nq {
         cx.push(
-            Diagnostic::new(path, format!("{} task coordinates for {nq} joints", t.value.len()))
-                .at(at(t))
-                .help("a chain controls at most as many task coordinates as it has joints"),
+            Diagnostic::new(
+                path,
+                format!("{} task coordinates for {nq} joints", t.value.len()),
+            )
+            .at(at(t))
+            .help("a chain controls at most as many task coordinates as it has joints"),
         );
     }
     let mut out: Vec<TaskCoordinate> = Vec::new();
@@ -328,13 +407,33 @@ fn task(
         };
         let cpath = format!("{path}[{k}]");
         if out.iter().any(|o| o.axis == axis) {
-            cx.push(Diagnostic::new(format!("{cpath}.axis"), format!("task axis `{}` is listed twice", axis.as_str())).at(at(&c.axis)));
+            cx.push(
+                Diagnostic::new(
+                    format!("{cpath}.axis"),
+                    format!("task axis `{}` is listed twice", axis.as_str()),
+                )
+                .at(at(&c.axis)),
+            );
         }
         if let (Some(z), false) = (&c.zero, axis.is_rotation()) {
-            cx.push(Diagnostic::new(format!("{cpath}.zero"), "`zero` only applies to rotation axes (rx, ry, rz)").at(at(z)));
+            cx.push(
+                Diagnostic::new(
+                    format!("{cpath}.zero"),
+                    "`zero` only applies to rotation axes (rx, ry, rz)",
+                )
+                .at(at(z)),
+            );
         }
-        let zero = scalar(cx, &format!("{cpath}.zero"), c.zero.as_ref(), Dimension::Angle);
-        let name = c.name.as_ref().map_or_else(|| axis.as_str().to_string(), |n| n.value.clone());
+        let zero = scalar(
+            cx,
+            &format!("{cpath}.zero"),
+            c.zero.as_ref(),
+            Dimension::Angle,
+        );
+        let name = c
+            .name
+            .as_ref()
+            .map_or_else(|| axis.as_str().to_string(), |n| n.value.clone());
         out.push(TaskCoordinate { axis, name, zero });
     }
     out
@@ -399,19 +498,39 @@ fn check_task_controllable(
 /// Rules: the closed-form IGM `planar_prrr` needs the structure it solves (paper eqs. 5–8):
 /// joints P, R, R, R, every `alpha` zero (all axes parallel), and the task `[x, y, z, rz]`;
 /// `elbow:` only applies to it.
-fn igm(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc, joints: &[Joint], task: &[TaskCoordinate]) -> IgmMethod {
-    let Some(igm) = &p.igm else { return IgmMethod::Numeric };
+fn igm(
+    cx: &mut Diagnostics,
+    path: &str,
+    p: &SerialPartDesc,
+    joints: &[Joint],
+    task: &[TaskCoordinate],
+) -> IgmMethod {
+    let Some(igm) = &p.igm else {
+        return IgmMethod::Numeric;
+    };
     let mpath = format!("{path}.igm.method");
     match igm.method.value {
         IgmMethodDesc::Numeric => {
             if let Some(e) = &igm.elbow {
-                cx.push(Diagnostic::new(format!("{path}.igm.elbow"), "`elbow` only applies to the closed-form `planar_prrr` IGM").at(at(e)));
+                cx.push(
+                    Diagnostic::new(
+                        format!("{path}.igm.elbow"),
+                        "`elbow` only applies to the closed-form `planar_prrr` IGM",
+                    )
+                    .at(at(e)),
+                );
             }
             IgmMethod::Numeric
         }
         IgmMethodDesc::PlanarPrrr => {
             let kinds: Vec<JointKind> = joints.iter().map(|j| j.kind).collect();
-            let structure_ok = kinds == [JointKind::Prismatic, JointKind::Revolute, JointKind::Revolute, JointKind::Revolute];
+            let structure_ok = kinds
+                == [
+                    JointKind::Prismatic,
+                    JointKind::Revolute,
+                    JointKind::Revolute,
+                    JointKind::Revolute,
+                ];
             let parallel = joints.iter().all(|j| j.sin_cos_alpha == (0.0, 1.0));
             let mut axes: Vec<&str> = task.iter().map(|t| t.axis.as_str()).collect();
             axes.sort_unstable();
@@ -425,12 +544,20 @@ fn igm(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc, joints: &[Joint], t
                     "it needs the task coordinates x, y, z and rz"
                 };
                 cx.push(
-                    Diagnostic::new(mpath, format!("the closed-form IGM `planar_prrr` does not apply to this chain: {why}"))
-                        .at(at(&igm.method))
-                        .help("use `method: numeric` for other chains"),
+                    Diagnostic::new(
+                        mpath,
+                        format!(
+                            "the closed-form IGM `planar_prrr` does not apply to this chain: {why}"
+                        ),
+                    )
+                    .at(at(&igm.method))
+                    .help("use `method: numeric` for other chains"),
                 );
             }
-            let elbow_positive = igm.elbow.as_ref().is_none_or(|e| e.value == Elbow::Positive);
+            let elbow_positive = igm
+                .elbow
+                .as_ref()
+                .is_none_or(|e| e.value == Elbow::Positive);
             IgmMethod::PlanarPrrr { elbow_positive }
         }
     }

@@ -42,5 +42,9 @@ pub enum KinematicsError {
 }
 
 fn format_condition(c: f64) -> String {
-    if c.is_finite() { format!("{c:.3e}") } else { "infinite: the Jacobian loses rank".into() }
+    if c.is_finite() {
+        format!("{c:.3e}")
+    } else {
+        "infinite: the Jacobian loses rank".into()
+    }
 }

@@ -30,16 +30,21 @@ pub fn igm(
 ) -> Result<Vec<f64>, KinematicsError> {
     if x.len() != model.task.len() || model.task.is_empty() {
         return Err(KinematicsError::Unsupported {
-            reason: format!("part `{}` has {} task coordinates, {} values were given", model.name, model.task.len(), x.len()),
+            reason: format!(
+                "part `{}` has {} task coordinates, {} values were given",
+                model.name,
+                model.task.len(),
+                x.len()
+            ),
         });
     }
     if x.iter().any(|v| !v.is_finite()) {
         return Err(KinematicsError::NonFinite { name: "x".into() });
     }
     match model.igm {
-        IgmMethod::PlanarPrrr { elbow_positive: default } => {
-            igm_planar_prrr(model, x, elbow_positive.unwrap_or(default)).map(|q| q.to_vec())
-        }
+        IgmMethod::PlanarPrrr {
+            elbow_positive: default,
+        } => igm_planar_prrr(model, x, elbow_positive.unwrap_or(default)).map(|q| q.to_vec()),
         IgmMethod::Numeric => igm_numeric(model, data, x, seed),
     }
 }
@@ -59,13 +64,34 @@ pub fn igm(
 ///
 /// # Panics
 /// If the model's IGM method is not `PlanarPrrr` (validation guarantees the structure).
-pub fn igm_planar_prrr(model: &SerialModel, x: &[f64], elbow_positive: bool) -> Result<[f64; 4], KinematicsError> {
-    assert!(matches!(model.igm, IgmMethod::PlanarPrrr { .. }), "the part's IGM is not planar_prrr");
-    let [j1, j2, j3, j4] = [&model.joints[0], &model.joints[1], &model.joints[2], &model.joints[3]];
+pub fn igm_planar_prrr(
+    model: &SerialModel,
+    x: &[f64],
+    elbow_positive: bool,
+) -> Result<[f64; 4], KinematicsError> {
+    assert!(
+        matches!(model.igm, IgmMethod::PlanarPrrr { .. }),
+        "the part's IGM is not planar_prrr"
+    );
+    let [j1, j2, j3, j4] = [
+        &model.joints[0],
+        &model.joints[1],
+        &model.joints[2],
+        &model.joints[3],
+    ];
     let task = |axis: TaskAxis| {
-        model.task.iter().position(|t| t.axis == axis).map_or((0.0, 0.0), |k| (x[k], model.task[k].zero))
+        model
+            .task
+            .iter()
+            .position(|t| t.axis == axis)
+            .map_or((0.0, 0.0), |k| (x[k], model.task[k].zero))
     };
-    let ((px, _), (py, _), (pz, _), (rz, zero)) = (task(TaskAxis::X), task(TaskAxis::Y), task(TaskAxis::Z), task(TaskAxis::Rz));
+    let ((px, _), (py, _), (pz, _), (rz, zero)) = (
+        task(TaskAxis::X),
+        task(TaskAxis::Y),
+        task(TaskAxis::Z),
+        task(TaskAxis::Rz),
+    );
     let (s0, c0) = j1.sin_cos_theta;
     // Into the carriage frame F_1 (rotated by joint 1's fixed theta, shifted by L1 = a1).
     let (u, v) = (c0 * px + s0 * py - j1.dh.a, -s0 * px + c0 * py);
@@ -76,7 +102,11 @@ pub fn igm_planar_prrr(model: &SerialModel, x: &[f64], elbow_positive: bool) -> 
     let c2 = (reach * reach - l2 * l2 - l3 * l3) / (2.0 * l2 * l3);
     if !(-1.0 - 1e-12..=1.0 + 1e-12).contains(&c2) {
         let (near, far) = ((l2 - l3).abs(), l2 + l3);
-        let margin = if reach > far { reach - far } else { near - reach };
+        let margin = if reach > far {
+            reach - far
+        } else {
+            near - reach
+        };
         return Err(KinematicsError::Unreachable {
             reason: format!(
                 "the wrist point (joint 4 axis) is {reach:.6} m from joint 2, joints 2-3 reach {near:.6} to {far:.6} m"
@@ -87,13 +117,22 @@ pub fn igm_planar_prrr(model: &SerialModel, x: &[f64], elbow_positive: bool) -> 
     // Within 1e-12 of the boundary the target is on it (the arm stretched or folded): the
     // rounding of |w| would otherwise turn theta2 = 0 into sqrt(eps) = 1e-8 rad and hide the
     // singularity from the IIGM.
-    let c2 = if c2.abs() > 1.0 - 1e-12 { c2.signum() } else { c2 };
+    let c2 = if c2.abs() > 1.0 - 1e-12 {
+        c2.signum()
+    } else {
+        c2
+    };
     let s2 = (1.0 - c2 * c2).sqrt() * if elbow_positive { 1.0 } else { -1.0 };
     let phi2 = s2.atan2(c2);
     let phi1 = wy.atan2(wx) - (l3 * s2).atan2(l2 + l3 * c2);
     let phi3 = psi - phi1 - phi2;
     let d1 = pz - j1.dh.d - j2.dh.d - j3.dh.d - j4.dh.d;
-    Ok([d1, wrap(phi1 - j2.dh.theta), wrap(phi2 - j3.dh.theta), wrap(phi3 - j4.dh.theta)])
+    Ok([
+        d1,
+        wrap(phi1 - j2.dh.theta),
+        wrap(phi2 - j3.dh.theta),
+        wrap(phi3 - j4.dh.theta),
+    ])
 }
 
 /// Most iterations of the numeric IGM.
@@ -122,27 +161,40 @@ pub fn igm_numeric(
     let m = model.task.len();
     let mut q = seed.map_or_else(|| vec![0.0; n], <[f64]>::to_vec);
     if q.len() != n || q.iter().any(|v| !v.is_finite()) {
-        return Err(KinematicsError::NonFinite { name: "seed".into() });
+        return Err(KinematicsError::NonFinite {
+            name: "seed".into(),
+        });
     }
     let mut current = vec![0.0; m];
-    let residual = |model: &SerialModel, data: &mut SerialData<f64>, q: &[f64], out: &mut Vec<f64>| {
-        let flange = *super::forward_kinematics(model, data, q);
-        task_coordinates(model, &flange, out);
-        for (k, (o, target)) in out.iter_mut().zip(x).enumerate() {
-            *o = target - *o;
-            if model.task[k].axis.is_rotation() {
-                *o = wrap(*o);
+    let residual =
+        |model: &SerialModel, data: &mut SerialData<f64>, q: &[f64], out: &mut Vec<f64>| {
+            let flange = *super::forward_kinematics(model, data, q);
+            task_coordinates(model, &flange, out);
+            for (k, (o, target)) in out.iter_mut().zip(x).enumerate() {
+                *o = target - *o;
+                if model.task[k].axis.is_rotation() {
+                    *o = wrap(*o);
+                }
             }
-        }
-        out.iter().map(|r| r * r).sum::<f64>().sqrt()
-    };
+            out.iter().map(|r| r * r).sum::<f64>().sqrt()
+        };
     let mut norm = residual(model, data, &q, &mut current);
     let mut lambda = 1e-3;
     let mut trial = vec![0.0; n];
     let mut trial_residual = vec![0.0; m];
     for iteration in 0..NUMERIC_IGM_MAX_ITERATIONS {
         if norm < NUMERIC_IGM_TOLERANCE {
-            return Ok(q.iter().zip(&model.joints).map(|(v, j)| if j.kind == crate::model::JointKind::Revolute { wrap(*v) } else { *v }).collect());
+            return Ok(q
+                .iter()
+                .zip(&model.joints)
+                .map(|(v, j)| {
+                    if j.kind == crate::model::JointKind::Revolute {
+                        wrap(*v)
+                    } else {
+                        *v
+                    }
+                })
+                .collect());
         }
         let jac = compute_jacobian(model, data, &q);
         let jt = super::task_jacobian(model, jac);
@@ -166,7 +218,11 @@ pub fn igm_numeric(
             }
             step *= 0.5;
         }
-        lambda = if improved && step == 1.0 { (lambda * 0.1).max(1e-12) } else { (lambda * 10.0).min(1e3) };
+        lambda = if improved && step == 1.0 {
+            (lambda * 0.1).max(1e-12)
+        } else {
+            (lambda * 10.0).min(1e3)
+        };
         if !improved && lambda >= 1e3 {
             return Err(KinematicsError::NoConvergence {
                 reason: "the residual stopped decreasing (target unreachable, or a local minimum from this seed)".into(),

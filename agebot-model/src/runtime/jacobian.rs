@@ -32,7 +32,11 @@ pub(crate) fn fill_jacobian<T: Real>(model: &SerialModel, data: &mut SerialData<
             JointKind::Prismatic => (z, nalgebra::Vector3::zeros()),
             JointKind::Revolute => (z.cross(&(flange - data.frames[j].pos)), z),
         };
-        data.jacobian.fixed_view_mut::<3, 1>(0, j).copy_from(&linear);
-        data.jacobian.fixed_view_mut::<3, 1>(3, j).copy_from(&angular);
+        data.jacobian
+            .fixed_view_mut::<3, 1>(0, j)
+            .copy_from(&linear);
+        data.jacobian
+            .fixed_view_mut::<3, 1>(3, j)
+            .copy_from(&angular);
     }
 }

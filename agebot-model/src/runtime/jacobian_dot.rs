@@ -22,7 +22,13 @@ pub fn compute_jacobian_dot<'d, T: Real>(
     q: &[T],
     qd: &[T],
 ) -> &'d Matrix6xX<T> {
-    assert_eq!(qd.len(), model.nq(), "qd has {} entries, the part has {} joints", qd.len(), model.nq());
+    assert_eq!(
+        qd.len(),
+        model.nq(),
+        "qd has {} entries, the part has {} joints",
+        qd.len(),
+        model.nq()
+    );
     forward_kinematics(model, data, q);
     data.omega[0] = Vector3::zeros();
     data.origin_velocity[0] = Vector3::zeros();
@@ -52,8 +58,12 @@ pub fn compute_jacobian_dot<'d, T: Real>(
                 (dz.cross(&r) + z.cross(&dr), dz)
             }
         };
-        data.jacobian_dot.fixed_view_mut::<3, 1>(0, j).copy_from(&linear);
-        data.jacobian_dot.fixed_view_mut::<3, 1>(3, j).copy_from(&angular);
+        data.jacobian_dot
+            .fixed_view_mut::<3, 1>(0, j)
+            .copy_from(&linear);
+        data.jacobian_dot
+            .fixed_view_mut::<3, 1>(3, j)
+            .copy_from(&angular);
     }
     &data.jacobian_dot
 }

@@ -18,7 +18,13 @@ pub fn forward_kinematics<'d, T: Real>(
     data: &'d mut SerialData<T>,
     q: &[T],
 ) -> &'d crate::math::Frame<T> {
-    assert_eq!(q.len(), model.nq(), "q has {} entries, the part has {} joints", q.len(), model.nq());
+    assert_eq!(
+        q.len(),
+        model.nq(),
+        "q has {} entries, the part has {} joints",
+        q.len(),
+        model.nq()
+    );
     debug_assert!(data.fits(model), "the workspace was made for another model");
     for (k, joint) in model.joints.iter().enumerate() {
         let c = T::from_f64;
@@ -30,7 +36,14 @@ pub fn forward_kinematics<'d, T: Real>(
             }
             JointKind::Prismatic => {
                 let (st, ct) = joint.sin_cos_theta;
-                dh_transform(c(st), c(ct), c(joint.dh.d) + q[k], c(joint.dh.a), c(sa), c(ca))
+                dh_transform(
+                    c(st),
+                    c(ct),
+                    c(joint.dh.d) + q[k],
+                    c(joint.dh.a),
+                    c(sa),
+                    c(ca),
+                )
             }
         };
         data.frames[k + 1] = data.frames[k].compose(&link);

@@ -20,9 +20,9 @@ mod energy;
 mod error;
 mod gravity;
 #[cfg(feature = "numeric")]
-mod iigm;
-#[cfg(feature = "numeric")]
 mod igm;
+#[cfg(feature = "numeric")]
+mod iigm;
 mod jacobian;
 mod jacobian_dot;
 mod kinematics;
@@ -34,12 +34,12 @@ pub use energy::potential_energy;
 pub use error::KinematicsError;
 pub use gravity::compute_gravity;
 #[cfg(feature = "numeric")]
-pub use iigm::{
-    SINGULAR_CONDITION, condition_number, task_accelerations, task_jacobian, task_velocities,
-};
-#[cfg(feature = "numeric")]
 pub use igm::{
     NUMERIC_IGM_MAX_ITERATIONS, NUMERIC_IGM_TOLERANCE, igm, igm_numeric, igm_planar_prrr,
+};
+#[cfg(feature = "numeric")]
+pub use iigm::{
+    SINGULAR_CONDITION, condition_number, task_accelerations, task_jacobian, task_velocities,
 };
 pub use jacobian::compute_jacobian;
 pub use jacobian_dot::compute_jacobian_dot;

@@ -10,7 +10,11 @@ use crate::model::{SerialModel, TaskAxis};
 /// If `out.len()` differs from the number of task coordinates.
 #[track_caller]
 pub fn task_coordinates<T: Real>(model: &SerialModel, flange: &Frame<T>, out: &mut [T]) {
-    assert_eq!(out.len(), model.task.len(), "one output per task coordinate");
+    assert_eq!(
+        out.len(),
+        model.task.len(),
+        "one output per task coordinate"
+    );
     let r = &flange.rot;
     for (o, t) in out.iter_mut().zip(&model.task) {
         *o = match t.axis {
