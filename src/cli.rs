@@ -26,6 +26,18 @@ pub enum Command {
     /// Serial part: give the joint coordinates with --q (or task coordinates with --x to run
     /// the IGM first). With --json, stdout holds exactly one JSON object (docs/eval-json.md).
     Eval(Box<EvalArgs>),
+    /// Print the generated Rust code of a description's parts, formatted, to vendor into a
+    /// controller crate (the same code `#[derive(Robot)]` generates).
+    Codegen(CodegenArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct CodegenArgs {
+    /// The robot description (YAML).
+    pub file: PathBuf,
+    /// The part to generate (default: every serial part).
+    #[arg(long)]
+    pub part: Option<String>,
 }
 
 #[derive(Debug, Args)]
@@ -39,6 +51,9 @@ pub struct CheckArgs {
 pub enum Backend {
     /// The runtime interpreter of the YAML (the reference).
     Interpreted,
+    /// The code generated at build time for the files of `robots/` (refused for any other
+    /// file, or a file edited since the build).
+    Generated,
 }
 
 /// The elbow branch of a closed-form IGM.

@@ -5,7 +5,9 @@
 
 mod check;
 mod cli;
+mod codegen;
 mod eval;
+mod generated;
 mod report;
 mod vector_arg;
 
@@ -17,6 +19,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         cli::Command::Check(args) => check::run(args),
         cli::Command::Eval(args) => eval::run(args),
+        cli::Command::Codegen(args) => codegen::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,2 +1,44 @@
-//! `#[derive(Robot)]`: build-time code generation for agebot robots (see the code-generation
-//! issue). For now the crate only reserves the name; the generator lives in `agebot-model`.
+//! `#[derive(Robot)]`: straight-line, fixed-size, allocation-free code for one part of a
+//! robot description, generated at build time.
+//!
+//! ```ignore
+//! #[derive(agebot_derive::Robot)]
+//! #[robot(path = "robots/agebot.yaml", part = "arm")]
+//! pub struct AgebotArm;
+//!
+//! let g = AgebotArm::gravity(&[0.0, 0.3, -0.5, 0.2]);
+//! ```
+//!
+//! `path` is relative to the crate's `Cargo.toml` (`CARGO_MANIFEST_DIR`); `yaml = "..."` gives
+//! the description inline instead. The build depends on the file: editing it rebuilds. A bad
+//! description is a compile error at the attribute, naming the YAML file, line and field.
+//! The generator itself lives in `agebot_model::codegen`; this crate only locates the
+//! description and reports errors (it never panics).
+
+mod attr;
+mod source;
+
+use proc_macro::TokenStream;
+
+/// Generates the models of a robot part as associated functions of the annotated type.
+#[proc_macro_derive(Robot, attributes(robot))]
+pub fn derive_robot(input: TokenStream) -> TokenStream {
+    let input = syn::parse_macro_input!(input as syn::DeriveInput);
+    expand(&input)
+        .unwrap_or_else(syn::Error::into_compile_error)
+        .into()
+}
+
+fn expand(input: &syn::DeriveInput) -> syn::Result<proc_macro2::TokenStream> {
+    let args = attr::RobotArgs::from_attributes(&input.attrs, &input.ident)?;
+    let loaded = source::load(&args)?;
+    let src = agebot_model::codegen::Source {
+        display_name: &loaded.display_name,
+        absolute_path: loaded.absolute_path.as_deref(),
+        text: &loaded.text,
+    };
+    let robot = agebot_model::model::Robot::from_str(&loaded.display_name, &loaded.text)
+        .map_err(|e| syn::Error::new(args.source_span, e.to_string()))?;
+    agebot_model::codegen::expand(&robot, &args.part, &input.ident, &src)
+        .map_err(|message| syn::Error::new(args.part_span, message))
+}

@@ -28,6 +28,12 @@
 
 #![warn(missing_docs)]
 
+#[doc(hidden)]
+#[path = "private.rs"]
+pub mod __private;
+pub mod backend;
+#[cfg(feature = "codegen")]
+pub mod codegen;
 pub mod description;
 pub mod diagnostics;
 pub mod math;

@@ -5,7 +5,7 @@
 mod output;
 mod serial;
 
-use crate::cli::EvalArgs;
+use crate::cli::{Backend, EvalArgs};
 use crate::report::Failure;
 use agebot_model::model::Robot;
 use agebot_model::suggest::did_you_mean;
@@ -14,13 +14,41 @@ pub fn run(args: &EvalArgs) -> Result<(), Failure> {
     let robot = Robot::from_path(&args.file)?;
     let name = resolve_part(&robot, args.part.as_deref())?;
     let object = if let Some(part) = robot.serial_part(name) {
-        serial::evaluate(part, args)?
+        let mut backend = serial_backend(part, args)?;
+        serial::evaluate(part, backend.as_mut(), args)?
     } else {
         return Err(Failure::Request(format!(
             "part `{name}` cannot be evaluated"
         )));
     };
     output::print(&object, args.json)
+}
+
+/// The backend `--backend` asks for. Generated code is used only for a file whose text is
+/// exactly what was compiled in: anything else would be a stale answer.
+fn serial_backend<'m>(
+    part: &'m agebot_model::model::SerialModel,
+    args: &EvalArgs,
+) -> Result<Box<dyn agebot_model::backend::SerialBackend + 'm>, Failure> {
+    match args.backend {
+        Backend::Interpreted => Ok(Box::new(agebot_model::backend::InterpretedSerial::new(
+            part,
+        ))),
+        Backend::Generated => {
+            let text =
+                std::fs::read_to_string(&args.file).map_err(|e| Failure::Request(e.to_string()))?;
+            let hash = agebot_model::codegen::source_hash(&text);
+            crate::generated::serial_backend(hash, &part.name).ok_or_else(|| {
+                Failure::Request(format!(
+                    "no generated code for part `{}` of `{}` as it is now: the compiled-in descriptions are {}; \
+                     a file edited since the build needs a rebuild (`cargo build --release`), any other file --backend interpreted",
+                    part.name,
+                    args.file.display(),
+                    crate::generated::compiled_list()
+                ))
+            })
+        }
+    }
 }
 
 /// The part named by `--part`, or the only part when the robot has one.

@@ -15,7 +15,7 @@ mod serial;
 mod task;
 
 pub use body::Body;
-pub use joint::{Dh, Joint, JointKind};
+pub use joint::{Dh, Joint, JointKind, exact_sin_cos};
 pub use robot::{MAX_FILE_BYTES, Robot};
 pub use serial::{IgmMethod, SerialModel};
 pub use task::{TaskAxis, TaskCoordinate};

@@ -1,5 +1,11 @@
 //! Why a numeric request has no answer.
 
+/// Above this condition number the task Jacobian is treated as singular. At `1/sqrt(eps)`
+/// = 1e8 a solve keeps fewer than half of the 16 digits of `f64`, and joint velocities are
+/// amplified by up to 1e8 against the task's: no actuator follows that, and the numbers would
+/// not be a reliable answer.
+pub const SINGULAR_CONDITION: f64 = 1e8;
+
 /// A request that the model cannot answer at this configuration. Never NaN: an error instead.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum KinematicsError {

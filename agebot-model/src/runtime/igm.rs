@@ -1,16 +1,10 @@
 //! Inverse geometric model (IGM) of a serial part: closed form (paper eqs. 5–8) or numeric.
 
+use super::igm_closed_form::{igm_planar_prrr, wrap};
 use super::{KinematicsError, SerialData, compute_jacobian, task_coordinates};
-use crate::model::{IgmMethod, SerialModel, TaskAxis};
+use crate::model::{IgmMethod, SerialModel};
 use faer::Mat;
 use faer::linalg::solvers::Solve;
-use std::f64::consts::{PI, TAU};
-
-/// Wraps an angle to `(-pi, pi]`.
-fn wrap(angle: f64) -> f64 {
-    let a = angle.rem_euclid(TAU);
-    if a > PI { a - TAU } else { a }
-}
 
 /// Solves the IGM with the part's method.
 ///
@@ -47,92 +41,6 @@ pub fn igm(
         } => igm_planar_prrr(model, x, elbow_positive.unwrap_or(default)).map(|q| q.to_vec()),
         IgmMethod::Numeric => igm_numeric(model, data, x, seed),
     }
-}
-
-/// The closed-form IGM of a P R R R chain with parallel axes (paper eqs. 5–8), generalised
-/// to any fixed `theta` and offsets of joint 1 and any offsets of joints 2–4.
-///
-/// In the frame F_1 of the carriage the target is a planar 3R problem: the wrist point
-/// `w = p - L4 (cos psi, sin psi)` (eq. 5), `cos theta2` from the law of cosines and
-/// `sin theta2 = ±sqrt(1 - cos²)` (eq. 6, the elbow branch), `theta1` (eq. 7) and
-/// `theta3 = psi - theta1 - theta2` (eq. 8). With AGEBOT's `theta = pi/2` for joint 1 this is
-/// exactly the paper's `w_x = y - L1 - L4 c_phi`, `w_y = -x - L4 s_phi`.
-///
-/// # Errors
-/// [`KinematicsError::Unreachable`] when the wrist point is farther than `L2 + L3` or nearer
-/// than `|L2 - L3|` from joint 2, with the margin in metres.
-///
-/// # Panics
-/// If the model's IGM method is not `PlanarPrrr` (validation guarantees the structure).
-pub fn igm_planar_prrr(
-    model: &SerialModel,
-    x: &[f64],
-    elbow_positive: bool,
-) -> Result<[f64; 4], KinematicsError> {
-    assert!(
-        matches!(model.igm, IgmMethod::PlanarPrrr { .. }),
-        "the part's IGM is not planar_prrr"
-    );
-    let [j1, j2, j3, j4] = [
-        &model.joints[0],
-        &model.joints[1],
-        &model.joints[2],
-        &model.joints[3],
-    ];
-    let task = |axis: TaskAxis| {
-        model
-            .task
-            .iter()
-            .position(|t| t.axis == axis)
-            .map_or((0.0, 0.0), |k| (x[k], model.task[k].zero))
-    };
-    let ((px, _), (py, _), (pz, _), (rz, zero)) = (
-        task(TaskAxis::X),
-        task(TaskAxis::Y),
-        task(TaskAxis::Z),
-        task(TaskAxis::Rz),
-    );
-    let (s0, c0) = j1.sin_cos_theta;
-    // Into the carriage frame F_1 (rotated by joint 1's fixed theta, shifted by L1 = a1).
-    let (u, v) = (c0 * px + s0 * py - j1.dh.a, -s0 * px + c0 * py);
-    let psi = rz + zero - j1.dh.theta;
-    let (l2, l3, l4) = (j2.dh.a, j3.dh.a, j4.dh.a);
-    let (wx, wy) = (u - l4 * psi.cos(), v - l4 * psi.sin());
-    let reach = wx.hypot(wy);
-    let c2 = (reach * reach - l2 * l2 - l3 * l3) / (2.0 * l2 * l3);
-    if !(-1.0 - 1e-12..=1.0 + 1e-12).contains(&c2) {
-        let (near, far) = ((l2 - l3).abs(), l2 + l3);
-        let margin = if reach > far {
-            reach - far
-        } else {
-            near - reach
-        };
-        return Err(KinematicsError::Unreachable {
-            reason: format!(
-                "the wrist point (joint 4 axis) is {reach:.6} m from joint 2, joints 2-3 reach {near:.6} to {far:.6} m"
-            ),
-            margin,
-        });
-    }
-    // Within 1e-12 of the boundary the target is on it (the arm stretched or folded): the
-    // rounding of |w| would otherwise turn theta2 = 0 into sqrt(eps) = 1e-8 rad and hide the
-    // singularity from the IIGM.
-    let c2 = if c2.abs() > 1.0 - 1e-12 {
-        c2.signum()
-    } else {
-        c2
-    };
-    let s2 = (1.0 - c2 * c2).sqrt() * if elbow_positive { 1.0 } else { -1.0 };
-    let phi2 = s2.atan2(c2);
-    let phi1 = wy.atan2(wx) - (l3 * s2).atan2(l2 + l3 * c2);
-    let phi3 = psi - phi1 - phi2;
-    let d1 = pz - j1.dh.d - j2.dh.d - j3.dh.d - j4.dh.d;
-    Ok([
-        d1,
-        wrap(phi1 - j2.dh.theta),
-        wrap(phi2 - j3.dh.theta),
-        wrap(phi3 - j4.dh.theta),
-    ])
 }
 
 /// Most iterations of the numeric IGM.

@@ -1,16 +1,12 @@
 //! DIGM/IIGM on the task rows: velocities and accelerations (paper eqs. 12–15).
 
-use super::{KinematicsError, SerialData, compute_jacobian, compute_jacobian_dot};
+use super::{
+    KinematicsError, SINGULAR_CONDITION, SerialData, compute_jacobian, compute_jacobian_dot,
+};
 use crate::model::SerialModel;
 use faer::Mat;
 use faer::linalg::solvers::Solve;
 use nalgebra::{DVector, Matrix6xX};
-
-/// Above this condition number the task Jacobian is treated as singular. At `1/sqrt(eps)`
-/// = 1e8 a solve keeps fewer than half of the 16 digits of `f64`, and joint velocities are
-/// amplified by up to 1e8 against the task's: no actuator follows that, and the numbers would
-/// not be a reliable answer.
-pub const SINGULAR_CONDITION: f64 = 1e8;
 
 /// The task Jacobian: the rows of the 6 x nq geometric Jacobian selected by the part's task
 /// coordinates (m x nq; paper footnote 3: "reduced appropriately to [n x n]").

@@ -21,6 +21,7 @@ mod error;
 mod gravity;
 #[cfg(feature = "numeric")]
 mod igm;
+pub(crate) mod igm_closed_form;
 #[cfg(feature = "numeric")]
 mod iigm;
 mod jacobian;
@@ -31,16 +32,16 @@ mod task;
 mod wrench;
 
 pub use energy::potential_energy;
-pub use error::KinematicsError;
+pub use error::{KinematicsError, SINGULAR_CONDITION};
 pub use gravity::compute_gravity;
 #[cfg(feature = "numeric")]
-pub use igm::{
-    NUMERIC_IGM_MAX_ITERATIONS, NUMERIC_IGM_TOLERANCE, igm, igm_numeric, igm_planar_prrr,
+pub use igm::{NUMERIC_IGM_MAX_ITERATIONS, NUMERIC_IGM_TOLERANCE, igm, igm_numeric};
+pub use igm_closed_form::{
+    PrrrWrist, igm_planar_prrr, planar_prrr_check_reach, planar_prrr_joints, planar_prrr_wrist,
+    wrap,
 };
 #[cfg(feature = "numeric")]
-pub use iigm::{
-    SINGULAR_CONDITION, condition_number, task_accelerations, task_jacobian, task_velocities,
-};
+pub use iigm::{condition_number, task_accelerations, task_jacobian, task_velocities};
 pub use jacobian::compute_jacobian;
 pub use jacobian_dot::compute_jacobian_dot;
 pub use kinematics::forward_kinematics;

@@ -1,0 +1,74 @@
+//! Parsing `#[robot(path = "...", part = "...")]` (or `yaml = "..."`), keeping spans.
+
+use proc_macro2::Span;
+use syn::{Attribute, Ident, LitStr};
+
+/// Where the description comes from.
+pub enum Description {
+    /// A file relative to `CARGO_MANIFEST_DIR`.
+    Path(String),
+    /// Inline YAML text.
+    Inline(String),
+}
+
+/// The macro's arguments.
+pub struct RobotArgs {
+    pub description: Description,
+    pub part: String,
+    /// The span of the `path`/`yaml` literal: errors of the description point here.
+    pub source_span: Span,
+    pub part_span: Span,
+}
+
+impl RobotArgs {
+    pub fn from_attributes(attrs: &[Attribute], ident: &Ident) -> syn::Result<Self> {
+        let attr = attrs.iter().find(|a| a.path().is_ident("robot")).ok_or_else(|| {
+            syn::Error::new(ident.span(), "#[derive(Robot)] needs `#[robot(path = \"robots/NAME.yaml\", part = \"PART\")]`")
+        })?;
+        let mut description = None;
+        let mut part = None;
+        attr.parse_nested_meta(|meta| {
+            let key = meta
+                .path
+                .get_ident()
+                .map(ToString::to_string)
+                .unwrap_or_default();
+            let value: LitStr = meta.value()?.parse()?;
+            match key.as_str() {
+                "path" | "yaml" if description.is_some() => {
+                    Err(meta.error("give either `path` or `yaml`, once"))
+                }
+                "path" => {
+                    description = Some((Description::Path(value.value()), value.span()));
+                    Ok(())
+                }
+                "yaml" => {
+                    description = Some((Description::Inline(value.value()), value.span()));
+                    Ok(())
+                }
+                "part" => {
+                    part = Some((value.value(), value.span()));
+                    Ok(())
+                }
+                _ => Err(meta.error(format!(
+                    "unknown `robot` argument `{key}`; expected `path`, `yaml` or `part`"
+                ))),
+            }
+        })?;
+        let (description, source_span) = description.ok_or_else(|| {
+            syn::Error::new_spanned(
+                attr,
+                "`#[robot(...)]` needs `path = \"...\"` or `yaml = \"...\"`",
+            )
+        })?;
+        let (part, part_span) = part.ok_or_else(|| {
+            syn::Error::new_spanned(attr, "`#[robot(...)]` needs `part = \"...\"`")
+        })?;
+        Ok(Self {
+            description,
+            part,
+            source_span,
+            part_span,
+        })
+    }
+}

@@ -1,0 +1,32 @@
+//! The code generator: a robot description in, straight-line Rust for that robot out.
+//!
+//! The generator does not restate the mathematics. It runs the interpreter's own algorithms
+//! (generic over [`crate::math::Real`]) on [`sym::Sym`], a scalar that records operations into
+//! a [`graph::Graph`] with hash-consing and constant folding; the graph is then scheduled
+//! (dead nodes dropped, `sin`/`cos` of one angle paired into `sin_cos`) and emitted with
+//! `quote`. Loops over joints unroll themselves (the trace records each iteration), and the
+//! DH constants fold in: a fixed `alpha` of 0 or pi/2 leaves exact zeros and ones that vanish.
+//!
+//! Pipeline: [`crate::model::Robot`] -> [`trace`] (one graph per function) -> [`emit`] ->
+//! [`items`] (the `impl` block with documented functions) -> `TokenStream`.
+
+pub mod emit;
+pub mod graph;
+pub mod items;
+pub mod schedule;
+pub mod sym;
+pub mod trace;
+
+pub use items::{Source, expand};
+
+/// FNV-1a 64-bit hash of a description's text: how the command line recognises a file that
+/// was compiled in (it is not a cryptographic hash: it detects edits, not attacks).
+#[must_use]
+pub fn source_hash(text: &str) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}

@@ -1,0 +1,182 @@
+//! Tracing the reference algorithms of a serial part into graphs, one per generated function.
+//!
+//! Each function is traced on its own graph, so it computes only what its outputs need (the
+//! Jacobian never touches the centres of gravity). The tick is traced on one graph so pose,
+//! Jacobian, its derivative and gravity share their subexpressions.
+
+use super::graph::{Graph, NodeId};
+use super::sym::{Sym, trace};
+use crate::math::Real;
+use crate::model::SerialModel;
+use crate::runtime::{
+    SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot, compute_joint_forces,
+    forward_kinematics, planar_prrr_joints, planar_prrr_wrist, potential_energy, task_coordinates,
+};
+
+/// A traced function: its graph and the nodes of its outputs, in the order of the result.
+pub struct Traced {
+    /// The expression graph.
+    pub graph: Graph,
+    /// Output nodes.
+    pub outputs: Vec<NodeId>,
+}
+
+fn traced(f: impl FnOnce() -> Vec<Sym>) -> Traced {
+    let (graph, outputs) = trace(f);
+    Traced {
+        graph,
+        outputs: outputs.into_iter().map(|s| s.0).collect(),
+    }
+}
+
+/// Inputs are numbered: `q` first (0..n), then `qd` (n..2n), then the function's extras.
+fn q_inputs(model: &SerialModel) -> Vec<Sym> {
+    Sym::inputs(0, model.nq())
+}
+
+fn qd_inputs(model: &SerialModel) -> Vec<Sym> {
+    Sym::inputs(u32::try_from(model.nq()).unwrap_or(u32::MAX), model.nq())
+}
+
+fn extra_inputs(model: &SerialModel, n: usize) -> Vec<Sym> {
+    Sym::inputs(u32::try_from(2 * model.nq()).unwrap_or(u32::MAX), n)
+}
+
+fn pose_outputs(frame: &crate::math::Frame<Sym>) -> Vec<Sym> {
+    let mut out = Vec::with_capacity(12);
+    for r in 0..3 {
+        for c in 0..3 {
+            out.push(frame.rot[(r, c)]);
+        }
+        out.push(frame.pos[r]);
+    }
+    out
+}
+
+fn matrix_rows(m: &nalgebra::Matrix6xX<Sym>) -> Vec<Sym> {
+    (0..6)
+        .flat_map(|r| (0..m.ncols()).map(move |c| m[(r, c)]))
+        .collect()
+}
+
+/// The flange pose: 12 outputs, the rows of `[R | p]`.
+#[must_use]
+pub fn pose(model: &SerialModel) -> Traced {
+    traced(|| {
+        let q = q_inputs(model);
+        let mut data = SerialData::<Sym>::new(model);
+        pose_outputs(forward_kinematics(model, &mut data, &q))
+    })
+}
+
+/// The task coordinates: m outputs.
+#[must_use]
+pub fn task(model: &SerialModel) -> Traced {
+    traced(|| {
+        let q = q_inputs(model);
+        let mut data = SerialData::<Sym>::new(model);
+        let flange = *forward_kinematics(model, &mut data, &q);
+        let mut x = vec![Sym::from_f64(0.0); model.task.len()];
+        task_coordinates(model, &flange, &mut x);
+        x
+    })
+}
+
+/// The Jacobian: 6 n outputs, row-major.
+#[must_use]
+pub fn jacobian(model: &SerialModel) -> Traced {
+    traced(|| {
+        let q = q_inputs(model);
+        let mut data = SerialData::<Sym>::new(model);
+        matrix_rows(compute_jacobian(model, &mut data, &q))
+    })
+}
+
+/// The Jacobian derivative: 6 n outputs, row-major; inputs q, qd.
+#[must_use]
+pub fn jacobian_dot(model: &SerialModel) -> Traced {
+    traced(|| {
+        let (q, qd) = (q_inputs(model), qd_inputs(model));
+        let mut data = SerialData::<Sym>::new(model);
+        matrix_rows(compute_jacobian_dot(model, &mut data, &q, &qd))
+    })
+}
+
+/// Gravity compensation: n outputs.
+#[must_use]
+pub fn gravity(model: &SerialModel) -> Traced {
+    traced(|| {
+        let q = q_inputs(model);
+        let mut data = SerialData::<Sym>::new(model);
+        compute_gravity(model, &mut data, &q)
+            .iter()
+            .copied()
+            .collect()
+    })
+}
+
+/// Potential energy: 1 output.
+#[must_use]
+pub fn energy(model: &SerialModel) -> Traced {
+    traced(|| {
+        let q = q_inputs(model);
+        let mut data = SerialData::<Sym>::new(model);
+        vec![potential_energy(model, &mut data, &q)]
+    })
+}
+
+/// Joint forces for a wrench: n outputs; inputs q, then the 6 wrench components at 2n.
+#[must_use]
+pub fn joint_forces(model: &SerialModel) -> Traced {
+    traced(|| {
+        let q = q_inputs(model);
+        let w = extra_inputs(model, 6);
+        let wrench = [w[0], w[1], w[2], w[3], w[4], w[5]];
+        let mut data = SerialData::<Sym>::new(model);
+        compute_joint_forces(model, &mut data, &q, &wrench)
+            .iter()
+            .copied()
+            .collect()
+    })
+}
+
+/// The controller tick on one graph: pose (12), Jacobian (6n), its derivative (6n), gravity (n).
+#[must_use]
+pub fn tick(model: &SerialModel) -> Traced {
+    traced(|| {
+        let (q, qd) = (q_inputs(model), qd_inputs(model));
+        let mut data = SerialData::<Sym>::new(model);
+        let mut out = pose_outputs(forward_kinematics(model, &mut data, &q));
+        out.extend(matrix_rows(compute_jacobian(model, &mut data, &q)));
+        out.extend(matrix_rows(compute_jacobian_dot(model, &mut data, &q, &qd)));
+        out.extend(compute_gravity(model, &mut data, &q).iter().copied());
+        out
+    })
+}
+
+/// Stage 1 of the closed-form IGM: outputs `[wx, wy, psi, c2]`; inputs x (at 2n).
+#[must_use]
+pub fn igm_wrist(model: &SerialModel) -> Traced {
+    traced(|| {
+        let x = extra_inputs(model, model.task.len());
+        let w = planar_prrr_wrist(model, &x);
+        vec![w.wx, w.wy, w.psi, w.c2]
+    })
+}
+
+/// Stage 2 of the closed-form IGM: 4 joint outputs; inputs x (at 2n), then wx, wy, psi, c2, s2.
+#[must_use]
+pub fn igm_joints(model: &SerialModel) -> Traced {
+    traced(|| {
+        let m = model.task.len();
+        let x = extra_inputs(model, m);
+        let rest = extra_inputs(model, m + 5);
+        let wrist = crate::runtime::PrrrWrist {
+            wx: rest[m],
+            wy: rest[m + 1],
+            psi: rest[m + 2],
+            c2: rest[m + 3],
+        };
+        planar_prrr_joints(model, &x, &wrist, rest[m + 3], rest[m + 4]).to_vec()
+    })
+}
