@@ -7,7 +7,6 @@ mod check;
 mod cli;
 mod codegen;
 mod eval;
-mod generated;
 mod report;
 mod vector_arg;
 

@@ -38,13 +38,13 @@ fn serial_backend<'m>(
             let text =
                 std::fs::read_to_string(&args.file).map_err(|e| Failure::Request(e.to_string()))?;
             let hash = agebot_model::codegen::source_hash(&text);
-            crate::generated::serial_backend(hash, &part.name).ok_or_else(|| {
+            agebot::generated::serial_backend(hash, &part.name).ok_or_else(|| {
                 Failure::Request(format!(
                     "no generated code for part `{}` of `{}` as it is now: the compiled-in descriptions are {}; \
                      a file edited since the build needs a rebuild (`cargo build --release`), any other file --backend interpreted",
                     part.name,
                     args.file.display(),
-                    crate::generated::compiled_list()
+                    agebot::generated::compiled_list()
                 ))
             })
         }

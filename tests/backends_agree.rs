@@ -1,0 +1,104 @@
+//! Generated code against the interpreter, for every generated function, on many random
+//! configurations: the bundled AGEBOT arm, and a spatial robot described inline (non-zero
+//! alphas, offsets, a prismatic joint in the middle) so the generator is not AGEBOT-only.
+//!
+//! Tolerance: both backends evaluate the same algorithm, but the generated expressions are
+//! reassociated by folding and sharing, so results may differ by a few ulps of the largest
+//! intermediate; 1e-12 relative to the output's scale bounds that with margin.
+
+mod common;
+
+use agebot::generated::AgebotArm;
+use agebot_model::backend::{InterpretedSerial, SerialBackend};
+use agebot_model::model::{Robot, SerialModel};
+use common::*;
+use proptest::prelude::*;
+
+/// A 5-joint spatial chain: every DH field used, a prismatic joint between revolute ones.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "tests/fixtures/spatial5.yaml", part = "chain")]
+struct Spatial;
+
+fn spatial() -> SerialModel {
+    Robot::from_path(repo_path("tests/fixtures/spatial5.yaml")).unwrap().serial[0].clone()
+}
+
+fn close(a: &[f64], b: &[f64], what: &str) -> Result<(), TestCaseError> {
+    let scale = b.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+    let err = max_abs_diff(a, b);
+    prop_assert!(err <= 1e-12 * scale, "{what}: generated and interpreted differ by {err:e} (scale {scale})");
+    Ok(())
+}
+
+fn flat<const N: usize>(rows: &[[f64; N]]) -> Vec<f64> {
+    rows.iter().flatten().copied().collect()
+}
+
+fn jacobian_rows(j: &nalgebra::Matrix6xX<f64>) -> Vec<f64> {
+    (0..6).flat_map(|r| (0..j.ncols()).map(move |c| j[(r, c)])).collect()
+}
+
+/// Every function behind the backend trait agrees.
+fn agree(model: &SerialModel, generated: &mut dyn SerialBackend, q: &[f64], qd: &[f64], w: &[f64; 6]) -> Result<(), TestCaseError> {
+    let mut interpreted = InterpretedSerial::new(model);
+    let (i, g) = (&mut interpreted as &mut dyn SerialBackend, generated);
+    close(g.pose(q).as_slice(), i.pose(q).as_slice(), "pose")?;
+    close(&g.task_coordinates(q), &i.task_coordinates(q), "task coordinates")?;
+    close(&jacobian_rows(&g.jacobian(q)), &jacobian_rows(&i.jacobian(q)), "jacobian")?;
+    close(&jacobian_rows(&g.jacobian_dot(q, qd)), &jacobian_rows(&i.jacobian_dot(q, qd)), "jacobian_dot")?;
+    close(g.gravity(q).as_slice(), i.gravity(q).as_slice(), "gravity")?;
+    close(&[g.potential_energy(q)], &[i.potential_energy(q)], "potential energy")?;
+    close(g.joint_forces(q, w).as_slice(), i.joint_forces(q, w).as_slice(), "joint forces")?;
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 10_000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn agebot_arm_generated_equals_interpreted(q in prop::array::uniform4(-3.2..3.2f64), qd in prop::array::uniform4(-3.0..3.0f64), qdd in prop::array::uniform4(-3.0..3.0f64), w in prop::array::uniform6(-50.0..50.0f64)) {
+        let arm = arm();
+        agree(&arm, &mut AgebotArm, &q, &qd, &w)?;
+        // The tick shares subexpressions across its outputs; it must equal the single functions.
+        let t = AgebotArm::tick(&q, &qd);
+        close(&flat(&t.pose), &flat(&AgebotArm::pose(&q)), "tick pose")?;
+        close(&flat(&t.jacobian), &flat(&AgebotArm::jacobian(&q)), "tick jacobian")?;
+        close(&flat(&t.jacobian_dot), &flat(&AgebotArm::jacobian_dot(&q, &qd)), "tick jacobian_dot")?;
+        close(&t.gravity, &AgebotArm::gravity(&q), "tick gravity")?;
+        // IIGM and IGM, where the interpreter has an answer.
+        let mut interpreted = InterpretedSerial::new(&arm);
+        let x = AgebotArm::task_coordinates(&q);
+        let (xd, xdd) = (qd, qdd); // any task velocities and accelerations
+        match (interpreted.task_velocities(&q, &xd), AgebotArm::task_velocities(&q, &xd)) {
+            (Ok(a), Ok(b)) => {
+                let scale = a.amax().max(1.0);
+                prop_assert!(max_abs_diff(&b, a.iter()) < 1e-9 * scale, "task_velocities {a} vs {b:?}");
+                let a2 = interpreted.task_accelerations(&q, &qd, &xdd).unwrap();
+                let b2 = AgebotArm::task_accelerations(&q, &qd, &xdd).unwrap();
+                prop_assert!(max_abs_diff(&b2, a2.iter()) < 1e-9 * a2.amax().max(1.0), "task_accelerations");
+            }
+            (Err(_), Err(_)) => {}
+            (a, b) => prop_assert!(false, "one backend is singular, the other not: {a:?} vs {b:?}"),
+        }
+        for elbow in [true, false] {
+            let a = interpreted.igm(&x, Some(elbow), None).unwrap();
+            let b = AgebotArm::igm(&x, elbow).unwrap();
+            for k in 0..4 {
+                prop_assert!(angle_diff(a[k], b[k]).abs() < 1e-12, "igm joint {k}: {a:?} vs {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn spatial_robot_generated_equals_interpreted(q in prop::array::uniform5(-3.2..3.2f64), qd in prop::array::uniform5(-3.0..3.0f64), w in prop::array::uniform6(-50.0..50.0f64)) {
+        agree(&spatial(), &mut Spatial, &q, &qd, &w)?;
+    }
+}
+
+#[test]
+fn generated_igm_reports_unreachable_targets_like_the_interpreter() {
+    let err = AgebotArm::igm(&[0.0, 4.0, 0.0, 0.0], true).unwrap_err().to_string();
+    let reference = InterpretedSerial::new(&arm()).igm(&[0.0, 4.0, 0.0, 0.0], Some(true), None).unwrap_err().to_string();
+    assert_eq!(err, reference);
+    assert!(AgebotArm::task_velocities(&[0.0, 0.3, 0.0, 0.5], &[0.1, 0.0, 0.0, 0.0]).is_err());
+}
