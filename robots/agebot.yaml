@@ -54,3 +54,50 @@ serial:
       - {axis: rz, name: phi, zero: 90deg}
     # Paper eqs. 5–8; `positive` is the branch sin(theta2) >= 0.
     igm: {method: planar_prrr, elbow: positive}
+
+parallel:
+  - name: wrist
+    # The paper's PM (§I-B, §III-B), conventions of AGEBOT.md "Parallel part": 3 x P U S,
+    # base frame F_b with z up, origin in the centre of the base triangle.
+    gravity: [0, 0, -9.81]
+    platform:
+      # X_P = [alpha, beta, gamma], R_e^b = Rx(alpha) Ry(beta) Rz(gamma), about the passive
+      # spherical joint O_e = (0, 0, v), v = 0.278.
+      motion: spherical
+      centre: [0, 0, 0.278]
+      # m_e = 5 kg at the origin of F_e; a disc of radius 0.07 in the x_e-y_e plane.
+      body:
+        mass: 5
+        cg: [0, 0, 0]
+        inertia: [[6.125e-3, 0, 0], [0, 6.125e-3, 0], [0, 0, 1.225e-2]]
+    chains:
+      # Chains i = 1..3 (`leg1`..`leg3`) at psi_i = 0°, 120°, 240°; their base frames F_i0 keep
+      # the axes of F_b (the paper's R_e^i0 = R_e^b).
+      - name: leg
+        repeat: {count: 3, frames: parallel}
+        base: [0.07494006494081343, 0, 0]     # B_1 = (a1 / sqrt3, 0, 0), a1 = 0.1298
+        attach: [0.05835856520968738, 0, 0]   # (a2 / sqrt3, 0, 0), a2 = 0.10108, then the twist
+        # The platform triangle is turned by 60° against the base triangle (AGEBOT.md: the
+        # reconstruction that makes the home pose regular).
+        twist: 60deg
+        actuated: [l]
+        joints:
+          # l_i1: the vertical slider (1.5 kg, centre of gravity 0.08 above its joint).
+          - name: l
+            type: prismatic
+            link:
+              mass: 1.5
+              cg: [0, 0, 0.08]
+              inertia: [[1e-3, 0, 0], [0, 1e-3, 0], [0, 0, 1e-3]]
+          # theta_i1, theta_i2: the universal joint C_i (its cross is massless).
+          - {name: theta1, type: revolute, alpha: 90deg}
+          # The rod C_i D_i, l = 0.1465 (2 kg, centre of gravity at its middle).
+          - name: theta2
+            type: revolute
+            a: 0.1465
+            link:
+              mass: 2
+              cg: [-0.07325, 0, 0]
+              inertia: [[1e-4, 0, 0], [0, 3.577e-3, 0], [0, 0, 3.577e-3]]
+        # Eq. 11 with the slider below its platform point; eq. 22 with c_i2 >= 0.
+        igm: {method: prismatic_distance, branch: below, passive: positive}

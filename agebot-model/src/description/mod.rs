@@ -5,11 +5,16 @@
 //! error can still point at their line. The format is documented in `docs/robot-format.md`.
 
 mod load;
+mod parallel;
 mod quantity;
 mod robot;
 mod serial;
 
 pub use load::{LoadError, from_str};
+pub use parallel::{
+    BranchDesc, ChainDesc, ChainIgmDesc, ChainIgmMethodDesc, ParallelPartDesc, PassiveBranchDesc,
+    PlatformDesc, PlatformMotionDesc, RepeatDesc, RepeatFramesDesc,
+};
 pub use quantity::{Quantity, Unit};
 pub use robot::RobotDesc;
 pub use serial::{

@@ -1,6 +1,6 @@
 //! The top level of a robot file.
 
-use super::{SerialPartDesc, Spanned};
+use super::{ParallelPartDesc, SerialPartDesc, Spanned};
 use serde::Deserialize;
 
 /// A robot file: a name and its named parts.
@@ -18,4 +18,7 @@ pub struct RobotDesc {
     /// The serial parts (DH chains with all joints actuated).
     #[serde(default)]
     pub serial: Vec<SerialPartDesc>,
+    /// The parallel parts (closed loops: chains that meet a common platform).
+    #[serde(default)]
+    pub parallel: Vec<ParallelPartDesc>,
 }

@@ -13,7 +13,7 @@ use crate::diagnostics::{Diagnostic, Diagnostics, Location};
 use nalgebra::{Matrix3, Vector3};
 use std::collections::HashMap;
 
-fn at<T>(s: &Spanned<T>) -> Option<Location> {
+pub(super) fn at<T>(s: &Spanned<T>) -> Option<Location> {
     Location::from_yaml(&s.defined)
 }
 
@@ -25,7 +25,7 @@ pub(super) fn robot(d: &RobotDesc) -> Result<Robot, Vec<Diagnostic>> {
         cx.push(Diagnostic::new("name", "the robot's name is empty").at(at(&d.name)));
     }
     // Rule: a robot has at least one part; `serial: []` alone describes nothing.
-    if d.serial.is_empty() {
+    if d.serial.is_empty() && d.parallel.is_empty() {
         cx.push(
             Diagnostic::new("serial", "the robot has no parts")
                 .at(at(&d.name))
@@ -34,7 +34,9 @@ pub(super) fn robot(d: &RobotDesc) -> Result<Robot, Vec<Diagnostic>> {
     }
     check_unique_names(
         &mut cx,
-        d.serial.iter().enumerate().map(|(i, p)| (format!("serial[{i}].name"), &p.name)),
+        d.serial.iter().enumerate().map(|(i, p)| (format!("serial[{i}].name"), &p.name)).chain(
+            d.parallel.iter().enumerate().map(|(i, p)| (format!("parallel[{i}].name"), &p.name)),
+        ),
         "part",
     );
     let serial: Vec<_> = d
@@ -43,6 +45,7 @@ pub(super) fn robot(d: &RobotDesc) -> Result<Robot, Vec<Diagnostic>> {
         .enumerate()
         .map(|(i, p)| serial_part(&mut cx, &format!("serial[{i}]"), p))
         .collect();
+    let parallel = super::build_parallel::parts(&mut cx, &d.parallel);
     if !cx.is_empty() {
         return Err(cx.into_sorted());
     }
@@ -50,12 +53,13 @@ pub(super) fn robot(d: &RobotDesc) -> Result<Robot, Vec<Diagnostic>> {
         name: d.name.value.clone(),
         description: d.description.clone(),
         serial: serial.into_iter().flatten().collect(),
+        parallel,
     })
 }
 
 /// Rule: names are unique in their scope (parts in a robot, joints in a part):
 /// two joints named `theta1` are rejected at the second one.
-fn check_unique_names<'a>(
+pub(super) fn check_unique_names<'a>(
     cx: &mut Diagnostics,
     names: impl Iterator<Item = (String, &'a Spanned<String>)>,
     what: &str,
@@ -124,13 +128,13 @@ fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<S
     (count(cx) == errors_before).then_some(model)
 }
 
-fn count(cx: &Diagnostics) -> usize {
+pub(super) fn count(cx: &Diagnostics) -> usize {
     cx.len()
 }
 
 /// Rule: gravity is 3 finite numbers, not all zero (`gravity: [0, -9.81]` and
 /// `gravity: [0, 0, 0]` are rejected: statics would be meaningless).
-fn gravity(cx: &mut Diagnostics, path: &str, g: &Spanned<Vec<f64>>) -> Option<Vector3<f64>> {
+pub(super) fn gravity(cx: &mut Diagnostics, path: &str, g: &Spanned<Vec<f64>>) -> Option<Vector3<f64>> {
     let v = vector3(cx, path, g, "gravity (m/s²)")?;
     if v.norm() == 0.0 {
         cx.push(
@@ -144,7 +148,7 @@ fn gravity(cx: &mut Diagnostics, path: &str, g: &Spanned<Vec<f64>>) -> Option<Ve
 }
 
 /// Rule: a 3-vector has exactly 3 finite numbers (`cg: [0.1, 0]` is rejected).
-fn vector3(cx: &mut Diagnostics, path: &str, v: &Spanned<Vec<f64>>, what: &str) -> Option<Vector3<f64>> {
+pub(super) fn vector3(cx: &mut Diagnostics, path: &str, v: &Spanned<Vec<f64>>, what: &str) -> Option<Vector3<f64>> {
     if v.value.len() != 3 {
         cx.push(
             Diagnostic::new(path, format!("{what} needs 3 numbers, found {}", v.value.len())).at(at(v)),
@@ -160,14 +164,14 @@ fn vector3(cx: &mut Diagnostics, path: &str, v: &Spanned<Vec<f64>>, what: &str) 
 
 /// What a DH field measures, for unit checks.
 #[derive(Clone, Copy, PartialEq, Eq)]
-enum Dimension {
+pub(super) enum Dimension {
     Length,
     Angle,
 }
 
 /// Rule: a number is finite, and carries an angle unit only if it is an angle
 /// (`a: 90deg` is rejected; `alpha: 90deg` and `alpha: 1.5707963267948966` are fine).
-fn scalar(cx: &mut Diagnostics, path: &str, q: Option<&Spanned<Quantity>>, dim: Dimension) -> f64 {
+pub(super) fn scalar(cx: &mut Diagnostics, path: &str, q: Option<&Spanned<Quantity>>, dim: Dimension) -> f64 {
     let Some(q) = q else { return 0.0 };
     if !q.value.value.is_finite() {
         cx.push(Diagnostic::new(path, format!("`{}` is not a finite number", q.value.value)).at(at(q)));
@@ -190,7 +194,7 @@ fn scalar(cx: &mut Diagnostics, path: &str, q: Option<&Spanned<Quantity>>, dim: 
     q.value.si()
 }
 
-fn joint(cx: &mut Diagnostics, path: &str, j: &JointDesc) -> Joint {
+pub(super) fn joint(cx: &mut Diagnostics, path: &str, j: &JointDesc) -> Joint {
     let kind = match j.kind.value {
         JointKindDesc::Revolute => JointKind::Revolute,
         JointKindDesc::Prismatic => JointKind::Prismatic,
@@ -236,7 +240,7 @@ fn kind_name(kind: JointKind) -> &'static str {
 /// Rules: mass is finite and `>= 0` (`mass: -3` is rejected); the centre of gravity is a
 /// 3-vector; the inertia, if given, is 3x3, finite, symmetric and positive definite
 /// (`inertia: [[1, 2, 0], [0, 1, 0], [0, 0, 1]]` is rejected as non-symmetric).
-fn body(cx: &mut Diagnostics, path: &str, b: &BodyDesc) -> Body {
+pub(super) fn body(cx: &mut Diagnostics, path: &str, b: &BodyDesc) -> Body {
     let mass_path = format!("{path}.mass");
     let mass = b.mass.value;
     if !mass.is_finite() {

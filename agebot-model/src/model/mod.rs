@@ -9,13 +9,16 @@
 
 mod body;
 mod build;
+mod build_parallel;
 mod joint;
+mod parallel;
 mod robot;
 mod serial;
 mod task;
 
 pub use body::Body;
 pub use joint::{Dh, Joint, JointKind};
+pub use parallel::{Chain, ChainIgm, ParallelModel, PlatformMotion};
 pub use robot::{MAX_FILE_BYTES, Robot};
 pub use serial::{IgmMethod, SerialModel};
 pub use task::{TaskAxis, TaskCoordinate};

@@ -1,6 +1,6 @@
 //! A whole robot: its named parts.
 
-use super::SerialModel;
+use super::{ParallelModel, SerialModel};
 use crate::description::{self, LoadError};
 
 /// A checked robot description.
@@ -12,6 +12,8 @@ pub struct Robot {
     pub description: Option<String>,
     /// The serial parts, in file order.
     pub serial: Vec<SerialModel>,
+    /// The parallel parts, in file order.
+    pub parallel: Vec<ParallelModel>,
 }
 
 /// The largest robot file accepted: a description is a few kilobytes; refusing a huge file
@@ -72,9 +74,18 @@ impl Robot {
         self.serial.iter().find(|p| p.name == name)
     }
 
-    /// The names of all parts, in file order.
+    /// The parallel part named `name`.
+    #[must_use]
+    pub fn parallel_part(&self, name: &str) -> Option<&ParallelModel> {
+        self.parallel.iter().find(|p| p.name == name)
+    }
+
+    /// The names of all parts: the serial parts, then the parallel parts, each in file order.
     #[must_use]
     pub fn part_names(&self) -> Vec<&str> {
-        self.serial.iter().map(|p| p.name.as_str()).collect()
+        let serial = self.serial.iter().map(|p| p.name.as_str());
+        serial
+            .chain(self.parallel.iter().map(|p| p.name.as_str()))
+            .collect()
     }
 }

@@ -33,6 +33,27 @@ pub enum KinematicsError {
         /// Why.
         reason: String,
     },
+    /// A chain of a parallel part cannot reach its attachment point at the requested pose.
+    #[error(
+        "chain `{chain}` cannot reach its attachment point: {reason} ({margin:.6} m beyond its reach)"
+    )]
+    ChainUnreachable {
+        /// The chain's name (`leg2`).
+        chain: String,
+        /// Which constraint fails and the geometry involved.
+        reason: String,
+        /// How far beyond the chain's reach the attachment point is, in m (> 0).
+        margin: f64,
+    },
+    /// A chain of a parallel part is singular (its closure Jacobian loses rank): its joint
+    /// velocities, and the statics through it, are not determined.
+    #[error("chain `{chain}` is singular at this configuration (condition number {})", format_condition(*.condition))]
+    ChainSingular {
+        /// The chain's name.
+        chain: String,
+        /// sigma_max / sigma_min of the chain's closure Jacobian (infinite when rank-deficient).
+        condition: f64,
+    },
     /// An input is NaN or infinite.
     #[error("input `{name}` has a non-finite value")]
     NonFinite {

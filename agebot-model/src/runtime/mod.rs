@@ -26,6 +26,7 @@ mod igm;
 mod jacobian;
 mod jacobian_dot;
 mod kinematics;
+pub mod parallel;
 mod serial_data;
 mod task;
 mod wrench;

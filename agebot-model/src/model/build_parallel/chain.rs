@@ -1,0 +1,480 @@
+//! Validation of one chain description, and its expansion into copies (`repeat`).
+
+use super::super::build::{Dimension, at, body, check_unique_names, count, joint, scalar, vector3};
+use super::super::{
+    Body, Chain, ChainIgm, IgmMethod, Joint, JointKind, PlatformMotion, SerialModel, TaskAxis,
+    TaskCoordinate,
+};
+use crate::description::{
+    BranchDesc, ChainDesc, ChainIgmMethodDesc, PassiveBranchDesc, RepeatFramesDesc, Spanned,
+};
+use crate::diagnostics::{Diagnostic, Diagnostics};
+use crate::math::Frame;
+use crate::runtime::parallel::euler_xyz;
+use crate::suggest::did_you_mean;
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use std::f64::consts::TAU;
+
+/// The largest `repeat.count` accepted.
+const MAX_COPIES: u32 = 64;
+
+/// Checks a chain description and returns its copies (one without `repeat`); empty when the
+/// description has problems (they are in `cx`).
+pub(super) fn chains(
+    cx: &mut Diagnostics,
+    path: &str,
+    d: &ChainDesc,
+    motion: &PlatformMotion,
+    gravity: Option<&Vector3<f64>>,
+) -> Vec<Chain> {
+    let before = count(cx);
+    let base = vector3(cx, &format!("{path}.base"), &d.base, "a base point (m)");
+    let attach = vector3(
+        cx,
+        &format!("{path}.attach"),
+        &d.attach,
+        "an attachment point (m)",
+    );
+    let rotation = rotation(cx, &format!("{path}.rotation"), d.rotation.as_ref());
+    let twist = scalar(
+        cx,
+        &format!("{path}.twist"),
+        d.twist.as_ref(),
+        Dimension::Angle,
+    );
+    let (joints, links) = joints(cx, path, d);
+    let actuated = actuated(cx, path, d, &joints);
+    check_closure_size(cx, path, d, motion, &joints);
+    check_planar(cx, path, d, motion, &joints, &rotation, attach.as_ref());
+    let igm = igm(cx, path, d, motion, &joints);
+    let copies = copies(cx, path, d);
+    let (Some(base), Some(attach), Some(gravity)) = (base, attach, gravity) else {
+        return Vec::new();
+    };
+    if count(cx) > before {
+        return Vec::new();
+    }
+    let frames_turn = d
+        .repeat
+        .as_ref()
+        .is_some_and(|r| r.frames.value == RepeatFramesDesc::Rotated);
+    (0..copies)
+        .map(|i| {
+            let turn = Rotation3::from_axis_angle(
+                &Vector3::z_axis(),
+                TAU * f64::from(i) / f64::from(copies),
+            );
+            let twisted = Rotation3::from_axis_angle(&Vector3::z_axis(), twist);
+            let rot = if frames_turn {
+                turn.matrix() * rotation
+            } else {
+                rotation
+            };
+            let name = if d.repeat.is_some() {
+                format!("{}{}", d.name.value, i + 1)
+            } else {
+                d.name.value.clone()
+            };
+            let serial = SerialModel {
+                name: name.clone(),
+                joints: joints.clone(),
+                links: links.clone(),
+                payload: Body::massless(),
+                gravity: rot.transpose() * gravity,
+                task: closure_task(motion),
+                igm: IgmMethod::Numeric,
+            };
+            Chain {
+                name,
+                serial,
+                base: Frame {
+                    rot,
+                    pos: turn * base,
+                },
+                attach: turn * (twisted * attach),
+                actuated,
+                igm: igm.clone(),
+            }
+        })
+        .collect()
+}
+
+/// The chain's task: the closure components of its flange origin.
+fn closure_task(motion: &PlatformMotion) -> Vec<TaskCoordinate> {
+    [TaskAxis::X, TaskAxis::Y, TaskAxis::Z][..motion.closure_dim()]
+        .iter()
+        .map(|&axis| TaskCoordinate {
+            axis,
+            name: axis.as_str().into(),
+            zero: 0.0,
+        })
+        .collect()
+}
+
+/// Rule: `rotation` is three angles, XYZ Euler (`rotation: [90deg, 0]` is rejected).
+fn rotation(
+    cx: &mut Diagnostics,
+    path: &str,
+    r: Option<&Spanned<Vec<Spanned<crate::description::Quantity>>>>,
+) -> Matrix3<f64> {
+    let Some(r) = r else {
+        return Matrix3::identity();
+    };
+    if r.value.len() != 3 {
+        cx.push(
+            Diagnostic::new(path, format!("a rotation is 3 angles (XYZ Euler), found {}", r.value.len()))
+                .at(at(r))
+                .help("write `rotation: [rx, ry, rz]` for R = Rx(rx) Ry(ry) Rz(rz), e.g. `[-90deg, 0, 0]`"),
+        );
+        return Matrix3::identity();
+    }
+    let angles: Vec<f64> = r
+        .value
+        .iter()
+        .enumerate()
+        .map(|(k, a)| scalar(cx, &format!("{path}[{k}]"), Some(a), Dimension::Angle))
+        .collect();
+    euler_xyz(&angles)
+}
+
+/// Rules: a chain has joints with unique names (`joints: []` is rejected); each row is checked
+/// as in serial parts.
+fn joints(cx: &mut Diagnostics, path: &str, d: &ChainDesc) -> (Vec<Joint>, Vec<Body>) {
+    if d.joints.value.is_empty() {
+        cx.push(
+            Diagnostic::new(format!("{path}.joints"), "the chain has no joints").at(at(&d.joints)),
+        );
+    }
+    check_unique_names(
+        cx,
+        d.joints
+            .value
+            .iter()
+            .enumerate()
+            .map(|(j, jd)| (format!("{path}.joints[{j}].name"), &jd.name)),
+        "joint",
+    );
+    d.joints
+        .value
+        .iter()
+        .enumerate()
+        .map(|(j, jd)| {
+            let jpath = format!("{path}.joints[{j}]");
+            let link = jd
+                .link
+                .as_ref()
+                .map_or_else(Body::massless, |b| body(cx, &format!("{jpath}.link"), b));
+            (joint(cx, &jpath, jd), link)
+        })
+        .unzip()
+}
+
+/// Rules: `actuated` names joints of the chain, once each, and they come first
+/// (`actuated: [theta1]` with `joints: [l, theta1, theta2]` is rejected: a chain is solved
+/// from its actuated joints outwards). Returns how many.
+fn actuated(cx: &mut Diagnostics, path: &str, d: &ChainDesc, joints: &[Joint]) -> usize {
+    let apath = format!("{path}.actuated");
+    let mut indices = Vec::new();
+    for (k, name) in d.actuated.value.iter().enumerate() {
+        let Some(j) = joints.iter().position(|j| j.name == name.value) else {
+            let mut diag = Diagnostic::new(
+                format!("{apath}[{k}]"),
+                format!("`{}` is not a joint of this chain", name.value),
+            )
+            .at(at(name));
+            if let Some(best) = did_you_mean(&name.value, joints.iter().map(|j| j.name.as_str())) {
+                diag = diag.help(format!("did you mean `{best}`?"));
+            }
+            cx.push(diag);
+            continue;
+        };
+        if indices.contains(&j) {
+            cx.push(
+                Diagnostic::new(
+                    format!("{apath}[{k}]"),
+                    format!("joint `{}` is listed twice", name.value),
+                )
+                .at(at(name)),
+            );
+            continue;
+        }
+        indices.push(j);
+    }
+    let n = indices.len();
+    if let Some((k, &j)) = indices.iter().enumerate().find(|(_, j)| **j >= n) {
+        let first_passive = (0..n).find(|i| !indices.contains(i)).unwrap_or(0);
+        cx.push(
+            Diagnostic::new(
+                format!("{apath}[{k}]"),
+                format!("actuated joint `{}` comes after the passive joint `{}`", joints[j].name, joints[first_passive].name),
+            )
+            .at(at(&d.actuated.value[k]))
+            .help("the actuated joints are the first rows of `joints:`; reorder the DH rows or the list"),
+        );
+    }
+    n
+}
+
+/// Rule: a chain has exactly as many joints as the closure fixes coordinates of its flange
+/// origin: 3 for a spherical platform (the chain ends in a spherical joint at D_i), 2 for a
+/// planar one. `joints: [l, theta1]` under a spherical platform is rejected.
+fn check_closure_size(
+    cx: &mut Diagnostics,
+    path: &str,
+    d: &ChainDesc,
+    motion: &PlatformMotion,
+    joints: &[Joint],
+) {
+    let c = motion.closure_dim();
+    if joints.is_empty() || joints.len() == c {
+        return;
+    }
+    cx.push(
+        Diagnostic::new(
+            format!("{path}.joints"),
+            format!("a chain of a {} platform has {c} joints (its flange origin matches {c} coordinates of its attachment point), found {}", motion.as_str(), joints.len()),
+        )
+        .at(at(&d.joints))
+        .help("model the joint at the platform as the chain's end: a spherical joint closes 3 coordinates, a planar revolute joint 2"),
+    );
+}
+
+/// Rules for planar platforms: the chain's joints are revolute with axes along z_b (`alpha`
+/// 0 or 180°, a base `rotation` about z only), and the chains meet in the platform point
+/// (`attach: [0, 0, 0]`); `type: prismatic` or `alpha: 90deg` is rejected.
+fn check_planar(
+    cx: &mut Diagnostics,
+    path: &str,
+    d: &ChainDesc,
+    motion: &PlatformMotion,
+    joints: &[Joint],
+    rotation: &Matrix3<f64>,
+    attach: Option<&Vector3<f64>>,
+) {
+    if !matches!(motion, PlatformMotion::Planar) {
+        return;
+    }
+    for (j, (joint, jd)) in joints.iter().zip(&d.joints.value).enumerate() {
+        if joint.kind != JointKind::Revolute || joint.sin_cos_alpha.0 != 0.0 {
+            cx.push(
+                Diagnostic::new(format!("{path}.joints[{j}]"), format!("joint `{}` leaves the plane of a planar platform", joint.name))
+                    .at(at(&jd.name))
+                    .help("a planar chain has revolute joints with axes along z of the base frame (`alpha: 0` or `180deg`)"),
+            );
+        }
+    }
+    if (rotation[(2, 2)] - 1.0).abs() > 1e-12
+        && let Some(r) = &d.rotation
+    {
+        cx.push(
+            Diagnostic::new(
+                format!("{path}.rotation"),
+                "the base frame of a planar chain must keep z along z_b",
+            )
+            .at(at(r))
+            .help("rotate the chain's base frame about z only: `rotation: [0, 0, angle]`"),
+        );
+    }
+    if attach.is_some_and(|a| a.norm() != 0.0) {
+        cx.push(
+            Diagnostic::new(
+                format!("{path}.attach"),
+                "the chains of a planar platform meet in its point",
+            )
+            .at(at(&d.attach))
+            .help("write `attach: [0, 0, 0]`: the platform point is X = [x, y]"),
+        );
+    }
+}
+
+/// Rules: `repeat.count` is between 1 and 64 (`count: 0` is rejected). Returns the copies.
+fn copies(cx: &mut Diagnostics, path: &str, d: &ChainDesc) -> u32 {
+    let Some(r) = &d.repeat else { return 1 };
+    if r.count.value == 0 || r.count.value > MAX_COPIES {
+        cx.push(
+            Diagnostic::new(
+                format!("{path}.repeat.count"),
+                format!(
+                    "`count: {}` is not between 1 and {MAX_COPIES}",
+                    r.count.value
+                ),
+            )
+            .at(at(&r.count)),
+        );
+        return 1;
+    }
+    r.count.value
+}
+
+/// Rules: a closed-form IGM needs the structure it solves, and its branch fields apply to it
+/// (`method: planar_rr` on a P R R chain, `branch: below` with `planar_rr`, or `passive:`
+/// with `numeric` are rejected); a `numeric` seed has one value per joint.
+fn igm(
+    cx: &mut Diagnostics,
+    path: &str,
+    d: &ChainDesc,
+    motion: &PlatformMotion,
+    joints: &[Joint],
+) -> ChainIgm {
+    let Some(igm) = &d.igm else {
+        return ChainIgm::Numeric {
+            seed: vec![0.0; joints.len()],
+        };
+    };
+    let ipath = format!("{path}.igm");
+    let branch = igm.branch.as_ref().map(|b| b.value);
+    let reject = |cx: &mut Diagnostics, field: &str, loc, what: &str| {
+        cx.push(Diagnostic::new(format!("{ipath}.{field}"), what.to_string()).at(loc));
+    };
+    if let (Some(s), false) = (&igm.seed, igm.method.value == ChainIgmMethodDesc::Numeric) {
+        reject(
+            cx,
+            "seed",
+            at(s),
+            "`seed` only applies to `method: numeric`",
+        );
+    }
+    if let (Some(p), false) = (
+        &igm.passive,
+        igm.method.value == ChainIgmMethodDesc::PrismaticDistance,
+    ) {
+        reject(
+            cx,
+            "passive",
+            at(p),
+            "`passive` only applies to `method: prismatic_distance`",
+        );
+    }
+    let bad_branch = |cx: &mut Diagnostics, valid: &str| {
+        if let Some(b) = &igm.branch {
+            reject(
+                cx,
+                "branch",
+                at(b),
+                &format!("this method's branches are {valid}"),
+            );
+        }
+    };
+    match igm.method.value {
+        ChainIgmMethodDesc::PrismaticDistance => {
+            if let Some(why) = prismatic_distance_mismatch(motion, joints) {
+                reject(
+                    cx,
+                    "method",
+                    at(&igm.method),
+                    &format!("the closed form `prismatic_distance` does not apply: {why}"),
+                );
+            }
+            if matches!(branch, Some(BranchDesc::Positive | BranchDesc::Negative)) {
+                bad_branch(cx, "`below` and `above`");
+            }
+            ChainIgm::PrismaticDistance {
+                slider_below: branch != Some(BranchDesc::Above),
+                passive_positive: igm
+                    .passive
+                    .as_ref()
+                    .is_none_or(|p| p.value == PassiveBranchDesc::Positive),
+            }
+        }
+        ChainIgmMethodDesc::PlanarRr => {
+            if let Some(why) = planar_rr_mismatch(motion, joints) {
+                reject(
+                    cx,
+                    "method",
+                    at(&igm.method),
+                    &format!("the closed form `planar_rr` does not apply: {why}"),
+                );
+            }
+            if matches!(branch, Some(BranchDesc::Below | BranchDesc::Above)) {
+                bad_branch(cx, "`positive` and `negative`");
+            }
+            ChainIgm::PlanarRr {
+                elbow_positive: branch != Some(BranchDesc::Negative),
+            }
+        }
+        ChainIgmMethodDesc::Numeric => {
+            bad_branch(cx, "set by `seed`");
+            ChainIgm::Numeric {
+                seed: seed(cx, &ipath, igm.seed.as_ref(), joints),
+            }
+        }
+    }
+}
+
+fn seed(
+    cx: &mut Diagnostics,
+    path: &str,
+    s: Option<&Spanned<Vec<Spanned<crate::description::Quantity>>>>,
+    joints: &[Joint],
+) -> Vec<f64> {
+    let Some(s) = s else {
+        return vec![0.0; joints.len()];
+    };
+    if s.value.len() != joints.len() {
+        cx.push(
+            Diagnostic::new(
+                format!("{path}.seed"),
+                format!(
+                    "the seed has {} values for {} joints",
+                    s.value.len(),
+                    joints.len()
+                ),
+            )
+            .at(at(s)),
+        );
+        return vec![0.0; joints.len()];
+    }
+    s.value
+        .iter()
+        .zip(joints)
+        .enumerate()
+        .map(|(k, (v, j))| {
+            let dim = if j.kind == JointKind::Revolute {
+                Dimension::Angle
+            } else {
+                Dimension::Length
+            };
+            scalar(cx, &format!("{path}.seed[{k}]"), Some(v), dim)
+        })
+        .collect()
+}
+
+/// Why the P U S closed form (eq. 11) does not fit, if it does not.
+fn prismatic_distance_mismatch(motion: &PlatformMotion, joints: &[Joint]) -> Option<&'static str> {
+    let kinds: Vec<JointKind> = joints.iter().map(|j| j.kind).collect();
+    if !matches!(motion, PlatformMotion::Spherical { .. }) {
+        Some("it closes on a spherical joint, the platform is planar")
+    } else if kinds
+        != [
+            JointKind::Prismatic,
+            JointKind::Revolute,
+            JointKind::Revolute,
+        ]
+    {
+        Some("it needs joints prismatic, revolute, revolute")
+    } else if joints[1].dh.a != 0.0
+        || joints[1].dh.d != 0.0
+        || joints[1].sin_cos_alpha.0.abs() != 1.0
+    {
+        Some("joint 2 needs `a: 0`, `d: 0` and `alpha: ±90deg` (a universal joint at the slider)")
+    } else if joints[2].dh.d != 0.0 || joints[2].dh.a == 0.0 {
+        Some("joint 3 needs `d: 0` and the rod length as `a`")
+    } else {
+        None
+    }
+}
+
+/// Why the planar two-link closed form does not fit, if it does not.
+fn planar_rr_mismatch(motion: &PlatformMotion, joints: &[Joint]) -> Option<&'static str> {
+    if !matches!(motion, PlatformMotion::Planar) {
+        Some("it solves planar chains, the platform is spherical")
+    } else if joints.len() != 2 || joints.iter().any(|j| j.kind != JointKind::Revolute) {
+        Some("it needs two revolute joints")
+    } else if joints.iter().any(|j| j.sin_cos_alpha != (0.0, 1.0)) {
+        Some("it needs `alpha: 0` on both joints")
+    } else if joints.iter().any(|j| j.dh.a == 0.0) {
+        Some("it needs both link lengths `a` non-zero")
+    } else {
+        None
+    }
+}

@@ -1,0 +1,130 @@
+//! The checked `f64` entry points: a configuration with its singularity checks, and the whole
+//! kineto-static evaluation of a pose (what `agebot eval` prints for a parallel part).
+
+use super::igm::check_input;
+use super::linalg::{SINGULAR_CONDITION, condition_number};
+use super::{
+    ParallelData, closure_jacobian, compute_accelerations, compute_chain_jacobians,
+    compute_closure_inverses, compute_gravity, compute_igm, compute_jacobian_inverse,
+    compute_platform_forces, potential_energy,
+};
+use crate::model::ParallelModel;
+use crate::runtime::KinematicsError;
+
+/// Prepares every configuration-dependent quantity at the pose `x`, with checks: the IGM
+/// ([`compute_igm`]), the chain Jacobians and their inverses, and `(J_e^b)^-1`. After it
+/// succeeds the generic algorithms ([`super::compute_velocities`],
+/// [`super::compute_accelerations`], [`compute_gravity`], [`compute_platform_forces`],
+/// [`potential_energy`]) give finite results.
+///
+/// # Errors
+/// [`KinematicsError::ChainUnreachable`] (a chain cannot reach its attachment point);
+/// [`KinematicsError::ChainSingular`] (a chain's closure Jacobian has a condition number above
+/// [`SINGULAR_CONDITION`]: a rod aligned with a joint axis, a stretched leg);
+/// [`KinematicsError::Singular`] (the platform Jacobian `(J_e^b)^-1` is singular: the actuators
+/// do not hold the platform and the statics are undefined); bad input as [`compute_igm`].
+pub fn compute_configuration(
+    model: &ParallelModel,
+    data: &mut ParallelData<f64>,
+    x: &[f64],
+) -> Result<(), KinematicsError> {
+    compute_igm(model, data, x)?;
+    compute_chain_jacobians(model, data);
+    for (i, chain) in model.chains.iter().enumerate() {
+        let condition = condition_number(&closure_jacobian(model, data, i));
+        if condition > SINGULAR_CONDITION {
+            return Err(KinematicsError::ChainSingular {
+                chain: chain.name.clone(),
+                condition,
+            });
+        }
+    }
+    compute_closure_inverses(model, data);
+    let condition = condition_number(compute_jacobian_inverse(model, data));
+    if condition > SINGULAR_CONDITION {
+        return Err(KinematicsError::Singular { condition });
+    }
+    Ok(())
+}
+
+/// Everything `agebot eval` reports for a parallel part at one pose and motion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParallelEvaluation {
+    /// The actuated joint coordinates from the IGM (m values; the wrist `[l11, l21, l31]`, m).
+    pub q: Vec<f64>,
+    /// Per chain its passive joint coordinates (the wrist `[[th11, th12], ...]`, rad).
+    pub passive: Vec<Vec<f64>>,
+    /// Actuated joint velocities (IIGM, eq. 24).
+    pub qd: Vec<f64>,
+    /// Actuated joint accelerations (IIGM, eq. 25).
+    pub qdd: Vec<f64>,
+    /// `(J_e^b)^-1`, m rows of m: platform velocity coordinates (spherical: angular velocity
+    /// in F_b, rad/s; planar: point velocity, m/s) -> actuated velocities (eq. 26).
+    pub jacobian_inverse: Vec<Vec<f64>>,
+    /// Actuator forces holding the part still, `tau = dV/dq` (N or N m; eqs. 27–34).
+    pub gravity: Vec<f64>,
+    /// The potential energy of the chains and the platform in F_b, J.
+    pub potential_energy: f64,
+}
+
+/// Evaluates a parallel part at the pose `x` moving with rates `xd` and accelerations `xdd`
+/// (each `model.dim()` values: spherical, XYZ Euler angles in rad and their derivatives;
+/// planar, the platform point in m).
+///
+/// # Errors
+/// As [`compute_configuration`]; [`KinematicsError::Unsupported`] or
+/// [`KinematicsError::NonFinite`] for inputs of the wrong length or with NaN/inf.
+pub fn evaluate(
+    model: &ParallelModel,
+    data: &mut ParallelData<f64>,
+    x: &[f64],
+    xd: &[f64],
+    xdd: &[f64],
+) -> Result<ParallelEvaluation, KinematicsError> {
+    check_input(model, "xd", xd)?;
+    check_input(model, "xdd", xdd)?;
+    compute_configuration(model, data, x)?;
+    compute_accelerations(model, data, x, xd, xdd);
+    compute_gravity(model, data);
+    let potential_energy = potential_energy(model, data);
+    let m = model.dim();
+    Ok(ParallelEvaluation {
+        q: data.q().iter().copied().collect(),
+        passive: model
+            .chains
+            .iter()
+            .enumerate()
+            .map(|(i, c)| data.chain_q(i)[c.actuated..].to_vec())
+            .collect(),
+        qd: data.qd().iter().copied().collect(),
+        qdd: data.qdd().iter().copied().collect(),
+        jacobian_inverse: (0..m)
+            .map(|r| (0..m).map(|c| data.jacobian_inverse()[(r, c)]).collect())
+            .collect(),
+        gravity: data.gravity().iter().copied().collect(),
+        potential_energy,
+    })
+}
+
+/// The actuator forces that balance an external wrench `[f; m]` exerted by the platform at
+/// O_e, in F_b (see [`compute_platform_forces`]), at the pose `x`.
+///
+/// # Errors
+/// As [`compute_configuration`]; [`KinematicsError::NonFinite`] for a NaN/inf wrench.
+pub fn platform_forces(
+    model: &ParallelModel,
+    data: &mut ParallelData<f64>,
+    x: &[f64],
+    wrench: &[f64; 6],
+) -> Result<Vec<f64>, KinematicsError> {
+    if wrench.iter().any(|v| !v.is_finite()) {
+        return Err(KinematicsError::NonFinite {
+            name: "wrench".into(),
+        });
+    }
+    compute_configuration(model, data, x)?;
+    Ok(compute_platform_forces(model, data, wrench)
+        .iter()
+        .copied()
+        .collect())
+}

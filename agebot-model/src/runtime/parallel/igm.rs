@@ -1,0 +1,206 @@
+//! The IGM of a parallel part, chain by chain (paper eqs. 11 and 22), in `f64`.
+
+use super::linalg::wrap_angle;
+use super::newton::{self, Problem};
+use super::{ParallelData, compute_platform_pose, igm_closed};
+use crate::model::{Chain, ChainIgm, JointKind, ParallelModel};
+use crate::runtime::{KinematicsError, SerialData, compute_jacobian, forward_kinematics};
+use nalgebra::{DMatrix, DVector, Vector3};
+
+/// The numeric chain IGM stops when the attachment point is this close to its target (m).
+pub const CHAIN_IGM_TOLERANCE: f64 = 1e-12;
+/// Most Newton steps of the numeric chain IGM.
+pub const CHAIN_IGM_MAX_ITERATIONS: usize = 100;
+
+/// Solves the IGM: the pose for X, then each chain's joint coordinates (actuated and passive)
+/// with the chain's method and branch from the model. Returns the actuated coordinates q
+/// (m values, stacked chain by chain); the passive ones are in [`ParallelData::chain_q`].
+///
+/// `x`: the platform's generalized coordinates (spherical: XYZ Euler angles in rad; planar:
+/// the platform point in m). Angles of revolute joints are wrapped to `(-pi, pi]`.
+///
+/// # Errors
+/// [`KinematicsError::ChainUnreachable`] naming the first chain that cannot reach its
+/// attachment point, with the distance out of reach; [`KinematicsError::NonFinite`] or
+/// [`KinematicsError::Unsupported`] for a bad `x`.
+pub fn compute_igm<'d>(
+    model: &ParallelModel,
+    data: &'d mut ParallelData<f64>,
+    x: &[f64],
+) -> Result<&'d DVector<f64>, KinematicsError> {
+    check_input(model, "x", x)?;
+    compute_platform_pose(model, data, x);
+    let mut row = 0;
+    for (i, chain) in model.chains.iter().enumerate() {
+        let q = chain_igm(chain, &chain.igm, &mut data.chains[i], &data.targets[i])?;
+        data.actuated
+            .rows_mut(row, chain.actuated)
+            .copy_from_slice(&q[..chain.actuated]);
+        row += chain.actuated;
+        data.q[i] = q;
+    }
+    Ok(&data.actuated)
+}
+
+/// Checks that an input has `model.dim()` finite values.
+pub(crate) fn check_input(
+    model: &ParallelModel,
+    name: &str,
+    v: &[f64],
+) -> Result<(), KinematicsError> {
+    if v.len() != model.dim() {
+        return Err(KinematicsError::Unsupported {
+            reason: format!(
+                "part `{}` has {} coordinates ({}), `{name}` has {} values",
+                model.name,
+                model.dim(),
+                model.motion.coordinate_names().join(", "),
+                v.len()
+            ),
+        });
+    }
+    if v.iter().any(|x| !x.is_finite()) {
+        return Err(KinematicsError::NonFinite { name: name.into() });
+    }
+    Ok(())
+}
+
+/// One chain's IGM with the solver `igm` (the model's, or another branch of it): the joint
+/// coordinates that put the chain's flange origin at `target` (D_i in F_i0).
+///
+/// # Errors
+/// [`KinematicsError::ChainUnreachable`] naming the chain.
+pub fn chain_igm(
+    chain: &Chain,
+    igm: &ChainIgm,
+    data: &mut SerialData<f64>,
+    target: &Vector3<f64>,
+) -> Result<Vec<f64>, KinematicsError> {
+    let q = match igm {
+        ChainIgm::PrismaticDistance {
+            slider_below,
+            passive_positive,
+        } => {
+            let s = igm_closed::prismatic_distance(
+                &chain.serial,
+                target,
+                *slider_below,
+                *passive_positive,
+            );
+            if s.radicand.is_nan() || s.radicand < 0.0 {
+                let rod = chain.serial.joints[2].dh.a.abs();
+                let margin = (rod * rod - s.radicand).sqrt() - rod;
+                return Err(unreachable(
+                    chain,
+                    format!(
+                        "its attachment point is {:.6} m from the slider axis, the rod is {rod:.6} m long",
+                        rod + margin
+                    ),
+                    margin,
+                ));
+            }
+            s.q.to_vec()
+        }
+        ChainIgm::PlanarRr { elbow_positive } => {
+            let s = igm_closed::planar_rr(&chain.serial, target, *elbow_positive);
+            if s.radicand.is_nan() || s.radicand < 0.0 {
+                let (a1, a2) = (
+                    chain.serial.joints[0].dh.a.abs(),
+                    chain.serial.joints[1].dh.a.abs(),
+                );
+                let reach = target.x.hypot(target.y);
+                let margin = if reach > a1 + a2 {
+                    reach - a1 - a2
+                } else {
+                    (a1 - a2).abs() - reach
+                };
+                return Err(unreachable(
+                    chain,
+                    format!(
+                        "its attachment point is {reach:.6} m from joint 1, the links reach {:.6} to {:.6} m",
+                        (a1 - a2).abs(),
+                        a1 + a2
+                    ),
+                    margin,
+                ));
+            }
+            s.q.to_vec()
+        }
+        ChainIgm::Numeric { seed } => numeric_chain_igm(chain, data, target, seed)?,
+    };
+    Ok(wrap_revolute(chain, q))
+}
+
+fn unreachable(chain: &Chain, reason: String, margin: f64) -> KinematicsError {
+    KinematicsError::ChainUnreachable {
+        chain: chain.name.clone(),
+        reason,
+        margin,
+    }
+}
+
+fn wrap_revolute(chain: &Chain, mut q: Vec<f64>) -> Vec<f64> {
+    for (v, j) in q.iter_mut().zip(&chain.serial.joints) {
+        if j.kind == JointKind::Revolute {
+            *v = wrap_angle(*v);
+        }
+    }
+    q
+}
+
+/// Newton on the closure components of the chain's flange origin, from `seed`.
+fn numeric_chain_igm(
+    chain: &Chain,
+    data: &mut SerialData<f64>,
+    target: &Vector3<f64>,
+    seed: &[f64],
+) -> Result<Vec<f64>, KinematicsError> {
+    let mut problem = ChainClosure {
+        chain,
+        data,
+        target,
+    };
+    match newton::solve(
+        &mut problem,
+        seed.to_vec(),
+        CHAIN_IGM_TOLERANCE,
+        CHAIN_IGM_MAX_ITERATIONS,
+    ) {
+        Ok(done) => Ok(done.state),
+        Err(failed) => Err(unreachable(
+            chain,
+            format!(
+                "the numeric IGM from the chain's seed ended {} m from the attachment point after {} steps",
+                failed.residual, failed.iterations
+            ),
+            failed.residual,
+        )),
+    }
+}
+
+/// The closure of one chain with all joints free: `flange(q) - target` on the closure rows.
+struct ChainClosure<'a> {
+    chain: &'a Chain,
+    data: &'a mut SerialData<f64>,
+    target: &'a Vector3<f64>,
+}
+
+impl Problem for ChainClosure<'_> {
+    type State = Vec<f64>;
+
+    fn residual(&mut self, q: &Vec<f64>) -> DVector<f64> {
+        let c = self.chain.serial.task.len();
+        let p = forward_kinematics(&self.chain.serial, self.data, q).pos;
+        DVector::from_fn(c, |r, _| p[r] - self.target[r])
+    }
+
+    fn jacobian(&mut self, q: &Vec<f64>) -> DMatrix<f64> {
+        let c = self.chain.serial.task.len();
+        let j = compute_jacobian(&self.chain.serial, self.data, q);
+        DMatrix::from_fn(c, q.len(), |r, k| j[(r, k)])
+    }
+
+    fn retract(&self, q: &Vec<f64>, delta: &DVector<f64>) -> Vec<f64> {
+        q.iter().zip(delta.iter()).map(|(a, b)| a + b).collect()
+    }
+}

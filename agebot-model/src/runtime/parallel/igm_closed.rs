@@ -1,0 +1,102 @@
+//! Closed-form chain IGMs (paper eqs. 11 and 22; the planar two-link solution).
+//!
+//! Straight-line and generic over [`Real`]: the branch comes from the model, and whether the
+//! target is in reach is the sign of the returned `radicand`, which the `f64` caller checks
+//! (when it is negative the coordinates are not finite).
+
+use crate::math::Real;
+use crate::model::SerialModel;
+use nalgebra::{Matrix3, Vector3};
+
+/// A closed-form chain solution: the chain's joint coordinates (actuated first) and the
+/// radicand of its square root; the target is reachable when `radicand >= 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClosedForm<T, const N: usize> {
+    /// The joint coordinates (m, rad), angles not wrapped.
+    pub q: [T; N],
+    /// Non-negative exactly when the target is in reach.
+    pub radicand: T,
+}
+
+/// The IGM of a P U S chain (paper eq. 11) and its passive angles (eq. 22).
+///
+/// Structure (checked by validation): joint 1 prismatic along z_i0, so the origin of F_1 is
+/// `C = (a1 c_t1, a1 s_t1, d1 + l_i1)` in F_i0; joints 2–3 revolute with `a2 = d2 = d3 = 0`
+/// and `alpha2 = ±90°`, so the attachment point D_i is the origin of F_3 at distance `|a3|`
+/// (the rod `l`) from C. `target` is D_i in F_i0.
+///
+/// - eq. 11: with `w = D_i - C(l_i1 = 0)`, `l_i1 = w_z ∓ sqrt(l² - w_x² - w_y²)`; the minus
+///   sign (`slider_below`) puts the slider below its platform point;
+/// - eq. 22: `u = R_1^T (D_i - C) / l = (c3 c2, c3 s2, sigma s3)` with `sigma = sin alpha2`;
+///   `c3 = ±sqrt(u_x² + u_y²)` (`passive_positive`: `c_i2 >= 0`), `theta3 = atan2(sigma u_z,
+///   c3)`, `theta2 = atan2(u_y / c3, u_x / c3)`. For the AGEBOT wrist (`R_1 = I`, `sigma = 1`)
+///   this is AGEBOT.md's `theta_i1 = atan2(cd_y, cd_x)`, `theta_i2 = atan2(cd_z, |cd_xy|)`.
+///
+/// Units: m for the slider, rad for the angles (DH offsets removed).
+#[must_use]
+pub fn prismatic_distance<T: Real>(
+    chain: &SerialModel,
+    target: &Vector3<T>,
+    slider_below: bool,
+    passive_positive: bool,
+) -> ClosedForm<T, 3> {
+    let c = T::from_f64;
+    let [j1, j2, j3] = [&chain.joints[0], &chain.joints[1], &chain.joints[2]];
+    let (st, ct) = j1.sin_cos_theta;
+    let (sa, ca) = j1.sin_cos_alpha;
+    let w = target - Vector3::new(c(j1.dh.a * ct), c(j1.dh.a * st), c(j1.dh.d));
+    let rod = c(j3.dh.a);
+    let radicand = rod * rod - w.x * w.x - w.y * w.y;
+    let root = radicand.sqrt();
+    let slider = if slider_below { w.z - root } else { w.z + root };
+    // The rotation of F_1 (constant): Rz(theta1) Rx(alpha1).
+    let r1 = Matrix3::new(
+        ct,
+        -(st * ca),
+        st * sa,
+        st,
+        ct * ca,
+        -(ct * sa),
+        0.0,
+        sa,
+        ca,
+    )
+    .map(c);
+    let u = r1.transpose() * Vector3::new(w.x, w.y, w.z - slider) * (T::one() / rod);
+    let branch = c(if passive_positive { 1.0 } else { -1.0 });
+    let sigma = c(j2.sin_cos_alpha.0);
+    let c3 = (u.x * u.x + u.y * u.y).sqrt() * branch;
+    let phi3 = (sigma * u.z).atan2(c3);
+    let phi2 = (u.y * branch).atan2(u.x * branch);
+    ClosedForm {
+        q: [slider, phi2 - c(j2.dh.theta), phi3 - c(j3.dh.theta)],
+        radicand,
+    }
+}
+
+/// The IGM of a planar R R chain: two revolute joints with axes along z_i0 (`alpha1 = alpha2
+/// = 0`) and link lengths `a1`, `a2`; `target` is D_i in F_i0 (its z is ignored).
+///
+/// `cos phi2 = (x² + y² - a1² - a2²) / (2 a1 a2)`, `sin phi2 = ±sqrt(1 - cos²)`
+/// (`elbow_positive`: `+`), `phi1 = atan2(y, x) - atan2(a2 s2, a1 + a2 c2)`; the joint
+/// coordinates are `phi - theta_offset`. The radicand is `1 - cos² phi2`.
+#[must_use]
+pub fn planar_rr<T: Real>(
+    chain: &SerialModel,
+    target: &Vector3<T>,
+    elbow_positive: bool,
+) -> ClosedForm<T, 2> {
+    let c = T::from_f64;
+    let [j1, j2] = [&chain.joints[0], &chain.joints[1]];
+    let (a1, a2) = (c(j1.dh.a), c(j2.dh.a));
+    let (x, y) = (target.x, target.y);
+    let c2 = (x * x + y * y - a1 * a1 - a2 * a2) / (c(2.0) * a1 * a2);
+    let radicand = T::one() - c2 * c2;
+    let s2 = radicand.sqrt() * c(if elbow_positive { 1.0 } else { -1.0 });
+    let phi2 = s2.atan2(c2);
+    let phi1 = y.atan2(x) - (a2 * s2).atan2(a1 + a2 * c2);
+    ClosedForm {
+        q: [phi1 - c(j1.dh.theta), phi2 - c(j2.dh.theta)],
+        radicand,
+    }
+}

@@ -1,0 +1,109 @@
+//! Small dense linear algebra for the parallel algorithms.
+//!
+//! The square systems of a parallel part are tiny: a chain's closure Jacobian is 3 x 3 (2 x 2
+//! in the planar case) and the platform Jacobian is m x m with m = 3 or 2. Their inverses are
+//! written out by the adjugate, a straight-line formula the code generator can trace; whether
+//! a matrix is too close to singular is decided beforehand, in `f64`, from its condition number.
+
+use crate::math::Real;
+use nalgebra::DMatrix;
+use std::f64::consts::{PI, TAU};
+
+/// Above this condition number a chain or platform Jacobian is treated as singular (the same
+/// threshold as the serial IIGM): velocities would be amplified 1e10 times.
+pub const SINGULAR_CONDITION: f64 = 1e10;
+
+/// The inverse of a 1 x 1, 2 x 2 or 3 x 3 matrix, `adj(A) / det(A)`.
+///
+/// Straight-line (no pivoting, no comparison), so it is generic over [`Real`]. On a singular
+/// matrix the entries are not finite: callers check [`condition_number`] first.
+///
+/// # Panics
+/// If `a` is not square or larger than 3 x 3 (validation limits parallel parts to these sizes;
+/// a 6-DoF platform will need a pivoted solve here).
+#[must_use]
+#[track_caller]
+pub fn inverse_small<T: Real>(a: &DMatrix<T>) -> DMatrix<T> {
+    assert!(
+        a.is_square(),
+        "inverse of a {} x {} matrix",
+        a.nrows(),
+        a.ncols()
+    );
+    let m = |r: usize, c: usize| a[(r, c)];
+    match a.nrows() {
+        1 => DMatrix::from_element(1, 1, T::one() / m(0, 0)),
+        2 => {
+            let det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+            let adj = [[m(1, 1), -m(0, 1)], [-m(1, 0), m(0, 0)]];
+            DMatrix::from_fn(2, 2, |r, c| adj[r][c] / det)
+        }
+        3 => {
+            // cof(r, c): the cofactor of entry (r, c); the inverse is the transposed cofactor
+            // matrix over the determinant.
+            let cof = |r: usize, c: usize| {
+                let (r1, r2) = ((r + 1) % 3, (r + 2) % 3);
+                let (c1, c2) = ((c + 1) % 3, (c + 2) % 3);
+                m(r1, c1) * m(r2, c2) - m(r1, c2) * m(r2, c1)
+            };
+            let det = m(0, 0) * cof(0, 0) + m(0, 1) * cof(0, 1) + m(0, 2) * cof(0, 2);
+            DMatrix::from_fn(3, 3, |r, c| cof(c, r) / det)
+        }
+        n => panic!("inverse_small handles up to 3 x 3, got {n} x {n}"),
+    }
+}
+
+/// The 2-norm condition number `sigma_max / sigma_min` of `a`; infinite when `a` loses rank
+/// or has non-finite entries (never NaN).
+#[must_use]
+pub fn condition_number(a: &DMatrix<f64>) -> f64 {
+    if a.is_empty() {
+        return 1.0;
+    }
+    if a.iter().any(|v| !v.is_finite()) {
+        return f64::INFINITY;
+    }
+    let sv = a.clone().svd(false, false).singular_values;
+    let (max, min) = (sv.max(), sv.min());
+    if min > 0.0 && max.is_finite() {
+        max / min
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Wraps an angle to `(-pi, pi]`.
+#[must_use]
+pub(crate) fn wrap_angle(angle: f64) -> f64 {
+    let a = angle.rem_euclid(TAU);
+    if a > PI { a - TAU } else { a }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn adjugate_inverse_is_the_inverse() {
+        let a = DMatrix::from_row_slice(3, 3, &[2.0, -1.0, 0.5, 0.3, 1.5, -0.2, 0.1, 0.4, 3.0]);
+        let inv = inverse_small(&a);
+        assert!((&a * &inv - DMatrix::identity(3, 3)).norm() < 1e-14);
+        let b = DMatrix::from_row_slice(2, 2, &[0.0, 2.0, -3.0, 1.0]);
+        assert!((&b * inverse_small(&b) - DMatrix::identity(2, 2)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn condition_of_a_singular_matrix_is_infinite() {
+        let a = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 2.0, 4.0]);
+        assert!(condition_number(&a) > 1e15);
+        let nan = DMatrix::from_element(2, 2, f64::NAN);
+        assert_eq!(condition_number(&nan), f64::INFINITY);
+    }
+
+    #[test]
+    fn wrap_angle_stays_in_the_half_open_interval() {
+        assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(0.25) - 0.25).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,73 @@
+//! The interpreter for parallel parts: serial chains closing on a platform (paper §I-B,
+//! §II-C, §II-D).
+//!
+//! Every chain is a [`crate::model::SerialModel`] with its own [`crate::runtime::SerialData`],
+//! so its forward kinematics, Jacobian (eq. 16), Jacobian derivative (eq. 17) and gravity
+//! (eqs. 19–21) come from the serial algorithms; this module adds only the closure: the
+//! platform pose, the chain IGMs (eqs. 11, 22), the velocity of the attachment points (eq. 23),
+//! the IIGM (eqs. 24–25), `(J_e^b)^-1` (eq. 26), the five-step statics (eqs. 27–34), the
+//! energy, and the numeric DGM with its assembly modes.
+//!
+//! Frames, units, signs:
+//! - F_b is the part's base frame, F_i0 the base frame of chain i (origin B_i), F_e the
+//!   platform frame (origin O_e); everything returned is in F_b unless said otherwise;
+//! - X: spherical platforms, XYZ Euler angles `R_e^b = Rx(alpha) Ry(beta) Rz(gamma)` (rad);
+//!   planar platforms, the platform point `(x, y)` in F_b (m);
+//! - the platform's velocity coordinates u: spherical, `omega_e^b = E(X) Xd` (rad/s);
+//!   planar, `(x_d, y_d)`; `(J_e^b)^-1` is m x m from u to the actuated velocities;
+//! - q: the actuated joint coordinates, chain by chain in model order;
+//! - gravity compensation is what the actuators apply to hold still, `tau = dV/dq`.
+//!
+//! Two layers:
+//! - generic over [`crate::math::Real`], straight-line, branching only on the model
+//!   (pose, closed-form IGM cores, IIGM, `(J_e^b)^-1`, statics, energy): what the code
+//!   generator traces. They assume a non-singular configuration;
+//! - `f64` entry points that check and iterate ([`compute_igm`], [`compute_configuration`],
+//!   [`evaluate`], [`dgm`], [`assembly_modes`]): errors with the chain named and the condition
+//!   number, never NaN.
+//!
+//! ```
+//! use agebot_model::model::Robot;
+//! use agebot_model::runtime::parallel::{ParallelData, evaluate};
+//!
+//! let robot = Robot::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/agebot.yaml"))?;
+//! let wrist = robot.parallel_part("wrist").unwrap();
+//! let mut data = ParallelData::new(wrist);
+//! let e = evaluate(wrist, &mut data, &[0.0; 3], &[0.0; 3], &[0.0; 3])?;
+//! assert!((e.q[0] - 0.148332).abs() < 1e-6);        // AGEBOT.md
+//! assert!((e.gravity[0] - 24.525).abs() < 1e-9);    // 9.81 * (1.5 + 2 / 2)
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod assembly;
+mod dgm;
+mod energy;
+mod evaluate;
+mod igm;
+mod igm_closed;
+mod iigm;
+mod jacobian_inverse;
+mod linalg;
+mod newton;
+mod parallel_data;
+mod pose;
+mod statics;
+
+pub use assembly::{MODE_CLOSURE_TOLERANCE, assembly_modes, same_pose};
+pub use dgm::{DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, platform_coordinates};
+pub use energy::potential_energy;
+pub use evaluate::{ParallelEvaluation, compute_configuration, evaluate, platform_forces};
+pub use igm::{CHAIN_IGM_MAX_ITERATIONS, CHAIN_IGM_TOLERANCE, chain_igm, compute_igm};
+pub use igm_closed::{ClosedForm, planar_rr, prismatic_distance};
+pub use iigm::{
+    closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,
+    compute_velocities,
+};
+pub use jacobian_inverse::compute_jacobian_inverse;
+pub use linalg::{SINGULAR_CONDITION, condition_number, inverse_small};
+pub use parallel_data::ParallelData;
+pub use pose::{
+    compute_platform_pose, euler_rate_matrix, euler_rate_matrix_dot, euler_xyz, platform_pose,
+    platform_twist, platform_twist_dot, point_velocity_basis, project_wrench,
+};
+pub use statics::{compute_gravity, compute_platform_forces};
