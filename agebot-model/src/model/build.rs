@@ -32,13 +32,12 @@ pub(super) fn robot(d: &RobotDesc) -> Result<Robot, Vec<Diagnostic>> {
                 .help("add a serial part under `serial:` (see docs/robot-format.md)"),
         );
     }
-    check_unique_names(
-        &mut cx,
-        d.serial.iter().enumerate().map(|(i, p)| (format!("serial[{i}].name"), &p.name)).chain(
-            d.parallel.iter().enumerate().map(|(i, p)| (format!("parallel[{i}].name"), &p.name)),
-        ),
-        "part",
-    );
+    // Serial and parallel parts share one namespace; in file order, so that a duplicate is
+    // reported at its second occurrence.
+    let mut parts: Vec<_> = d.serial.iter().enumerate().map(|(i, p)| (format!("serial[{i}].name"), &p.name)).collect();
+    parts.extend(d.parallel.iter().enumerate().map(|(i, p)| (format!("parallel[{i}].name"), &p.name)));
+    parts.sort_by_key(|(_, name)| at(name));
+    check_unique_names(&mut cx, parts.into_iter(), "part");
     let serial: Vec<_> = d
         .serial
         .iter()

@@ -1,0 +1,228 @@
+//! Shared helpers of the parallel-part tests: the mechanisms under test, seeded random poses,
+//! finite differences, and the AGEBOT wrist geometry written out by hand from AGEBOT.md (so
+//! expected values do not come from the code under test).
+
+#![allow(dead_code, reason = "each test file uses a subset of the helpers")]
+
+use agebot_model::model::{ParallelModel, Robot};
+use agebot_model::runtime::parallel::{ParallelData, compute_igm};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+use proptest::test_runner::{Config, RngSeed};
+
+/// A parallel mechanism under test and the box of poses it is exercised on.
+pub struct Mechanism {
+    /// For messages.
+    pub label: &'static str,
+    /// The robot file, relative to the workspace root.
+    pub file: &'static str,
+    /// The part.
+    pub part: &'static str,
+    /// Random poses are `home + span * u` with `u` in `[-1, 1]^m`.
+    pub span: &'static [f64],
+    /// Random actuator positions are `q(home) + q_span * u`.
+    pub q_span: f64,
+}
+
+/// The AGEBOT wrist with the paper's values (constant gravity forces).
+pub const PAPER_WRIST: Mechanism = Mechanism {
+    label: "agebot wrist (paper values)",
+    file: "robots/agebot.yaml",
+    part: "wrist",
+    span: &[0.35, 0.35, 0.5],
+    q_span: 0.01,
+};
+
+/// The AGEBOT wrist with off-centre centres of gravity and tilted gravity.
+pub const OFFCENTRE_WRIST: Mechanism = Mechanism {
+    label: "agebot wrist (off-centre)",
+    file: "tests/fixtures/agebot-wrist-offcentre.yaml",
+    part: "wrist",
+    span: &[0.35, 0.35, 0.5],
+    q_span: 0.01,
+};
+
+/// A 3-RUS spherical wrist with numeric chain IGMs.
+pub const RUS_WRIST: Mechanism = Mechanism {
+    label: "3-RUS wrist",
+    file: "robots/rus-wrist.yaml",
+    part: "wrist",
+    span: &[0.25, 0.25, 0.3],
+    q_span: 0.08,
+};
+
+/// A planar five-bar with closed-form R R chains.
+pub const FIVE_BAR: Mechanism = Mechanism {
+    label: "five-bar",
+    file: "robots/five-bar.yaml",
+    part: "five_bar",
+    span: &[0.08, 0.06],
+    q_span: 0.08,
+};
+
+/// The mechanisms every oracle runs on.
+pub const ORACLE_MECHANISMS: [&Mechanism; 4] =
+    [&OFFCENTRE_WRIST, &PAPER_WRIST, &RUS_WRIST, &FIVE_BAR];
+
+/// A path relative to the workspace root.
+pub fn workspace_path(file: &str) -> String {
+    format!("{}/../{file}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Loads a robot file or fails the test with the rendered diagnostics.
+pub fn robot(file: &str) -> Robot {
+    Robot::from_path(workspace_path(file)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The mechanism's parallel part.
+pub fn model(m: &Mechanism) -> ParallelModel {
+    robot(m.file)
+        .parallel_part(m.part)
+        .unwrap_or_else(|| panic!("{}: no part `{}`", m.file, m.part))
+        .clone()
+}
+
+/// `home + span * u` (u has at least m entries in `[-1, 1]`).
+pub fn pose(m: &Mechanism, model: &ParallelModel, u: &[f64]) -> Vec<f64> {
+    model
+        .home
+        .iter()
+        .zip(m.span)
+        .zip(u)
+        .map(|((h, s), u)| h + s * u)
+        .collect()
+}
+
+/// The proptest configuration: fixed seed, no regression files.
+pub fn config(cases: u32) -> Config {
+    Config {
+        cases,
+        rng_seed: RngSeed::Fixed(0x00A6_EB07),
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
+/// A small deterministic generator for loops that are not property tests.
+pub struct Rng(u64);
+
+impl Rng {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        Self(seed | 1)
+    }
+    /// Uniform in `[-1, 1)`.
+    pub fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+    /// `n` values uniform in `[-1, 1)`.
+    pub fn units(&mut self, n: usize) -> Vec<f64> {
+        (0..n).map(|_| self.unit()).collect()
+    }
+}
+
+/// The actuated coordinates of the IGM at `x`.
+pub fn igm(model: &ParallelModel, data: &mut ParallelData<f64>, x: &[f64]) -> DVector<f64> {
+    compute_igm(model, data, x)
+        .unwrap_or_else(|e| panic!("IGM at {x:?}: {e}"))
+        .clone()
+}
+
+/// `x + t * a + t² / 2 * b`.
+pub fn along(x: &[f64], a: &[f64], b: &[f64], t: f64) -> Vec<f64> {
+    x.iter()
+        .zip(a)
+        .zip(b)
+        .map(|((x, a), b)| x + t * a + 0.5 * t * t * b)
+        .collect()
+}
+
+/// Central-difference Jacobian (rows: outputs of `f`, columns: inputs) with step `h`.
+pub fn fd_jacobian(x: &[f64], h: f64, mut f: impl FnMut(&[f64]) -> DVector<f64>) -> DMatrix<f64> {
+    let n = x.len();
+    let columns: Vec<DVector<f64>> = (0..n)
+        .map(|k| {
+            let mut xp = x.to_vec();
+            let mut xm = x.to_vec();
+            xp[k] += h;
+            xm[k] -= h;
+            (f(&xp) - f(&xm)) / (2.0 * h)
+        })
+        .collect();
+    DMatrix::from_columns(&columns)
+}
+
+/// `max |a - b| / max(|b|_inf, floor)`.
+pub fn relative_error(a: &DVector<f64>, b: &DVector<f64>, floor: f64) -> f64 {
+    (a - b).amax() / b.amax().max(floor)
+}
+
+/// `Rx(alpha) Ry(beta) Rz(gamma)`, written out (AGEBOT.md).
+pub fn rotation_xyz(x: &[f64]) -> Matrix3<f64> {
+    let rot = |axis: &nalgebra::Unit<Vector3<f64>>, a: f64| {
+        *nalgebra::Rotation3::from_axis_angle(axis, a).matrix()
+    };
+    rot(&Vector3::x_axis(), x[0]) * rot(&Vector3::y_axis(), x[1]) * rot(&Vector3::z_axis(), x[2])
+}
+
+/// The Euler kinematic matrix of AGEBOT.md, `omega = E Xd`.
+pub fn euler_matrix(x: &[f64]) -> Matrix3<f64> {
+    let (sa, ca) = x[0].sin_cos();
+    let (sb, cb) = x[1].sin_cos();
+    Matrix3::new(1.0, 0.0, sb, 0.0, ca, -sa * cb, 0.0, sa, ca * cb)
+}
+
+/// The AGEBOT wrist geometry of AGEBOT.md, independent of the YAML and the code.
+pub mod agebot {
+    use super::rotation_xyz;
+    use nalgebra::Vector3;
+
+    /// Side of the base triangle.
+    pub const A1: f64 = 0.1298;
+    /// Side of the platform triangle.
+    pub const A2: f64 = 0.10108;
+    /// Rod length.
+    pub const L: f64 = 0.1465;
+    /// Height of the spherical centre.
+    pub const V: f64 = 0.278;
+    /// The twist of the platform triangle.
+    pub const TWIST_DEG: f64 = 60.0;
+
+    fn psi(i: usize) -> f64 {
+        (120.0 * i as f64).to_radians()
+    }
+
+    /// `B_i = a1/sqrt3 (cos psi_i, sin psi_i, 0)` (0-based i).
+    pub fn base(i: usize) -> Vector3<f64> {
+        A1 / 3f64.sqrt() * Vector3::new(psi(i).cos(), psi(i).sin(), 0.0)
+    }
+
+    /// `D_i^e = a2/sqrt3 (cos(psi_i + twist), sin(psi_i + twist), 0)`.
+    pub fn attach(i: usize) -> Vector3<f64> {
+        let a = psi(i) + TWIST_DEG.to_radians();
+        A2 / 3f64.sqrt() * Vector3::new(a.cos(), a.sin(), 0.0)
+    }
+
+    /// `BD = O_e - B_i + R D_i^e` (eq. 11).
+    pub fn bd(i: usize, x: &[f64]) -> Vector3<f64> {
+        Vector3::new(0.0, 0.0, V) - base(i) + rotation_xyz(x) * attach(i)
+    }
+
+    /// `l^2 - BD_x^2 - BD_y^2`: negative when chain i cannot reach.
+    pub fn radicand(i: usize, x: &[f64]) -> f64 {
+        radicand_with_rod(L, i, x)
+    }
+
+    /// The radicand for a rod of length `l`.
+    pub fn radicand_with_rod(l: f64, i: usize, x: &[f64]) -> f64 {
+        let bd = bd(i, x);
+        l * l - bd.x * bd.x - bd.y * bd.y
+    }
+
+    /// Eq. 11, slider below: `l_i1 = BD_z - sqrt(l^2 - BD_x^2 - BD_y^2)`.
+    pub fn slider(i: usize, x: &[f64]) -> f64 {
+        bd(i, x).z - radicand(i, x).sqrt()
+    }
+}
