@@ -288,3 +288,23 @@ fn off_centre_gravity_forces_vary_with_the_pose() {
         .fold(0.0, f64::max);
     assert!(change > 1.0, "{:?} vs {:?}", home.gravity, tilted.gravity);
 }
+
+/// The left five-bar leg stretched (its platform point at `L1 + L2 = 0.55 m` from its motor):
+/// its closure Jacobian loses rank; the evaluation names the chain and gives the condition
+/// number instead of infinite velocities.
+#[test]
+fn a_stretched_leg_is_a_chain_singularity() {
+    let model = model(&parallel_common::FIVE_BAR);
+    let mut data = ParallelData::new(&model);
+    let x = [
+        -0.1 + 0.55 * 60f64.to_radians().cos(),
+        0.55 * 60f64.to_radians().sin(),
+    ];
+    match evaluate(&model, &mut data, &x, &[0.1, 0.0], &[0.0, 0.0]) {
+        Err(agebot_model::runtime::KinematicsError::ChainSingular { chain, condition }) => {
+            assert_eq!(chain, "left");
+            assert!(condition > 1e10, "{condition}");
+        }
+        other => panic!("expected a chain singularity, got {other:?}"),
+    }
+}

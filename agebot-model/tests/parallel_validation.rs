@@ -371,3 +371,12 @@ fn planar_chains_stay_in_the_plane_and_meet_in_the_platform_point() {
         "centre:",
     );
 }
+
+/// One mistake, one message: a chain rejected for its own reasons is not also counted as
+/// missing actuators.
+#[test]
+fn a_broken_chain_does_not_cascade() {
+    let text = replaced(WRIST, "actuated: [l]", "actuated: [ll]");
+    let all = diagnostics(&text);
+    assert_eq!(all.len(), 1, "{all:#?}");
+}

@@ -39,6 +39,7 @@ fn part(cx: &mut Diagnostics, path: &str, p: &ParallelPartDesc) -> Option<Parall
     }
     let mut chains = Vec::new();
     let mut origin = Vec::new();
+    let chains_before = count(cx);
     for (k, d) in p.chains.value.iter().enumerate() {
         let copies = chain::chains(
             cx,
@@ -62,7 +63,10 @@ fn part(cx: &mut Diagnostics, path: &str, p: &ParallelPartDesc) -> Option<Parall
         })
         .collect();
     check_unique_names(cx, names.iter().map(|(path, n)| (path.clone(), n)), "chain");
-    check_actuated_count(cx, path, p, &motion, &chains);
+    // A chain with problems has no copies; counting its actuators would only add noise.
+    if count(cx) == chains_before {
+        check_actuated_count(cx, path, p, &motion, &chains);
+    }
     if count(cx) > before {
         return None;
     }

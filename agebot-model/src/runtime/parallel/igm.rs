@@ -81,40 +81,35 @@ pub fn chain_igm(
             slider_below,
             passive_positive,
         } => {
-            let s = igm_closed::prismatic_distance(
-                &chain.serial,
-                target,
-                *slider_below,
-                *passive_positive,
-            );
-            if s.radicand.is_nan() || s.radicand < 0.0 {
-                let rod = chain.serial.joints[2].dh.a.abs();
-                let margin = (rod * rod - s.radicand).sqrt() - rod;
-                return Err(unreachable(
+            let rod = chain.serial.joints[2].dh.a.abs();
+            let radicand = igm_closed::prismatic_distance_radicand(&chain.serial, target);
+            let root = boundary_root(radicand, rod * rod).ok_or_else(|| {
+                let margin = (rod * rod - radicand).sqrt() - rod;
+                unreachable(
                     chain,
                     format!(
                         "its attachment point is {:.6} m from the slider axis, the rod is {rod:.6} m long",
                         rod + margin
                     ),
                     margin,
-                ));
-            }
-            s.q.to_vec()
+                )
+            })?;
+            igm_closed::prismatic_distance_with_root(
+                &chain.serial,
+                target,
+                root,
+                *slider_below,
+                *passive_positive,
+            )
+            .to_vec()
         }
         ChainIgm::PlanarRr { elbow_positive } => {
-            let s = igm_closed::planar_rr(&chain.serial, target, *elbow_positive);
-            if s.radicand.is_nan() || s.radicand < 0.0 {
-                let (a1, a2) = (
-                    chain.serial.joints[0].dh.a.abs(),
-                    chain.serial.joints[1].dh.a.abs(),
-                );
+            let radicand = igm_closed::planar_rr_radicand(&chain.serial, target);
+            let root = boundary_root(radicand, 1.0).ok_or_else(|| {
+                let (a1, a2) = (chain.serial.joints[0].dh.a.abs(), chain.serial.joints[1].dh.a.abs());
                 let reach = target.x.hypot(target.y);
-                let margin = if reach > a1 + a2 {
-                    reach - a1 - a2
-                } else {
-                    (a1 - a2).abs() - reach
-                };
-                return Err(unreachable(
+                let margin = if reach > a1 + a2 { reach - a1 - a2 } else { (a1 - a2).abs() - reach };
+                unreachable(
                     chain,
                     format!(
                         "its attachment point is {reach:.6} m from joint 1, the links reach {:.6} to {:.6} m",
@@ -122,13 +117,26 @@ pub fn chain_igm(
                         a1 + a2
                     ),
                     margin,
-                ));
-            }
-            s.q.to_vec()
+                )
+            })?;
+            igm_closed::planar_rr_with_root(&chain.serial, target, root, *elbow_positive).to_vec()
         }
         ChainIgm::Numeric { seed } => numeric_chain_igm(chain, data, target, seed)?,
     };
     Ok(wrap_revolute(chain, q))
+}
+
+/// The square root of a closed form's radicand, or `None` when the target is out of reach. A
+/// radicand within `1e-12 * scale` below zero is rounding on the boundary (a stretched leg):
+/// the root is 0 there, and the configuration is reported as a chain singularity later.
+fn boundary_root(radicand: f64, scale: f64) -> Option<f64> {
+    if radicand >= 0.0 {
+        Some(radicand.sqrt())
+    } else if radicand >= -1e-12 * scale {
+        Some(0.0)
+    } else {
+        None
+    }
 }
 
 fn unreachable(chain: &Chain, reason: String, margin: f64) -> KinematicsError {

@@ -40,14 +40,49 @@ pub fn prismatic_distance<T: Real>(
     slider_below: bool,
     passive_positive: bool,
 ) -> ClosedForm<T, 3> {
+    let radicand = prismatic_distance_radicand(chain, target);
+    let q = prismatic_distance_with_root(
+        chain,
+        target,
+        radicand.sqrt(),
+        slider_below,
+        passive_positive,
+    );
+    ClosedForm { q, radicand }
+}
+
+/// `w = D_i - C(l_i1 = 0)` of [`prismatic_distance`].
+fn slider_offset<T: Real>(chain: &SerialModel, target: &Vector3<T>) -> Vector3<T> {
+    let j1 = &chain.joints[0];
+    let (st, ct) = j1.sin_cos_theta;
+    let c = T::from_f64;
+    target - Vector3::new(c(j1.dh.a * ct), c(j1.dh.a * st), c(j1.dh.d))
+}
+
+/// The radicand `l² - w_x² - w_y²` of eq. 11 (m²).
+#[must_use]
+pub fn prismatic_distance_radicand<T: Real>(chain: &SerialModel, target: &Vector3<T>) -> T {
+    let w = slider_offset(chain, target);
+    let rod = T::from_f64(chain.joints[2].dh.a);
+    rod * rod - w.x * w.x - w.y * w.y
+}
+
+/// [`prismatic_distance`] with the square root of the radicand given (`root >= 0`), so that
+/// the `f64` caller can put a target that rounding left just outside the reach on its boundary.
+#[must_use]
+pub fn prismatic_distance_with_root<T: Real>(
+    chain: &SerialModel,
+    target: &Vector3<T>,
+    root: T,
+    slider_below: bool,
+    passive_positive: bool,
+) -> [T; 3] {
     let c = T::from_f64;
     let [j1, j2, j3] = [&chain.joints[0], &chain.joints[1], &chain.joints[2]];
     let (st, ct) = j1.sin_cos_theta;
     let (sa, ca) = j1.sin_cos_alpha;
-    let w = target - Vector3::new(c(j1.dh.a * ct), c(j1.dh.a * st), c(j1.dh.d));
+    let w = slider_offset(chain, target);
     let rod = c(j3.dh.a);
-    let radicand = rod * rod - w.x * w.x - w.y * w.y;
-    let root = radicand.sqrt();
     let slider = if slider_below { w.z - root } else { w.z + root };
     // The rotation of F_1 (constant): Rz(theta1) Rx(alpha1).
     let r1 = Matrix3::new(
@@ -68,10 +103,7 @@ pub fn prismatic_distance<T: Real>(
     let c3 = (u.x * u.x + u.y * u.y).sqrt() * branch;
     let phi3 = (sigma * u.z).atan2(c3);
     let phi2 = (u.y * branch).atan2(u.x * branch);
-    ClosedForm {
-        q: [slider, phi2 - c(j2.dh.theta), phi3 - c(j3.dh.theta)],
-        radicand,
-    }
+    [slider, phi2 - c(j2.dh.theta), phi3 - c(j3.dh.theta)]
 }
 
 /// The IGM of a planar R R chain: two revolute joints with axes along z_i0 (`alpha1 = alpha2
@@ -86,17 +118,39 @@ pub fn planar_rr<T: Real>(
     target: &Vector3<T>,
     elbow_positive: bool,
 ) -> ClosedForm<T, 2> {
+    let radicand = planar_rr_radicand(chain, target);
+    let q = planar_rr_with_root(chain, target, radicand.sqrt(), elbow_positive);
+    ClosedForm { q, radicand }
+}
+
+/// `cos phi2` of [`planar_rr`].
+fn elbow_cosine<T: Real>(chain: &SerialModel, target: &Vector3<T>) -> T {
+    let c = T::from_f64;
+    let (a1, a2) = (c(chain.joints[0].dh.a), c(chain.joints[1].dh.a));
+    (target.x * target.x + target.y * target.y - a1 * a1 - a2 * a2) / (c(2.0) * a1 * a2)
+}
+
+/// The radicand `1 - cos² phi2` of [`planar_rr`].
+#[must_use]
+pub fn planar_rr_radicand<T: Real>(chain: &SerialModel, target: &Vector3<T>) -> T {
+    let c2 = elbow_cosine(chain, target);
+    T::one() - c2 * c2
+}
+
+/// [`planar_rr`] with `|sin phi2|` given (`root >= 0`).
+#[must_use]
+pub fn planar_rr_with_root<T: Real>(
+    chain: &SerialModel,
+    target: &Vector3<T>,
+    root: T,
+    elbow_positive: bool,
+) -> [T; 2] {
     let c = T::from_f64;
     let [j1, j2] = [&chain.joints[0], &chain.joints[1]];
     let (a1, a2) = (c(j1.dh.a), c(j2.dh.a));
-    let (x, y) = (target.x, target.y);
-    let c2 = (x * x + y * y - a1 * a1 - a2 * a2) / (c(2.0) * a1 * a2);
-    let radicand = T::one() - c2 * c2;
-    let s2 = radicand.sqrt() * c(if elbow_positive { 1.0 } else { -1.0 });
+    let c2 = elbow_cosine(chain, target);
+    let s2 = root * c(if elbow_positive { 1.0 } else { -1.0 });
     let phi2 = s2.atan2(c2);
-    let phi1 = y.atan2(x) - (a2 * s2).atan2(a1 + a2 * c2);
-    ClosedForm {
-        q: [phi1 - c(j1.dh.theta), phi2 - c(j2.dh.theta)],
-        radicand,
-    }
+    let phi1 = target.y.atan2(target.x) - (a2 * s2).atan2(a1 + a2 * c2);
+    [phi1 - c(j1.dh.theta), phi2 - c(j2.dh.theta)]
 }

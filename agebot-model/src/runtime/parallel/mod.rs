@@ -58,7 +58,10 @@ pub use dgm::{DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, platform_coor
 pub use energy::potential_energy;
 pub use evaluate::{ParallelEvaluation, compute_configuration, evaluate, platform_forces};
 pub use igm::{CHAIN_IGM_MAX_ITERATIONS, CHAIN_IGM_TOLERANCE, chain_igm, compute_igm};
-pub use igm_closed::{ClosedForm, planar_rr, prismatic_distance};
+pub use igm_closed::{
+    ClosedForm, planar_rr, planar_rr_radicand, planar_rr_with_root, prismatic_distance,
+    prismatic_distance_radicand, prismatic_distance_with_root,
+};
 pub use iigm::{
     closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,
     compute_velocities,
