@@ -5,6 +5,7 @@
 //! with the YAML it rejects, as in [`super::build`].
 
 mod chain;
+mod chain_igm;
 
 use super::build::{Dimension, at, body, check_unique_names, count, gravity, scalar, vector3};
 use super::{Body, ParallelModel, PlatformMotion};

@@ -80,50 +80,64 @@ pub fn chain_igm(
         ChainIgm::PrismaticDistance {
             slider_below,
             passive_positive,
-        } => {
-            let rod = chain.serial.joints[2].dh.a.abs();
-            let radicand = igm_closed::prismatic_distance_radicand(&chain.serial, target);
-            let root = boundary_root(radicand, rod * rod).ok_or_else(|| {
-                let margin = (rod * rod - radicand).sqrt() - rod;
-                unreachable(
-                    chain,
-                    format!(
-                        "its attachment point is {:.6} m from the slider axis, the rod is {rod:.6} m long",
-                        rod + margin
-                    ),
-                    margin,
-                )
-            })?;
-            igm_closed::prismatic_distance_with_root(
-                &chain.serial,
-                target,
-                root,
-                *slider_below,
-                *passive_positive,
-            )
-            .to_vec()
-        }
-        ChainIgm::PlanarRr { elbow_positive } => {
-            let radicand = igm_closed::planar_rr_radicand(&chain.serial, target);
-            let root = boundary_root(radicand, 1.0).ok_or_else(|| {
-                let (a1, a2) = (chain.serial.joints[0].dh.a.abs(), chain.serial.joints[1].dh.a.abs());
-                let reach = target.x.hypot(target.y);
-                let margin = if reach > a1 + a2 { reach - a1 - a2 } else { (a1 - a2).abs() - reach };
-                unreachable(
-                    chain,
-                    format!(
-                        "its attachment point is {reach:.6} m from joint 1, the links reach {:.6} to {:.6} m",
-                        (a1 - a2).abs(),
-                        a1 + a2
-                    ),
-                    margin,
-                )
-            })?;
-            igm_closed::planar_rr_with_root(&chain.serial, target, root, *elbow_positive).to_vec()
-        }
+        } => prismatic_distance_chain(chain, target, *slider_below, *passive_positive)?,
+        ChainIgm::PlanarRr { elbow_positive } => planar_rr_chain(chain, target, *elbow_positive)?,
         ChainIgm::Numeric { seed } => numeric_chain_igm(chain, data, target, seed)?,
     };
     Ok(wrap_revolute(chain, q))
+}
+
+/// Eqs. 11 and 22 with the reach check.
+fn prismatic_distance_chain(
+    chain: &Chain,
+    target: &Vector3<f64>,
+    slider_below: bool,
+    passive_positive: bool,
+) -> Result<Vec<f64>, KinematicsError> {
+    let rod = chain.serial.joints[2].dh.a.abs();
+    let radicand = igm_closed::prismatic_distance_radicand(&chain.serial, target);
+    let root = boundary_root(radicand, rod * rod).ok_or_else(|| {
+        let margin = (rod * rod - radicand).sqrt() - rod;
+        let reason = format!(
+            "the point is {:.6} m from the slider axis, the rod {rod:.6} m long",
+            rod + margin
+        );
+        unreachable(chain, reason, margin)
+    })?;
+    let q = igm_closed::prismatic_distance_with_root(
+        &chain.serial,
+        target,
+        root,
+        slider_below,
+        passive_positive,
+    );
+    Ok(q.to_vec())
+}
+
+/// The planar two-link solution with the reach check.
+fn planar_rr_chain(
+    chain: &Chain,
+    target: &Vector3<f64>,
+    elbow_positive: bool,
+) -> Result<Vec<f64>, KinematicsError> {
+    let radicand = igm_closed::planar_rr_radicand(&chain.serial, target);
+    let root = boundary_root(radicand, 1.0).ok_or_else(|| {
+        let a1 = chain.serial.joints[0].dh.a.abs();
+        let a2 = chain.serial.joints[1].dh.a.abs();
+        let reach = target.x.hypot(target.y);
+        let (near, far) = ((a1 - a2).abs(), a1 + a2);
+        let margin = if reach > far {
+            reach - far
+        } else {
+            near - reach
+        };
+        let reason = format!(
+            "the point is {reach:.6} m from joint 1, the links reach {near:.6} to {far:.6} m"
+        );
+        unreachable(chain, reason, margin)
+    })?;
+    let q = igm_closed::planar_rr_with_root(&chain.serial, target, root, elbow_positive);
+    Ok(q.to_vec())
 }
 
 /// The square root of a closed form's radicand, or `None` when the target is out of reach. A
@@ -178,7 +192,7 @@ fn numeric_chain_igm(
         Err(failed) => Err(unreachable(
             chain,
             format!(
-                "the numeric IGM from the chain's seed ended {} m from the attachment point after {} steps",
+                "the numeric IGM from the chain's seed ended {:.6} m from the point after {} steps",
                 failed.residual, failed.iterations
             ),
             failed.residual,
