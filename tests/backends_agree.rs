@@ -20,13 +20,19 @@ use proptest::prelude::*;
 struct Spatial;
 
 fn spatial() -> SerialModel {
-    Robot::from_path(repo_path("tests/fixtures/spatial5.yaml")).unwrap().serial[0].clone()
+    Robot::from_path(repo_path("tests/fixtures/spatial5.yaml"))
+        .unwrap()
+        .serial[0]
+        .clone()
 }
 
 fn close(a: &[f64], b: &[f64], what: &str) -> Result<(), TestCaseError> {
     let scale = b.iter().fold(1.0f64, |m, v| m.max(v.abs()));
     let err = max_abs_diff(a, b);
-    prop_assert!(err <= 1e-12 * scale, "{what}: generated and interpreted differ by {err:e} (scale {scale})");
+    prop_assert!(
+        err <= 1e-12 * scale,
+        "{what}: generated and interpreted differ by {err:e} (scale {scale})"
+    );
     Ok(())
 }
 
@@ -35,20 +41,48 @@ fn flat<const N: usize>(rows: &[[f64; N]]) -> Vec<f64> {
 }
 
 fn jacobian_rows(j: &nalgebra::Matrix6xX<f64>) -> Vec<f64> {
-    (0..6).flat_map(|r| (0..j.ncols()).map(move |c| j[(r, c)])).collect()
+    (0..6)
+        .flat_map(|r| (0..j.ncols()).map(move |c| j[(r, c)]))
+        .collect()
 }
 
 /// Every function behind the backend trait agrees.
-fn agree(model: &SerialModel, generated: &mut dyn SerialBackend, q: &[f64], qd: &[f64], w: &[f64; 6]) -> Result<(), TestCaseError> {
+fn agree(
+    model: &SerialModel,
+    generated: &mut dyn SerialBackend,
+    q: &[f64],
+    qd: &[f64],
+    w: &[f64; 6],
+) -> Result<(), TestCaseError> {
     let mut interpreted = InterpretedSerial::new(model);
     let (i, g) = (&mut interpreted as &mut dyn SerialBackend, generated);
     close(g.pose(q).as_slice(), i.pose(q).as_slice(), "pose")?;
-    close(&g.task_coordinates(q), &i.task_coordinates(q), "task coordinates")?;
-    close(&jacobian_rows(&g.jacobian(q)), &jacobian_rows(&i.jacobian(q)), "jacobian")?;
-    close(&jacobian_rows(&g.jacobian_dot(q, qd)), &jacobian_rows(&i.jacobian_dot(q, qd)), "jacobian_dot")?;
+    close(
+        &g.task_coordinates(q),
+        &i.task_coordinates(q),
+        "task coordinates",
+    )?;
+    close(
+        &jacobian_rows(&g.jacobian(q)),
+        &jacobian_rows(&i.jacobian(q)),
+        "jacobian",
+    )?;
+    close(
+        &jacobian_rows(&g.jacobian_dot(q, qd)),
+        &jacobian_rows(&i.jacobian_dot(q, qd)),
+        "jacobian_dot",
+    )?;
     close(g.gravity(q).as_slice(), i.gravity(q).as_slice(), "gravity")?;
-    close(&[g.potential_energy(q)], &[i.potential_energy(q)], "potential energy")?;
-    close(g.joint_forces(q, w).as_slice(), i.joint_forces(q, w).as_slice(), "joint forces")?;
+    close(
+        &[g.potential_energy(q)],
+        &[i.potential_energy(q)],
+        "potential energy",
+    )?;
+    close(
+        g.joint_forces(q, w).as_slice(),
+        i.joint_forces(q, w).as_slice(),
+        "joint forces",
+    )?;
     Ok(())
 }
 
@@ -97,8 +131,13 @@ proptest! {
 
 #[test]
 fn generated_igm_reports_unreachable_targets_like_the_interpreter() {
-    let err = AgebotArm::igm(&[0.0, 4.0, 0.0, 0.0], true).unwrap_err().to_string();
-    let reference = InterpretedSerial::new(&arm()).igm(&[0.0, 4.0, 0.0, 0.0], Some(true), None).unwrap_err().to_string();
+    let err = AgebotArm::igm(&[0.0, 4.0, 0.0, 0.0], true)
+        .unwrap_err()
+        .to_string();
+    let reference = InterpretedSerial::new(&arm())
+        .igm(&[0.0, 4.0, 0.0, 0.0], Some(true), None)
+        .unwrap_err()
+        .to_string();
     assert_eq!(err, reference);
     assert!(AgebotArm::task_velocities(&[0.0, 0.3, 0.0, 0.5], &[0.1, 0.0, 0.0, 0.0]).is_err());
 }

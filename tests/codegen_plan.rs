@@ -17,7 +17,10 @@ use proptest::prelude::*;
 fn close(a: &[f64], b: &[f64], what: &str) -> Result<(), TestCaseError> {
     let scale = b.iter().fold(1.0f64, |m, v| m.max(v.abs()));
     let err = max_abs_diff(a, b);
-    prop_assert!(err <= 1e-12 * scale, "{what}: traced and interpreted differ by {err:e} (scale {scale})");
+    prop_assert!(
+        err <= 1e-12 * scale,
+        "{what}: traced and interpreted differ by {err:e} (scale {scale})"
+    );
     Ok(())
 }
 
@@ -71,10 +74,16 @@ fn the_agebot_jacobian_is_folded() {
     let t = trace::jacobian(&arm);
     for id in 0..t.graph.len() {
         match t.graph.node(u32::try_from(id).unwrap()) {
-            Node::Sin(a) | Node::Cos(a) => assert!(matches!(t.graph.node(a), Node::Input(1..=3)), "sin/cos of a non-joint angle"),
+            Node::Sin(a) | Node::Cos(a) => assert!(
+                matches!(t.graph.node(a), Node::Input(1..=3)),
+                "sin/cos of a non-joint angle"
+            ),
             Node::Mul(a, b) => {
                 for x in [a, b] {
-                    assert!(!matches!(t.graph.constant(x), Some(v) if v == 0.0 || v.abs() == 1.0), "a product by 0 or ±1 survived");
+                    assert!(
+                        !matches!(t.graph.constant(x), Some(v) if v == 0.0 || v.abs() == 1.0),
+                        "a product by 0 or ±1 survived"
+                    );
                 }
             }
             _ => {}
@@ -82,5 +91,21 @@ fn the_agebot_jacobian_is_folded() {
     }
     // Rows 3 and 4 (w_x, w_y) of a planar arm are exactly zero, row 5 (w_z) is [0, 1, 1, 1].
     let consts: Vec<Option<f64>> = t.outputs.iter().map(|&o| t.graph.constant(o)).collect();
-    assert_eq!(&consts[12..24], &[Some(0.0), Some(0.0), Some(0.0), Some(0.0), Some(0.0), Some(0.0), Some(0.0), Some(0.0), Some(0.0), Some(1.0), Some(1.0), Some(1.0)]);
+    assert_eq!(
+        &consts[12..24],
+        &[
+            Some(0.0),
+            Some(0.0),
+            Some(0.0),
+            Some(0.0),
+            Some(0.0),
+            Some(0.0),
+            Some(0.0),
+            Some(0.0),
+            Some(0.0),
+            Some(1.0),
+            Some(1.0),
+            Some(1.0)
+        ]
+    );
 }

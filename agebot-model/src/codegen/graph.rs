@@ -102,7 +102,10 @@ impl Graph {
     }
 
     /// The folding rules; `None` when the node stays as it is.
-    #[allow(clippy::redundant_guards, reason = "`x if x == 0.0` reads as the rule it states")]
+    #[allow(
+        clippy::redundant_guards,
+        reason = "`x if x == 0.0` reads as the rule it states"
+    )]
     fn fold(&mut self, node: Node) -> Option<NodeId> {
         let c = |g: &Self, id| g.constant(id);
         match node {

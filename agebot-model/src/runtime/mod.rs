@@ -27,6 +27,7 @@ mod iigm;
 mod jacobian;
 mod jacobian_dot;
 mod kinematics;
+pub mod parallel;
 mod serial_data;
 mod task;
 mod wrench;
