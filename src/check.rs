@@ -36,6 +36,44 @@ pub fn run(args: &CheckArgs) -> Result<(), Failure> {
         );
         total += part.moving_mass();
     }
-    println!("  total moving mass {total:.3} kg (links and payloads of all parts)");
+    for part in &robot.parallel {
+        let chains: Vec<String> = part
+            .chains
+            .iter()
+            .map(|c| {
+                let kinds: String = c
+                    .serial
+                    .joints
+                    .iter()
+                    .enumerate()
+                    .map(|(k, j)| {
+                        let letter = if j.kind == JointKind::Revolute {
+                            'R'
+                        } else {
+                            'P'
+                        };
+                        if k < c.actuated {
+                            letter.to_string()
+                        } else {
+                            letter.to_ascii_lowercase().to_string()
+                        }
+                    })
+                    .collect();
+                format!("{} ({kinds})", c.name)
+            })
+            .collect();
+        println!(
+            "  parallel part `{}`: {} platform, {} DoF [{}], {} chains [{}] (actuated joints in capitals), moving mass {:.3} kg",
+            part.name,
+            part.motion.as_str(),
+            part.dim(),
+            part.motion.coordinate_names().join(", "),
+            part.chains.len(),
+            chains.join(", "),
+            part.moving_mass()
+        );
+        total += part.moving_mass();
+    }
+    println!("  total moving mass {total:.3} kg (links, payloads and platforms of all parts)");
     Ok(())
 }

@@ -24,7 +24,9 @@ pub enum Command {
     /// Evaluate the models of one part at one configuration.
     ///
     /// Serial part: give the joint coordinates with --q (or task coordinates with --x to run
-    /// the IGM first). With --json, stdout holds exactly one JSON object (docs/eval-json.md).
+    /// the IGM first). Parallel part: give the platform coordinates with --x (IGM, IIGM,
+    /// statics), or the actuator positions with --q (DGM from --seed, and every assembly
+    /// mode). With --json, stdout holds exactly one JSON object (docs/eval-json.md).
     Eval(Box<EvalArgs>),
     /// Print the generated Rust code of a description's parts, formatted, to vendor into a
     /// controller crate (the same code `#[derive(Robot)]` generates).
@@ -84,35 +86,21 @@ pub struct EvalArgs {
     /// Joint accelerations (default zeros).
     #[arg(long, allow_hyphen_values = true, value_name = "V,V,...")]
     pub qdd: Option<Values>,
-    /// Task coordinates (serial part: runs the IGM, then the IIGM for --xd/--xdd).
+    /// Task or platform coordinates: runs the IGM, then the IIGM for --xd/--xdd.
     #[arg(long, allow_hyphen_values = true, value_name = "V,V,...", conflicts_with_all = ["q", "qd", "qdd"])]
     pub x: Option<Values>,
-    /// Task velocities (default zeros), with --x.
-    #[arg(
-        long,
-        allow_hyphen_values = true,
-        value_name = "V,V,...",
-        requires = "x"
-    )]
+    /// Task or platform velocities (default zeros): with --x, or with --q for a parallel part.
+    #[arg(long, allow_hyphen_values = true, value_name = "V,V,...")]
     pub xd: Option<Values>,
-    /// Task accelerations (default zeros), with --x.
-    #[arg(
-        long,
-        allow_hyphen_values = true,
-        value_name = "V,V,...",
-        requires = "x"
-    )]
+    /// Task or platform accelerations (default zeros), like --xd.
+    #[arg(long, allow_hyphen_values = true, value_name = "V,V,...")]
     pub xdd: Option<Values>,
-    /// The elbow branch of a closed-form IGM (default: the description's), with --x.
+    /// The elbow branch of a serial part's closed-form IGM (default: the description's), with --x.
     #[arg(long, value_enum, requires = "x")]
     pub elbow: Option<Elbow>,
-    /// The start of a numeric solver (IGM), with --x.
-    #[arg(
-        long,
-        allow_hyphen_values = true,
-        value_name = "V,V,...",
-        requires = "x"
-    )]
+    /// The start of a numeric solver: joint coordinates for a serial part's numeric IGM (with
+    /// --x), platform coordinates for a parallel part's DGM (with --q; default its home pose).
+    #[arg(long, allow_hyphen_values = true, value_name = "V,V,...")]
     pub seed: Option<Values>,
     /// A wrench [f_x, f_y, f_z, m_x, m_y, m_z] (N, N m) exerted by the flange, in the base
     /// frame; adds `joint_forces` = J^T F.

@@ -260,3 +260,133 @@ fn eval_without_json_prints_a_readable_report() {
         "{text}"
     );
 }
+
+fn matrix(v: &Value) -> Vec<Vec<f64>> {
+    v.as_array().unwrap().iter().map(numbers).collect()
+}
+
+#[test]
+fn eval_parallel_json_has_the_contract_keys_and_the_paper_values() {
+    let v = json(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "wrist",
+        "--x",
+        "0,0,0",
+        "--json",
+    ]);
+    assert_eq!(v["kind"], "parallel");
+    for key in ["x", "xd", "xdd", "q", "qd", "qdd", "gravity"] {
+        assert_eq!(numbers(&v[key]).len(), 3, "{key}");
+    }
+    assert_eq!(
+        matrix(&v["passive"])
+            .iter()
+            .map(Vec::len)
+            .collect::<Vec<_>>(),
+        [2, 2, 2]
+    );
+    assert_eq!(shape(&v["jacobian_inverse"]), (3, 3));
+    assert!(v["potential_energy"].is_number());
+    // AGEBOT.md: l_i1 = BD_z - sqrt(l² - BD_x² - BD_y²) = 0.148332 at X = 0 (twist 60°), and the
+    // constant gravity 9.81 (1.5 + 2/2) = 24.525 N with the paper's centres of gravity.
+    for (q, g) in numbers(&v["q"]).iter().zip(numbers(&v["gravity"])) {
+        assert!((q - 0.148332).abs() < 5e-7, "{q}");
+        assert!((g - 24.525).abs() < 1e-9, "{g}");
+    }
+}
+
+/// Virtual work through the command line only, on the off-centre wrist where gravity varies:
+/// `tau . dq = dV` along each platform coordinate, with dq and dV from central differences
+/// of the IGM's `q` and the `potential_energy` that eval prints.
+#[test]
+fn eval_parallel_gravity_agrees_with_the_energy() {
+    let file = "tests/fixtures/agebot-wrist-offcentre.yaml";
+    let x0 = [0.15, -0.1, 0.4];
+    let at = |x: &[f64]| {
+        let arg = format!(
+            "--x={}",
+            x.iter().map(f64::to_string).collect::<Vec<_>>().join(",")
+        );
+        json(&["eval", file, "--part", "wrist", &arg, "--json"])
+    };
+    let v = at(&x0);
+    let tau = numbers(&v["gravity"]);
+    assert!(
+        tau.iter().any(|t| (t - tau[0]).abs() > 0.1),
+        "the fixture must make the forces pose-dependent: {tau:?}"
+    );
+    let h = 1e-5;
+    for k in 0..3 {
+        let (mut xp, mut xm) = (x0, x0);
+        xp[k] += h;
+        xm[k] -= h;
+        let (vp, vm) = (at(&xp), at(&xm));
+        let dq: Vec<f64> = numbers(&vp["q"])
+            .iter()
+            .zip(numbers(&vm["q"]))
+            .map(|(a, b)| a - b)
+            .collect();
+        let dv =
+            vp["potential_energy"].as_f64().unwrap() - vm["potential_energy"].as_f64().unwrap();
+        let work: f64 = tau.iter().zip(&dq).map(|(t, d)| t * d).sum();
+        assert!(
+            (work - dv).abs() <= 1e-6 * dv.abs().max(1e-3),
+            "coordinate {k}: tau.dq = {work:e}, dV = {dv:e}"
+        );
+    }
+}
+
+#[test]
+fn eval_parallel_dgm_returns_to_the_pose_the_igm_came_from() {
+    let x = [0.2, -0.15, 0.1];
+    let arg = format!("--x={}", x.map(|v| v.to_string()).join(","));
+    let igm = json(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "wrist",
+        &arg,
+        "--json",
+    ]);
+    let q = numbers(&igm["q"]);
+    let qarg = format!(
+        "--q={}",
+        q.iter()
+            .map(|v| format!("{v:.17}"))
+            .collect::<Vec<_>>()
+            .join(",")
+    );
+    let dgm = json(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "wrist",
+        &qarg,
+        "--json",
+    ]);
+    assert!(
+        common::max_abs_diff(&numbers(&dgm["x"]), &x) < 1e-10,
+        "{}",
+        dgm["x"]
+    );
+    assert!(dgm["converged_in"].as_u64().unwrap() <= 10);
+    let modes = matrix(&dgm["assembly_modes"]);
+    assert!(
+        modes.iter().any(|m| common::max_abs_diff(m, &x) < 1e-8),
+        "{modes:?}"
+    );
+    // Sliders far below the platform's reach: no assembly, an error and no JSON.
+    let out = agebot(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "wrist",
+        "--q",
+        "-0.5,-0.5,-0.5",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stdout.is_empty());
+}

@@ -3,6 +3,7 @@
 //! Keys are never renamed or removed; new ones are only added.
 
 mod output;
+mod parallel;
 mod serial;
 
 use crate::cli::{Backend, EvalArgs};
@@ -16,6 +17,13 @@ pub fn run(args: &EvalArgs) -> Result<(), Failure> {
     let object = if let Some(part) = robot.serial_part(name) {
         let mut backend = serial_backend(part, args)?;
         serial::evaluate(part, backend.as_mut(), args)?
+    } else if let Some(part) = robot.parallel_part(name) {
+        if args.backend == Backend::Generated {
+            return Err(Failure::Request(format!(
+                "no generated code for parallel part `{name}` yet; use --backend interpreted"
+            )));
+        }
+        parallel::evaluate(part, args)?
     } else {
         return Err(Failure::Request(format!(
             "part `{name}` cannot be evaluated"

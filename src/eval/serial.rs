@@ -46,6 +46,18 @@ fn joint_state(
             .collect();
         return Ok([q, qd, qdd]);
     }
+    for (flag, given) in [
+        ("xd", args.xd.is_some()),
+        ("xdd", args.xdd.is_some()),
+        ("seed", args.seed.is_some()),
+    ] {
+        if given {
+            return Err(Failure::Request(format!(
+                "--{flag} needs --x for serial part `{}`",
+                part.name
+            )));
+        }
+    }
     let q = args.q.as_ref().ok_or_else(|| {
         Failure::Request(format!(
             "give the joint coordinates of part `{}` with --q ({n} values) or its task coordinates with --x",

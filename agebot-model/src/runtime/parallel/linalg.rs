@@ -9,9 +9,9 @@ use crate::math::Real;
 use nalgebra::DMatrix;
 use std::f64::consts::{PI, TAU};
 
-/// Above this condition number a chain or platform Jacobian is treated as singular (the same
-/// threshold as the serial IIGM): velocities would be amplified 1e10 times.
-pub const SINGULAR_CONDITION: f64 = 1e10;
+/// Above this condition number a chain or platform Jacobian is treated as singular: the same
+/// threshold as the serial IIGM.
+pub use crate::runtime::SINGULAR_CONDITION;
 
 /// The inverse of a 1 x 1, 2 x 2 or 3 x 3 matrix, `adj(A) / det(A)`.
 ///

@@ -1,0 +1,107 @@
+//! `agebot eval` for a parallel part: from the platform pose (`--x`, IGM and IIGM) or from the
+//! actuator positions (`--q`, the DGM from `--seed` and every assembly mode).
+
+use super::expect_len;
+use super::output::{Object, vector};
+use crate::cli::EvalArgs;
+use crate::report::Failure;
+use agebot_model::model::ParallelModel;
+use agebot_model::runtime::KinematicsError;
+use agebot_model::runtime::parallel::{
+    ParallelData, ParallelEvaluation, assembly_modes, dgm, evaluate as evaluate_at,
+};
+use serde_json::Value;
+
+fn rows(rows: &[Vec<f64>]) -> Value {
+    Value::Array(rows.iter().map(|r| vector(r)).collect())
+}
+
+/// Evaluates a parallel part.
+pub fn evaluate(part: &ParallelModel, args: &EvalArgs) -> Result<Object, Failure> {
+    let m = part.dim();
+    let mut data = ParallelData::new(part);
+    let rejected = |e: KinematicsError| Failure::Request(format!("part `{}`: {e}", part.name));
+    for (flag, given) in [
+        ("qd", args.qd.is_some()),
+        ("qdd", args.qdd.is_some()),
+        ("elbow", args.elbow.is_some()),
+        ("wrench", args.wrench.is_some()),
+    ] {
+        if given {
+            return Err(Failure::Request(format!(
+                "--{flag} does not apply to parallel part `{}`: give the platform motion with --x/--xd/--xdd, or actuator positions with --q",
+                part.name
+            )));
+        }
+    }
+    let mut out = Object::new();
+    out.insert("part".into(), part.name.clone().into());
+    out.insert("kind".into(), "parallel".into());
+    let zeros = vec![0.0; m];
+    let (x, dgm_keys) = if let Some(q) = &args.q {
+        // DGM: Newton from the seed (default the home pose), then every assembly mode.
+        expect_len("q", &q.0, m, "actuated joints")?;
+        if let Some(seed) = &args.seed {
+            expect_len("seed", &seed.0, m, "platform coordinates")?;
+        }
+        let solution = dgm(
+            part,
+            &mut data,
+            &q.0,
+            args.seed.as_ref().map(|s| s.0.as_slice()),
+        )
+        .map_err(rejected)?;
+        let modes = assembly_modes(part, &q.0).map_err(rejected)?;
+        let mut keys = Object::new();
+        keys.insert("converged_in".into(), solution.iterations.into());
+        keys.insert(
+            "assembly_modes".into(),
+            Value::Array(modes.iter().map(|s| vector(&s.x)).collect()),
+        );
+        (solution.x, Some(keys))
+    } else if let Some(x) = &args.x {
+        expect_len("x", &x.0, m, "platform coordinates")?;
+        (x.0.clone(), None)
+    } else {
+        return Err(Failure::Request(format!(
+            "give the platform coordinates of part `{}` with --x ({m} values: {}) or its actuator positions with --q",
+            part.name,
+            part.motion.coordinate_names().join(", ")
+        )));
+    };
+    let xd = args.xd.as_ref().map_or(&zeros, |v| &v.0);
+    let xdd = args.xdd.as_ref().map_or(&zeros, |v| &v.0);
+    expect_len("xd", xd, m, "platform coordinates")?;
+    expect_len("xdd", xdd, m, "platform coordinates")?;
+    let e: ParallelEvaluation = evaluate_at(part, &mut data, &x, xd, xdd).map_err(rejected)?;
+    out.insert("x".into(), vector(&x));
+    out.insert("xd".into(), vector(xd));
+    out.insert("xdd".into(), vector(xdd));
+    out.insert("q".into(), vector(&e.q));
+    out.insert("passive".into(), rows(&e.passive));
+    out.insert("qd".into(), vector(&e.qd));
+    out.insert("qdd".into(), vector(&e.qdd));
+    out.insert("jacobian_inverse".into(), rows(&e.jacobian_inverse));
+    out.insert("gravity".into(), vector(&e.gravity));
+    out.insert("potential_energy".into(), e.potential_energy.into());
+    if let Some(keys) = dgm_keys {
+        out.extend(keys);
+    }
+    // Added keys: names, in the order of the vectors above.
+    out.insert("backend".into(), "interpreted".into());
+    out.insert(
+        "actuated_names".into(),
+        Value::Array(part.actuated_names().into_iter().map(Value::from).collect()),
+    );
+    out.insert(
+        "x_names".into(),
+        Value::Array(
+            part.motion
+                .coordinate_names()
+                .iter()
+                .map(|&n| Value::from(n))
+                .collect(),
+        ),
+    );
+    Ok(out)
+}
