@@ -13,7 +13,7 @@ use agebot_model::runtime::parallel::{
 use serde_json::Value;
 
 fn rows(rows: &[Vec<f64>]) -> Value {
-    Value::Array(rows.iter().map(|r| vector(r)).collect())
+    Value::Array(rows.iter().map(vector).collect())
 }
 
 /// Evaluates a parallel part.
