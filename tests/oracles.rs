@@ -1,18 +1,24 @@
-//! The serial interpreter against independent physics: finite differences of the DGM and of
-//! the potential energy, on the AGEBOT arm and on random serial robots (P and R joints,
-//! non-zero alpha), so the interpreter is not only right for one planar arm.
+//! Both backends against independent physics: finite differences of the DGM and of the
+//! potential energy, virtual work. The interpreter runs on the AGEBOT arm and on random serial
+//! robots (P and R joints, non-zero alpha); the generated code on the AGEBOT arm and on a
+//! 5-joint spatial fixture. Backends are never checked only against each other.
 
 mod common;
 
+use agebot::generated::AgebotArm;
+use agebot_model::backend::{InterpretedSerial, SerialBackend};
 use agebot_model::model::{Robot, SerialModel};
 use agebot_model::runtime::{
-    SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot, compute_joint_forces,
-    condition_number, forward_kinematics, igm_numeric, task_accelerations, task_coordinates,
-    task_jacobian, task_velocities,
+    SerialData, compute_jacobian, condition_number, forward_kinematics, igm_numeric,
+    task_coordinates, task_jacobian,
 };
 use common::*;
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
+
+#[derive(agebot_derive::Robot)]
+#[robot(path = "tests/fixtures/spatial5.yaml", part = "chain")]
+struct Spatial;
 
 fn random_model(joints: &[RandomJoint]) -> SerialModel {
     let yaml = random_robot_yaml(joints, [0.3, -9.81, 1.2]);
@@ -26,62 +32,64 @@ fn config(n: usize, values: &[f64]) -> Vec<f64> {
 
 /// J (eq. 16) against central differences of the DGM; the truncation error of the
 /// differences is ~h² |d³p/dq³| ~ 1e-12 and the round-off ~eps/h ~ 1e-10 for these sizes.
-fn check_jacobian(model: &SerialModel, q: &[f64]) {
-    let mut data = SerialData::new(model);
-    let j = compute_jacobian(model, &mut data, q).clone();
-    let fd = jacobian_by_differences(model, q);
+fn check_jacobian(b: &mut dyn SerialBackend, q: &[f64]) {
+    let j = b.jacobian(q);
+    let fd = jacobian_by_differences(b, q);
     let err = (j - &fd).abs().max();
     assert!(
         err < 1e-7,
-        "J differs from the differences of the DGM by {err:e} at q = {q:?}"
+        "{}: J differs from the differences of the DGM by {err:e} at q = {q:?}",
+        b.backend_name()
     );
 }
 
 /// Jd (eq. 17) against central differences of J along qd: dJ/dt = (J(q + h qd) - J(q - h qd)) / 2h.
-fn check_jacobian_dot(model: &SerialModel, q: &[f64], qd: &[f64]) {
-    let mut data = SerialData::new(model);
-    let jd = compute_jacobian_dot(model, &mut data, q, qd).clone();
+fn check_jacobian_dot(b: &mut dyn SerialBackend, q: &[f64], qd: &[f64]) {
+    let jd = b.jacobian_dot(q, qd);
     let shifted =
-        |sign: f64| -> Vec<f64> { q.iter().zip(qd).map(|(a, b)| a + sign * H * b).collect() };
-    let jp = compute_jacobian(model, &mut data, &shifted(1.0)).clone();
-    let jm = compute_jacobian(model, &mut data, &shifted(-1.0)).clone();
-    let fd = (jp - jm) / (2.0 * H);
+        |sign: f64| -> Vec<f64> { q.iter().zip(qd).map(|(a, v)| a + sign * H * v).collect() };
+    let fd = (b.jacobian(&shifted(1.0)) - b.jacobian(&shifted(-1.0))) / (2.0 * H);
     let err = (jd - &fd).abs().max();
     assert!(
         err < 1e-6,
-        "Jd differs from the differences of J by {err:e} at q = {q:?}, qd = {qd:?}"
+        "{}: Jd differs from the differences of J by {err:e} at q = {q:?}, qd = {qd:?}",
+        b.backend_name()
     );
 }
 
 /// Gravity compensation against the gradient of the potential energy, tau = dV/dq.
-fn check_gravity(model: &SerialModel, q: &[f64]) {
-    let mut data = SerialData::new(model);
-    let tau: Vec<f64> = compute_gravity(model, &mut data, q)
-        .iter()
-        .copied()
-        .collect();
-    let grad = energy_gradient(model, q);
+fn check_gravity(b: &mut dyn SerialBackend, q: &[f64]) {
+    let tau: Vec<f64> = b.gravity(q).iter().copied().collect();
+    let grad = energy_gradient(b, q);
     let scale = grad.iter().fold(1.0, |m: f64, g| m.max(g.abs()));
     let err = max_abs_diff(&tau, &grad);
     assert!(
         err < 1e-7 * scale,
-        "gravity differs from dV/dq by {err:e} (scale {scale}) at q = {q:?}"
+        "{}: gravity differs from dV/dq by {err:e} (scale {scale}) at q = {q:?}",
+        b.backend_name()
     );
 }
 
 /// Virtual work (eq. 18): tau . qd equals F . (J qd) for the wrench's power, computed from
 /// the differences of the DGM, not from J.
-fn check_wrench(model: &SerialModel, q: &[f64], qd: &[f64]) {
-    let mut data = SerialData::new(model);
+fn check_wrench(b: &mut dyn SerialBackend, q: &[f64], qd: &[f64]) {
     let wrench = [3.0, -2.0, 5.0, 0.7, -1.1, 0.4];
-    let tau = compute_joint_forces(model, &mut data, q, &wrench).clone();
-    let twist = jacobian_by_differences(model, q) * nalgebra::DVector::from_column_slice(qd);
+    let tau = b.joint_forces(q, &wrench);
+    let twist = jacobian_by_differences(b, q) * nalgebra::DVector::from_column_slice(qd);
     let power_joints: f64 = tau.iter().zip(qd).map(|(t, v)| t * v).sum();
     let power_flange: f64 = wrench.iter().zip(twist.iter()).map(|(f, v)| f * v).sum();
     assert!(
         (power_joints - power_flange).abs() < 1e-6,
-        "{power_joints} != {power_flange}"
+        "{}: {power_joints} != {power_flange}",
+        b.backend_name()
     );
+}
+
+fn check_all(b: &mut dyn SerialBackend, q: &[f64], qd: &[f64]) {
+    check_jacobian(b, q);
+    check_jacobian_dot(b, q, qd);
+    check_gravity(b, q);
+    check_wrench(b, q, qd);
 }
 
 #[test]
@@ -92,7 +100,8 @@ fn arm_jacobian_matches_finite_differences_of_the_dgm() {
         [-0.4, 2.0, 1.0, -2.5],
         [0.0, 0.0, 0.0, 0.0],
     ] {
-        check_jacobian(&arm, &q);
+        check_jacobian(&mut InterpretedSerial::new(&arm), &q);
+        check_jacobian(&mut AgebotArm, &q);
     }
 }
 
@@ -100,44 +109,44 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
 
     #[test]
-    fn arm_oracles_hold_at_random_configurations(q in prop::array::uniform4(-3.0..3.0f64), qd in prop::array::uniform4(-2.0..2.0f64)) {
+    fn arm_oracles_hold_at_random_configurations_on_both_backends(q in prop::array::uniform4(-3.0..3.0f64), qd in prop::array::uniform4(-2.0..2.0f64)) {
         let arm = arm();
-        check_jacobian(&arm, &q);
-        check_jacobian_dot(&arm, &q, &qd);
-        check_gravity(&arm, &q);
-        check_wrench(&arm, &q, &qd);
+        check_all(&mut InterpretedSerial::new(&arm), &q, &qd);
+        check_all(&mut AgebotArm, &q, &qd);
+    }
+
+    #[test]
+    fn spatial_fixture_oracles_hold_on_generated_code(q in prop::array::uniform5(-3.0..3.0f64), qd in prop::array::uniform5(-2.0..2.0f64)) {
+        check_all(&mut Spatial, &q, &qd);
     }
 
     #[test]
     fn random_robot_oracles_hold(joints in random_joints(), q in prop::collection::vec(-3.0..3.0f64, 6), qd in prop::collection::vec(-2.0..2.0f64, 6)) {
         let model = random_model(&joints);
         let n = model.nq();
-        let (q, qd) = (config(n, &q), config(n, &qd));
-        check_jacobian(&model, &q);
-        check_jacobian_dot(&model, &q, &qd);
-        check_gravity(&model, &q);
-        check_wrench(&model, &q, &qd);
+        check_all(&mut InterpretedSerial::new(&model), &config(n, &q), &config(n, &qd));
     }
 
-    /// IIGM∘DIGM: task velocities and accelerations made from joint ones (with J and Jd)
-    /// come back through eqs. 14–15, away from singularities.
+    /// IIGM∘DIGM on both backends: task velocities and accelerations made from joint ones
+    /// come back through eqs. 14–15, away from singularities. The DIGM's J is the
+    /// finite-difference one, so the round trip does not lean on eq. 16.
     #[test]
     fn arm_iigm_inverts_digm(q in prop::array::uniform4(-3.0..3.0f64), qd in prop::array::uniform4(-2.0..2.0f64), qdd in prop::array::uniform4(-2.0..2.0f64)) {
         let arm = arm();
         let mut data = SerialData::new(&arm);
-        let j = compute_jacobian(&arm, &mut data, &q).clone();
-        let jt = task_jacobian(&arm, &j);
-        prop_assume!(condition_number(&jt) < 1e4);
-        // DIGM from the finite-difference Jacobian, so the round trip does not lean on eq. 16.
-        let jfd = jacobian_by_differences(&arm, &q);
+        prop_assume!(condition_number(&task_jacobian(&arm, compute_jacobian(&arm, &mut data, &q))) < 1e4);
         let rows = arm.task_rows();
-        let xd: Vec<f64> = rows.iter().map(|&r| (0..4).map(|c| jfd[(r, c)] * qd[c]).sum()).collect();
-        let back = task_velocities(&arm, &mut data, &q, &xd).unwrap();
-        prop_assert!(max_abs_diff(back.iter(), &qd) < 1e-6, "{back} vs {qd:?}");
-        let jd = compute_jacobian_dot(&arm, &mut data, &q, &qd).clone();
-        let xdd: Vec<f64> = rows.iter().map(|&r| (0..4).map(|c| j[(r, c)] * qdd[c] + jd[(r, c)] * qd[c]).sum()).collect();
-        let back = task_accelerations(&arm, &mut data, &q, &qd, &xdd).unwrap();
-        prop_assert!(max_abs_diff(back.iter(), &qdd) < 1e-8, "{back} vs {qdd:?}");
+        let mut interpreted = InterpretedSerial::new(&arm);
+        for b in [&mut interpreted as &mut dyn SerialBackend, &mut AgebotArm] {
+            let jfd = jacobian_by_differences(b, &q);
+            let xd: Vec<f64> = rows.iter().map(|&r| (0..4).map(|c| jfd[(r, c)] * qd[c]).sum()).collect();
+            let back = b.task_velocities(&q, &xd).unwrap();
+            prop_assert!(max_abs_diff(back.iter(), &qd) < 1e-6, "{}: {back} vs {qd:?}", b.backend_name());
+            let (j, jd) = (b.jacobian(&q), b.jacobian_dot(&q, &qd));
+            let xdd: Vec<f64> = rows.iter().map(|&r| (0..4).map(|c| j[(r, c)] * qdd[c] + jd[(r, c)] * qd[c]).sum()).collect();
+            let back = b.task_accelerations(&q, &qd, &xdd).unwrap();
+            prop_assert!(max_abs_diff(back.iter(), &qdd) < 1e-8, "{}: {back} vs {qdd:?}", b.backend_name());
+        }
     }
 }
 
@@ -147,23 +156,19 @@ proptest! {
 fn numeric_igm_reaches_targets_of_random_robots() {
     let mut runner = proptest::test_runner::TestRunner::deterministic();
     let strategy = (
-        prop::collection::vec(
-            random_joints().prop_map(|mut j| {
-                j.truncate(3);
-                j
-            }),
-            1,
-        ),
+        random_joints().prop_map(|mut j| {
+            j.truncate(3);
+            j
+        }),
         prop::array::uniform3(-2.0..2.0f64),
     );
     let mut solved = 0;
     for _ in 0..100 {
         let (joints, q_star) = strategy.new_tree(&mut runner).unwrap().current();
-        let joints = &joints[0];
         if joints.len() < 3 {
             continue;
         }
-        let yaml = random_robot_yaml(joints, [0.0, 0.0, -9.81]).replace(
+        let yaml = random_robot_yaml(&joints, [0.0, 0.0, -9.81]).replace(
             "    payload:",
             "    task: [{axis: x}, {axis: y}, {axis: z}]\n    igm: {method: numeric}\n    payload:",
         );
@@ -172,8 +177,11 @@ fn numeric_igm_reaches_targets_of_random_robots() {
         }; // some random chains cannot move along x, y, z
         let model = &robot.serial[0];
         let mut data = SerialData::new(model);
-        let jt = task_jacobian(model, compute_jacobian(model, &mut data, &q_star));
-        if condition_number(&jt) > 1e3 {
+        if condition_number(&task_jacobian(
+            model,
+            compute_jacobian(model, &mut data, &q_star),
+        )) > 1e3
+        {
             continue;
         }
         let flange = *forward_kinematics(model, &mut data, &q_star);

@@ -38,7 +38,40 @@ fn expand(input: &syn::DeriveInput) -> syn::Result<proc_macro2::TokenStream> {
         text: &loaded.text,
     };
     let robot = agebot_model::model::Robot::from_str(&loaded.display_name, &loaded.text)
-        .map_err(|e| syn::Error::new(args.source_span, e.to_string()))?;
+        .map_err(|e| description_errors(&e, args.source_span))?;
     agebot_model::codegen::expand(&robot, &args.part, &input.ident, &src)
         .map_err(|message| syn::Error::new(args.part_span, message))
+}
+
+/// One compile error per problem of the description, all at the `path`/`yaml` literal, each
+/// naming the YAML file, line and field (rustc prints the `error:` itself).
+fn description_errors(
+    e: &agebot_model::description::LoadError,
+    span: proc_macro2::Span,
+) -> syn::Error {
+    use agebot_model::description::LoadError;
+    let messages: Vec<String> = match e {
+        LoadError::Invalid {
+            source_name,
+            source_text,
+            diagnostics,
+        } => diagnostics
+            .iter()
+            .map(|d| {
+                d.render(source_name, source_text)
+                    .trim_start_matches("error: ")
+                    .trim_end()
+                    .to_string()
+            })
+            .collect(),
+        LoadError::Io { .. } => vec![e.to_string()],
+    };
+    let mut errors = messages.into_iter().map(|m| syn::Error::new(span, m));
+    let mut first = errors
+        .next()
+        .unwrap_or_else(|| syn::Error::new(span, e.to_string()));
+    for more in errors {
+        first.combine(more);
+    }
+    first
 }

@@ -1,8 +1,8 @@
 //! Fixtures and independent numerical oracles shared by the integration tests.
 #![allow(dead_code, reason = "each test binary uses a different subset")]
 
+use agebot_model::backend::SerialBackend;
 use agebot_model::model::{Robot, SerialModel};
-use agebot_model::runtime::{SerialData, forward_kinematics, potential_energy};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::path::PathBuf;
 
@@ -35,21 +35,19 @@ fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
 
 /// The 6 x n Jacobian by central differences of the DGM only: the linear rows from the flange
 /// position, the angular rows from `dR/dq_j R^T = S(w_j)`.
-pub fn jacobian_by_differences(model: &SerialModel, q: &[f64]) -> DMatrix<f64> {
-    let mut data = SerialData::new(model);
-    let r0 = forward_kinematics(model, &mut data, q).rot;
+pub fn jacobian_by_differences(backend: &mut dyn SerialBackend, q: &[f64]) -> DMatrix<f64> {
+    let r0: Matrix3<f64> = backend.pose(q).fixed_view::<3, 3>(0, 0).into_owned();
     let mut j = DMatrix::zeros(6, q.len());
     for c in 0..q.len() {
         let mut qp = q.to_vec();
         let mut qm = q.to_vec();
         qp[c] += H;
         qm[c] -= H;
-        let fp = *forward_kinematics(model, &mut data, &qp);
-        let fm = *forward_kinematics(model, &mut data, &qm);
-        let v = (fp.pos - fm.pos) / (2.0 * H);
-        let w = vee(&((fp.rot - fm.rot) / (2.0 * H) * r0.transpose()));
+        let (fp, fm) = (backend.pose(&qp), backend.pose(&qm));
+        let d = (fp - fm) / (2.0 * H);
+        let w = vee(&(d.fixed_view::<3, 3>(0, 0) * r0.transpose()));
         for r in 0..3 {
-            j[(r, c)] = v[r];
+            j[(r, c)] = d[(r, 3)];
             j[(r + 3, c)] = w[r];
         }
     }
@@ -57,16 +55,14 @@ pub fn jacobian_by_differences(model: &SerialModel, q: &[f64]) -> DMatrix<f64> {
 }
 
 /// The gradient of the potential energy by central differences.
-pub fn energy_gradient(model: &SerialModel, q: &[f64]) -> Vec<f64> {
-    let mut data = SerialData::new(model);
+pub fn energy_gradient(backend: &mut dyn SerialBackend, q: &[f64]) -> Vec<f64> {
     (0..q.len())
         .map(|c| {
             let mut qp = q.to_vec();
             let mut qm = q.to_vec();
             qp[c] += H;
             qm[c] -= H;
-            (potential_energy(model, &mut data, &qp) - potential_energy(model, &mut data, &qm))
-                / (2.0 * H)
+            (backend.potential_energy(&qp) - backend.potential_energy(&qm)) / (2.0 * H)
         })
         .collect()
 }

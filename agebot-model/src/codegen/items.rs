@@ -280,6 +280,15 @@ fn serial_items(model: &SerialModel, ident: &Ident, source_name: &str, hash: u64
 fn iigm_items(model: &SerialModel) -> TokenStream {
     let n = model.nq();
     let nl = lit(n);
+    let idx: Vec<Literal> = (0..n).map(lit).collect();
+    let Body {
+        statements: bias_statements,
+        outputs: bias_outputs,
+    } = Inputs {
+        model,
+        extras: Vec::new(),
+    }
+    .body(&trace::task_bias(model));
     let rows_of_task: Vec<Literal> = model.task_rows().into_iter().map(lit).collect();
     quote! {
         #[doc = "The square task Jacobian: the rows of the Jacobian selected by the task coordinates (paper footnote 3)."]
@@ -303,13 +312,16 @@ fn iigm_items(model: &SerialModel) -> TokenStream {
         #[doc = "# Errors"]
         #[doc = "`Singular` with the condition number when it exceeds 1e8."]
         pub fn task_accelerations(q: &[f64; #nl], qd: &[f64; #nl], xdd: &[f64; #nl]) -> Result<[f64; #nl], ::agebot_model::__private::KinematicsError> {
-            let jd = Self::jacobian_dot(q, qd);
-            let bias = [#(jd[#rows_of_task]),*];
-            let mut rhs = *xdd;
-            for (r, row) in rhs.iter_mut().zip(&bias) {
-                *r -= row.iter().zip(qd).map(|(a, b)| a * b).sum::<f64>();
-            }
-            Self::solve_task(&Self::task_jacobian(q), &rhs)
+            let bias = Self::task_bias(q, qd);
+            Self::solve_task(&Self::task_jacobian(q), &[#(xdd[#idx] - bias[#idx]),*])
+        }
+
+        #[doc = "The task rows of `Jd qd`, the velocity-product term of the IIGM accelerations (paper eq. 15)."]
+        #[inline]
+        #[must_use]
+        pub fn task_bias(q: &[f64; #nl], qd: &[f64; #nl]) -> [f64; #nl] {
+            #(#bias_statements)*
+            [#(#bias_outputs),*]
         }
 
         fn solve_task(j: &[[f64; #nl]; #nl], rhs: &[f64; #nl]) -> Result<[f64; #nl], ::agebot_model::__private::KinematicsError> {

@@ -102,6 +102,27 @@ pub fn jacobian_dot(model: &SerialModel) -> Traced {
     })
 }
 
+/// The task rows of `Jd qd` (the velocity-product term of eq. 15): m outputs; inputs q, qd.
+#[must_use]
+pub fn task_bias(model: &SerialModel) -> Traced {
+    traced(|| {
+        let (q, qd) = (q_inputs(model), qd_inputs(model));
+        let mut data = SerialData::<Sym>::new(model);
+        let jd = compute_jacobian_dot(model, &mut data, &q, &qd);
+        model
+            .task_rows()
+            .into_iter()
+            .map(|r| {
+                let mut acc = Sym::from_f64(0.0);
+                for (c, v) in qd.iter().enumerate() {
+                    acc += jd[(r, c)] * *v;
+                }
+                acc
+            })
+            .collect()
+    })
+}
+
 /// Gravity compensation: n outputs.
 #[must_use]
 pub fn gravity(model: &SerialModel) -> Traced {
