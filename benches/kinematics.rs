@@ -1,16 +1,25 @@
-//! Criterion benchmarks of the serial models, reported as ratios within one run.
+//! Criterion benchmarks of the AGEBOT arm, reported as ratios within one run.
 //!
-//! `sin_cos_x3` is the trigonometric floor of the AGEBOT arm (three revolute joints): every
-//! other figure is read against it, measured in the same run, not assumed.
+//! `sin_cos_x3` is the trigonometric floor of the arm (three revolute joints): every figure is
+//! read against it, measured in the same run, not assumed. The peer is the `k` crate (openrr),
+//! the Rust kinematics library users would pick, with the same arm built from the paper's
+//! table; its Jacobian is checked equal to ours before timing.
 //!
-//! Run: `cargo bench --bench kinematics`.
+//! Run: `cargo bench --bench kinematics`. Figures and the machine: docs/benchmarks.md.
 
-use agebot_model::model::Robot;
-use agebot_model::runtime::{SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot};
+use agebot::generated::AgebotArm;
+use agebot_model::model::{Robot, SerialModel};
+use agebot_model::runtime::{
+    SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot, forward_kinematics,
+};
 use criterion::{Criterion, criterion_group, criterion_main};
+use k::nalgebra as kna;
 use std::hint::black_box;
 
-fn arm() -> agebot_model::model::SerialModel {
+const Q: [f64; 4] = [0.1, 0.4, -0.7, 1.1];
+const QD: [f64; 4] = [0.2, -0.3, 0.5, 0.1];
+
+fn arm() -> SerialModel {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/agebot.yaml");
     Robot::from_path(path)
         .expect("robots/agebot.yaml is valid")
@@ -18,30 +27,95 @@ fn arm() -> agebot_model::model::SerialModel {
         .clone()
 }
 
+/// The AGEBOT arm in `k`: each node is the fixed part of the previous DH row, then its joint
+/// moves about (or along) its local z, so `T = prod(origin_i * motion_i(q_i))` equals the DH
+/// product `Rz(theta) Tz(d) Tx(a) Rx(alpha)` row by row.
+fn k_arm() -> k::SerialChain<f64> {
+    let z = kna::Vector3::z_axis();
+    let node = |name: &str, origin: kna::Isometry3<f64>, joint: k::JointType<f64>| {
+        k::NodeBuilder::new()
+            .name(name)
+            .origin(origin)
+            .joint_type(joint)
+            .into_node()
+    };
+    let tx = |a: f64| kna::Isometry3::translation(a, 0.0, 0.0);
+    let carriage =
+        kna::Isometry3::rotation(kna::Vector3::z() * std::f64::consts::FRAC_PI_2) * tx(0.26);
+    let d1 = node(
+        "d1",
+        kna::Isometry3::identity(),
+        k::JointType::Linear { axis: z },
+    );
+    let t1 = node("theta1", carriage, k::JointType::Rotational { axis: z });
+    let t2 = node("theta2", tx(0.67), k::JointType::Rotational { axis: z });
+    let t3 = node("theta3", tx(0.44), k::JointType::Rotational { axis: z });
+    let flange = node("flange", tx(0.84), k::JointType::Fixed);
+    k::connect![d1 => t1 => t2 => t3 => flange];
+    k::SerialChain::new_unchecked(k::Chain::from_root(d1))
+}
+
+fn k_jacobian(chain: &k::SerialChain<f64>, q: &[f64; 4]) -> kna::DMatrix<f64> {
+    chain.set_joint_positions_unchecked(q);
+    chain.update_transforms();
+    k::jacobian(chain)
+}
+
 fn bench_arm(c: &mut Criterion) {
-    let arm = arm();
-    let mut data = SerialData::new(&arm);
-    let q: [f64; 4] = [0.1, 0.4, -0.7, 1.1];
-    let qd = [0.2, -0.3, 0.5, 0.1];
+    let model = arm();
+    let mut data = SerialData::new(&model);
+    let chain = k_arm();
+    let ours = AgebotArm::jacobian(&Q);
+    let theirs = k_jacobian(&chain, &Q);
+    for r in 0..6 {
+        for col in 0..4 {
+            assert!(
+                (ours[r][col] - theirs[(r, col)]).abs() < 1e-12,
+                "k and agebot disagree on J[{r}][{col}]"
+            );
+        }
+    }
+
     let mut group = c.benchmark_group("arm");
     group.bench_function("sin_cos_x3", |b| {
         b.iter(|| {
-            let q = black_box(&q);
+            let q = black_box(&Q);
             (q[1].sin_cos(), q[2].sin_cos(), q[3].sin_cos())
         });
     });
+    group.bench_function("generated/pose", |b| {
+        b.iter(|| AgebotArm::pose(black_box(&Q)))
+    });
+    group.bench_function("generated/jacobian", |b| {
+        b.iter(|| AgebotArm::jacobian(black_box(&Q)))
+    });
+    group.bench_function("generated/jacobian_dot", |b| {
+        b.iter(|| AgebotArm::jacobian_dot(black_box(&Q), black_box(&QD)))
+    });
+    group.bench_function("generated/gravity", |b| {
+        b.iter(|| AgebotArm::gravity(black_box(&Q)))
+    });
+    // A controller tick: pose + Jacobian + its derivative + gravity.
+    group.bench_function("generated/tick", |b| {
+        b.iter(|| AgebotArm::tick(black_box(&Q), black_box(&QD)))
+    });
+    group.bench_function("interpreted/pose", |b| {
+        b.iter(|| forward_kinematics(&model, &mut data, black_box(&Q)).pos.x)
+    });
     group.bench_function("interpreted/jacobian", |b| {
-        b.iter(|| compute_jacobian(&arm, &mut data, black_box(&q))[(0, 1)]);
+        b.iter(|| compute_jacobian(&model, &mut data, black_box(&Q))[(0, 1)])
     });
     group.bench_function("interpreted/tick", |b| {
-        // A controller tick: pose + Jacobian + its derivative + gravity.
         b.iter(|| {
-            let q = black_box(&q);
-            let j = compute_jacobian(&arm, &mut data, q)[(0, 1)];
-            let jd = compute_jacobian_dot(&arm, &mut data, q, black_box(&qd))[(0, 1)];
-            let g = compute_gravity(&arm, &mut data, q)[1];
+            let q = black_box(&Q);
+            let j = compute_jacobian(&model, &mut data, q)[(0, 1)];
+            let jd = compute_jacobian_dot(&model, &mut data, q, black_box(&QD))[(0, 1)];
+            let g = compute_gravity(&model, &mut data, q)[1];
             j + jd + g
         });
+    });
+    group.bench_function("k/fk_jacobian", |b| {
+        b.iter(|| k_jacobian(&chain, black_box(&Q))[(0, 1)])
     });
     group.finish();
 }
