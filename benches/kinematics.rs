@@ -120,5 +120,31 @@ fn bench_arm(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_arm);
+/// The build-time cost of the generator itself: trace, fold, schedule and emit one part
+/// (what `#[derive(Robot)]` spends per part, before rustc compiles the output).
+fn bench_codegen(c: &mut Criterion) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/agebot.yaml");
+    let text = std::fs::read_to_string(path).expect("robots/agebot.yaml");
+    let robot = Robot::from_str("robots/agebot.yaml", &text).expect("valid");
+    let ident = proc_macro2::Ident::new("AgebotArm", proc_macro2::Span::call_site());
+    let source = agebot_model::codegen::Source {
+        display_name: "robots/agebot.yaml",
+        absolute_path: None,
+        text: &text,
+    };
+    let mut group = c.benchmark_group("codegen");
+    group.sample_size(20);
+    group.bench_function("load_and_validate", |b| {
+        b.iter(|| Robot::from_str("robots/agebot.yaml", black_box(&text)).is_ok())
+    });
+    group.bench_function("expand_arm", |b| {
+        b.iter(|| {
+            agebot_model::codegen::expand(&robot, "arm", &ident, &source)
+                .map(|t| t.into_iter().count())
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_arm, bench_codegen);
 criterion_main!(benches);

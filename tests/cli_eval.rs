@@ -94,6 +94,8 @@ fn eval_json_has_the_contract_keys_and_shapes() {
     assert_eq!(shape(&v["jacobian_dot"]), (6, 4));
     assert_eq!(numbers(&v["gravity"]).len(), 4);
     assert!(v["potential_energy"].is_number());
+    // At rest the inverse dynamics is the gravity compensation.
+    assert!(common::max_abs_diff(&numbers(&v["inverse_dynamics"]), &numbers(&v["gravity"])) < 1e-9);
     // The values are the model's: x = [x, y, z, phi] by AGEBOT.md's closed form.
     let (t1, t12, t123) = (0.3f64, -0.2f64, 0.0f64);
     let x = numbers(&v["x"]);

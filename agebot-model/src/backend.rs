@@ -29,6 +29,8 @@ pub trait SerialBackend {
     fn potential_energy(&mut self, q: &[f64]) -> f64;
     /// Joint forces `J^T F` for a wrench at the flange (paper eq. 18).
     fn joint_forces(&mut self, q: &[f64], wrench: &[f64; 6]) -> DVector<f64>;
+    /// Inverse dynamics `tau = M qdd + C qd + g` (recursive Newton–Euler).
+    fn inverse_dynamics(&mut self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64>;
     /// The IGM (paper eqs. 5–8 where the part has a closed form).
     ///
     /// # Errors
@@ -124,6 +126,9 @@ mod interpreted {
         }
         fn joint_forces(&mut self, q: &[f64], wrench: &[f64; 6]) -> DVector<f64> {
             runtime::compute_joint_forces(self.model, &mut self.data, q, wrench).clone()
+        }
+        fn inverse_dynamics(&mut self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
+            runtime::compute_inverse_dynamics(self.model, &mut self.data, q, qd, qdd).clone()
         }
         fn igm(
             &mut self,

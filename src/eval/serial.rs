@@ -98,6 +98,10 @@ pub fn evaluate(
         "potential_energy".into(),
         backend.potential_energy(&q).into(),
     );
+    out.insert(
+        "inverse_dynamics".into(),
+        vector(backend.inverse_dynamics(&q, &qd, &qdd).iter()),
+    );
     // Additions to the contract (never renamed): backend, names, DIGM on the task rows,
     // conditioning, joint forces of a wrench.
     out.insert("backend".into(), backend.backend_name().into());

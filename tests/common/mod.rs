@@ -99,6 +99,8 @@ pub struct RandomJoint {
     pub offset: f64,
     pub mass: f64,
     pub cg: [f64; 3],
+    /// Principal moments (kg m²) and one product of inertia: symmetric positive definite.
+    pub inertia: [f64; 4],
 }
 
 /// The YAML text of a random serial robot (random DH rows, P and R joints, non-zero alpha),
@@ -115,7 +117,7 @@ pub fn random_robot_yaml(joints: &[RandomJoint], gravity: [f64; 3]) -> String {
             format!("d: {}", j.d)
         };
         y += &format!(
-            "      - {{name: q{}, type: {}, {fixed}, a: {}, alpha: {}, offset: {}, link: {{mass: {}, cg: [{}, {}, {}]}}}}\n",
+            "      - {{name: q{}, type: {}, {fixed}, a: {}, alpha: {}, offset: {}, link: {{mass: {}, cg: [{}, {}, {}], inertia: [[{}, {p}, 0], [{p}, {}, 0], [0, 0, {}]]}}}}\n",
             i + 1,
             if j.prismatic { "prismatic" } else { "revolute" },
             j.a,
@@ -124,7 +126,11 @@ pub fn random_robot_yaml(joints: &[RandomJoint], gravity: [f64; 3]) -> String {
             j.mass,
             j.cg[0],
             j.cg[1],
-            j.cg[2]
+            j.cg[2],
+            j.inertia[0],
+            j.inertia[1],
+            j.inertia[2],
+            p = j.inertia[3],
         );
     }
     y += "    payload: {mass: 1.5, cg: [0.01, -0.02, 0.03]}\n";
@@ -134,27 +140,29 @@ pub fn random_robot_yaml(joints: &[RandomJoint], gravity: [f64; 3]) -> String {
 /// A proptest strategy for random serial robots of 2 to 6 joints.
 pub fn random_joints() -> impl proptest::strategy::Strategy<Value = Vec<RandomJoint>> {
     use proptest::prelude::*;
-    let joint = (
+    let inertia = (prop::array::uniform3(0.05..0.5f64), -0.02..0.02f64)
+        .prop_map(|(m, p)| [m[0], m[1], m[2], p]);
+    let geometry = (
         any::<bool>(),
         -3.0..3.0f64,
         -0.5..0.5f64,
         -0.8..0.8f64,
         -3.0..3.0f64,
         -0.5..0.5f64,
-        0.1..20.0f64,
-        prop::array::uniform3(-0.3..0.3f64),
-    )
-        .prop_map(
-            |(prismatic, theta, d, a, alpha, offset, mass, cg)| RandomJoint {
-                prismatic,
-                theta,
-                d,
-                a,
-                alpha,
-                offset,
-                mass,
-                cg,
-            },
-        );
+    );
+    let mass = (0.1..20.0f64, prop::array::uniform3(-0.3..0.3f64), inertia);
+    let joint = (geometry, mass).prop_map(
+        |((prismatic, theta, d, a, alpha, offset), (mass, cg, inertia))| RandomJoint {
+            prismatic,
+            theta,
+            d,
+            a,
+            alpha,
+            offset,
+            mass,
+            cg,
+            inertia,
+        },
+    );
     prop::collection::vec(joint, 2..=6)
 }

@@ -215,6 +215,76 @@ impl AgebotArm {
         let t15 = wrench[5] + wrench[0] * (t8 - t12) + wrench[1] * (t7 - t11);
         [wrench[2], t13, t14, t15]
     }
+    ///Inverse dynamics `tau = M(q) qdd + C(q, qd) qd + g(q)` (recursive Newton–Euler, links' masses, centres of gravity and inertias and the payload from the description): N or N m.
+    #[inline]
+    #[must_use]
+    pub fn inverse_dynamics(q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4]) -> [f64; 4] {
+        let (s_theta1, c_theta1) = q[1].sin_cos();
+        let t1 = s_theta1 * 0.67;
+        let t2 = 0.26 + c_theta1 * 0.67;
+        let t3 = t1 + s_theta1 * -0.19414 + c_theta1 * 0.000097;
+        let t4 = t2 + c_theta1 * -0.19414 - s_theta1 * 0.000097;
+        let (s_theta2, c_theta2) = q[2].sin_cos();
+        let t5 = c_theta2 * 0.44;
+        let t6 = s_theta2 * 0.44;
+        let t7 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
+        let t8 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
+        let t9 = t1 + s_theta1 * t5 + c_theta1 * t6;
+        let t10 = t2 + c_theta1 * t5 - s_theta1 * t6;
+        let t11 = t9 + t7 * -0.13227 + t8 * 0.00001;
+        let t12 = t10 + t8 * -0.13227 - t7 * 0.00001;
+        let (s_theta3, c_theta3) = q[3].sin_cos();
+        let t13 = c_theta3 * 0.84;
+        let t14 = s_theta3 * 0.84;
+        let t15 = t7 * c_theta3 + t8 * s_theta3;
+        let t16 = t8 * c_theta3 - t7 * s_theta3;
+        let t17 = t9 + t7 * t13 + t8 * t14;
+        let t18 = t10 + t8 * t13 - t7 * t14;
+        let t19 = t17 + t15 * -0.51987 + t16 * 0.003837;
+        let t20 = t18 + t16 * -0.51987 - t15 * 0.003837;
+        let t21 = 0.26 - t2;
+        let t22 = qdd[1] * t21 + qd[1] * qd[1] * t1;
+        let t23 = 9.81 - (qdd[1] * t1 - qd[1] * qd[1] * t21);
+        let t24 = t1 - t9;
+        let t25 = t2 - t10;
+        let t26 = qdd[1] + qdd[2];
+        let t27 = qd[1] + qd[2];
+        let t28 = t22 + t25 * t26 - t27 * t24 * t27;
+        let t29 = t23 + t24 * t26 + t27 * t25 * t27;
+        let t30 = t9 - t17;
+        let t31 = t10 - t18;
+        let t32 = qdd[3] + t26;
+        let t33 = qd[3] + t27;
+        let t34 = t28 + t31 * t32 - t33 * t30 * t33;
+        let t35 = t29 + t30 * t32 + t33 * t31 * t33;
+        let t36 = t34 * 15.0;
+        let t37 = t35 * 15.0;
+        let t38 = t17 - t19;
+        let t39 = t18 - t20;
+        let t40 = (t34 + t32 * t39 - t33 * t33 * t38) * 84.0;
+        let t41 = (t35 + t32 * t38 + t33 * t33 * t39) * 84.0;
+        let t42 = t36 + t40;
+        let t43 = t37 + t41;
+        let t44 = t17 * t37 + t18 * t36 - (t32 * 10.4 - (t19 * t41 + t20 * t40));
+        let t45 = -(t44 - (t9 * t43 + t10 * t42));
+        let t46 = t9 - t11;
+        let t47 = t10 - t12;
+        let t48 = (t28 + t26 * t47 - t27 * t27 * t46) * 52.0;
+        let t49 = (t29 + t26 * t46 + t27 * t27 * t47) * 52.0;
+        let t50 = t42 + t48;
+        let t51 = t44 - (t26 * 1.77 - (t11 * t49 + t12 * t48));
+        let t52 = -(t51 - (t1 * (t43 + t49) + t2 * t50));
+        let t53 = t1 - t3;
+        let t54 = t2 - t4;
+        let t55 = (t22 + qdd[1] * t54 - qd[1] * qd[1] * t53) * 106.0;
+        let t56 = -(t51
+            - (qdd[1] * 8.06
+                - (t3 * (t23 + qdd[1] * t53 + qd[1] * qd[1] * t54) * 106.0 + t4 * t55))
+            - 0.26 * (t50 + t55));
+        let t57 = qdd[0] * 15.0 + qdd[0] * 84.0 + qdd[0] * 52.0 + qdd[0] * 106.0
+            + qdd[0] * 282.0;
+        [t57, t56, t52, t45]
+    }
     ///One controller tick: pose, Jacobian, its derivative and gravity, computed together so they share their subexpressions.
     #[inline]
     #[must_use]
@@ -461,6 +531,20 @@ impl ::agebot_model::__private::SerialBackend for AgebotArm {
     }
     fn potential_energy(&mut self, q: &[f64]) -> f64 {
         Self::potential_energy(&::agebot_model::__private::array::<4>(q))
+    }
+    fn inverse_dynamics(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> ::agebot_model::__private::nalgebra::DVector<f64> {
+        ::agebot_model::__private::nalgebra::DVector::from_column_slice(
+            &Self::inverse_dynamics(
+                &::agebot_model::__private::array::<4>(q),
+                &::agebot_model::__private::array::<4>(qd),
+                &::agebot_model::__private::array::<4>(qdd),
+            ),
+        )
     }
     fn joint_forces(
         &mut self,

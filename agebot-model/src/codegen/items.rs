@@ -219,6 +219,16 @@ fn serial_items(model: &SerialModel, ident: &Ident, source_name: &str, hash: u64
     let Body {
         statements,
         outputs,
+    } = with(indexed("qdd", n)).body(&trace::inverse_dynamics(model));
+    let inverse_dynamics_fn = quote! {
+        #[doc = "Inverse dynamics `tau = M(q) qdd + C(q, qd) qd + g(q)` (recursive Newton–Euler, links' masses, centres of gravity and inertias and the payload from the description): N or N m."]
+        #[inline]
+        #[must_use]
+        pub fn inverse_dynamics(q: &[f64; #nl], qd: &[f64; #nl], qdd: &[f64; #nl]) -> [f64; #nl] { #(#statements)* [#(#outputs),*] }
+    };
+    let Body {
+        statements,
+        outputs,
     } = plain.body(&trace::tick(model));
     let (tp, rest) = outputs.split_at(12);
     let (tj, rest) = rest.split_at(6 * n);
@@ -269,6 +279,7 @@ fn serial_items(model: &SerialModel, ident: &Ident, source_name: &str, hash: u64
             #gravity_fn
             #energy_fn
             #joint_forces_fn
+            #inverse_dynamics_fn
             #tick_fn
             #iigm
             #igm
@@ -440,6 +451,9 @@ fn backend_impl(model: &SerialModel, ident: &Ident) -> TokenStream {
                 #p::nalgebra::DVector::from_column_slice(&Self::gravity(&#p::array::<#nl>(q)))
             }
             fn potential_energy(&mut self, q: &[f64]) -> f64 { Self::potential_energy(&#p::array::<#nl>(q)) }
+            fn inverse_dynamics(&mut self, q: &[f64], qd: &[f64], qdd: &[f64]) -> #p::nalgebra::DVector<f64> {
+                #p::nalgebra::DVector::from_column_slice(&Self::inverse_dynamics(&#p::array::<#nl>(q), &#p::array::<#nl>(qd), &#p::array::<#nl>(qdd)))
+            }
             fn joint_forces(&mut self, q: &[f64], wrench: &[f64; 6]) -> #p::nalgebra::DVector<f64> {
                 #p::nalgebra::DVector::from_column_slice(&Self::joint_forces(&#p::array::<#nl>(q), wrench))
             }

@@ -9,8 +9,9 @@ use super::sym::{Sym, trace};
 use crate::math::Real;
 use crate::model::SerialModel;
 use crate::runtime::{
-    SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot, compute_joint_forces,
-    forward_kinematics, planar_prrr_joints, planar_prrr_wrist, potential_energy, task_coordinates,
+    SerialData, compute_gravity, compute_inverse_dynamics, compute_jacobian, compute_jacobian_dot,
+    compute_joint_forces, forward_kinematics, planar_prrr_joints, planar_prrr_wrist,
+    potential_energy, task_coordinates,
 };
 
 /// A traced function: its graph and the nodes of its outputs, in the order of the result.
@@ -130,6 +131,23 @@ pub fn gravity(model: &SerialModel) -> Traced {
         let q = q_inputs(model);
         let mut data = SerialData::<Sym>::new(model);
         compute_gravity(model, &mut data, &q)
+            .iter()
+            .copied()
+            .collect()
+    })
+}
+
+/// Inverse dynamics: n outputs; inputs q, qd, then qdd at 2n.
+#[must_use]
+pub fn inverse_dynamics(model: &SerialModel) -> Traced {
+    traced(|| {
+        let (q, qd, qdd) = (
+            q_inputs(model),
+            qd_inputs(model),
+            extra_inputs(model, model.nq()),
+        );
+        let mut data = SerialData::<Sym>::new(model);
+        compute_inverse_dynamics(model, &mut data, &q, &qd, &qdd)
             .iter()
             .copied()
             .collect()

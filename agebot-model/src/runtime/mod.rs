@@ -24,6 +24,7 @@ mod igm;
 pub(crate) mod igm_closed_form;
 #[cfg(feature = "numeric")]
 mod iigm;
+mod inverse_dynamics;
 mod jacobian;
 mod jacobian_dot;
 mod kinematics;
@@ -43,6 +44,7 @@ pub use igm_closed_form::{
 };
 #[cfg(feature = "numeric")]
 pub use iigm::{condition_number, task_accelerations, task_jacobian, task_velocities};
+pub use inverse_dynamics::compute_inverse_dynamics;
 pub use jacobian::compute_jacobian;
 pub use jacobian_dot::compute_jacobian_dot;
 pub use kinematics::forward_kinematics;

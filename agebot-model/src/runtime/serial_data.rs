@@ -27,6 +27,12 @@ pub struct SerialData<T: Real> {
     pub(crate) gravity: DVector<T>,
     /// Joint forces for an external wrench, nq.
     pub(crate) joint_forces: DVector<T>,
+    /// Angular acceleration of F_k in F_0 (scratch of the inverse dynamics).
+    pub(crate) omega_dot: Vec<Vector3<T>>,
+    /// Acceleration of the origin of F_k minus gravity (scratch of the inverse dynamics).
+    pub(crate) acceleration: Vec<Vector3<T>>,
+    /// Inverse dynamics, nq.
+    pub(crate) inverse_dynamics: DVector<T>,
 }
 
 impl<T: Real> SerialData<T> {
@@ -43,6 +49,9 @@ impl<T: Real> SerialData<T> {
             jacobian_dot: Matrix6xX::zeros(n),
             gravity: DVector::zeros(n),
             joint_forces: DVector::zeros(n),
+            omega_dot: vec![Vector3::zeros(); n + 1],
+            acceleration: vec![Vector3::zeros(); n + 1],
+            inverse_dynamics: DVector::zeros(n),
         }
     }
 
@@ -62,6 +71,13 @@ impl<T: Real> SerialData<T> {
     #[must_use]
     pub fn flange(&self) -> &Frame<T> {
         &self.frames[self.frames.len() - 1]
+    }
+
+    /// The centre of gravity in F_0 of the link moved by joint `k + 1` (`k = nq`: the payload's),
+    /// from the last forward kinematics.
+    #[must_use]
+    pub fn centre_of_gravity(&self, k: usize) -> &Vector3<T> {
+        &self.cg[k]
     }
 
     /// The Jacobian from the last [`crate::runtime::compute_jacobian`].
