@@ -1,10 +1,16 @@
-//! One interface over the two implementations of a serial part's models: the interpreter
-//! (the reference) and the code generated for one robot. The command line and the tests that
-//! compare backends see only this trait.
+//! One interface over the two implementations of a part's models: the interpreter (the
+//! reference) and the code generated for one robot. The command line and the tests that
+//! compare backends see only these traits: [`SerialBackend`] and [`ParallelBackend`].
 //!
-//! The trait is object-safe and slice-based, for tools; a controller calls the generated
-//! inherent functions on fixed-size arrays instead. Slice lengths are preconditions (`q`,
-//! `qd`: nq values; `x`, `xd`, `xdd`: one per task coordinate) that callers check.
+//! The traits are object-safe and slice-based, for tools; a controller calls the generated
+//! inherent functions on fixed-size arrays instead (their result types, [`SerialTick`],
+//! [`ParallelIgm`], [`ParallelTick`], [`DgmState`], [`ParallelDgm`], are defined here). Slice
+//! lengths are preconditions (`q`, `qd`: nq values; `x`, `xd`, `xdd`: one per task or
+//! platform coordinate) that callers check.
+
+mod parallel;
+
+pub use parallel::{DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick};
 
 use crate::runtime::KinematicsError;
 use nalgebra::{DVector, Matrix4, Matrix6xX};
@@ -153,3 +159,4 @@ mod interpreted {
 
 #[cfg(feature = "numeric")]
 pub use interpreted::InterpretedSerial;
+pub use parallel::InterpretedParallel;

@@ -10,19 +10,25 @@
 //! velocity basis of eq. 26 (platform columns). The platform orientation is updated by
 //! `R <- exp(S(delta omega)) R`, so Euler-angle gimbal lock does not stall the iteration.
 
-use super::linalg::{SINGULAR_CONDITION, condition_number, wrap_angle};
+use super::closure::{loop_jacobian, loop_residual};
+use super::linalg::{check_condition_lu, wrap_angle};
 use super::newton::{self, Problem};
-use super::{ParallelData, compute_igm, igm::check_input, platform_pose, point_velocity_basis};
+use super::{ParallelData, compute_igm, igm::check_input, platform_pose};
 use crate::math::Frame;
 use crate::model::{ChainIgm, JointKind, ParallelModel, PlatformMotion};
-use crate::runtime::{KinematicsError, compute_jacobian, forward_kinematics};
-use nalgebra::{DMatrix, DVector, Rotation3, Vector3};
+use crate::runtime::KinematicsError;
+use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3};
 
 /// The DGM stops when every loop closes within this distance (Euclidean norm over all
 /// closure rows, m).
 pub const DGM_TOLERANCE: f64 = 1e-12;
 /// Most Newton steps of the DGM.
 pub const DGM_MAX_ITERATIONS: usize = 50;
+
+/// Why a DGM stops without a solution (shared by the interpreter and the generated DGM).
+pub(crate) const DGM_STALLED: &str = "the loop-closure residual stopped decreasing (no assembly near the seed, or none for these actuator positions)";
+/// Why a DGM stops at its iteration limit.
+pub(crate) const DGM_LIMIT: &str = "the loops did not close within the iteration limit";
 
 /// A solution of the DGM: one assembly mode.
 #[derive(Clone, Debug, PartialEq)]
@@ -47,7 +53,7 @@ pub struct DgmSolution {
 /// [`DGM_MAX_ITERATIONS`] steps or the residual stops decreasing (no assembly near the seed,
 /// or none at all for these actuator positions); [`KinematicsError::Singular`] when the
 /// solution reached is singular (condition number of the loop-closure Jacobian above
-/// [`SINGULAR_CONDITION`]); [`KinematicsError::Unsupported`] / [`KinematicsError::NonFinite`]
+/// [`super::SINGULAR_CONDITION`]); [`KinematicsError::Unsupported`] / [`KinematicsError::NonFinite`]
 /// for bad inputs.
 pub fn dgm(
     model: &ParallelModel,
@@ -110,21 +116,20 @@ pub(super) fn solve_from(
     start: State,
 ) -> Result<DgmSolution, KinematicsError> {
     let mut problem = LoopClosure { model, data };
-    let done = newton::solve(&mut problem, start, DGM_TOLERANCE, DGM_MAX_ITERATIONS).map_err(|failed| {
-        KinematicsError::NoConvergence {
+    let done = newton::solve(&mut problem, start, DGM_TOLERANCE, DGM_MAX_ITERATIONS).map_err(
+        |failed| KinematicsError::NoConvergence {
             reason: if failed.stalled {
-                "the loop-closure residual stopped decreasing (no assembly near the seed, or none for these actuator positions)".into()
+                DGM_STALLED
             } else {
-                "the loops did not close within the iteration limit".into()
-            },
+                DGM_LIMIT
+            }
+            .into(),
             iterations: failed.iterations,
             residual: failed.residual,
-        }
-    })?;
-    let condition = condition_number(&problem.jacobian(&done.state));
-    if condition > SINGULAR_CONDITION {
-        return Err(KinematicsError::Singular { condition });
-    }
+        },
+    )?;
+    check_condition_lu(&problem.jacobian(&done.state))
+        .map_err(|condition| KinematicsError::Singular { condition })?;
     let passive = model
         .chains
         .iter()
@@ -155,17 +160,29 @@ pub(super) fn solve_from(
 #[must_use]
 pub fn platform_coordinates(motion: &PlatformMotion, platform: &Frame<f64>) -> Vec<f64> {
     match motion {
-        PlatformMotion::Spherical { .. } => {
-            let r = &platform.rot;
-            let beta = r[(0, 2)].clamp(-1.0, 1.0).asin();
-            vec![
-                (-r[(1, 2)]).atan2(r[(2, 2)]),
-                beta,
-                (-r[(0, 1)]).atan2(r[(0, 0)]),
-            ]
-        }
+        PlatformMotion::Spherical { .. } => euler_coordinates(&platform.rot).to_vec(),
         PlatformMotion::Planar => vec![platform.pos.x, platform.pos.y],
     }
+}
+
+/// The XYZ Euler angles of a rotation as [`platform_coordinates`] extracts them (shared with
+/// the generated DGM).
+#[must_use]
+pub fn euler_coordinates(r: &Matrix3<f64>) -> [f64; 3] {
+    let beta = r[(0, 2)].clamp(-1.0, 1.0).asin();
+    [
+        (-r[(1, 2)]).atan2(r[(2, 2)]),
+        beta,
+        (-r[(0, 1)]).atan2(r[(0, 0)]),
+    ]
+}
+
+/// The DGM's update of the platform orientation, `R <- exp(S(w)) R` (w in F_b, rad): on the
+/// rotation itself, so Euler-angle gimbal lock does not stall the iteration (shared with the
+/// generated DGM).
+#[must_use]
+pub fn retract_rotation(r: &Matrix3<f64>, w: &Vector3<f64>) -> Matrix3<f64> {
+    Rotation3::new(*w).matrix() * r
 }
 
 struct LoopClosure<'a> {
@@ -173,48 +190,15 @@ struct LoopClosure<'a> {
     data: &'a mut ParallelData<f64>,
 }
 
-impl LoopClosure<'_> {
-    fn size(&self) -> usize {
-        self.model.chains.len() * self.model.motion.closure_dim()
-    }
-}
-
 impl Problem for LoopClosure<'_> {
     type State = State;
 
     fn residual(&mut self, s: &State) -> DVector<f64> {
-        let c = self.model.motion.closure_dim();
-        let mut r = DVector::zeros(self.size());
-        for (i, chain) in self.model.chains.iter().enumerate() {
-            let p = forward_kinematics(&chain.serial, &mut self.data.chains[i], &s.chains[i]).pos;
-            let d = s.platform.transform_point(&chain.attach) - chain.base.pos;
-            let target = chain.base.rot.transpose() * d;
-            for k in 0..c {
-                r[i * c + k] = p[k] - target[k];
-            }
-        }
-        r
+        loop_residual(self.model, self.data, &s.platform, &s.chains)
     }
 
     fn jacobian(&mut self, s: &State) -> DMatrix<f64> {
-        let (c, m) = (self.model.motion.closure_dim(), self.model.dim());
-        let mut jac = DMatrix::zeros(self.size(), self.size());
-        let mut col = m;
-        for (i, chain) in self.model.chains.iter().enumerate() {
-            let basis = point_velocity_basis(&self.model.motion, &(s.platform.rot * chain.attach));
-            let platform_block = chain.base.rot.transpose() * basis;
-            let j = compute_jacobian(&chain.serial, &mut self.data.chains[i], &s.chains[i]);
-            for k in 0..c {
-                for u in 0..m {
-                    jac[(i * c + k, u)] = -platform_block[(k, u)];
-                }
-                for p in chain.actuated..chain.nq() {
-                    jac[(i * c + k, col + p - chain.actuated)] = j[(k, p)];
-                }
-            }
-            col += chain.passive();
-        }
-        jac
+        loop_jacobian(self.model, self.data, &s.platform, &s.chains)
     }
 
     fn retract(&self, s: &State, delta: &DVector<f64>) -> State {
@@ -222,7 +206,7 @@ impl Problem for LoopClosure<'_> {
         match self.model.motion {
             PlatformMotion::Spherical { .. } => {
                 let w = Vector3::new(delta[0], delta[1], delta[2]);
-                next.platform.rot = Rotation3::new(w).matrix() * s.platform.rot;
+                next.platform.rot = retract_rotation(&s.platform.rot, &w);
             }
             PlatformMotion::Planar => {
                 next.platform.pos += Vector3::new(delta[0], delta[1], 0.0);

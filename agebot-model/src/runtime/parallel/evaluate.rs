@@ -2,11 +2,11 @@
 //! kineto-static evaluation of a pose (what `agebot eval` prints for a parallel part).
 
 use super::igm::check_input;
-use super::linalg::{SINGULAR_CONDITION, condition_number};
+use super::linalg::{check_condition, inverse_small};
 use super::{
     ParallelData, closure_jacobian, compute_accelerations, compute_chain_jacobians,
     compute_closure_inverses, compute_gravity, compute_igm, compute_jacobian_inverse,
-    compute_platform_forces, potential_energy,
+    compute_platform_forces, compute_platform_pose, potential_energy,
 };
 use crate::model::ParallelModel;
 use crate::runtime::KinematicsError;
@@ -20,7 +20,7 @@ use crate::runtime::KinematicsError;
 /// # Errors
 /// [`KinematicsError::ChainUnreachable`] (a chain cannot reach its attachment point);
 /// [`KinematicsError::ChainSingular`] (a chain's closure Jacobian has a condition number above
-/// [`SINGULAR_CONDITION`]: a rod aligned with a joint axis, a stretched leg);
+/// [`super::SINGULAR_CONDITION`]: a rod aligned with a joint axis, a stretched leg);
 /// [`KinematicsError::Singular`] (the platform Jacobian `(J_e^b)^-1` is singular: the actuators
 /// do not hold the platform and the statics are undefined); bad input as [`compute_igm`].
 pub fn compute_configuration(
@@ -29,22 +29,76 @@ pub fn compute_configuration(
     x: &[f64],
 ) -> Result<(), KinematicsError> {
     compute_igm(model, data, x)?;
-    compute_chain_jacobians(model, data);
+    prepare_chains(model, data)?;
+    prepare_platform(model, data)
+}
+
+/// Puts a configuration into `data` without solving the IGM: the platform pose for `x` and
+/// every chain's joint coordinates from `chain_q` (stacked chain by chain, actuated first), as
+/// the DGM or a generated IGM gives them. Follow with [`prepare_chains`] (and
+/// [`prepare_platform`]) before the velocity and statics algorithms.
+///
+/// # Panics
+/// If `x` or `chain_q` has the wrong length.
+#[track_caller]
+pub fn set_configuration(
+    model: &ParallelModel,
+    data: &mut ParallelData<f64>,
+    x: &[f64],
+    chain_q: &[f64],
+) {
+    let n: usize = model.chains.iter().map(crate::model::Chain::nq).sum();
+    assert_eq!(
+        chain_q.len(),
+        n,
+        "chain_q has {} entries, the chains have {n} joints",
+        chain_q.len()
+    );
+    compute_platform_pose(model, data, x);
+    let (mut k, mut row) = (0, 0);
     for (i, chain) in model.chains.iter().enumerate() {
-        let condition = condition_number(&closure_jacobian(model, data, i));
-        if condition > SINGULAR_CONDITION {
-            return Err(KinematicsError::ChainSingular {
+        data.q[i].copy_from_slice(&chain_q[k..k + chain.nq()]);
+        data.actuated
+            .rows_mut(row, chain.actuated)
+            .copy_from_slice(&data.q[i][..chain.actuated]);
+        k += chain.nq();
+        row += chain.actuated;
+    }
+}
+
+/// The chain Jacobians at the configuration in `data`, their conditioning, then their inverses.
+///
+/// # Errors
+/// [`KinematicsError::ChainSingular`] for the first chain whose closure Jacobian has a
+/// condition number above [`super::SINGULAR_CONDITION`].
+pub fn prepare_chains(
+    model: &ParallelModel,
+    data: &mut ParallelData<f64>,
+) -> Result<(), KinematicsError> {
+    compute_chain_jacobians(model, data);
+    compute_closure_inverses(model, data);
+    for (i, chain) in model.chains.iter().enumerate() {
+        check_condition(&closure_jacobian(model, data, i), &data.closure_inverse[i]).map_err(
+            |condition| KinematicsError::ChainSingular {
                 chain: chain.name.clone(),
                 condition,
-            });
-        }
-    }
-    compute_closure_inverses(model, data);
-    let condition = condition_number(compute_jacobian_inverse(model, data));
-    if condition > SINGULAR_CONDITION {
-        return Err(KinematicsError::Singular { condition });
+            },
+        )?;
     }
     Ok(())
+}
+
+/// `(J_e^b)^-1` at the configuration in `data` (after [`prepare_chains`]) and its conditioning.
+///
+/// # Errors
+/// [`KinematicsError::Singular`] when its condition number is above [`super::SINGULAR_CONDITION`].
+pub fn prepare_platform(
+    model: &ParallelModel,
+    data: &mut ParallelData<f64>,
+) -> Result<(), KinematicsError> {
+    let jacobian_inverse = compute_jacobian_inverse(model, data);
+    check_condition(jacobian_inverse, &inverse_small(jacobian_inverse))
+        .map_err(|condition| KinematicsError::Singular { condition })
 }
 
 /// Everything `agebot eval` reports for a parallel part at one pose and motion.

@@ -96,14 +96,7 @@ fn prismatic_distance_chain(
 ) -> Result<Vec<f64>, KinematicsError> {
     let rod = chain.serial.joints[2].dh.a.abs();
     let radicand = igm_closed::prismatic_distance_radicand(&chain.serial, target);
-    let root = boundary_root(radicand, rod * rod).ok_or_else(|| {
-        let margin = (rod * rod - radicand).sqrt() - rod;
-        let reason = format!(
-            "the point is {:.6} m from the slider axis, the rod {rod:.6} m long",
-            rod + margin
-        );
-        unreachable(chain, reason, margin)
-    })?;
+    let root = prismatic_distance_root(&chain.name, rod, radicand)?;
     let q = igm_closed::prismatic_distance_with_root(
         &chain.serial,
         target,
@@ -114,6 +107,27 @@ fn prismatic_distance_chain(
     Ok(q.to_vec())
 }
 
+/// The reach check of eq. 11 between the two straight-line stages (the interpreter's and the
+/// generated code's): the square root of the radicand `l² - w_x² - w_y²` (m²) of chain
+/// `chain` with a rod of length `rod` (m), or how far out of reach the point is.
+///
+/// # Errors
+/// [`KinematicsError::ChainUnreachable`] naming the chain, with the margin in m.
+pub fn prismatic_distance_root(
+    chain: &str,
+    rod: f64,
+    radicand: f64,
+) -> Result<f64, KinematicsError> {
+    boundary_root(radicand, rod * rod).ok_or_else(|| {
+        let margin = (rod * rod - radicand).sqrt() - rod;
+        let reason = format!(
+            "the point is {:.6} m from the slider axis, the rod {rod:.6} m long",
+            rod + margin
+        );
+        unreachable(chain, reason, margin)
+    })
+}
+
 /// The planar two-link solution with the reach check.
 fn planar_rr_chain(
     chain: &Chain,
@@ -121,10 +135,28 @@ fn planar_rr_chain(
     elbow_positive: bool,
 ) -> Result<Vec<f64>, KinematicsError> {
     let radicand = igm_closed::planar_rr_radicand(&chain.serial, target);
-    let root = boundary_root(radicand, 1.0).ok_or_else(|| {
-        let a1 = chain.serial.joints[0].dh.a.abs();
-        let a2 = chain.serial.joints[1].dh.a.abs();
-        let reach = target.x.hypot(target.y);
+    let (a1, a2) = (chain.serial.joints[0].dh.a, chain.serial.joints[1].dh.a);
+    let root = planar_rr_root(&chain.name, a1, a2, radicand, [target.x, target.y])?;
+    let q = igm_closed::planar_rr_with_root(&chain.serial, target, root, elbow_positive);
+    Ok(q.to_vec())
+}
+
+/// The reach check of the planar R R chain between the two straight-line stages: `|sin phi2|`
+/// from the radicand `1 - cos² phi2`, or how far out of reach `target` (D_i in F_i0, m) is
+/// for links `a1`, `a2` (m).
+///
+/// # Errors
+/// [`KinematicsError::ChainUnreachable`] naming the chain, with the margin in m.
+pub fn planar_rr_root(
+    chain: &str,
+    a1: f64,
+    a2: f64,
+    radicand: f64,
+    target: [f64; 2],
+) -> Result<f64, KinematicsError> {
+    boundary_root(radicand, 1.0).ok_or_else(|| {
+        let (a1, a2) = (a1.abs(), a2.abs());
+        let reach = target[0].hypot(target[1]);
         let (near, far) = ((a1 - a2).abs(), a1 + a2);
         let margin = if reach > far {
             reach - far
@@ -135,9 +167,7 @@ fn planar_rr_chain(
             "the point is {reach:.6} m from joint 1, the links reach {near:.6} to {far:.6} m"
         );
         unreachable(chain, reason, margin)
-    })?;
-    let q = igm_closed::planar_rr_with_root(&chain.serial, target, root, elbow_positive);
-    Ok(q.to_vec())
+    })
 }
 
 /// The square root of a closed form's radicand, or `None` when the target is out of reach. A
@@ -153,9 +183,9 @@ fn boundary_root(radicand: f64, scale: f64) -> Option<f64> {
     }
 }
 
-fn unreachable(chain: &Chain, reason: String, margin: f64) -> KinematicsError {
+fn unreachable(chain: &str, reason: String, margin: f64) -> KinematicsError {
     KinematicsError::ChainUnreachable {
-        chain: chain.name.clone(),
+        chain: chain.to_owned(),
         reason,
         margin,
     }
@@ -190,7 +220,7 @@ fn numeric_chain_igm(
     ) {
         Ok(done) => Ok(done.state),
         Err(failed) => Err(unreachable(
-            chain,
+            &chain.name,
             format!(
                 "the numeric IGM from the chain's seed ended {:.6} m from the point after {} steps",
                 failed.residual, failed.iterations

@@ -6,7 +6,8 @@
 //! a matrix is too close to singular is decided beforehand, in `f64`, from its condition number.
 
 use crate::math::Real;
-use nalgebra::DMatrix;
+use nalgebra::allocator::Allocator;
+use nalgebra::{DMatrix, DefaultAllocator, DimDiff, DimMin, DimSub, OMatrix, U1};
 use std::f64::consts::{PI, TAU};
 
 /// Above this condition number a chain or platform Jacobian is treated as singular: the same
@@ -57,6 +58,17 @@ pub fn inverse_small<T: Real>(a: &DMatrix<T>) -> DMatrix<T> {
 /// or has non-finite entries (never NaN).
 #[must_use]
 pub fn condition_number(a: &DMatrix<f64>) -> f64 {
+    condition_of(a)
+}
+
+/// [`condition_number`] of a square matrix of any storage: the same SVD on a static matrix
+/// (generated code) as on a dynamic one (the interpreter).
+#[must_use]
+pub fn condition_of<D>(a: &OMatrix<f64, D, D>) -> f64
+where
+    D: DimMin<D, Output = D> + DimSub<U1>,
+    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
+{
     if a.is_empty() {
         return 1.0;
     }
@@ -69,6 +81,54 @@ pub fn condition_number(a: &DMatrix<f64>) -> f64 {
         max / min
     } else {
         f64::INFINITY
+    }
+}
+
+/// Decides `condition_of(a) > SINGULAR_CONDITION` given `inverse`, the computed inverse of
+/// `a`, and returns the condition number when it is exceeded.
+///
+/// Cheap first: `|A|_F |A^-1|_F` bounds the 2-norm condition number from above, so when it
+/// is at most half the threshold (the half covers the rounding of an inverse whose condition
+/// is below 1e8) the matrix is regular and no SVD runs. Otherwise the SVD decides, exactly as
+/// [`condition_number`]. A controller away from singularities therefore pays a few products
+/// per check, and every decision is the interpreter's.
+///
+/// # Errors
+/// The condition number (possibly infinite) when it exceeds [`SINGULAR_CONDITION`].
+pub fn check_condition<D>(a: &OMatrix<f64, D, D>, inverse: &OMatrix<f64, D, D>) -> Result<(), f64>
+where
+    D: DimMin<D, Output = D> + DimSub<U1>,
+    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
+{
+    if a.norm() * inverse.norm() <= 0.5 * SINGULAR_CONDITION {
+        return Ok(());
+    }
+    let condition = condition_of(a);
+    if condition > SINGULAR_CONDITION {
+        Err(condition)
+    } else {
+        Ok(())
+    }
+}
+
+/// [`check_condition`] with the inverse computed by LU, for matrices without a traced inverse
+/// (the DGM's loop-closure Jacobian).
+///
+/// # Errors
+/// As [`check_condition`].
+pub fn check_condition_lu<D>(a: &OMatrix<f64, D, D>) -> Result<(), f64>
+where
+    D: DimMin<D, Output = D> + DimSub<U1>,
+    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
+{
+    if let Some(inverse) = a.clone().lu().try_inverse() {
+        return check_condition(a, &inverse);
+    }
+    let condition = condition_of(a);
+    if condition > SINGULAR_CONDITION {
+        Err(condition)
+    } else {
+        Ok(())
     }
 }
 
@@ -98,6 +158,31 @@ mod tests {
         assert!(condition_number(&a) > 1e15);
         let nan = DMatrix::from_element(2, 2, f64::NAN);
         assert_eq!(condition_number(&nan), f64::INFINITY);
+    }
+
+    #[test]
+    fn check_condition_decides_like_the_condition_number() {
+        // From well conditioned to singular (row 3 -> row 1 + row 2): the cheap bound never
+        // changes a decision.
+        let mut decisions = [0, 0];
+        for k in 0..40 {
+            let eps = 10f64.powi(-k / 2);
+            let a =
+                DMatrix::from_row_slice(3, 3, &[1.0, 0.2, 0.1, 0.3, 1.0, 0.4, 1.3 + eps, 1.2, 0.5]);
+            let singular = condition_number(&a) > SINGULAR_CONDITION;
+            let checked = check_condition(&a, &inverse_small(&a));
+            assert_eq!(checked.is_err(), singular, "eps {eps:e}");
+            assert_eq!(
+                check_condition_lu(&a).is_err(),
+                singular,
+                "eps {eps:e} (LU)"
+            );
+            if let Err(c) = checked {
+                assert_eq!(c, condition_number(&a));
+            }
+            decisions[usize::from(singular)] += 1;
+        }
+        assert!(decisions[0] > 5 && decisions[1] > 5, "{decisions:?}");
     }
 
     #[test]

@@ -40,6 +40,7 @@
 //! ```
 
 mod assembly;
+mod closure;
 mod dgm;
 mod energy;
 mod evaluate;
@@ -49,15 +50,26 @@ mod iigm;
 mod jacobian_inverse;
 mod linalg;
 mod newton;
+mod newton_fixed;
 mod parallel_data;
 mod pose;
 mod statics;
 
 pub use assembly::{MODE_CLOSURE_TOLERANCE, assembly_modes, same_pose};
-pub use dgm::{DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, platform_coordinates};
+pub use closure::{loop_jacobian, loop_residual, loop_size};
+pub use dgm::{
+    DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, euler_coordinates, platform_coordinates,
+    retract_rotation,
+};
 pub use energy::potential_energy;
-pub use evaluate::{ParallelEvaluation, compute_configuration, evaluate, platform_forces};
-pub use igm::{CHAIN_IGM_MAX_ITERATIONS, CHAIN_IGM_TOLERANCE, chain_igm, compute_igm};
+pub use evaluate::{
+    ParallelEvaluation, compute_configuration, evaluate, platform_forces, prepare_chains,
+    prepare_platform, set_configuration,
+};
+pub use igm::{
+    CHAIN_IGM_MAX_ITERATIONS, CHAIN_IGM_TOLERANCE, chain_igm, compute_igm, planar_rr_root,
+    prismatic_distance_root,
+};
 pub use igm_closed::{
     ClosedForm, planar_rr, planar_rr_radicand, planar_rr_with_root, prismatic_distance,
     prismatic_distance_radicand, prismatic_distance_with_root,
@@ -67,7 +79,11 @@ pub use iigm::{
     compute_velocities,
 };
 pub use jacobian_inverse::compute_jacobian_inverse;
-pub use linalg::{SINGULAR_CONDITION, condition_number, inverse_small};
+pub use linalg::{
+    SINGULAR_CONDITION, check_condition, check_condition_lu, condition_number, condition_of,
+    inverse_small,
+};
+pub use newton_fixed::{FixedSolution, newton_direction, solve_fixed};
 pub use parallel_data::ParallelData;
 pub use pose::{
     compute_platform_pose, euler_rate_matrix, euler_rate_matrix_dot, euler_xyz, platform_pose,

@@ -1,0 +1,230 @@
+//! The backend trait of parallel parts, the fixed-size results of the generated parallel code,
+//! and the interpreter behind the trait.
+
+use crate::model::ParallelModel;
+use crate::runtime::KinematicsError;
+use crate::runtime::parallel::{
+    self as rt, DgmSolution, ParallelData, ParallelEvaluation, prepare_chains, prepare_platform,
+    set_configuration,
+};
+use nalgebra::{DMatrix, DVector};
+
+/// The models of one parallel part. Units, frames and signs as in
+/// [`crate::runtime::parallel`]: `x` the platform coordinates (spherical: XYZ Euler angles,
+/// rad; planar: the platform point, m), `q` the actuated coordinates, `chain_q` every chain's
+/// joint coordinates stacked chain by chain (actuated first in each chain).
+///
+/// The functions at a configuration take it as `(x, chain_q)`, as the IGM or the DGM gives it,
+/// so they also serve a part whose chain IGM is numeric.
+pub trait ParallelBackend {
+    /// `"interpreted"` or `"generated"`.
+    fn backend_name(&self) -> &'static str;
+    /// The platform's degrees of freedom m (= actuated joints).
+    fn dim(&self) -> usize;
+    /// The IGM (paper eqs. 11, 22): every chain's joint coordinates, stacked (angles wrapped
+    /// to `(-pi, pi]`).
+    ///
+    /// # Errors
+    /// [`KinematicsError::ChainUnreachable`] naming the chain; generated code:
+    /// [`KinematicsError::Unsupported`] for a part with a numeric chain IGM.
+    fn igm(&mut self, x: &[f64]) -> Result<Vec<f64>, KinematicsError>;
+    /// IIGM velocities `qd` (paper eqs. 23–24) for the platform rates `xd`.
+    ///
+    /// # Errors
+    /// [`KinematicsError::ChainSingular`] when a chain's closure Jacobian is singular.
+    fn velocities(
+        &mut self,
+        x: &[f64],
+        chain_q: &[f64],
+        xd: &[f64],
+    ) -> Result<DVector<f64>, KinematicsError>;
+    /// IIGM accelerations `qdd` (paper eqs. 23, 25).
+    ///
+    /// # Errors
+    /// As [`ParallelBackend::velocities`].
+    fn accelerations(
+        &mut self,
+        x: &[f64],
+        chain_q: &[f64],
+        xd: &[f64],
+        xdd: &[f64],
+    ) -> Result<DVector<f64>, KinematicsError>;
+    /// `(J_e^b)^-1` (m x m, paper eq. 26).
+    ///
+    /// # Errors
+    /// [`KinematicsError::ChainSingular`], or [`KinematicsError::Singular`] when `(J_e^b)^-1`
+    /// itself is singular.
+    fn jacobian_inverse(
+        &mut self,
+        x: &[f64],
+        chain_q: &[f64],
+    ) -> Result<DMatrix<f64>, KinematicsError>;
+    /// Gravity compensation of the actuators (paper eqs. 27–34).
+    ///
+    /// # Errors
+    /// As [`ParallelBackend::jacobian_inverse`].
+    fn gravity(&mut self, x: &[f64], chain_q: &[f64]) -> Result<DVector<f64>, KinematicsError>;
+    /// The potential energy of the chains and the platform, J.
+    fn potential_energy(&mut self, x: &[f64], chain_q: &[f64]) -> f64;
+    /// Everything `agebot eval` prints at a pose: IGM, IIGM, `(J_e^b)^-1`, gravity, energy,
+    /// with the interpreter's checks ([`rt::evaluate`]).
+    ///
+    /// # Errors
+    /// As [`rt::evaluate`].
+    fn evaluate(
+        &mut self,
+        x: &[f64],
+        xd: &[f64],
+        xdd: &[f64],
+    ) -> Result<ParallelEvaluation, KinematicsError>;
+    /// The DGM by Newton from the pose `seed` (default the home pose), as [`rt::dgm`].
+    ///
+    /// # Errors
+    /// As [`rt::dgm`]; the generated Newton has no damped fallback, so from a far seed it can
+    /// stop with [`KinematicsError::NoConvergence`] where the interpreter converges.
+    fn dgm(&mut self, q: &[f64], seed: Option<&[f64]>) -> Result<DgmSolution, KinematicsError>;
+}
+
+/// The IGM of a parallel part in generated code: `M` actuated coordinates, `K` chains of `C`
+/// joints (C = the closure rows: 3 spherical, 2 planar).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParallelIgm<const M: usize, const K: usize, const C: usize> {
+    /// The actuated coordinates q, chain by chain (the wrist `[l11, l21, l31]`, m).
+    pub q: [f64; M],
+    /// Every chain's joint coordinates, actuated first, angles in `(-pi, pi]`: the passive
+    /// ones of chain i are `chain_q[i][ACTUATED[i]..]` (the wrist `[l_i1, theta_i1, theta_i2]`).
+    pub chain_q: [[f64; C]; K],
+}
+
+/// One controller tick of a parallel part: IGM, IIGM and gravity at one pose and motion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParallelTick<const M: usize, const K: usize, const C: usize> {
+    /// The actuated coordinates (IGM, eq. 11).
+    pub q: [f64; M],
+    /// Every chain's joint coordinates, as [`ParallelIgm::chain_q`].
+    pub chain_q: [[f64; C]; K],
+    /// Actuated velocities (eq. 24).
+    pub qd: [f64; M],
+    /// Actuated accelerations (eq. 25).
+    pub qdd: [f64; M],
+    /// `(J_e^b)^-1` (eq. 26), rows of the actuated joints.
+    pub jacobian_inverse: [[f64; M]; M],
+    /// Gravity compensation of the actuators (eqs. 27–34), N or N m.
+    pub gravity: [f64; M],
+}
+
+/// The unknowns of the generated DGM: the platform pose `t_b_e` and every chain's joint
+/// coordinates (the actuated ones are overwritten by `q`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DgmState<const K: usize, const C: usize> {
+    /// `R_e^b`, rows (identity for a planar platform).
+    pub rotation: [[f64; 3]; 3],
+    /// `O_e` in F_b, m (the fixed centre of a spherical platform).
+    pub position: [f64; 3],
+    /// Every chain's joint coordinates, actuated first.
+    pub chain_q: [[f64; C]; K],
+}
+
+/// A DGM solution of generated code: one assembly mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParallelDgm<const M: usize, const K: usize, const C: usize> {
+    /// The platform coordinates (spherical: XYZ Euler angles with `beta` in `[-pi/2, pi/2]`).
+    pub x: [f64; M],
+    /// Every chain's joint coordinates, actuated first, revolute angles in `(-pi, pi]`.
+    pub chain_q: [[f64; C]; K],
+    /// The converged state: pass it to the next tick's `dgm_from` (passive angles not wrapped).
+    pub state: DgmState<K, C>,
+    /// Newton steps taken.
+    pub iterations: usize,
+    /// The loop-closure residual at the solution, m.
+    pub residual: f64,
+}
+
+/// The interpreter behind [`ParallelBackend`]: a model and its workspace.
+#[derive(Debug)]
+pub struct InterpretedParallel<'m> {
+    model: &'m ParallelModel,
+    data: ParallelData<f64>,
+}
+
+impl<'m> InterpretedParallel<'m> {
+    /// The interpreter of `model`, with its workspace allocated once.
+    #[must_use]
+    pub fn new(model: &'m ParallelModel) -> Self {
+        Self {
+            model,
+            data: ParallelData::new(model),
+        }
+    }
+
+    fn at_chains(&mut self, x: &[f64], chain_q: &[f64]) -> Result<(), KinematicsError> {
+        set_configuration(self.model, &mut self.data, x, chain_q);
+        prepare_chains(self.model, &mut self.data)
+    }
+
+    fn at_platform(&mut self, x: &[f64], chain_q: &[f64]) -> Result<(), KinematicsError> {
+        self.at_chains(x, chain_q)?;
+        prepare_platform(self.model, &mut self.data)
+    }
+}
+
+impl ParallelBackend for InterpretedParallel<'_> {
+    fn backend_name(&self) -> &'static str {
+        "interpreted"
+    }
+    fn dim(&self) -> usize {
+        self.model.dim()
+    }
+    fn igm(&mut self, x: &[f64]) -> Result<Vec<f64>, KinematicsError> {
+        rt::compute_igm(self.model, &mut self.data, x)?;
+        Ok((0..self.model.chains.len())
+            .flat_map(|i| self.data.chain_q(i).to_vec())
+            .collect())
+    }
+    fn velocities(
+        &mut self,
+        x: &[f64],
+        chain_q: &[f64],
+        xd: &[f64],
+    ) -> Result<DVector<f64>, KinematicsError> {
+        self.at_chains(x, chain_q)?;
+        Ok(rt::compute_velocities(self.model, &mut self.data, x, xd).clone())
+    }
+    fn accelerations(
+        &mut self,
+        x: &[f64],
+        chain_q: &[f64],
+        xd: &[f64],
+        xdd: &[f64],
+    ) -> Result<DVector<f64>, KinematicsError> {
+        self.at_chains(x, chain_q)?;
+        Ok(rt::compute_accelerations(self.model, &mut self.data, x, xd, xdd).clone())
+    }
+    fn jacobian_inverse(
+        &mut self,
+        x: &[f64],
+        chain_q: &[f64],
+    ) -> Result<DMatrix<f64>, KinematicsError> {
+        self.at_platform(x, chain_q)?;
+        Ok(self.data.jacobian_inverse().clone())
+    }
+    fn gravity(&mut self, x: &[f64], chain_q: &[f64]) -> Result<DVector<f64>, KinematicsError> {
+        self.at_platform(x, chain_q)?;
+        Ok(rt::compute_gravity(self.model, &mut self.data).clone())
+    }
+    fn potential_energy(&mut self, x: &[f64], chain_q: &[f64]) -> f64 {
+        set_configuration(self.model, &mut self.data, x, chain_q);
+        rt::potential_energy(self.model, &mut self.data)
+    }
+    fn evaluate(
+        &mut self,
+        x: &[f64],
+        xd: &[f64],
+        xdd: &[f64],
+    ) -> Result<ParallelEvaluation, KinematicsError> {
+        rt::evaluate(self.model, &mut self.data, x, xd, xdd)
+    }
+    fn dgm(&mut self, q: &[f64], seed: Option<&[f64]>) -> Result<DgmSolution, KinematicsError> {
+        rt::dgm(self.model, &mut self.data, q, seed)
+    }
+}
