@@ -9,7 +9,12 @@ pub fn run(args: &CodegenArgs) -> Result<(), Failure> {
     let text = std::fs::read_to_string(&args.file).map_err(|e| Failure::Request(e.to_string()))?;
     let parts: Vec<String> = match &args.part {
         Some(p) => vec![p.clone()],
-        None => robot.serial.iter().map(|p| p.name.clone()).collect(),
+        None => robot
+            .serial
+            .iter()
+            .map(|p| p.name.clone())
+            .chain(robot.parallel.iter().map(|p| p.name.clone()))
+            .collect(),
     };
     let shown = args.file.display().to_string();
     let mut out = format!(

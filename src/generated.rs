@@ -4,12 +4,32 @@
 //! A file is recognised by the hash of its content, so an edited file is refused rather than
 //! answered by stale code.
 
-use agebot_model::backend::SerialBackend;
+use agebot_model::backend::{ParallelBackend, SerialBackend};
 
 /// The AGEBOT arm, generated from `robots/agebot.yaml`.
 #[derive(agebot_derive::Robot)]
 #[robot(path = "robots/agebot.yaml", part = "arm")]
 pub struct AgebotArm;
+
+/// The AGEBOT wrist (the paper's 3 x P U S spherical parallel wrist), generated from
+/// `robots/agebot.yaml`.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot.yaml", part = "wrist")]
+pub struct AgebotWrist;
+
+/// The planar five-bar of `robots/five-bar.yaml` (a parallel part with a planar platform).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/five-bar.yaml", part = "five_bar")]
+pub struct FiveBar;
+
+/// How to make the backend of a compiled-in part.
+#[derive(Clone, Copy)]
+pub enum Constructor {
+    /// A serial part.
+    Serial(fn() -> Box<dyn SerialBackend>),
+    /// A parallel part.
+    Parallel(fn() -> Box<dyn ParallelBackend>),
+}
 
 /// One compiled-in part.
 pub struct Compiled {
@@ -20,23 +40,52 @@ pub struct Compiled {
     /// The hash of the file's text when it was compiled.
     pub source_hash: u64,
     /// The generated code behind the backend trait.
-    pub backend: fn() -> Box<dyn SerialBackend>,
+    pub backend: Constructor,
 }
 
 /// Every compiled-in part.
-pub const COMPILED: &[Compiled] = &[Compiled {
-    file: "robots/agebot.yaml",
-    part: AgebotArm::PART,
-    source_hash: AgebotArm::SOURCE_HASH,
-    backend: || Box::new(AgebotArm),
-}];
+pub const COMPILED: &[Compiled] = &[
+    Compiled {
+        file: "robots/agebot.yaml",
+        part: AgebotArm::PART,
+        source_hash: AgebotArm::SOURCE_HASH,
+        backend: Constructor::Serial(|| Box::new(AgebotArm)),
+    },
+    Compiled {
+        file: "robots/agebot.yaml",
+        part: AgebotWrist::PART,
+        source_hash: AgebotWrist::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(AgebotWrist)),
+    },
+    Compiled {
+        file: "robots/five-bar.yaml",
+        part: FiveBar::PART,
+        source_hash: FiveBar::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(FiveBar)),
+    },
+];
 
-/// The generated backend for part `part` of a description whose text hashes to `hash`.
-pub fn serial_backend(hash: u64, part: &str) -> Option<Box<dyn SerialBackend>> {
+fn find(hash: u64, part: &str) -> Option<Constructor> {
     COMPILED
         .iter()
         .find(|c| c.source_hash == hash && c.part == part)
-        .map(|c| (c.backend)())
+        .map(|c| c.backend)
+}
+
+/// The generated backend for serial part `part` of a description whose text hashes to `hash`.
+pub fn serial_backend(hash: u64, part: &str) -> Option<Box<dyn SerialBackend>> {
+    match find(hash, part)? {
+        Constructor::Serial(make) => Some(make()),
+        Constructor::Parallel(_) => None,
+    }
+}
+
+/// The generated backend for parallel part `part` of a description whose text hashes to `hash`.
+pub fn parallel_backend(hash: u64, part: &str) -> Option<Box<dyn ParallelBackend>> {
+    match find(hash, part)? {
+        Constructor::Parallel(make) => Some(make()),
+        Constructor::Serial(_) => None,
+    }
 }
 
 /// A sentence listing the compiled-in files and parts, for error messages.

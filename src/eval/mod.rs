@@ -18,12 +18,8 @@ pub fn run(args: &EvalArgs) -> Result<(), Failure> {
         let mut backend = serial_backend(part, args)?;
         serial::evaluate(part, backend.as_mut(), args)?
     } else if let Some(part) = robot.parallel_part(name) {
-        if args.backend == Backend::Generated {
-            return Err(Failure::Request(format!(
-                "no generated code for parallel part `{name}` yet; use --backend interpreted"
-            )));
-        }
-        parallel::evaluate(part, args)?
+        let mut backend = parallel_backend(part, args)?;
+        parallel::evaluate(part, backend.as_mut(), args)?
     } else {
         return Err(Failure::Request(format!(
             "part `{name}` cannot be evaluated"
@@ -43,20 +39,42 @@ fn serial_backend<'m>(
             part,
         ))),
         Backend::Generated => {
-            let text =
-                std::fs::read_to_string(&args.file).map_err(|e| Failure::Request(e.to_string()))?;
-            let hash = agebot_model::codegen::source_hash(&text);
-            agebot::generated::serial_backend(hash, &part.name).ok_or_else(|| {
-                Failure::Request(format!(
-                    "no generated code for part `{}` of `{}` as it is now: the compiled-in descriptions are {}; \
-                     a file edited since the build needs a rebuild (`cargo build --release`), any other file --backend interpreted",
-                    part.name,
-                    args.file.display(),
-                    agebot::generated::compiled_list()
-                ))
-            })
+            let hash = source_hash(args)?;
+            agebot::generated::serial_backend(hash, &part.name)
+                .ok_or_else(|| not_compiled(&part.name, args))
         }
     }
+}
+
+/// [`serial_backend`] for a parallel part.
+fn parallel_backend<'m>(
+    part: &'m agebot_model::model::ParallelModel,
+    args: &EvalArgs,
+) -> Result<Box<dyn agebot_model::backend::ParallelBackend + 'm>, Failure> {
+    match args.backend {
+        Backend::Interpreted => Ok(Box::new(agebot_model::backend::InterpretedParallel::new(
+            part,
+        ))),
+        Backend::Generated => {
+            let hash = source_hash(args)?;
+            agebot::generated::parallel_backend(hash, &part.name)
+                .ok_or_else(|| not_compiled(&part.name, args))
+        }
+    }
+}
+
+fn source_hash(args: &EvalArgs) -> Result<u64, Failure> {
+    let text = std::fs::read_to_string(&args.file).map_err(|e| Failure::Request(e.to_string()))?;
+    Ok(agebot_model::codegen::source_hash(&text))
+}
+
+fn not_compiled(part: &str, args: &EvalArgs) -> Failure {
+    Failure::Request(format!(
+        "no generated code for part `{part}` of `{}` as it is now: the compiled-in descriptions are {}; \
+         a file edited since the build needs a rebuild (`cargo build --release`), any other file --backend interpreted",
+        args.file.display(),
+        agebot::generated::compiled_list()
+    ))
 }
 
 /// The part named by `--part`, or the only part when the robot has one.

@@ -1,25 +1,32 @@
 //! `agebot eval` for a parallel part: from the platform pose (`--x`, IGM and IIGM) or from the
 //! actuator positions (`--q`, the DGM from `--seed` and every assembly mode).
+//!
+//! The chosen backend computes the DGM and the evaluation. The assembly modes are a global
+//! search (a grid of seeds with the interpreter's damped Newton, each mode verified by the
+//! chains' IGMs on every branch), not a controller's function: generated code has none, so
+//! `assembly_modes` is always the interpreter's, for either backend.
 
 use super::expect_len;
 use super::output::{Object, vector};
 use crate::cli::EvalArgs;
 use crate::report::Failure;
+use agebot_model::backend::ParallelBackend;
 use agebot_model::model::ParallelModel;
 use agebot_model::runtime::KinematicsError;
-use agebot_model::runtime::parallel::{
-    ParallelData, ParallelEvaluation, assembly_modes, dgm, evaluate as evaluate_at,
-};
+use agebot_model::runtime::parallel::{ParallelEvaluation, assembly_modes};
 use serde_json::Value;
 
 fn rows(rows: &[Vec<f64>]) -> Value {
     Value::Array(rows.iter().map(vector).collect())
 }
 
-/// Evaluates a parallel part.
-pub fn evaluate(part: &ParallelModel, args: &EvalArgs) -> Result<Object, Failure> {
+/// Evaluates a parallel part with `backend`.
+pub fn evaluate(
+    part: &ParallelModel,
+    backend: &mut dyn ParallelBackend,
+    args: &EvalArgs,
+) -> Result<Object, Failure> {
     let m = part.dim();
-    let mut data = ParallelData::new(part);
     let rejected = |e: KinematicsError| Failure::Request(format!("part `{}`: {e}", part.name));
     for (flag, given) in [
         ("qd", args.qd.is_some()),
@@ -44,13 +51,9 @@ pub fn evaluate(part: &ParallelModel, args: &EvalArgs) -> Result<Object, Failure
         if let Some(seed) = &args.seed {
             expect_len("seed", &seed.0, m, "platform coordinates")?;
         }
-        let solution = dgm(
-            part,
-            &mut data,
-            &q.0,
-            args.seed.as_ref().map(|s| s.0.as_slice()),
-        )
-        .map_err(rejected)?;
+        let solution = backend
+            .dgm(&q.0, args.seed.as_ref().map(|s| s.0.as_slice()))
+            .map_err(rejected)?;
         let modes = assembly_modes(part, &q.0).map_err(rejected)?;
         let mut keys = Object::new();
         keys.insert("converged_in".into(), solution.iterations.into());
@@ -73,7 +76,7 @@ pub fn evaluate(part: &ParallelModel, args: &EvalArgs) -> Result<Object, Failure
     let xdd = args.xdd.as_ref().map_or(&zeros, |v| &v.0);
     expect_len("xd", xd, m, "platform coordinates")?;
     expect_len("xdd", xdd, m, "platform coordinates")?;
-    let e: ParallelEvaluation = evaluate_at(part, &mut data, &x, xd, xdd).map_err(rejected)?;
+    let e: ParallelEvaluation = backend.evaluate(&x, xd, xdd).map_err(rejected)?;
     out.insert("x".into(), vector(&x));
     out.insert("xd".into(), vector(xd));
     out.insert("xdd".into(), vector(xdd));
@@ -88,7 +91,7 @@ pub fn evaluate(part: &ParallelModel, args: &EvalArgs) -> Result<Object, Failure
         out.extend(keys);
     }
     // Added keys: names, in the order of the vectors above.
-    out.insert("backend".into(), "interpreted".into());
+    out.insert("backend".into(), backend.backend_name().into());
     out.insert(
         "actuated_names".into(),
         Value::Array(part.actuated_names().into_iter().map(Value::from).collect()),

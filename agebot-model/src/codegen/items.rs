@@ -35,18 +35,22 @@ pub fn expand(
         .map(|n| format!("`{n}`"))
         .collect::<Vec<_>>()
         .join(", ");
-    let model = robot.serial_part(part).ok_or_else(|| {
-        format!(
-            "robot `{}` has no serial part `{part}` (its parts: {names})",
-            robot.name
-        )
-    })?;
     let hash = super::source_hash(source.text);
     let rebuild = source.absolute_path.map(|p| {
         let p = Literal::string(p);
         quote! { const _: &[u8] = ::core::include_bytes!(#p); }
     });
-    let items = serial_items(model, ident, source.display_name, hash);
+    let items = if let Some(model) = robot.serial_part(part) {
+        serial_items(model, ident, source.display_name, hash)
+    } else if let Some(model) = robot.parallel_part(part) {
+        super::parallel_dgm::parallel_items(model, ident, source.display_name, hash)
+            .map_err(|e| format!("part `{part}` of robot `{}`: {e}", robot.name))?
+    } else {
+        return Err(format!(
+            "robot `{}` has no part `{part}` (its parts: {names})",
+            robot.name
+        ));
+    };
     Ok(quote! { #items #rebuild })
 }
 
@@ -55,7 +59,7 @@ fn lit(k: usize) -> Literal {
 }
 
 /// An identifier-safe version of a YAML name (`theta1` stays `theta1`).
-fn ident_hint(name: &str) -> String {
+pub(super) fn ident_hint(name: &str) -> String {
     let mut s: String = name
         .chars()
         .map(|c| {

@@ -7,12 +7,16 @@
 //! `quote`. Loops over joints unroll themselves (the trace records each iteration), and the
 //! DH constants fold in: a fixed `alpha` of 0 or pi/2 leaves exact zeros and ones that vanish.
 //!
-//! Pipeline: [`crate::model::Robot`] -> [`trace`] (one graph per function) -> [`emit`] ->
-//! [`items`] (the `impl` block with documented functions) -> `TokenStream`.
+//! Pipeline: [`crate::model::Robot`] -> [`trace`] (serial parts) or [`parallel_trace`]
+//! (parallel parts; one graph per function) -> [`emit`] -> [`items`] (the `impl` block with
+//! documented functions; `parallel_items` and `parallel_dgm` for parallel parts) -> `TokenStream`.
 
 pub mod emit;
 pub mod graph;
 pub mod items;
+mod parallel_dgm;
+mod parallel_items;
+pub mod parallel_trace;
 pub mod schedule;
 pub mod sym;
 pub mod trace;

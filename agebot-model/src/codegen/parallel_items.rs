@@ -1,0 +1,461 @@
+//! The generated items of a parallel part: an `impl` block of documented, fixed-size functions
+//! (IGM, IIGM, `(J_e^b)^-1`, statics, energy, the tick; the DGM in [`super::parallel_dgm`]) and
+//! the [`crate::backend::ParallelBackend`] adapter.
+//!
+//! Sizes: `M` platform coordinates (= actuated joints), `K` chains of `C` joints each (`C` the
+//! closure rows, 3 spherical, 2 planar). A configuration is `(x, chain_q)`: `chain_q[i]` holds
+//! chain i's joint coordinates, actuated first.
+
+use super::emit::{Body, emit};
+use super::graph::Node;
+use super::parallel_trace::{self as pt, ParallelTraced};
+use super::schedule::children;
+use crate::model::{ChainIgm, JointKind, ParallelModel};
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::quote;
+
+pub(super) fn lit(k: usize) -> Literal {
+    Literal::usize_unsuffixed(k)
+}
+
+pub(super) fn private() -> TokenStream {
+    quote! { ::agebot_model::__private }
+}
+
+/// `#[doc = ...]` attributes, one per line.
+pub(super) fn docs(lines: &[&str]) -> TokenStream {
+    quote! { #(#[doc = #lines])* }
+}
+
+/// The sizes of a part's generated arrays.
+#[derive(Clone, Copy)]
+pub(super) struct Sizes {
+    pub m: usize,
+    pub k: usize,
+    pub c: usize,
+}
+
+impl Sizes {
+    pub fn of(model: &ParallelModel) -> Self {
+        Self {
+            m: model.dim(),
+            k: model.chains.len(),
+            c: model.motion.closure_dim(),
+        }
+    }
+
+    /// `M, K, C` as literals, for the result types' generic arguments.
+    pub fn generics(self) -> TokenStream {
+        let (m, k, c) = (lit(self.m), lit(self.k), lit(self.c));
+        quote! { #m, #k, #c }
+    }
+
+    /// The type of a configuration's chain coordinates, `[[f64; C]; K]`.
+    pub fn chains_type(self) -> TokenStream {
+        let (k, c) = (lit(self.k), lit(self.c));
+        quote! { [[f64; #c]; #k] }
+    }
+}
+
+/// The expression of the `index`-th entry of a traced function's inputs.
+fn input_expr(t: &ParallelTraced, index: u32) -> TokenStream {
+    for g in &t.inputs {
+        let n = g.rows * g.cols.unwrap_or(1);
+        let Some(j) = index.checked_sub(g.first).map(|j| j as usize) else {
+            continue;
+        };
+        if j >= n {
+            continue;
+        }
+        let place = g.name.split('.').map(|s| Ident::new(s, Span::call_site()));
+        return match g.cols {
+            None => {
+                let j = lit(j);
+                quote! { #(#place).*[#j] }
+            }
+            Some(cols) => {
+                let (r, c) = (lit(j / cols), lit(j % cols));
+                quote! { #(#place).*[#r][#c] }
+            }
+        };
+    }
+    quote! { 0.0 }
+}
+
+/// The straight-line body of a traced function.
+///
+/// # Errors
+/// When the trace left a non-finite constant (a division by an exact zero of the model):
+/// reported, never emitted (`Literal::f64_unsuffixed` would panic).
+pub(super) fn body(t: &ParallelTraced) -> Result<Body, String> {
+    let mut seen = vec![false; t.graph.len()];
+    let mut stack = t.outputs.clone();
+    while let Some(id) = stack.pop() {
+        if std::mem::replace(&mut seen[id as usize], true) {
+            continue;
+        }
+        if t.graph.constant(id).is_some_and(|v| !v.is_finite()) {
+            return Err(
+                "the part's geometry makes a generated expression infinite (a zero division in its constants)"
+                    .into(),
+            );
+        }
+        if !matches!(t.graph.node(id), Node::Const(_)) {
+            stack.extend(children(t.graph.node(id)));
+        }
+    }
+    let hint = |k: u32| {
+        t.inputs.iter().find_map(|g| {
+            let j = k.checked_sub(g.first)? as usize;
+            g.hints.get(j).cloned().flatten()
+        })
+    };
+    Ok(emit(&t.graph, &t.outputs, &|k| input_expr(t, k), &hint))
+}
+
+/// `[[a, b], [c, d]]` from row-major values.
+pub(super) fn rows_of(values: &[TokenStream], ncols: usize) -> TokenStream {
+    let rows = values.chunks(ncols.max(1)).map(|r| quote! { [#(#r),*] });
+    quote! { [#(#rows),*] }
+}
+
+/// The chain singularity checks on the `2 K C²` check outputs of a trace.
+fn chain_checks(model: &ParallelModel, outs: &[TokenStream]) -> TokenStream {
+    let c = model.motion.closure_dim();
+    let p = private();
+    let calls = model
+        .chains
+        .iter()
+        .zip(outs.chunks(2 * c * c))
+        .map(|(chain, o)| {
+            let (j, inv) = o.split_at(c * c);
+            let (j, inv, name) = (rows_of(j, c), rows_of(inv, c), &chain.name);
+            quote! { #p::check_chain(#name, &#p::matrix(&#j), &#p::matrix(&#inv))?; }
+        });
+    quote! { #(#calls)* }
+}
+
+/// The platform singularity check on the `2 M²` check outputs of a trace.
+fn platform_check(m: usize, outs: &[TokenStream]) -> TokenStream {
+    let p = private();
+    let (a, inv) = outs.split_at(m * m);
+    let (a, inv) = (rows_of(a, m), rows_of(inv, m));
+    quote! { #p::check_platform(&#p::matrix(&#a), &#p::matrix(&#inv))?; }
+}
+
+/// Rows `joints[i][k]` with the revolute angles wrapped to `(-pi, pi]`, as the interpreter.
+pub(super) fn wrapped(model: &ParallelModel, place: &TokenStream) -> TokenStream {
+    let p = private();
+    let rows = model.chains.iter().enumerate().map(|(i, chain)| {
+        let i = lit(i);
+        let entries = chain.serial.joints.iter().enumerate().map(|(k, j)| {
+            let k = lit(k);
+            match j.kind {
+                JointKind::Revolute => quote! { #p::wrap_angle(#place[#i][#k]) },
+                JointKind::Prismatic => quote! { #place[#i][#k] },
+            }
+        });
+        quote! { [#(#entries),*] }
+    });
+    quote! { [#(#rows),*] }
+}
+
+/// `[chain_q[0][0], chain_q[1][0], ...]`: the actuated coordinates, chain by chain.
+pub(super) fn actuated_of(model: &ParallelModel, place: &TokenStream) -> TokenStream {
+    let entries = model.chains.iter().enumerate().flat_map(|(i, chain)| {
+        let i = lit(i);
+        (0..chain.actuated).map(move |k| {
+            let k = lit(k);
+            quote! { #place[#i][#k] }
+        })
+    });
+    quote! { [#(#entries),*] }
+}
+
+/// Stage 1 and the reach checks: `let roots = { ... [root of chain 1, ...] };`.
+fn roots_block(model: &ParallelModel) -> Result<TokenStream, String> {
+    let Body {
+        statements,
+        outputs,
+    } = body(&pt::igm_radicands(model))?;
+    let p = private();
+    let mut next = 0;
+    let mut roots = Vec::new();
+    for chain in &model.chains {
+        let n = pt::radicand_outputs(&chain.igm);
+        let o = &outputs[next..next + n];
+        next += n;
+        let name = &chain.name;
+        roots.push(match chain.igm {
+            ChainIgm::PrismaticDistance { .. } => {
+                let rod = Literal::f64_unsuffixed(chain.serial.joints[2].dh.a.abs());
+                let r = &o[0];
+                quote! { #p::prismatic_distance_root(#name, #rod, #r)? }
+            }
+            ChainIgm::PlanarRr { .. } => {
+                let a1 = Literal::f64_unsuffixed(chain.serial.joints[0].dh.a);
+                let a2 = Literal::f64_unsuffixed(chain.serial.joints[1].dh.a);
+                let (r, tx, ty) = (&o[0], &o[1], &o[2]);
+                quote! { #p::planar_rr_root(#name, #a1, #a2, #r, [#tx, #ty])? }
+            }
+            ChainIgm::Numeric { .. } => return Err("no closed-form IGM".into()),
+        });
+    }
+    Ok(quote! { let roots = { #(#statements)* [#(#roots),*] }; })
+}
+
+fn unsupported_igm() -> TokenStream {
+    let p = private();
+    quote! {
+        Err(#p::KinematicsError::Unsupported {
+            reason: "generated code has no numeric chain IGM; use the interpreted backend, or the DGM".into(),
+        })
+    }
+}
+
+/// `igm(x)`: eqs. 11 and 22, stage 1 / reach check / stage 2, angles wrapped.
+pub(super) fn igm_fn(model: &ParallelModel) -> Result<TokenStream, String> {
+    let s = Sizes::of(model);
+    let (ml, g) = (lit(s.m), s.generics());
+    let p = private();
+    let doc = docs(&[
+        "The IGM (paper eqs. 11 and 22): the actuated coordinates `q` (m; m or rad) and every chain's joint coordinates for the platform coordinates `x` (`X_NAMES`; spherical: XYZ Euler angles in rad, `R_e^b = Rx Ry Rz`), on the branches of the description; revolute angles in (-pi, pi].",
+        "",
+        "# Errors",
+        "`NonFinite` for a NaN/inf `x`; `ChainUnreachable` naming the first chain that cannot reach its attachment point, with the margin in m (the interpreter's message). A part with a numeric chain IGM returns `Unsupported`: generated code has no iterative chain IGM.",
+    ]);
+    let body = if pt::has_closed_form_igm(model) {
+        let roots = roots_block(model)?;
+        let Body {
+            statements,
+            outputs,
+        } = body(&pt::igm_chains(model))?;
+        let joints = rows_of(&outputs, s.c);
+        let chain_q = wrapped(model, &quote! { joints });
+        let q = actuated_of(model, &quote! { chain_q });
+        quote! {
+            #p::check_finite("x", x)?;
+            #roots
+            let joints = { #(#statements)* #joints };
+            let chain_q = #chain_q;
+            Ok(#p::ParallelIgm { q: #q, chain_q })
+        }
+    } else {
+        unsupported_igm()
+    };
+    Ok(quote! {
+        #doc
+        #[inline]
+        pub fn igm(x: &[f64; #ml]) -> Result<#p::ParallelIgm<#g>, #p::KinematicsError> { #body }
+    })
+}
+
+/// A function at a configuration `(x, chain_q, extra...)` returning its first `n` outputs
+/// (`result` wraps them), after the chain checks and, with `platform`, the platform check.
+struct AtConfiguration<'a> {
+    name: &'static str,
+    doc: TokenStream,
+    extra: &'a [&'static str],
+    traced: ParallelTraced,
+    outputs: usize,
+    platform: bool,
+    result: &'a dyn Fn(&[TokenStream]) -> TokenStream,
+    result_type: TokenStream,
+}
+
+fn at_configuration(model: &ParallelModel, f: AtConfiguration<'_>) -> Result<TokenStream, String> {
+    let s = Sizes::of(model);
+    let (ml, chains) = (lit(s.m), s.chains_type());
+    let p = private();
+    let Body {
+        statements,
+        outputs,
+    } = body(&f.traced)?;
+    let (result, checks) = outputs.split_at(f.outputs);
+    let (chain_outs, platform_outs) = checks.split_at(2 * s.k * s.c * s.c);
+    let chain_checks = chain_checks(model, chain_outs);
+    let platform = f.platform.then(|| platform_check(s.m, platform_outs));
+    let (name, doc, ty) = (Ident::new(f.name, Span::call_site()), f.doc, f.result_type);
+    let extra = f.extra.iter().map(|e| {
+        let e = Ident::new(e, Span::call_site());
+        quote! { #e: &[f64; #ml] }
+    });
+    let value = (f.result)(result);
+    Ok(quote! {
+        #doc
+        #[inline]
+        pub fn #name(x: &[f64; #ml], chain_q: &#chains, #(#extra),*) -> Result<#ty, #p::KinematicsError> {
+            #(#statements)*
+            #chain_checks
+            #platform
+            Ok(#value)
+        }
+    })
+}
+
+const CONFIGURATION: &str = "At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).";
+const CHAIN_ERRORS: &str = "`ChainSingular` naming the first chain whose closure Jacobian has a condition number above 1e8 (the interpreter's check).";
+const PLATFORM_ERRORS: &str = "`ChainSingular` as `velocities`; `Singular` when `(J_e^b)^-1` has a condition number above 1e8 (the actuators do not hold the platform).";
+
+/// `velocities`, `accelerations`, `jacobian_inverse`, `gravity`.
+pub(super) fn configuration_fns(model: &ParallelModel) -> Result<TokenStream, String> {
+    let s = Sizes::of(model);
+    let (ml, m) = (lit(s.m), s.m);
+    let vector = |o: &[TokenStream]| quote! { [#(#o),*] };
+    let matrix = move |o: &[TokenStream]| rows_of(o, m);
+    let vec_ty = quote! { [f64; #ml] };
+    let velocities = at_configuration(
+        model,
+        AtConfiguration {
+            name: "velocities",
+            doc: docs(&[
+                "IIGM velocities (paper eqs. 23–24): the actuated velocities `qd` for the platform rates `xd` (spherical: Euler angle rates, rad/s, `omega_e^b = E(X) xd`; planar: m/s).",
+                CONFIGURATION,
+                "",
+                "# Errors",
+                CHAIN_ERRORS,
+            ]),
+            extra: &["xd"],
+            traced: pt::velocities(model),
+            outputs: s.m,
+            platform: false,
+            result: &vector,
+            result_type: vec_ty.clone(),
+        },
+    )?;
+    let accelerations = at_configuration(
+        model,
+        AtConfiguration {
+            name: "accelerations",
+            doc: docs(&[
+                "IIGM accelerations (paper eqs. 23, 25): the actuated accelerations `qdd` for the platform rates `xd` and accelerations `xdd`, `Θdd_i = J_i^-1 (Ẍ_i - Jd_i Θd_i)` per chain.",
+                CONFIGURATION,
+                "",
+                "# Errors",
+                CHAIN_ERRORS,
+            ]),
+            extra: &["xd", "xdd"],
+            traced: pt::accelerations(model),
+            outputs: s.m,
+            platform: false,
+            result: &vector,
+            result_type: vec_ty.clone(),
+        },
+    )?;
+    let jacobian_inverse = at_configuration(
+        model,
+        AtConfiguration {
+            name: "jacobian_inverse",
+            doc: docs(&[
+                "The inverse platform Jacobian `(J_e^b)^-1` (paper eq. 26), M x M: row k gives actuated velocity k per unit of the platform's velocity coordinates (spherical: `omega_e^b` in F_b, rad/s; planar: the point's velocity, m/s).",
+                CONFIGURATION,
+                "",
+                "# Errors",
+                PLATFORM_ERRORS,
+            ]),
+            extra: &[],
+            traced: pt::jacobian_inverse(model),
+            outputs: s.m * s.m,
+            platform: true,
+            result: &matrix,
+            result_type: quote! { [[f64; #ml]; #ml] },
+        },
+    )?;
+    let gravity = at_configuration(
+        model,
+        AtConfiguration {
+            name: "gravity",
+            doc: docs(&[
+                "Gravity compensation (paper eqs. 27–34, five steps): the actuator forces (N) or torques (N m) that hold the part still, `tau = dV/dq`.",
+                CONFIGURATION,
+                "",
+                "# Errors",
+                PLATFORM_ERRORS,
+            ]),
+            extra: &[],
+            traced: pt::gravity(model),
+            outputs: s.m,
+            platform: true,
+            result: &vector,
+            result_type: vec_ty,
+        },
+    )?;
+    let Body {
+        statements,
+        outputs,
+    } = body(&pt::energy(model))?;
+    let (energy, chains) = (&outputs[0], s.chains_type());
+    let doc = docs(&[
+        "The potential energy `V = -sum m g . p_cg` of every chain link and the platform, in J, positions in F_b.",
+        CONFIGURATION,
+    ]);
+    Ok(quote! {
+        #velocities
+        #accelerations
+        #jacobian_inverse
+        #gravity
+        #doc
+        #[inline]
+        #[must_use]
+        pub fn potential_energy(x: &[f64; #ml], chain_q: &#chains) -> f64 { #(#statements)* #energy }
+    })
+}
+
+/// `tick(x, xd, xdd)`: IGM, IIGM, `(J_e^b)^-1` and gravity on one graph, with every check.
+pub(super) fn tick_fn(model: &ParallelModel) -> Result<TokenStream, String> {
+    let s = Sizes::of(model);
+    let (ml, g) = (lit(s.m), s.generics());
+    let p = private();
+    let doc = docs(&[
+        "One controller tick at the platform pose `x` moving with rates `xd` and accelerations `xdd`: the IGM (eqs. 11, 22), the IIGM velocities and accelerations (eqs. 23–25), `(J_e^b)^-1` (eq. 26) and gravity compensation (eqs. 27–34), computed together so they share their subexpressions.",
+        "",
+        "# Errors",
+        "The interpreter's, in its order: `NonFinite`; `ChainUnreachable`; `ChainSingular`; `Singular`. `Unsupported` for a part with a numeric chain IGM.",
+    ]);
+    if !pt::has_closed_form_igm(model) {
+        let body = unsupported_igm();
+        return Ok(quote! {
+            #doc
+            pub fn tick(x: &[f64; #ml], xd: &[f64; #ml], xdd: &[f64; #ml]) -> Result<#p::ParallelTick<#g>, #p::KinematicsError> { #body }
+        });
+    }
+    let roots = roots_block(model)?;
+    let Body {
+        statements,
+        outputs,
+    } = body(&pt::tick(model))?;
+    let (joints, rest) = outputs.split_at(s.k * s.c);
+    let (qd, rest) = rest.split_at(s.m);
+    let (qdd, rest) = rest.split_at(s.m);
+    let (jinv, rest) = rest.split_at(s.m * s.m);
+    let (gravity, rest) = rest.split_at(s.m);
+    let (chain_outs, platform_outs) = rest.split_at(2 * s.k * s.c * s.c);
+    let checks = chain_checks(model, chain_outs);
+    let platform = platform_check(s.m, platform_outs);
+    let (joints, jinv) = (rows_of(joints, s.c), rows_of(jinv, s.m));
+    let chain_q = wrapped(model, &quote! { joints });
+    let q = actuated_of(model, &quote! { chain_q });
+    Ok(quote! {
+        #doc
+        #[inline]
+        pub fn tick(x: &[f64; #ml], xd: &[f64; #ml], xdd: &[f64; #ml]) -> Result<#p::ParallelTick<#g>, #p::KinematicsError> {
+            #p::check_finite("xd", xd)?;
+            #p::check_finite("xdd", xdd)?;
+            #p::check_finite("x", x)?;
+            #roots
+            #(#statements)*
+            #checks
+            #platform
+            let joints = #joints;
+            let chain_q = #chain_q;
+            Ok(#p::ParallelTick {
+                q: #q,
+                chain_q,
+                qd: [#(#qd),*],
+                qdd: [#(#qdd),*],
+                jacobian_inverse: #jinv,
+                gravity: [#(#gravity),*],
+            })
+        }
+    })
+}

@@ -1,0 +1,412 @@
+//! Tracing the reference algorithms of a parallel part into graphs, one per generated function.
+//!
+//! Every function runs the interpreter's generic layer (`runtime::parallel`) on [`Sym`]: the
+//! platform pose, the closed-form chain IGMs, the chain Jacobians and their adjugate inverses,
+//! the IIGM, `(J_e^b)^-1`, the five-step statics, the energy and the DGM's loop closure. The
+//! functions at a configuration take it as inputs `(x, chain_q)`; the IGM and the tick split at
+//! the reach check (stage 1: the radicands; stage 2: from the square roots on), as the serial
+//! closed-form IGM does. Besides its results, a function whose answer needs a regular matrix
+//! outputs that matrix and its traced inverse, so generated code can run the interpreter's
+//! singularity check ([`crate::runtime::parallel::check_condition`]) on them.
+
+use super::graph::{Graph, NodeId};
+use super::items::ident_hint;
+use super::sym::{Sym, trace};
+use crate::math::{Frame, Real};
+use crate::model::{ChainIgm, ParallelModel, PlatformMotion};
+use crate::runtime::parallel::{
+    ParallelData, closure_jacobian, compute_accelerations, compute_chain_jacobians,
+    compute_closure_inverses, compute_gravity, compute_jacobian_inverse, compute_platform_pose,
+    compute_velocities, inverse_small, loop_jacobian, loop_residual, planar_rr_radicand,
+    planar_rr_with_root, platform_pose, potential_energy, prismatic_distance_radicand,
+    prismatic_distance_with_root,
+};
+use nalgebra::{Matrix3, Vector3};
+
+/// One input array of a generated function: `name[k]` or `name[r][c]`, entries numbered in
+/// row-major order from `first`.
+#[derive(Clone, Debug)]
+pub struct InputGroup {
+    /// The Rust place of the array (`x`, `state.chain_q`).
+    pub name: &'static str,
+    /// The number of the first entry.
+    pub first: u32,
+    /// Rows (entries of a vector).
+    pub rows: usize,
+    /// `Some(columns)` for `[[f64; columns]; rows]`, `None` for `[f64; rows]`.
+    pub cols: Option<usize>,
+    /// Per entry, the stem of its sine/cosine locals (`leg1_theta1` gives `s_leg1_theta1`).
+    pub hints: Vec<Option<String>>,
+}
+
+/// A traced function: its graph, its output nodes in the documented order, its inputs.
+pub struct ParallelTraced {
+    /// The expression graph.
+    pub graph: Graph,
+    /// Output nodes.
+    pub outputs: Vec<NodeId>,
+    /// The input arrays, in numbering order.
+    pub inputs: Vec<InputGroup>,
+}
+
+/// Allocates the inputs of a trace, group by group.
+#[derive(Default)]
+struct Inputs {
+    next: u32,
+    groups: Vec<InputGroup>,
+}
+
+impl Inputs {
+    fn group(&mut self, name: &'static str, rows: usize, cols: Option<usize>) -> Vec<Sym> {
+        let n = rows * cols.unwrap_or(1);
+        let first = self.next;
+        self.next += u32::try_from(n).unwrap_or(u32::MAX);
+        self.groups.push(InputGroup {
+            name,
+            first,
+            rows,
+            cols,
+            hints: vec![None; n],
+        });
+        Sym::inputs(first, n)
+    }
+
+    /// The platform coordinates X, named after them (`s_alpha`, `c_alpha`).
+    fn x(&mut self, model: &ParallelModel, name: &'static str) -> Vec<Sym> {
+        let x = self.group(name, model.dim(), None);
+        self.name_last(
+            model
+                .motion
+                .coordinate_names()
+                .iter()
+                .map(|n| n.to_string()),
+        );
+        x
+    }
+
+    /// Every chain's joint coordinates (K rows of C), named `chain_joint`.
+    fn chain_q(&mut self, model: &ParallelModel, name: &'static str) -> Vec<Vec<Sym>> {
+        let c = model.motion.closure_dim();
+        let flat = self.group(name, model.chains.len(), Some(c));
+        self.name_last(model.chains.iter().flat_map(|chain| {
+            chain
+                .serial
+                .joints
+                .iter()
+                .map(move |j| ident_hint(&format!("{}_{}", chain.name, j.name)))
+        }));
+        flat.chunks(c).map(<[Sym]>::to_vec).collect()
+    }
+
+    fn name_last(&mut self, names: impl Iterator<Item = String>) {
+        if let Some(g) = self.groups.last_mut() {
+            for (h, n) in g.hints.iter_mut().zip(names) {
+                *h = Some(n);
+            }
+        }
+    }
+}
+
+fn traced(f: impl FnOnce(&mut Inputs) -> Vec<Sym>) -> ParallelTraced {
+    let (graph, (outputs, inputs)) = trace(|| {
+        let mut inputs = Inputs::default();
+        let out = f(&mut inputs);
+        (out, inputs.groups)
+    });
+    ParallelTraced {
+        graph,
+        outputs: outputs.into_iter().map(|s| s.0).collect(),
+        inputs,
+    }
+}
+
+/// True when every chain has a closed-form IGM (the generated IGM and tick need one).
+#[must_use]
+pub fn has_closed_form_igm(model: &ParallelModel) -> bool {
+    model
+        .chains
+        .iter()
+        .all(|c| !matches!(c.igm, ChainIgm::Numeric { .. }))
+}
+
+/// The stage-1 outputs of chain `chain`'s IGM: `[radicand]` (eq. 11) or, planar R R,
+/// `[radicand, target_x, target_y]` (the target for the reach message); none if numeric.
+#[must_use]
+pub fn radicand_outputs(igm: &ChainIgm) -> usize {
+    match igm {
+        ChainIgm::PrismaticDistance { .. } => 1,
+        ChainIgm::PlanarRr { .. } => 3,
+        ChainIgm::Numeric { .. } => 0,
+    }
+}
+
+fn radicands(model: &ParallelModel, data: &ParallelData<Sym>) -> Vec<Sym> {
+    let mut out = Vec::new();
+    for (i, chain) in model.chains.iter().enumerate() {
+        let target = &data.targets[i];
+        match chain.igm {
+            ChainIgm::PrismaticDistance { .. } => {
+                out.push(prismatic_distance_radicand(&chain.serial, target));
+            }
+            ChainIgm::PlanarRr { .. } => {
+                out.extend([
+                    planar_rr_radicand(&chain.serial, target),
+                    target.x,
+                    target.y,
+                ]);
+            }
+            ChainIgm::Numeric { .. } => {}
+        }
+    }
+    out
+}
+
+/// Stage 1 of the IGM: inputs `x`; per chain [`radicand_outputs`] outputs.
+#[must_use]
+pub fn igm_radicands(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let x = inputs.x(model, "x");
+        let mut data = ParallelData::<Sym>::new(model);
+        compute_platform_pose(model, &mut data, &x);
+        radicands(model, &data)
+    })
+}
+
+/// Every chain's joint coordinates from the square roots of its radicand (eqs. 11, 22, with
+/// the branch of the model); angles not wrapped. Needs the pose in `data`.
+fn chain_joints(model: &ParallelModel, data: &ParallelData<Sym>, roots: &[Sym]) -> Vec<Vec<Sym>> {
+    model
+        .chains
+        .iter()
+        .enumerate()
+        .map(|(i, chain)| {
+            let (target, root) = (&data.targets[i], roots[i]);
+            match chain.igm {
+                ChainIgm::PrismaticDistance {
+                    slider_below,
+                    passive_positive,
+                } => prismatic_distance_with_root(
+                    &chain.serial,
+                    target,
+                    root,
+                    slider_below,
+                    passive_positive,
+                )
+                .to_vec(),
+                ChainIgm::PlanarRr { elbow_positive } => {
+                    planar_rr_with_root(&chain.serial, target, root, elbow_positive).to_vec()
+                }
+                // Not emitted: callers check `has_closed_form_igm`.
+                ChainIgm::Numeric { .. } => vec![Sym::from_f64(0.0); chain.nq()],
+            }
+        })
+        .collect()
+}
+
+/// Stage 2 of the IGM: inputs `x`, `roots` (one per chain); outputs every chain's joint
+/// coordinates (K x C, row-major).
+#[must_use]
+pub fn igm_chains(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let x = inputs.x(model, "x");
+        let roots = inputs.group("roots", model.chains.len(), None);
+        let mut data = ParallelData::<Sym>::new(model);
+        compute_platform_pose(model, &mut data, &x);
+        chain_joints(model, &data, &roots).concat()
+    })
+}
+
+/// The workspace at the configuration `(x, chain_q)` with the chain Jacobians and their
+/// inverses, as [`crate::runtime::parallel::prepare_chains`] leaves it (without the checks).
+fn configured(model: &ParallelModel, x: &[Sym], chain_q: Vec<Vec<Sym>>) -> ParallelData<Sym> {
+    let mut data = ParallelData::<Sym>::new(model);
+    compute_platform_pose(model, &mut data, x);
+    data.q = chain_q;
+    compute_chain_jacobians(model, &mut data);
+    compute_closure_inverses(model, &mut data);
+    data
+}
+
+fn at_configuration(inputs: &mut Inputs, model: &ParallelModel) -> (Vec<Sym>, ParallelData<Sym>) {
+    let x = inputs.x(model, "x");
+    let chain_q = inputs.chain_q(model, "chain_q");
+    let data = configured(model, &x, chain_q);
+    (x, data)
+}
+
+fn flat(m: &nalgebra::DMatrix<Sym>) -> Vec<Sym> {
+    (0..m.nrows())
+        .flat_map(|r| (0..m.ncols()).map(move |c| m[(r, c)]))
+        .collect()
+}
+
+/// Per chain its closure Jacobian (C x C) and the traced inverse (C x C), row-major:
+/// `2 K C²` outputs for the chain singularity checks.
+fn chain_checks(model: &ParallelModel, data: &ParallelData<Sym>) -> Vec<Sym> {
+    (0..model.chains.len())
+        .flat_map(|i| {
+            let mut out = flat(&closure_jacobian(model, data, i));
+            out.extend(flat(&data.closure_inverse[i]));
+            out
+        })
+        .collect()
+}
+
+/// `(J_e^b)^-1` and its inverse, row-major (`2 M²` outputs, the platform check). Needs
+/// `compute_jacobian_inverse` first.
+fn platform_check(data: &ParallelData<Sym>) -> Vec<Sym> {
+    let mut out = flat(&data.jacobian_inverse);
+    out.extend(flat(&inverse_small(&data.jacobian_inverse)));
+    out
+}
+
+/// IIGM velocities: inputs `x`, `chain_q`, `xd`; outputs `qd` (M), then the chain checks.
+#[must_use]
+pub fn velocities(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let (x, mut data) = at_configuration(inputs, model);
+        let xd = inputs.group("xd", model.dim(), None);
+        let mut out: Vec<Sym> = compute_velocities(model, &mut data, &x, &xd)
+            .iter()
+            .copied()
+            .collect();
+        out.extend(chain_checks(model, &data));
+        out
+    })
+}
+
+/// IIGM accelerations: inputs `x`, `chain_q`, `xd`, `xdd`; outputs `qdd` (M), chain checks.
+#[must_use]
+pub fn accelerations(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let (x, mut data) = at_configuration(inputs, model);
+        let xd = inputs.group("xd", model.dim(), None);
+        let xdd = inputs.group("xdd", model.dim(), None);
+        let mut out: Vec<Sym> = compute_accelerations(model, &mut data, &x, &xd, &xdd)
+            .iter()
+            .copied()
+            .collect();
+        out.extend(chain_checks(model, &data));
+        out
+    })
+}
+
+/// `(J_e^b)^-1`: inputs `x`, `chain_q`; outputs M² (row-major), chain and platform checks.
+#[must_use]
+pub fn jacobian_inverse(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let (_, mut data) = at_configuration(inputs, model);
+        let mut out = flat(compute_jacobian_inverse(model, &mut data));
+        out.extend(chain_checks(model, &data));
+        out.extend(platform_check(&data));
+        out
+    })
+}
+
+/// Gravity compensation: inputs `x`, `chain_q`; outputs M, chain and platform checks.
+#[must_use]
+pub fn gravity(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let (_, mut data) = at_configuration(inputs, model);
+        compute_jacobian_inverse(model, &mut data);
+        let mut out: Vec<Sym> = compute_gravity(model, &mut data).iter().copied().collect();
+        out.extend(chain_checks(model, &data));
+        out.extend(platform_check(&data));
+        out
+    })
+}
+
+/// Potential energy: inputs `x`, `chain_q`; 1 output.
+#[must_use]
+pub fn energy(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let x = inputs.x(model, "x");
+        let chain_q = inputs.chain_q(model, "chain_q");
+        let mut data = ParallelData::<Sym>::new(model);
+        compute_platform_pose(model, &mut data, &x);
+        data.q = chain_q;
+        vec![potential_energy(model, &mut data)]
+    })
+}
+
+/// The controller tick, stage 2 (stage 1 is [`igm_radicands`]): inputs `x`, `roots`, `xd`,
+/// `xdd`; outputs every chain's joint coordinates (K C), `qd` (M), `qdd` (M),
+/// `(J_e^b)^-1` (M²), gravity (M), then the chain and platform checks. One graph, so the IGM,
+/// IIGM and statics share their subexpressions.
+#[must_use]
+pub fn tick(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let x = inputs.x(model, "x");
+        let roots = inputs.group("roots", model.chains.len(), None);
+        let xd = inputs.group("xd", model.dim(), None);
+        let xdd = inputs.group("xdd", model.dim(), None);
+        let mut data = ParallelData::<Sym>::new(model);
+        compute_platform_pose(model, &mut data, &x);
+        let chain_q = chain_joints(model, &data, &roots);
+        let mut data = configured(model, &x, chain_q.clone());
+        compute_accelerations(model, &mut data, &x, &xd, &xdd);
+        let mut out = chain_q.concat();
+        out.extend(data.qd().iter().copied());
+        out.extend(data.qdd().iter().copied());
+        out.extend(flat(compute_jacobian_inverse(model, &mut data)));
+        out.extend(compute_gravity(model, &mut data).iter().copied());
+        out.extend(chain_checks(model, &data));
+        out.extend(platform_check(&data));
+        out
+    })
+}
+
+/// The DGM's loop closure: inputs `q` (M), the platform of the state (`state.rotation` for a
+/// spherical platform, `state.position` for a planar one) and `state.chain_q` (its actuated
+/// entries are not read: `q` replaces them); outputs the residual (N = K C) and its Jacobian
+/// (N², row-major), traced together so they share the chains' forward kinematics.
+#[must_use]
+pub fn loop_closure(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let q = inputs.group("q", model.dim(), None);
+        let platform = match &model.motion {
+            PlatformMotion::Spherical { centre } => {
+                let r = inputs.group("state.rotation", 3, Some(3));
+                Frame {
+                    rot: Matrix3::from_row_slice(&r),
+                    pos: centre.map(Sym::from_f64),
+                }
+            }
+            PlatformMotion::Planar => {
+                let p = inputs.group("state.position", 3, None);
+                Frame {
+                    rot: Matrix3::identity(),
+                    pos: Vector3::new(p[0], p[1], Sym::from_f64(0.0)),
+                }
+            }
+        };
+        let mut chains = inputs.chain_q(model, "state.chain_q");
+        let mut row = 0;
+        for (chain, c) in model.chains.iter().zip(&mut chains) {
+            c[..chain.actuated].copy_from_slice(&q[row..row + chain.actuated]);
+            row += chain.actuated;
+        }
+        let mut data = ParallelData::<Sym>::new(model);
+        let mut out: Vec<Sym> = loop_residual(model, &mut data, &platform, &chains)
+            .iter()
+            .copied()
+            .collect();
+        out.extend(flat(&loop_jacobian(model, &mut data, &platform, &chains)));
+        out
+    })
+}
+
+/// The platform pose of a DGM seed: inputs `x`; outputs `R_e^b` (9, row-major) and `O_e` (3).
+#[must_use]
+pub fn seed_pose(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let x = inputs.x(model, "x");
+        let f = platform_pose(&model.motion, &x);
+        let mut out: Vec<Sym> = (0..3)
+            .flat_map(|r| (0..3).map(move |c| (r, c)))
+            .map(|(r, c)| f.rot[(r, c)])
+            .collect();
+        out.extend(f.pos.iter().copied());
+        out
+    })
+}
