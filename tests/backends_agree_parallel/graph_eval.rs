@@ -1,0 +1,222 @@
+//! The parallel traces against the interpreter without compiling anything: every traced graph
+//! of the mechanisms in `robots/` (and the off-centre fixture) is evaluated by `Graph::eval` at
+//! random configurations and compared with the interpreter. A tracing or folding bug shows
+//! here for a mechanism that no derive compiles (the 3-RUS wrist, whose chain IGM is numeric:
+//! its configurations come from the interpreter's IGM).
+
+use super::{FIVE_BAR, Mechanism, OFFCENTRE, WRIST, close, load};
+use agebot_model::codegen::parallel_trace::{self as pt, ParallelTraced};
+use agebot_model::model::ParallelModel;
+use agebot_model::runtime::parallel::{
+    ParallelData, closure_jacobian, compute_accelerations, compute_gravity, compute_igm,
+    compute_velocities, loop_jacobian, loop_residual, platform_pose, potential_energy,
+    prepare_chains, prepare_platform,
+};
+use proptest::test_runner::TestCaseError;
+
+const RUS: Mechanism = Mechanism {
+    file: "robots/rus-wrist.yaml",
+    part: "wrist",
+    span: &[0.25, 0.25, 0.3],
+};
+
+/// The graph's inputs from named values (`x`, `chain_q`, ...; row-major).
+fn inputs(t: &ParallelTraced, values: &[(&str, &[f64])]) -> Vec<f64> {
+    let mut v = Vec::new();
+    for g in &t.inputs {
+        let (_, given) = values
+            .iter()
+            .find(|(name, _)| *name == g.name)
+            .unwrap_or_else(|| panic!("no value for input `{}`", g.name));
+        let first = g.first as usize;
+        let n = g.rows * g.cols.unwrap_or(1);
+        v.resize(v.len().max(first + n), 0.0);
+        v[first..first + n].copy_from_slice(&given[..n]);
+    }
+    v
+}
+
+fn eval(t: &ParallelTraced, values: &[(&str, &[f64])]) -> Vec<f64> {
+    t.graph.eval(&inputs(t, values), &t.outputs)
+}
+
+fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<f64> {
+    m.transpose().as_slice().to_vec()
+}
+
+struct Traces {
+    velocities: ParallelTraced,
+    accelerations: ParallelTraced,
+    jacobian_inverse: ParallelTraced,
+    gravity: ParallelTraced,
+    energy: ParallelTraced,
+    loop_closure: ParallelTraced,
+    seed_pose: ParallelTraced,
+    /// The closed-form IGM's stages, when every chain has one.
+    igm: Option<(ParallelTraced, ParallelTraced)>,
+}
+
+/// One configuration: the interpreter's IGM at `x`, then every trace against it.
+fn check(
+    model: &ParallelModel,
+    t: &Traces,
+    x: &[f64],
+    xd: &[f64],
+    xdd: &[f64],
+) -> Result<(), TestCaseError> {
+    let mut data = ParallelData::new(model);
+    if compute_igm(model, &mut data, x).is_err() || prepare_chains(model, &mut data).is_err() {
+        return Ok(());
+    }
+    let chain_q: Vec<f64> = (0..model.chains.len())
+        .flat_map(|i| data.chain_q(i).to_vec())
+        .collect();
+    let at = [
+        ("x", x),
+        ("chain_q", &chain_q[..]),
+        ("xd", xd),
+        ("xdd", xdd),
+    ];
+    let qd: Vec<f64> = compute_velocities(model, &mut data, x, xd)
+        .iter()
+        .copied()
+        .collect();
+    let out = eval(&t.velocities, &at);
+    close("graph velocities", &out[..qd.len()], &qd)?;
+    let c = model.motion.closure_dim();
+    for i in 0..model.chains.len() {
+        let block = &out[qd.len() + 2 * c * c * i..][..c * c];
+        close(
+            "graph closure jacobian",
+            block,
+            &rows(&closure_jacobian(model, &data, i)),
+        )?;
+    }
+    let qdd: Vec<f64> = compute_accelerations(model, &mut data, x, xd, xdd)
+        .iter()
+        .copied()
+        .collect();
+    close(
+        "graph accelerations",
+        &eval(&t.accelerations, &at)[..qdd.len()],
+        &qdd,
+    )?;
+    if prepare_platform(model, &mut data).is_ok() {
+        let jinv = rows(data.jacobian_inverse());
+        close(
+            "graph jacobian_inverse",
+            &eval(&t.jacobian_inverse, &at)[..jinv.len()],
+            &jinv,
+        )?;
+        let g: Vec<f64> = compute_gravity(model, &mut data).iter().copied().collect();
+        close("graph gravity", &eval(&t.gravity, &at)[..g.len()], &g)?;
+    }
+    let v = potential_energy(model, &mut data);
+    close("graph energy", &eval(&t.energy, &at), &[v])?;
+    // The loop closure at the IGM's configuration (residual ~ 0) against the interpreter's.
+    let frame = platform_pose(&model.motion, x);
+    let chains: Vec<Vec<f64>> = (0..model.chains.len())
+        .map(|i| data.chain_q(i).to_vec())
+        .collect();
+    let rot: Vec<f64> = (0..3)
+        .flat_map(|r| (0..3).map(move |c| (r, c)))
+        .map(|(r, c)| frame.rot[(r, c)])
+        .collect();
+    let pos: Vec<f64> = frame.pos.iter().copied().collect();
+    let q: Vec<f64> = data.q().iter().copied().collect();
+    let state = [
+        ("q", &q[..]),
+        ("state.rotation", &rot[..]),
+        ("state.position", &pos[..]),
+        ("state.chain_q", &chain_q[..]),
+    ];
+    let out = eval(&t.loop_closure, &state);
+    let r: Vec<f64> = loop_residual(model, &mut data, &frame, &chains)
+        .iter()
+        .copied()
+        .collect();
+    close("graph loop residual", &out[..r.len()], &r)?;
+    let j = rows(&loop_jacobian(model, &mut data, &frame, &chains));
+    close("graph loop jacobian", &out[r.len()..], &j)?;
+    let mut pose = rot;
+    pose.extend(pos);
+    close("graph seed pose", &eval(&t.seed_pose, &[("x", x)]), &pose)
+}
+
+/// The closed-form IGM's two stages, with the interpreter's square root between them.
+fn check_igm(
+    model: &ParallelModel,
+    (stage1, stage2): &(ParallelTraced, ParallelTraced),
+    x: &[f64],
+) -> Result<(), TestCaseError> {
+    let mut data = ParallelData::new(model);
+    if compute_igm(model, &mut data, x).is_err() {
+        return Ok(());
+    }
+    let radicands = eval(stage1, &[("x", x)]);
+    let mut next = 0;
+    let roots: Vec<f64> = model
+        .chains
+        .iter()
+        .map(|c| {
+            let r = radicands[next].max(0.0).sqrt();
+            next += pt::radicand_outputs(&c.igm);
+            r
+        })
+        .collect();
+    let joints = eval(stage2, &[("x", x), ("roots", &roots)]);
+    let expected: Vec<f64> = (0..model.chains.len())
+        .flat_map(|i| data.chain_q(i).to_vec())
+        .collect();
+    let wrapped: Vec<f64> = joints
+        .iter()
+        .zip(&expected)
+        .map(|(a, b)| b + super::angle_diff(*a, *b))
+        .collect();
+    close("graph igm", &wrapped, &expected)
+}
+
+fn run(m: &'static Mechanism, poses: usize) {
+    super::MECHANISM.set(m.file);
+    let model = load(m);
+    let t = Traces {
+        velocities: pt::velocities(&model),
+        accelerations: pt::accelerations(&model),
+        jacobian_inverse: pt::jacobian_inverse(&model),
+        gravity: pt::gravity(&model),
+        energy: pt::energy(&model),
+        loop_closure: pt::loop_closure(&model),
+        seed_pose: pt::seed_pose(&model),
+        igm: pt::has_closed_form_igm(&model)
+            .then(|| (pt::igm_radicands(&model), pt::igm_chains(&model))),
+    };
+    let mut rng = 0x9E37_79B9_7F4A_7C15_u64;
+    let mut unit = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let dim = model.dim();
+    for _ in 0..poses {
+        let x: Vec<f64> = (0..dim)
+            .map(|k| model.home[k] + m.span[k] * unit())
+            .collect();
+        let xd: Vec<f64> = (0..dim).map(|_| unit()).collect();
+        let xdd: Vec<f64> = (0..dim).map(|_| 3.0 * unit()).collect();
+        let checked = check(&model, &t, &x, &xd, &xdd).and_then(|()| match &t.igm {
+            Some(stages) => check_igm(&model, stages, &x),
+            None => Ok(()),
+        });
+        if let Err(e) = checked {
+            panic!("{} at x = {x:?}: {e}", m.file);
+        }
+    }
+}
+
+#[test]
+fn traced_graphs_evaluate_like_the_interpreter() {
+    for m in [&WRIST, &OFFCENTRE, &FIVE_BAR, &RUS] {
+        run(m, 300);
+    }
+}
