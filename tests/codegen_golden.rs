@@ -41,39 +41,44 @@ fn agebot_generated_code_matches_its_snapshot() {
     check("agebot");
 }
 
-/// The snapshot is straight-line code: no loop over joints or chains, no allocation.
+/// The snapshot's inherent functions (what a controller calls) are straight-line code: no
+/// loop over joints or chains, no allocation, no unwrap. The `SerialBackend` and
+/// `ParallelBackend` adapters for tools are skipped: they build `Vec`s for the command line.
 #[test]
 fn the_snapshot_has_no_loops_and_no_heap() {
     let golden = std::fs::read_to_string(common::repo_path("tests/golden/agebot.rs")).unwrap();
-    let body: String = golden
-        .lines()
-        .filter(|l| !l.trim_start().starts_with("//"))
-        .collect::<Vec<_>>()
-        .join("\n");
-    for word in [
-        "for ",
-        "loop {",
-        "while ",
-        "Vec::",
-        "vec!",
-        "Box::new",
-        "String::",
-        ".unwrap()",
-        ".expect(",
-    ] {
-        let allowed = [
-            "fn task_coordinates(&mut self",
-            "fn igm(&mut self",
-            "to_vec()",
-            "impl ::agebot_model::__private::SerialBackend",
-        ];
-        let hits: Vec<&str> = body
-            .lines()
-            .filter(|l| l.contains(word) && !allowed.iter().any(|a| l.contains(a)))
-            .collect();
+    let mut in_adapter = false;
+    let mut checked = 0;
+    for line in golden.lines() {
+        let code = line.trim_start();
+        if code.starts_with("impl ") {
+            in_adapter = code.starts_with("impl ::agebot_model::__private::");
+        }
+        if in_adapter || code.starts_with("//") {
+            continue;
+        }
+        checked += 1;
+        let loops = ["for ", "loop {", "while "]
+            .iter()
+            .any(|k| code.starts_with(k));
+        let heap = [
+            "Vec::",
+            "vec!",
+            "Box::new",
+            "String::",
+            ".to_vec()",
+            ".unwrap()",
+            ".expect(",
+        ]
+        .iter()
+        .any(|k| code.contains(k));
         assert!(
-            hits.is_empty(),
-            "`{word}` in the generated inherent functions: {hits:?}"
+            !loops && !heap,
+            "not straight-line, allocation-free code: `{code}`"
         );
     }
+    assert!(
+        checked > 500,
+        "the snapshot has only {checked} lines of inherent code"
+    );
 }
