@@ -7,8 +7,9 @@
 //!
 //! Run: `cargo bench --bench kinematics`. Figures and the machine: docs/benchmarks.md.
 
-use agebot::generated::AgebotArm;
+use agebot::generated::{AgebotArm, AgebotWrist};
 use agebot_model::model::{Robot, SerialModel};
+use agebot_model::runtime::parallel::{self as parallel, ParallelData};
 use agebot_model::runtime::{
     SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot, forward_kinematics,
 };
@@ -120,6 +121,64 @@ fn bench_arm(c: &mut Criterion) {
     group.finish();
 }
 
+/// The wrist: a controller tick (IGM + IIGM velocities and accelerations + gravity) and the
+/// DGM from the previous tick's solution along a 1 kHz motion.
+fn bench_wrist(c: &mut Criterion) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/agebot.yaml");
+    let robot = Robot::from_path(path).expect("robots/agebot.yaml is valid");
+    let model = robot.parallel_part("wrist").expect("the wrist").clone();
+    let mut data = ParallelData::new(&model);
+    let (x, xd, xdd): ([f64; 3], [f64; 3], [f64; 3]) =
+        ([0.1, -0.2, 0.3], [0.5, 0.2, -0.1], [1.0, 2.0, 3.0]);
+    // A 1 kHz motion at 1 rad/s: consecutive poses 1 mrad apart.
+    let pose = |k: usize| {
+        let t = k as f64 * 1e-3;
+        [
+            0.1 + 0.2 * t.sin(),
+            -0.2 + 0.1 * t.cos(),
+            0.3 * (2.0 * t).sin(),
+        ]
+    };
+    let qs: Vec<[f64; 3]> = (0..1024)
+        .map(|k| AgebotWrist::igm(&pose(k)).expect("reachable").q)
+        .collect();
+    let states: Vec<_> = (0..1024)
+        .map(|k| AgebotWrist::dgm(&qs[k], &pose(k)).expect("converges").state)
+        .collect();
+
+    let mut group = c.benchmark_group("wrist");
+    group.bench_function("sin_cos_x3", |b| {
+        b.iter(|| {
+            let x = black_box(&x);
+            (x[0].sin_cos(), x[1].sin_cos(), x[2].sin_cos())
+        });
+    });
+    group.bench_function("generated/tick", |b| {
+        b.iter(|| AgebotWrist::tick(black_box(&x), black_box(&xd), black_box(&xdd)))
+    });
+    group.bench_function("interpreted/tick", |b| {
+        b.iter(|| {
+            parallel::compute_configuration(&model, &mut data, black_box(&x)).expect("regular");
+            let qdd = parallel::compute_accelerations(
+                &model,
+                &mut data,
+                &x,
+                black_box(&xd),
+                black_box(&xdd),
+            )[0];
+            qdd + parallel::compute_gravity(&model, &mut data)[0]
+        });
+    });
+    let mut k = 0;
+    group.bench_function("generated/dgm_from_previous_tick", |b| {
+        b.iter(|| {
+            k = (k + 1) % 1023;
+            AgebotWrist::dgm_from(black_box(&qs[k + 1]), &states[k], 10).map(|s| s.x[0])
+        });
+    });
+    group.finish();
+}
+
 /// The build-time cost of the generator itself: trace, fold, schedule and emit one part
 /// (what `#[derive(Robot)]` spends per part, before rustc compiles the output).
 fn bench_codegen(c: &mut Criterion) {
@@ -146,5 +205,5 @@ fn bench_codegen(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_arm, bench_codegen);
+criterion_group!(benches, bench_arm, bench_wrist, bench_codegen);
 criterion_main!(benches);
