@@ -162,14 +162,6 @@ macro_rules! agreement {
             let tick = $ty::tick(&x, &xd, &xdd);
             both("tick", &reference, &tick, |r, t| {
                 close("tick q", &t.q, &r.q)?;
-                let passive: Vec<f64> = r.passive.concat();
-                let generated: Vec<f64> = t
-                    .chain_q
-                    .iter()
-                    .zip($ty::ACTUATED)
-                    .flat_map(|(c, a)| c[a..].to_vec())
-                    .collect();
-                agree("tick passive", relative(&generated, &passive, true), 1e-12)?;
                 close("tick qd", &t.qd, &r.qd)?;
                 close("tick qdd", &t.qdd, &r.qdd)?;
                 close(
@@ -178,9 +170,43 @@ macro_rules! agreement {
                     &r.jacobian_inverse.concat(),
                 )?;
                 close("tick gravity", &t.gravity, &r.gravity)?;
-                let v = $ty::potential_energy(&x, &t.chain_q);
+                let ik = $ty::igm(&x).map_err(|e| TestCaseError::fail(e.to_string()))?;
+                let passive: Vec<f64> = r.passive.concat();
+                let generated: Vec<f64> = ik
+                    .chain_q
+                    .iter()
+                    .zip($ty::ACTUATED)
+                    .flat_map(|(c, a)| c[a..].to_vec())
+                    .collect();
+                agree("igm passive", relative(&generated, &passive, true), 1e-12)?;
+                close("igm q", &ik.q, &r.q)?;
+                let v = $ty::potential_energy(&x, &ik.chain_q);
                 close("potential_energy", &[v], &[r.potential_energy])
             })?;
+            // The backend trait's evaluation (tick + IGM + energy) is the interpreter's too.
+            both(
+                "evaluate",
+                &reference,
+                &$ty.evaluate(&x, &xd, &xdd),
+                |r, g| {
+                    prop_assert_eq!(r.passive.len(), g.passive.len());
+                    close(
+                        "evaluate",
+                        &g.q.iter()
+                            .chain(&g.qd)
+                            .chain(&g.qdd)
+                            .chain(&g.gravity)
+                            .copied()
+                            .collect::<Vec<_>>(),
+                        &r.q.iter()
+                            .chain(&r.qd)
+                            .chain(&r.qdd)
+                            .chain(&r.gravity)
+                            .copied()
+                            .collect::<Vec<_>>(),
+                    )
+                },
+            )?;
             let igm = interpreted.igm(&x);
             both("igm", &igm, &$ty::igm(&x), |a, b| {
                 agree("igm", relative(&flat(&b.chain_q), a, true), 1e-12)

@@ -37,8 +37,9 @@ pub use crate::runtime::igm_closed_form::check_reach as planar_prrr_check_reach;
 
 pub use crate::backend::{DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick};
 pub use crate::runtime::parallel::{
-    DGM_MAX_ITERATIONS, DgmSolution, FixedSolution, ParallelEvaluation, newton_direction,
-    planar_rr_root, prismatic_distance_root, solve_fixed,
+    DGM_MAX_ITERATIONS, DgmSolution, FixedSolution, ParallelEvaluation, condition_of,
+    newton_direction, planar_rr_root, prismatic_distance_root, solve_fixed,
+    wrap_angle as wrap_chain_angle,
 };
 
 use nalgebra::allocator::Allocator;
@@ -46,12 +47,14 @@ use nalgebra::{DefaultAllocator, DimDiff, DimMin, DimSub, OMatrix, SMatrix, U1};
 
 /// Rows as a static matrix.
 #[must_use]
+#[inline]
 pub fn matrix<const R: usize, const C: usize>(rows: &[[f64; C]; R]) -> SMatrix<f64, R, C> {
     SMatrix::from_fn(|r, c| rows[r][c])
 }
 
 /// A static matrix as rows.
 #[must_use]
+#[inline]
 pub fn rows<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> [[f64; C]; R] {
     std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))
 }
@@ -68,6 +71,7 @@ pub fn chains<const K: usize, const C: usize>(s: &[f64]) -> [[f64; C]; K] {
 ///
 /// # Errors
 /// [`KinematicsError::ChainSingular`] naming the chain.
+#[inline]
 pub fn check_chain<D>(
     chain: &str,
     jacobian: &OMatrix<f64, D, D>,
@@ -90,6 +94,7 @@ where
 ///
 /// # Errors
 /// [`KinematicsError::Singular`].
+#[inline]
 pub fn check_platform<D>(
     jacobian_inverse: &OMatrix<f64, D, D>,
     inverse: &OMatrix<f64, D, D>,
@@ -106,6 +111,7 @@ where
 ///
 /// # Errors
 /// [`KinematicsError::NonFinite`].
+#[inline]
 pub fn check_finite(name: &str, values: &[f64]) -> Result<(), KinematicsError> {
     if values.iter().all(|v| v.is_finite()) {
         Ok(())
@@ -117,6 +123,7 @@ pub fn check_finite(name: &str, values: &[f64]) -> Result<(), KinematicsError> {
 /// The DGM's orientation update `R <- exp(S(w)) R` on rows
 /// ([`crate::runtime::parallel::retract_rotation`]).
 #[must_use]
+#[inline]
 pub fn retract_rotation(rotation: &[[f64; 3]; 3], w: [f64; 3]) -> [[f64; 3]; 3] {
     let r = crate::runtime::parallel::retract_rotation(&matrix(rotation), &w.into());
     rows(&r)
@@ -125,21 +132,23 @@ pub fn retract_rotation(rotation: &[[f64; 3]; 3], w: [f64; 3]) -> [[f64; 3]; 3] 
 /// The XYZ Euler angles of a rotation given by rows
 /// ([`crate::runtime::parallel::euler_coordinates`]).
 #[must_use]
+#[inline]
 pub fn euler_coordinates(rotation: &[[f64; 3]; 3]) -> [f64; 3] {
     crate::runtime::parallel::euler_coordinates(&matrix(rotation))
 }
 
-/// A tick and the energy as the interpreter's evaluation (`actuated[i]`: chain i's actuated
-/// joints), for the backend trait.
+/// The IGM, a tick and the energy as the interpreter's evaluation (`actuated[i]`: chain i's
+/// actuated joints), for the backend trait.
 #[must_use]
 pub fn parallel_evaluation<const M: usize, const K: usize, const C: usize>(
-    tick: &ParallelTick<M, K, C>,
+    igm: &ParallelIgm<M, K, C>,
+    tick: &ParallelTick<M>,
     actuated: &[usize; K],
     potential_energy: f64,
 ) -> ParallelEvaluation {
     ParallelEvaluation {
         q: tick.q.to_vec(),
-        passive: passive(&tick.chain_q, actuated),
+        passive: passive(&igm.chain_q, actuated),
         qd: tick.qd.to_vec(),
         qdd: tick.qdd.to_vec(),
         jacobian_inverse: tick.jacobian_inverse.iter().map(|r| r.to_vec()).collect(),

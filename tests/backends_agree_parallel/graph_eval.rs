@@ -9,7 +9,7 @@ use agebot_model::codegen::parallel_trace::{self as pt, ParallelTraced};
 use agebot_model::model::ParallelModel;
 use agebot_model::runtime::parallel::{
     ParallelData, closure_jacobian, compute_accelerations, compute_gravity, compute_igm,
-    compute_velocities, loop_jacobian, loop_residual, platform_pose, potential_energy,
+    compute_velocities, evaluate, loop_jacobian, loop_residual, platform_pose, potential_energy,
     prepare_chains, prepare_platform,
 };
 use proptest::test_runner::TestCaseError;
@@ -52,8 +52,8 @@ struct Traces {
     energy: ParallelTraced,
     loop_closure: ParallelTraced,
     seed_pose: ParallelTraced,
-    /// The closed-form IGM's stages, when every chain has one.
-    igm: Option<(ParallelTraced, ParallelTraced)>,
+    /// The closed-form IGM's stages and the tick's stage 2, when every chain has one.
+    igm: Option<(ParallelTraced, ParallelTraced, ParallelTraced)>,
 }
 
 /// One configuration: the interpreter's IGM at `x`, then every trace against it.
@@ -143,16 +143,19 @@ fn check(
     close("graph seed pose", &eval(&t.seed_pose, &[("x", x)]), &pose)
 }
 
-/// The closed-form IGM's two stages, with the interpreter's square root between them.
+/// The closed-form IGM's two stages, with the interpreter's square root between them, and the
+/// tick's stage 2 against the interpreter's evaluation.
 fn check_igm(
     model: &ParallelModel,
-    (stage1, stage2): &(ParallelTraced, ParallelTraced),
+    (stage1, stage2, tick): &(ParallelTraced, ParallelTraced, ParallelTraced),
     x: &[f64],
+    xd: &[f64],
+    xdd: &[f64],
 ) -> Result<(), TestCaseError> {
     let mut data = ParallelData::new(model);
-    if compute_igm(model, &mut data, x).is_err() {
+    let Ok(e) = evaluate(model, &mut data, x, xd, xdd) else {
         return Ok(());
-    }
+    };
     let radicands = eval(stage1, &[("x", x)]);
     let mut next = 0;
     let roots: Vec<f64> = model
@@ -173,7 +176,30 @@ fn check_igm(
         .zip(&expected)
         .map(|(a, b)| b + super::angle_diff(*a, *b))
         .collect();
-    close("graph igm", &wrapped, &expected)
+    close("graph igm", &wrapped, &expected)?;
+    let out = eval(
+        tick,
+        &[("x", x), ("roots", &roots), ("xd", xd), ("xdd", xdd)],
+    );
+    let m = model.dim();
+    let q: Vec<f64> = out[..m]
+        .iter()
+        .zip(&e.q)
+        .map(|(a, b)| b + super::angle_diff(*a, *b))
+        .collect();
+    close("graph tick q", &q, &e.q)?;
+    close("graph tick qd", &out[m..2 * m], &e.qd)?;
+    close("graph tick qdd", &out[2 * m..3 * m], &e.qdd)?;
+    close(
+        "graph tick jacobian_inverse",
+        &out[3 * m..3 * m + m * m],
+        &e.jacobian_inverse.concat(),
+    )?;
+    close(
+        "graph tick gravity",
+        &out[3 * m + m * m..4 * m + m * m],
+        &e.gravity,
+    )
 }
 
 fn run(m: &'static Mechanism, poses: usize) {
@@ -187,8 +213,13 @@ fn run(m: &'static Mechanism, poses: usize) {
         energy: pt::energy(&model),
         loop_closure: pt::loop_closure(&model),
         seed_pose: pt::seed_pose(&model),
-        igm: pt::has_closed_form_igm(&model)
-            .then(|| (pt::igm_radicands(&model), pt::igm_chains(&model))),
+        igm: pt::has_closed_form_igm(&model).then(|| {
+            (
+                pt::igm_radicands(&model),
+                pt::igm_chains(&model),
+                pt::tick(&model),
+            )
+        }),
     };
     let mut rng = 0x9E37_79B9_7F4A_7C15_u64;
     let mut unit = || {
@@ -205,7 +236,7 @@ fn run(m: &'static Mechanism, poses: usize) {
         let xd: Vec<f64> = (0..dim).map(|_| unit()).collect();
         let xdd: Vec<f64> = (0..dim).map(|_| 3.0 * unit()).collect();
         let checked = check(&model, &t, &x, &xd, &xdd).and_then(|()| match &t.igm {
-            Some(stages) => check_igm(&model, stages, &x),
+            Some(stages) => check_igm(&model, stages, &x, &xd, &xdd),
             None => Ok(()),
         });
         if let Err(e) = checked {

@@ -97,12 +97,14 @@ pub struct ParallelIgm<const M: usize, const K: usize, const C: usize> {
 }
 
 /// One controller tick of a parallel part: IGM, IIGM and gravity at one pose and motion.
+///
+/// It holds what a controller needs each cycle. The passive joint coordinates are left out on
+/// purpose: the Jacobians need only their sines and cosines, which the closed forms give as
+/// ratios, so the tick computes no `atan2` for them (`igm` gives them).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ParallelTick<const M: usize, const K: usize, const C: usize> {
-    /// The actuated coordinates (IGM, eq. 11).
+pub struct ParallelTick<const M: usize> {
+    /// The actuated coordinates (IGM, eq. 11), revolute angles in `(-pi, pi]`.
     pub q: [f64; M],
-    /// Every chain's joint coordinates, as [`ParallelIgm::chain_q`].
-    pub chain_q: [[f64; C]; K],
     /// Actuated velocities (eq. 24).
     pub qd: [f64; M],
     /// Actuated accelerations (eq. 25).

@@ -191,8 +191,8 @@ fn dgm_fns(model: &ParallelModel) -> Result<TokenStream, String> {
         #[inline]
         pub fn dgm_step(q: &[f64; #ml], state: &#state_ty) -> Result<#state_ty, #p::KinematicsError> {
             let (r, j) = Self::loop_closure(q, state);
-            match #p::newton_direction(&#p::nalgebra::SVector::<f64, #nl>::from(r), &#p::matrix(&j)) {
-                Some(delta) => Ok(Self::dgm_retract(state, &delta.into())),
+            match #p::newton_direction(&r, &j, #ml) {
+                Some(delta) => Ok(Self::dgm_retract(state, &delta)),
                 None => Err(#p::KinematicsError::Singular { condition: f64::INFINITY }),
             }
         }
@@ -235,11 +235,9 @@ fn dgm_fns(model: &ParallelModel) -> Result<TokenStream, String> {
             #set_solve
             let solution = #p::solve_fixed(
                 start,
-                |s| {
-                    let (r, j) = Self::loop_closure(q, s);
-                    (#p::nalgebra::SVector::<f64, #nl>::from(r), #p::matrix(&j))
-                },
-                |s, delta| Self::dgm_retract(s, &(*delta).into()),
+                |s| Self::loop_closure(q, s),
+                Self::dgm_retract,
+                (#ml, |j| #p::condition_of(&#p::matrix(j))),
                 max_iterations,
                 observe,
             )?;
@@ -292,7 +290,9 @@ fn backend_impl(model: &ParallelModel, ident: &Ident) -> TokenStream {
             fn evaluate(&mut self, x: &[f64], xd: &[f64], xdd: &[f64]) -> Result<#p::ParallelEvaluation, #p::KinematicsError> {
                 let x = #x;
                 let tick = Self::tick(x, #xd, #xdd)?;
-                Ok(#p::parallel_evaluation(&tick, &Self::ACTUATED, Self::potential_energy(x, &tick.chain_q)))
+                // The passive angles and the energy from the IGM (the tick has no passive angles).
+                let igm = Self::igm(x)?;
+                Ok(#p::parallel_evaluation(&igm, &tick, &Self::ACTUATED, Self::potential_energy(x, &igm.chain_q)))
             }
             fn dgm(&mut self, q: &[f64], seed: Option<&[f64]>) -> Result<#p::DgmSolution, #p::KinematicsError> {
                 let mut residuals = Vec::new();

@@ -151,7 +151,7 @@ pub(super) fn wrapped(model: &ParallelModel, place: &TokenStream) -> TokenStream
         let entries = chain.serial.joints.iter().enumerate().map(|(k, j)| {
             let k = lit(k);
             match j.kind {
-                JointKind::Revolute => quote! { #p::wrap_angle(#place[#i][#k]) },
+                JointKind::Revolute => quote! { #p::wrap_chain_angle(#place[#i][#k]) },
                 JointKind::Prismatic => quote! { #place[#i][#k] },
             }
         });
@@ -404,10 +404,10 @@ pub(super) fn configuration_fns(model: &ParallelModel) -> Result<TokenStream, St
 /// `tick(x, xd, xdd)`: IGM, IIGM, `(J_e^b)^-1` and gravity on one graph, with every check.
 pub(super) fn tick_fn(model: &ParallelModel) -> Result<TokenStream, String> {
     let s = Sizes::of(model);
-    let (ml, g) = (lit(s.m), s.generics());
+    let ml = lit(s.m);
     let p = private();
     let doc = docs(&[
-        "One controller tick at the platform pose `x` moving with rates `xd` and accelerations `xdd`: the IGM (eqs. 11, 22), the IIGM velocities and accelerations (eqs. 23–25), `(J_e^b)^-1` (eq. 26) and gravity compensation (eqs. 27–34), computed together so they share their subexpressions.",
+        "One controller tick at the platform pose `x` moving with rates `xd` and accelerations `xdd`: the actuated coordinates of the IGM (eq. 11), the IIGM velocities and accelerations (eqs. 23–25), `(J_e^b)^-1` (eq. 26) and gravity compensation (eqs. 27–34), computed together so they share their subexpressions. The passive joint angles are not computed (only their sines and cosines): `igm` gives them.",
         "",
         "# Errors",
         "The interpreter's, in its order: `NonFinite`; `ChainUnreachable`; `ChainSingular`; `Singular`. `Unsupported` for a part with a numeric chain IGM.",
@@ -416,7 +416,7 @@ pub(super) fn tick_fn(model: &ParallelModel) -> Result<TokenStream, String> {
         let body = unsupported_igm();
         return Ok(quote! {
             #doc
-            pub fn tick(x: &[f64; #ml], xd: &[f64; #ml], xdd: &[f64; #ml]) -> Result<#p::ParallelTick<#g>, #p::KinematicsError> { #body }
+            pub fn tick(x: &[f64; #ml], xd: &[f64; #ml], xdd: &[f64; #ml]) -> Result<#p::ParallelTick<#ml>, #p::KinematicsError> { #body }
         });
     }
     let roots = roots_block(model)?;
@@ -424,7 +424,7 @@ pub(super) fn tick_fn(model: &ParallelModel) -> Result<TokenStream, String> {
         statements,
         outputs,
     } = body(&pt::tick(model))?;
-    let (joints, rest) = outputs.split_at(s.k * s.c);
+    let (q, rest) = outputs.split_at(s.m);
     let (qd, rest) = rest.split_at(s.m);
     let (qdd, rest) = rest.split_at(s.m);
     let (jinv, rest) = rest.split_at(s.m * s.m);
@@ -432,13 +432,19 @@ pub(super) fn tick_fn(model: &ParallelModel) -> Result<TokenStream, String> {
     let (chain_outs, platform_outs) = rest.split_at(2 * s.k * s.c * s.c);
     let checks = chain_checks(model, chain_outs);
     let platform = platform_check(s.m, platform_outs);
-    let (joints, jinv) = (rows_of(joints, s.c), rows_of(jinv, s.m));
-    let chain_q = wrapped(model, &quote! { joints });
-    let q = actuated_of(model, &quote! { chain_q });
+    let jinv = rows_of(jinv, s.m);
+    let kinds = model
+        .chains
+        .iter()
+        .flat_map(|c| c.serial.joints[..c.actuated].iter().map(|j| j.kind));
+    let q = q.iter().zip(kinds).map(|(q, kind)| match kind {
+        JointKind::Revolute => quote! { #p::wrap_chain_angle(#q) },
+        JointKind::Prismatic => q.clone(),
+    });
     Ok(quote! {
         #doc
         #[inline]
-        pub fn tick(x: &[f64; #ml], xd: &[f64; #ml], xdd: &[f64; #ml]) -> Result<#p::ParallelTick<#g>, #p::KinematicsError> {
+        pub fn tick(x: &[f64; #ml], xd: &[f64; #ml], xdd: &[f64; #ml]) -> Result<#p::ParallelTick<#ml>, #p::KinematicsError> {
             #p::check_finite("xd", xd)?;
             #p::check_finite("xdd", xdd)?;
             #p::check_finite("x", x)?;
@@ -446,11 +452,8 @@ pub(super) fn tick_fn(model: &ParallelModel) -> Result<TokenStream, String> {
             #(#statements)*
             #checks
             #platform
-            let joints = #joints;
-            let chain_q = #chain_q;
             Ok(#p::ParallelTick {
-                q: #q,
-                chain_q,
+                q: [#(#q),*],
                 qd: [#(#qd),*],
                 qdd: [#(#qdd),*],
                 jacobian_inverse: #jinv,

@@ -113,19 +113,24 @@ fn prismatic_distance_chain(
 ///
 /// # Errors
 /// [`KinematicsError::ChainUnreachable`] naming the chain, with the margin in m.
+#[inline]
 pub fn prismatic_distance_root(
     chain: &str,
     rod: f64,
     radicand: f64,
 ) -> Result<f64, KinematicsError> {
-    boundary_root(radicand, rod * rod).ok_or_else(|| {
-        let margin = (rod * rod - radicand).sqrt() - rod;
-        let reason = format!(
-            "the point is {:.6} m from the slider axis, the rod {rod:.6} m long",
-            rod + margin
-        );
-        unreachable(chain, reason, margin)
-    })
+    boundary_root(radicand, rod * rod)
+        .ok_or_else(|| prismatic_distance_unreachable(chain, rod, radicand))
+}
+
+#[cold]
+fn prismatic_distance_unreachable(chain: &str, rod: f64, radicand: f64) -> KinematicsError {
+    let margin = (rod * rod - radicand).sqrt() - rod;
+    let reason = format!(
+        "the point is {:.6} m from the slider axis, the rod {rod:.6} m long",
+        rod + margin
+    );
+    unreachable(chain, reason, margin)
 }
 
 /// The planar two-link solution with the reach check.
@@ -147,6 +152,7 @@ fn planar_rr_chain(
 ///
 /// # Errors
 /// [`KinematicsError::ChainUnreachable`] naming the chain, with the margin in m.
+#[inline]
 pub fn planar_rr_root(
     chain: &str,
     a1: f64,
@@ -154,25 +160,28 @@ pub fn planar_rr_root(
     radicand: f64,
     target: [f64; 2],
 ) -> Result<f64, KinematicsError> {
-    boundary_root(radicand, 1.0).ok_or_else(|| {
-        let (a1, a2) = (a1.abs(), a2.abs());
-        let reach = target[0].hypot(target[1]);
-        let (near, far) = ((a1 - a2).abs(), a1 + a2);
-        let margin = if reach > far {
-            reach - far
-        } else {
-            near - reach
-        };
-        let reason = format!(
-            "the point is {reach:.6} m from joint 1, the links reach {near:.6} to {far:.6} m"
-        );
-        unreachable(chain, reason, margin)
-    })
+    boundary_root(radicand, 1.0).ok_or_else(|| planar_rr_unreachable(chain, a1, a2, target))
+}
+
+#[cold]
+fn planar_rr_unreachable(chain: &str, a1: f64, a2: f64, target: [f64; 2]) -> KinematicsError {
+    let (a1, a2) = (a1.abs(), a2.abs());
+    let reach = target[0].hypot(target[1]);
+    let (near, far) = ((a1 - a2).abs(), a1 + a2);
+    let margin = if reach > far {
+        reach - far
+    } else {
+        near - reach
+    };
+    let reason =
+        format!("the point is {reach:.6} m from joint 1, the links reach {near:.6} to {far:.6} m");
+    unreachable(chain, reason, margin)
 }
 
 /// The square root of a closed form's radicand, or `None` when the target is out of reach. A
 /// radicand within `1e-12 * scale` below zero is rounding on the boundary (a stretched leg):
 /// the root is 0 there, and the configuration is reported as a chain singularity later.
+#[inline]
 fn boundary_root(radicand: f64, scale: f64) -> Option<f64> {
     if radicand >= 0.0 {
         Some(radicand.sqrt())

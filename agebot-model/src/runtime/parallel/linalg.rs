@@ -100,7 +100,8 @@ where
     D: DimMin<D, Output = D> + DimSub<U1>,
     DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
 {
-    if a.norm() * inverse.norm() <= 0.5 * SINGULAR_CONDITION {
+    // Squared, to spare two square roots.
+    if a.norm_squared() * inverse.norm_squared() <= (0.5 * SINGULAR_CONDITION).powi(2) {
         return Ok(());
     }
     let condition = condition_of(a);
@@ -132,9 +133,14 @@ where
     }
 }
 
-/// Wraps an angle to `(-pi, pi]`.
+/// Wraps an angle to `(-pi, pi]`; an angle already there is returned as it is (the closed
+/// forms' `atan2` angles, without a remainder's cost and rounding).
 #[must_use]
-pub(crate) fn wrap_angle(angle: f64) -> f64 {
+#[inline]
+pub fn wrap_angle(angle: f64) -> f64 {
+    if angle > -PI && angle <= PI {
+        return angle;
+    }
     let a = angle.rem_euclid(TAU);
     if a > PI { a - TAU } else { a }
 }

@@ -81,9 +81,11 @@ pub use iigm::{
 pub use jacobian_inverse::compute_jacobian_inverse;
 pub use linalg::{
     SINGULAR_CONDITION, check_condition, check_condition_lu, condition_number, condition_of,
-    inverse_small,
+    inverse_small, wrap_angle,
 };
-pub use newton_fixed::{FixedSolution, newton_direction, solve_fixed};
+pub use newton_fixed::{
+    FixedSolution, SmallLu, check_condition_fixed, newton_direction, solve_fixed,
+};
 pub use parallel_data::ParallelData;
 pub use pose::{
     compute_platform_pose, euler_rate_matrix, euler_rate_matrix_dot, euler_xyz, platform_pose,
