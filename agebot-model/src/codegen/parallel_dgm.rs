@@ -3,9 +3,8 @@
 //! adapter, and the `impl` block that holds every parallel item.
 
 use super::emit::Body;
-use super::parallel_items::{
-    Sizes, body, configuration_fns, docs, igm_fn, lit, private, rows_of, tick_fn, wrapped,
-};
+use super::parallel_emit::{Sizes, body, docs, lit, private, rows_of, wrapped};
+use super::parallel_items::{configuration_fns, igm_fn, tick_fn};
 use super::parallel_trace::{self as pt};
 use crate::model::{ChainIgm, ParallelModel, PlatformMotion};
 use proc_macro2::{Ident, Literal, TokenStream};
@@ -136,9 +135,16 @@ fn set_actuated(model: &ParallelModel, place: &TokenStream) -> TokenStream {
 }
 
 fn dgm_fns(model: &ParallelModel) -> Result<TokenStream, String> {
+    let step = dgm_step_fns(model)?;
+    let solve = dgm_solve_fns(model)?;
+    Ok(quote! { #step #solve })
+}
+
+/// `loop_closure`, `dgm_retract`, `dgm_step`.
+fn dgm_step_fns(model: &ParallelModel) -> Result<TokenStream, String> {
     let s = Sizes::of(model);
     let n = s.k * s.c;
-    let (ml, kl, cl, nl, g) = (lit(s.m), lit(s.k), lit(s.c), lit(n), s.generics());
+    let (ml, kl, cl, nl) = (lit(s.m), lit(s.k), lit(s.c), lit(n));
     let p = private();
     let state_ty = quote! { #p::DgmState<#kl, #cl> };
     let Body {
@@ -147,26 +153,7 @@ fn dgm_fns(model: &ParallelModel) -> Result<TokenStream, String> {
     } = body(&pt::loop_closure(model))?;
     let (r, j) = outputs.split_at(n);
     let j = rows_of(j, n);
-    let Body {
-        statements: seed_statements,
-        outputs: seed,
-    } = body(&pt::seed_pose(model))?;
-    let (rotation, position) = seed.split_at(9);
-    let rotation = rows_of(rotation, 3);
     let retract = retract_body(model);
-    let fallback = fallback_chains(model);
-    let start_chains = if pt::has_closed_form_igm(model) {
-        quote! { match Self::igm(seed) { Ok(ik) => ik.chain_q, Err(_) => #fallback } }
-    } else {
-        fallback
-    };
-    let set_start = set_actuated(model, &quote! { chain_q });
-    let set_solve = set_actuated(model, &quote! { start.chain_q });
-    let x = match model.motion {
-        PlatformMotion::Spherical { .. } => quote! { #p::euler_coordinates(&state.rotation) },
-        PlatformMotion::Planar => quote! { [state.position[0], state.position[1]] },
-    };
-    let chain_q = wrapped(model, &quote! { state.chain_q });
     let closure_doc = docs(&[
         "The DGM's loop closure (paper §I-B) at `state` for the actuated coordinates `q`: the residual `e_i = FK_i(q_i) - R_i^T (O_e + R_e^b D_i^e - B_i)` on the closure rows, stacked chain by chain (N = K C, m), and its Jacobian (N x N) with respect to the platform's velocity coordinates (spherical: a rotation `exp(S(w)) R` on the left) and the passive joints, chain by chain. The actuated entries of `state.chain_q` are not read.",
     ]);
@@ -196,7 +183,35 @@ fn dgm_fns(model: &ParallelModel) -> Result<TokenStream, String> {
                 None => Err(#p::KinematicsError::Singular { condition: f64::INFINITY }),
             }
         }
+    })
+}
 
+/// `dgm_start`, `dgm`, `dgm_from` and the private solve they share.
+fn dgm_solve_fns(model: &ParallelModel) -> Result<TokenStream, String> {
+    let s = Sizes::of(model);
+    let (ml, kl, cl, g) = (lit(s.m), lit(s.k), lit(s.c), s.generics());
+    let p = private();
+    let state_ty = quote! { #p::DgmState<#kl, #cl> };
+    let Body {
+        statements: seed_statements,
+        outputs: seed,
+    } = body(&pt::seed_pose(model))?;
+    let (rotation, position) = seed.split_at(9);
+    let rotation = rows_of(rotation, 3);
+    let fallback = fallback_chains(model);
+    let start_chains = if pt::has_closed_form_igm(model) {
+        quote! { match Self::igm(seed) { Ok(ik) => ik.chain_q, Err(_) => #fallback } }
+    } else {
+        fallback
+    };
+    let set_start = set_actuated(model, &quote! { chain_q });
+    let set_solve = set_actuated(model, &quote! { start.chain_q });
+    let x = match model.motion {
+        PlatformMotion::Spherical { .. } => quote! { #p::euler_coordinates(&state.rotation) },
+        PlatformMotion::Planar => quote! { [state.position[0], state.position[1]] },
+    };
+    let chain_q = wrapped(model, &quote! { state.chain_q });
+    Ok(quote! {
         #[doc = "The start of the DGM from the pose `seed`, as the interpreter: the pose, the actuated coordinates `q`, the passive ones of the IGM at the seed (the chains' numeric seeds, or zeros, when it has none)."]
         #[must_use]
         pub fn dgm_start(q: &[f64; #ml], seed: &[f64; #ml]) -> #state_ty {

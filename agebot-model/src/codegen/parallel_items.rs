@@ -1,176 +1,19 @@
-//! The generated items of a parallel part: an `impl` block of documented, fixed-size functions
-//! (IGM, IIGM, `(J_e^b)^-1`, statics, energy, the tick; the DGM in [`super::parallel_dgm`]) and
-//! the [`crate::backend::ParallelBackend`] adapter.
+//! The generated functions of a parallel part for a pose or a configuration: IGM, IIGM,
+//! `(J_e^b)^-1`, statics, energy and the tick (the DGM, the `impl` block and the
+//! [`crate::backend::ParallelBackend`] adapter are in `parallel_dgm`).
 //!
 //! Sizes: `M` platform coordinates (= actuated joints), `K` chains of `C` joints each (`C` the
 //! closure rows, 3 spherical, 2 planar). A configuration is `(x, chain_q)`: `chain_q[i]` holds
 //! chain i's joint coordinates, actuated first.
 
-use super::emit::{Body, emit};
-use super::graph::Node;
+use super::emit::Body;
+use super::parallel_emit::{
+    Sizes, actuated_of, body, chain_checks, docs, lit, platform_check, private, rows_of, wrapped,
+};
 use super::parallel_trace::{self as pt, ParallelTraced};
-use super::schedule::children;
 use crate::model::{ChainIgm, JointKind, ParallelModel};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
-
-pub(super) fn lit(k: usize) -> Literal {
-    Literal::usize_unsuffixed(k)
-}
-
-pub(super) fn private() -> TokenStream {
-    quote! { ::agebot_model::__private }
-}
-
-/// `#[doc = ...]` attributes, one per line.
-pub(super) fn docs(lines: &[&str]) -> TokenStream {
-    quote! { #(#[doc = #lines])* }
-}
-
-/// The sizes of a part's generated arrays.
-#[derive(Clone, Copy)]
-pub(super) struct Sizes {
-    pub m: usize,
-    pub k: usize,
-    pub c: usize,
-}
-
-impl Sizes {
-    pub fn of(model: &ParallelModel) -> Self {
-        Self {
-            m: model.dim(),
-            k: model.chains.len(),
-            c: model.motion.closure_dim(),
-        }
-    }
-
-    /// `M, K, C` as literals, for the result types' generic arguments.
-    pub fn generics(self) -> TokenStream {
-        let (m, k, c) = (lit(self.m), lit(self.k), lit(self.c));
-        quote! { #m, #k, #c }
-    }
-
-    /// The type of a configuration's chain coordinates, `[[f64; C]; K]`.
-    pub fn chains_type(self) -> TokenStream {
-        let (k, c) = (lit(self.k), lit(self.c));
-        quote! { [[f64; #c]; #k] }
-    }
-}
-
-/// The expression of the `index`-th entry of a traced function's inputs.
-fn input_expr(t: &ParallelTraced, index: u32) -> TokenStream {
-    for g in &t.inputs {
-        let n = g.rows * g.cols.unwrap_or(1);
-        let Some(j) = index.checked_sub(g.first).map(|j| j as usize) else {
-            continue;
-        };
-        if j >= n {
-            continue;
-        }
-        let place = g.name.split('.').map(|s| Ident::new(s, Span::call_site()));
-        return match g.cols {
-            None => {
-                let j = lit(j);
-                quote! { #(#place).*[#j] }
-            }
-            Some(cols) => {
-                let (r, c) = (lit(j / cols), lit(j % cols));
-                quote! { #(#place).*[#r][#c] }
-            }
-        };
-    }
-    quote! { 0.0 }
-}
-
-/// The straight-line body of a traced function.
-///
-/// # Errors
-/// When the trace left a non-finite constant (a division by an exact zero of the model):
-/// reported, never emitted (`Literal::f64_unsuffixed` would panic).
-pub(super) fn body(t: &ParallelTraced) -> Result<Body, String> {
-    let mut seen = vec![false; t.graph.len()];
-    let mut stack = t.outputs.clone();
-    while let Some(id) = stack.pop() {
-        if std::mem::replace(&mut seen[id as usize], true) {
-            continue;
-        }
-        if t.graph.constant(id).is_some_and(|v| !v.is_finite()) {
-            return Err(
-                "the part's geometry makes a generated expression infinite (a zero division in its constants)"
-                    .into(),
-            );
-        }
-        if !matches!(t.graph.node(id), Node::Const(_)) {
-            stack.extend(children(t.graph.node(id)));
-        }
-    }
-    let hint = |k: u32| {
-        t.inputs.iter().find_map(|g| {
-            let j = k.checked_sub(g.first)? as usize;
-            g.hints.get(j).cloned().flatten()
-        })
-    };
-    Ok(emit(&t.graph, &t.outputs, &|k| input_expr(t, k), &hint))
-}
-
-/// `[[a, b], [c, d]]` from row-major values.
-pub(super) fn rows_of(values: &[TokenStream], ncols: usize) -> TokenStream {
-    let rows = values.chunks(ncols.max(1)).map(|r| quote! { [#(#r),*] });
-    quote! { [#(#rows),*] }
-}
-
-/// The chain singularity checks on the `2 K C²` check outputs of a trace.
-fn chain_checks(model: &ParallelModel, outs: &[TokenStream]) -> TokenStream {
-    let c = model.motion.closure_dim();
-    let p = private();
-    let calls = model
-        .chains
-        .iter()
-        .zip(outs.chunks(2 * c * c))
-        .map(|(chain, o)| {
-            let (j, inv) = o.split_at(c * c);
-            let (j, inv, name) = (rows_of(j, c), rows_of(inv, c), &chain.name);
-            quote! { #p::check_chain(#name, &#p::matrix(&#j), &#p::matrix(&#inv))?; }
-        });
-    quote! { #(#calls)* }
-}
-
-/// The platform singularity check on the `2 M²` check outputs of a trace.
-fn platform_check(m: usize, outs: &[TokenStream]) -> TokenStream {
-    let p = private();
-    let (a, inv) = outs.split_at(m * m);
-    let (a, inv) = (rows_of(a, m), rows_of(inv, m));
-    quote! { #p::check_platform(&#p::matrix(&#a), &#p::matrix(&#inv))?; }
-}
-
-/// Rows `joints[i][k]` with the revolute angles wrapped to `(-pi, pi]`, as the interpreter.
-pub(super) fn wrapped(model: &ParallelModel, place: &TokenStream) -> TokenStream {
-    let p = private();
-    let rows = model.chains.iter().enumerate().map(|(i, chain)| {
-        let i = lit(i);
-        let entries = chain.serial.joints.iter().enumerate().map(|(k, j)| {
-            let k = lit(k);
-            match j.kind {
-                JointKind::Revolute => quote! { #p::wrap_chain_angle(#place[#i][#k]) },
-                JointKind::Prismatic => quote! { #place[#i][#k] },
-            }
-        });
-        quote! { [#(#entries),*] }
-    });
-    quote! { [#(#rows),*] }
-}
-
-/// `[chain_q[0][0], chain_q[1][0], ...]`: the actuated coordinates, chain by chain.
-pub(super) fn actuated_of(model: &ParallelModel, place: &TokenStream) -> TokenStream {
-    let entries = model.chains.iter().enumerate().flat_map(|(i, chain)| {
-        let i = lit(i);
-        (0..chain.actuated).map(move |k| {
-            let k = lit(k);
-            quote! { #place[#i][#k] }
-        })
-    });
-    quote! { [#(#entries),*] }
-}
 
 /// Stage 1 and the reach checks: `let roots = { ... [root of chain 1, ...] };`.
 fn roots_block(model: &ParallelModel) -> Result<TokenStream, String> {
@@ -380,20 +223,29 @@ pub(super) fn configuration_fns(model: &ParallelModel) -> Result<TokenStream, St
             result_type: vec_ty,
         },
     )?;
-    let Body {
-        statements,
-        outputs,
-    } = body(&pt::energy(model))?;
-    let (energy, chains) = (&outputs[0], s.chains_type());
-    let doc = docs(&[
-        "The potential energy `V = -sum m g . p_cg` of every chain link and the platform, in J, positions in F_b.",
-        CONFIGURATION,
-    ]);
+    let energy = energy_fn(model)?;
     Ok(quote! {
         #velocities
         #accelerations
         #jacobian_inverse
         #gravity
+        #energy
+    })
+}
+
+/// `potential_energy(x, chain_q)`.
+fn energy_fn(model: &ParallelModel) -> Result<TokenStream, String> {
+    let s = Sizes::of(model);
+    let Body {
+        statements,
+        outputs,
+    } = body(&pt::energy(model))?;
+    let (ml, energy, chains) = (lit(s.m), &outputs[0], s.chains_type());
+    let doc = docs(&[
+        "The potential energy `V = -sum m g . p_cg` of every chain link and the platform, in J, positions in F_b.",
+        CONFIGURATION,
+    ]);
+    Ok(quote! {
         #doc
         #[inline]
         #[must_use]

@@ -1,0 +1,169 @@
+//! Helpers shared by the emitters of parallel parts (`parallel_items`, `parallel_dgm`): sizes,
+//! literals, docs, the straight-line body of a traced function with its inputs written as
+//! array places, and the calls of the singularity checks.
+
+use super::emit::{Body, emit};
+use super::graph::Node;
+use super::parallel_trace::ParallelTraced;
+use super::schedule::children;
+use crate::model::{JointKind, ParallelModel};
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::quote;
+
+pub(super) fn lit(k: usize) -> Literal {
+    Literal::usize_unsuffixed(k)
+}
+
+pub(super) fn private() -> TokenStream {
+    quote! { ::agebot_model::__private }
+}
+
+/// `#[doc = ...]` attributes, one per line.
+pub(super) fn docs(lines: &[&str]) -> TokenStream {
+    quote! { #(#[doc = #lines])* }
+}
+
+/// The sizes of a part's generated arrays.
+#[derive(Clone, Copy)]
+pub(super) struct Sizes {
+    pub m: usize,
+    pub k: usize,
+    pub c: usize,
+}
+
+impl Sizes {
+    pub fn of(model: &ParallelModel) -> Self {
+        Self {
+            m: model.dim(),
+            k: model.chains.len(),
+            c: model.motion.closure_dim(),
+        }
+    }
+
+    /// `M, K, C` as literals, for the result types' generic arguments.
+    pub fn generics(self) -> TokenStream {
+        let (m, k, c) = (lit(self.m), lit(self.k), lit(self.c));
+        quote! { #m, #k, #c }
+    }
+
+    /// The type of a configuration's chain coordinates, `[[f64; C]; K]`.
+    pub fn chains_type(self) -> TokenStream {
+        let (k, c) = (lit(self.k), lit(self.c));
+        quote! { [[f64; #c]; #k] }
+    }
+}
+
+/// The expression of the `index`-th entry of a traced function's inputs.
+fn input_expr(t: &ParallelTraced, index: u32) -> TokenStream {
+    for g in &t.inputs {
+        let n = g.rows * g.cols.unwrap_or(1);
+        let Some(j) = index.checked_sub(g.first).map(|j| j as usize) else {
+            continue;
+        };
+        if j >= n {
+            continue;
+        }
+        let place = g.name.split('.').map(|s| Ident::new(s, Span::call_site()));
+        return match g.cols {
+            None => {
+                let j = lit(j);
+                quote! { #(#place).*[#j] }
+            }
+            Some(cols) => {
+                let (r, c) = (lit(j / cols), lit(j % cols));
+                quote! { #(#place).*[#r][#c] }
+            }
+        };
+    }
+    quote! { 0.0 }
+}
+
+/// The straight-line body of a traced function.
+///
+/// # Errors
+/// When the trace left a non-finite constant (a division by an exact zero of the model):
+/// reported, never emitted (`Literal::f64_unsuffixed` would panic).
+pub(super) fn body(t: &ParallelTraced) -> Result<Body, String> {
+    let mut seen = vec![false; t.graph.len()];
+    let mut stack = t.outputs.clone();
+    while let Some(id) = stack.pop() {
+        if std::mem::replace(&mut seen[id as usize], true) {
+            continue;
+        }
+        if t.graph.constant(id).is_some_and(|v| !v.is_finite()) {
+            return Err(
+                "the part's geometry makes a generated expression infinite (a zero division in its constants)"
+                    .into(),
+            );
+        }
+        if !matches!(t.graph.node(id), Node::Const(_)) {
+            stack.extend(children(t.graph.node(id)));
+        }
+    }
+    let hint = |k: u32| {
+        t.inputs.iter().find_map(|g| {
+            let j = k.checked_sub(g.first)? as usize;
+            g.hints.get(j).cloned().flatten()
+        })
+    };
+    Ok(emit(&t.graph, &t.outputs, &|k| input_expr(t, k), &hint))
+}
+
+/// `[[a, b], [c, d]]` from row-major values.
+pub(super) fn rows_of(values: &[TokenStream], ncols: usize) -> TokenStream {
+    let rows = values.chunks(ncols.max(1)).map(|r| quote! { [#(#r),*] });
+    quote! { [#(#rows),*] }
+}
+
+/// The chain singularity checks on the `2 K C²` check outputs of a trace.
+pub(super) fn chain_checks(model: &ParallelModel, outs: &[TokenStream]) -> TokenStream {
+    let c = model.motion.closure_dim();
+    let p = private();
+    let calls = model
+        .chains
+        .iter()
+        .zip(outs.chunks(2 * c * c))
+        .map(|(chain, o)| {
+            let (j, inv) = o.split_at(c * c);
+            let (j, inv, name) = (rows_of(j, c), rows_of(inv, c), &chain.name);
+            quote! { #p::check_chain(#name, &#p::matrix(&#j), &#p::matrix(&#inv))?; }
+        });
+    quote! { #(#calls)* }
+}
+
+/// The platform singularity check on the `2 M²` check outputs of a trace.
+pub(super) fn platform_check(m: usize, outs: &[TokenStream]) -> TokenStream {
+    let p = private();
+    let (a, inv) = outs.split_at(m * m);
+    let (a, inv) = (rows_of(a, m), rows_of(inv, m));
+    quote! { #p::check_platform(&#p::matrix(&#a), &#p::matrix(&#inv))?; }
+}
+
+/// Rows `joints[i][k]` with the revolute angles wrapped to `(-pi, pi]`, as the interpreter.
+pub(super) fn wrapped(model: &ParallelModel, place: &TokenStream) -> TokenStream {
+    let p = private();
+    let rows = model.chains.iter().enumerate().map(|(i, chain)| {
+        let i = lit(i);
+        let entries = chain.serial.joints.iter().enumerate().map(|(k, j)| {
+            let k = lit(k);
+            match j.kind {
+                JointKind::Revolute => quote! { #p::wrap_chain_angle(#place[#i][#k]) },
+                JointKind::Prismatic => quote! { #place[#i][#k] },
+            }
+        });
+        quote! { [#(#entries),*] }
+    });
+    quote! { [#(#rows),*] }
+}
+
+/// `[chain_q[0][0], chain_q[1][0], ...]`: the actuated coordinates, chain by chain.
+pub(super) fn actuated_of(model: &ParallelModel, place: &TokenStream) -> TokenStream {
+    let entries = model.chains.iter().enumerate().flat_map(|(i, chain)| {
+        let i = lit(i);
+        (0..chain.actuated).map(move |k| {
+            let k = lit(k);
+            quote! { #place[#i][#k] }
+        })
+    });
+    quote! { [#(#entries),*] }
+}
