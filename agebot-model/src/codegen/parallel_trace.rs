@@ -11,6 +11,7 @@
 
 use super::graph::{Graph, NodeId};
 use super::items::ident_hint;
+use super::rewrite::rewritten;
 use super::sym::{Sym, trace};
 use crate::math::{Frame, Real};
 use crate::model::{ChainIgm, ParallelModel, PlatformMotion};
@@ -113,9 +114,11 @@ fn traced(f: impl FnOnce(&mut Inputs) -> Vec<Sym>) -> ParallelTraced {
         let out = f(&mut inputs);
         (out, inputs.groups)
     });
+    let outputs: Vec<NodeId> = outputs.into_iter().map(|s| s.0).collect();
+    let (graph, outputs) = rewritten(&graph, &outputs);
     ParallelTraced {
         graph,
-        outputs: outputs.into_iter().map(|s| s.0).collect(),
+        outputs,
         inputs,
     }
 }
@@ -330,9 +333,10 @@ pub fn energy(model: &ParallelModel) -> ParallelTraced {
 }
 
 /// The controller tick, stage 2 (stage 1 is [`igm_radicands`]): inputs `x`, `roots`, `xd`,
-/// `xdd`; outputs every chain's joint coordinates (K C), `qd` (M), `qdd` (M),
+/// `xdd`; outputs the actuated coordinates `q` (M, angles not wrapped), `qd` (M), `qdd` (M),
 /// `(J_e^b)^-1` (M²), gravity (M), then the chain and platform checks. One graph, so the IGM,
-/// IIGM and statics share their subexpressions.
+/// IIGM and statics share their subexpressions; the passive angles are not outputs, so only
+/// their sines and cosines are computed (see `super::rewrite`).
 #[must_use]
 pub fn tick(model: &ParallelModel) -> ParallelTraced {
     traced(|inputs| {
@@ -345,7 +349,12 @@ pub fn tick(model: &ParallelModel) -> ParallelTraced {
         let chain_q = chain_joints(model, &data, &roots);
         let mut data = configured(model, &x, chain_q.clone());
         compute_accelerations(model, &mut data, &x, &xd, &xdd);
-        let mut out = chain_q.concat();
+        let mut out: Vec<Sym> = model
+            .chains
+            .iter()
+            .zip(&chain_q)
+            .flat_map(|(chain, q)| q[..chain.actuated].to_vec())
+            .collect();
         out.extend(data.qd().iter().copied());
         out.extend(data.qdd().iter().copied());
         out.extend(flat(compute_jacobian_inverse(model, &mut data)));
