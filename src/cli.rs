@@ -37,7 +37,7 @@ pub enum Command {
 pub struct CodegenArgs {
     /// The robot description (YAML).
     pub file: PathBuf,
-    /// The part to generate (default: every serial part).
+    /// The part to generate (default: every part).
     #[arg(long)]
     pub part: Option<String>,
 }

@@ -725,18 +725,18 @@ impl AgebotWrist {
         let chain_q = [
             [
                 joints[0][0],
-                ::agebot_model::__private::wrap_angle(joints[0][1]),
-                ::agebot_model::__private::wrap_angle(joints[0][2]),
+                ::agebot_model::__private::wrap_chain_angle(joints[0][1]),
+                ::agebot_model::__private::wrap_chain_angle(joints[0][2]),
             ],
             [
                 joints[1][0],
-                ::agebot_model::__private::wrap_angle(joints[1][1]),
-                ::agebot_model::__private::wrap_angle(joints[1][2]),
+                ::agebot_model::__private::wrap_chain_angle(joints[1][1]),
+                ::agebot_model::__private::wrap_chain_angle(joints[1][2]),
             ],
             [
                 joints[2][0],
-                ::agebot_model::__private::wrap_angle(joints[2][1]),
-                ::agebot_model::__private::wrap_angle(joints[2][2]),
+                ::agebot_model::__private::wrap_chain_angle(joints[2][1]),
+                ::agebot_model::__private::wrap_chain_angle(joints[2][2]),
             ],
         ];
         Ok(::agebot_model::__private::ParallelIgm {
@@ -805,46 +805,52 @@ impl AgebotWrist {
         let t39 = c_leg3_theta1 * t37;
         let t40 = s_leg3_theta1 * t37;
         let t41 = s_leg3_theta1 * t36 + c_leg3_theta1 * t35;
-        let t42 = -(t20 * t24 + t19 * t23);
-        let t43 = t19 * t25 / t42;
-        let t44 = t24 / t42;
-        let t45 = -t19 / t42;
-        let t46 = t20 * t25 / t42;
-        let t47 = -t23 / t42;
-        let t48 = t22 / t42;
-        let t49 = t42 / t42;
-        let t50 = -(t28 * t32 + t27 * t31);
-        let t51 = t27 * t33 / t50;
-        let t52 = t32 / t50;
-        let t53 = -t27 / t50;
-        let t54 = t28 * t33 / t50;
-        let t55 = -t31 / t50;
-        let t56 = t30 / t50;
-        let t57 = t50 / t50;
-        let t58 = -(t36 * t40 + t35 * t39);
-        let t59 = t35 * t41 / t58;
-        let t60 = t40 / t58;
-        let t61 = -t35 / t58;
-        let t62 = t36 * t41 / t58;
-        let t63 = -t39 / t58;
-        let t64 = t38 / t58;
-        let t65 = t58 / t58;
-        let t66 = xd[0] + s_beta * xd[2];
-        let t67 = c_alpha * xd[1] - s_alpha * c_beta * xd[2];
-        let t68 = s_alpha * xd[1] + c_alpha * c_beta * xd[2];
-        let t69 = -(t43 * (t11 * t67 + t10 * t68) - t46 * (t9 * t68 + t11 * t66)
-            - t49 * (t10 * t66 - t9 * t67));
-        let t70 = -(t51 * (t14 * t67 + t13 * t68) - t54 * (t12 * t68 + t14 * t66)
-            - t57 * (t13 * t66 - t12 * t67));
-        let t71 = -(t59 * (t17 * t67 + t16 * t68) - t62 * (t15 * t68 + t17 * t66)
-            - t65 * (t16 * t66 - t15 * t67));
+        let t42 = t20 * t24 + t19 * t23;
+        let t43 = 1.0 / -t42;
+        let t44 = t19 * t25 * t43;
+        let t45 = t24 * t43;
+        let t46 = -(t19 * t43);
+        let t47 = t43 * t20 * t25;
+        let t48 = -(t23 * t43);
+        let t49 = -(t20 * t43);
+        let t50 = t42 * t43;
+        let t51 = -t50;
+        let t52 = t28 * t32 + t27 * t31;
+        let t53 = 1.0 / -t52;
+        let t54 = t27 * t33 * t53;
+        let t55 = t32 * t53;
+        let t56 = -(t27 * t53);
+        let t57 = t53 * t28 * t33;
+        let t58 = -(t31 * t53);
+        let t59 = -(t28 * t53);
+        let t60 = t52 * t53;
+        let t61 = -t60;
+        let t62 = t36 * t40 + t35 * t39;
+        let t63 = 1.0 / -t62;
+        let t64 = t35 * t41 * t63;
+        let t65 = t40 * t63;
+        let t66 = -(t35 * t63);
+        let t67 = t63 * t36 * t41;
+        let t68 = -(t39 * t63);
+        let t69 = -(t36 * t63);
+        let t70 = t62 * t63;
+        let t71 = -t70;
+        let t72 = xd[0] + s_beta * xd[2];
+        let t73 = c_alpha * xd[1] - s_alpha * c_beta * xd[2];
+        let t74 = s_alpha * xd[1] + c_alpha * c_beta * xd[2];
+        let t75 = -(t44 * (t11 * t73 + t10 * t74) - t47 * (t9 * t74 + t11 * t72)
+            + t50 * (t10 * t72 - t9 * t73));
+        let t76 = -(t54 * (t14 * t73 + t13 * t74) - t57 * (t12 * t74 + t14 * t72)
+            + t60 * (t13 * t72 - t12 * t73));
+        let t77 = -(t64 * (t17 * t73 + t16 * t74) - t67 * (t15 * t74 + t17 * t72)
+            + t70 * (t16 * t72 - t15 * t73));
         ::agebot_model::__private::check_chain(
             "leg1",
             &::agebot_model::__private::matrix(
                 &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t43, t46, t49], [t44, t47, 0.0], [t45, t48, 0.0]],
+                &[[t44, t47, t51], [t45, t48, 0.0], [t46, t49, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
@@ -853,7 +859,7 @@ impl AgebotWrist {
                 &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t51, t54, t57], [t52, t55, 0.0], [t53, t56, 0.0]],
+                &[[t54, t57, t61], [t55, t58, 0.0], [t56, t59, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
@@ -862,10 +868,10 @@ impl AgebotWrist {
                 &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t59, t62, t65], [t60, t63, 0.0], [t61, t64, 0.0]],
+                &[[t64, t67, t71], [t65, t68, 0.0], [t66, t69, 0.0]],
             ),
         )?;
-        Ok([t69, t70, t71])
+        Ok([t75, t76, t77])
     }
     ///IIGM accelerations (paper eqs. 23, 25): the actuated accelerations `qdd` for the platform rates `xd` and accelerations `xdd`, `Θdd_i = J_i^-1 (Ẍ_i - Jd_i Θd_i)` per chain.
     ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -931,117 +937,132 @@ impl AgebotWrist {
         let t41 = c_leg3_theta1 * t39;
         let t42 = s_leg3_theta1 * t39;
         let t43 = s_leg3_theta1 * t38 + c_leg3_theta1 * t37;
-        let t44 = -(t22 * t26 + t21 * t25);
-        let t45 = t21 * t27 / t44;
-        let t46 = t26 / t44;
-        let t47 = -t21 / t44;
-        let t48 = t22 * t27 / t44;
-        let t49 = -t25 / t44;
-        let t50 = t24 / t44;
-        let t51 = t44 / t44;
-        let t52 = -(t30 * t34 + t29 * t33);
-        let t53 = t29 * t35 / t52;
-        let t54 = t34 / t52;
-        let t55 = -t29 / t52;
-        let t56 = t30 * t35 / t52;
-        let t57 = -t33 / t52;
-        let t58 = t32 / t52;
-        let t59 = t52 / t52;
-        let t60 = -(t38 * t42 + t37 * t41);
-        let t61 = t37 * t43 / t60;
-        let t62 = t42 / t60;
-        let t63 = -t37 / t60;
-        let t64 = t38 * t43 / t60;
-        let t65 = -t41 / t60;
-        let t66 = t40 / t60;
-        let t67 = t60 / t60;
-        let t68 = xd[0] + s_beta * xd[2];
-        let t69 = c_alpha * xd[1] - t3 * xd[2];
-        let t70 = s_alpha * xd[1] + t4 * xd[2];
-        let t71 = t13 * t69 + t12 * t70;
-        let t72 = t11 * t70 + t13 * t68;
-        let t73 = t12 * t68 - t11 * t69;
-        let t74 = t45 * t71 - t48 * t72 - t51 * t73;
-        let t75 = t46 * t71 - t49 * t72;
-        let t76 = t47 * t71 - t50 * t72;
-        let t77 = t16 * t69 + t15 * t70;
-        let t78 = t14 * t70 + t16 * t68;
-        let t79 = t15 * t68 - t14 * t69;
-        let t80 = t53 * t77 - t56 * t78 - t59 * t79;
-        let t81 = t54 * t77 - t57 * t78;
-        let t82 = t55 * t77 - t58 * t78;
-        let t83 = t19 * t69 + t18 * t70;
-        let t84 = t17 * t70 + t19 * t68;
-        let t85 = t18 * t68 - t17 * t69;
-        let t86 = t61 * t83 - t64 * t84 - t67 * t85;
-        let t87 = t62 * t83 - t65 * t84;
-        let t88 = t63 * t83 - t66 * t84;
-        let t89 = xd[2] * c_beta * xd[1] + xdd[0] + s_beta * xdd[2];
-        let t90 = xd[1] * s_alpha * xd[0] + xd[2] * (t4 * xd[0] - t1 * xd[1])
+        let t44 = t22 * t26 + t21 * t25;
+        let t45 = 1.0 / -t44;
+        let t46 = t21 * t27 * t45;
+        let t47 = t26 * t45;
+        let t48 = t21 * t45;
+        let t49 = -t48;
+        let t50 = t45 * t22 * t27;
+        let t51 = t25 * t45;
+        let t52 = -t51;
+        let t53 = t22 * t45;
+        let t54 = -t53;
+        let t55 = t44 * t45;
+        let t56 = -t55;
+        let t57 = t30 * t34 + t29 * t33;
+        let t58 = 1.0 / -t57;
+        let t59 = t29 * t35 * t58;
+        let t60 = t34 * t58;
+        let t61 = t29 * t58;
+        let t62 = -t61;
+        let t63 = t58 * t30 * t35;
+        let t64 = t33 * t58;
+        let t65 = -t64;
+        let t66 = t30 * t58;
+        let t67 = -t66;
+        let t68 = t57 * t58;
+        let t69 = -t68;
+        let t70 = t38 * t42 + t37 * t41;
+        let t71 = 1.0 / -t70;
+        let t72 = t37 * t43 * t71;
+        let t73 = t42 * t71;
+        let t74 = t37 * t71;
+        let t75 = -t74;
+        let t76 = t71 * t38 * t43;
+        let t77 = t41 * t71;
+        let t78 = -t77;
+        let t79 = t38 * t71;
+        let t80 = -t79;
+        let t81 = t70 * t71;
+        let t82 = -t81;
+        let t83 = xd[0] + s_beta * xd[2];
+        let t84 = c_alpha * xd[1] - t3 * xd[2];
+        let t85 = s_alpha * xd[1] + t4 * xd[2];
+        let t86 = t13 * t84 + t12 * t85;
+        let t87 = t11 * t85 + t13 * t83;
+        let t88 = t12 * t83 - t11 * t84;
+        let t89 = t46 * t86 - t50 * t87 + t55 * t88;
+        let t90 = t47 * t86 + t51 * t87;
+        let t91 = t48 * t86 - t53 * t87;
+        let t92 = t16 * t84 + t15 * t85;
+        let t93 = t14 * t85 + t16 * t83;
+        let t94 = t15 * t83 - t14 * t84;
+        let t95 = t59 * t92 - t63 * t93 + t68 * t94;
+        let t96 = t60 * t92 + t64 * t93;
+        let t97 = t61 * t92 - t66 * t93;
+        let t98 = t19 * t84 + t18 * t85;
+        let t99 = t17 * t85 + t19 * t83;
+        let t100 = t18 * t83 - t17 * t84;
+        let t101 = t72 * t98 - t76 * t99 + t81 * t100;
+        let t102 = t73 * t98 + t77 * t99;
+        let t103 = t74 * t98 - t79 * t99;
+        let t104 = xd[2] * c_beta * xd[1] + xdd[0] + s_beta * xdd[2];
+        let t105 = xd[1] * s_alpha * xd[0] + xd[2] * (t4 * xd[0] - t1 * xd[1])
             - (c_alpha * xdd[1] - t3 * xdd[2]);
-        let t91 = xd[1] * c_alpha * xd[0] - xd[2] * (t3 * xd[0] + t2 * xd[1])
+        let t106 = xd[1] * c_alpha * xd[0] - xd[2] * (t3 * xd[0] + t2 * xd[1])
             + s_alpha * xdd[1] + t4 * xdd[2];
-        let t92 = s_leg1_theta1 * t76;
-        let t93 = c_leg1_theta1 * t76;
-        let t94 = t23 * t93 - t22 * t75;
-        let t95 = t21 * t75 + t23 * t92;
-        let t96 = t74 - (t74 + t22 * t92 + t21 * t93);
-        let t97 = c_leg1_theta1 * t75;
-        let t98 = s_leg1_theta1 * t75;
-        let t99 = t45
-            * (t13 * t90 - t12 * t91 + t69 * t73 - t70 * t72 + t75 * t95
-                + t76 * (t23 * t98 - c_leg1_theta1 * t96))
-            + t48
-                * (t11 * t91 + t13 * t89 - (t70 * t71 + t68 * t73) - t75 * t94
-                    - t76 * (t23 * t97 + s_leg1_theta1 * t96))
-            + t51
-                * (t12 * t89 + t11 * t90 + t68 * t72 + t69 * t71
-                    - t76
-                        * (t22 * t97 - t21 * t98 + s_leg1_theta1 * t95
-                            + c_leg1_theta1 * t94));
-        let t100 = s_leg2_theta1 * t82;
-        let t101 = c_leg2_theta1 * t82;
-        let t102 = t31 * t101 - t30 * t81;
-        let t103 = t29 * t81 + t31 * t100;
-        let t104 = t80 - (t80 + t30 * t100 + t29 * t101);
-        let t105 = c_leg2_theta1 * t81;
-        let t106 = s_leg2_theta1 * t81;
-        let t107 = t53
-            * (t16 * t90 - t15 * t91 + t69 * t79 - t70 * t78 + t81 * t103
-                + t82 * (t31 * t106 - c_leg2_theta1 * t104))
-            + t56
-                * (t14 * t91 + t16 * t89 - (t70 * t77 + t68 * t79) - t81 * t102
-                    - t82 * (t31 * t105 + s_leg2_theta1 * t104))
-            + t59
-                * (t15 * t89 + t14 * t90 + t68 * t78 + t69 * t77
-                    - t82
-                        * (t30 * t105 - t29 * t106 + s_leg2_theta1 * t103
-                            + c_leg2_theta1 * t102));
-        let t108 = s_leg3_theta1 * t88;
-        let t109 = c_leg3_theta1 * t88;
-        let t110 = t39 * t109 - t38 * t87;
-        let t111 = t37 * t87 + t39 * t108;
-        let t112 = t86 - (t86 + t38 * t108 + t37 * t109);
-        let t113 = c_leg3_theta1 * t87;
-        let t114 = s_leg3_theta1 * t87;
-        let t115 = t61
-            * (t19 * t90 - t18 * t91 + t69 * t85 - t70 * t84 + t87 * t111
-                + t88 * (t39 * t114 - c_leg3_theta1 * t112))
-            + t64
-                * (t17 * t91 + t19 * t89 - (t70 * t83 + t68 * t85) - t87 * t110
-                    - t88 * (t39 * t113 + s_leg3_theta1 * t112))
-            + t67
-                * (t18 * t89 + t17 * t90 + t68 * t84 + t69 * t83
-                    - t88
-                        * (t38 * t113 - t37 * t114 + s_leg3_theta1 * t111
-                            + c_leg3_theta1 * t110));
+        let t107 = s_leg1_theta1 * t91;
+        let t108 = c_leg1_theta1 * t91;
+        let t109 = t23 * t108 + t22 * t90;
+        let t110 = t21 * t90 - t23 * t107;
+        let t111 = t89 - (t89 - (t22 * t107 + t21 * t108));
+        let t112 = c_leg1_theta1 * t90;
+        let t113 = s_leg1_theta1 * t90;
+        let t114 = t46
+            * (t13 * t105 - t12 * t106 + t84 * t88 - t85 * t87 + t90 * t110
+                - t91 * (t23 * t113 - c_leg1_theta1 * t111))
+            + t50
+                * (t11 * t106 + t13 * t104 - (t85 * t86 + t83 * t88) + t90 * t109
+                    + t91 * (t23 * t112 + s_leg1_theta1 * t111))
+            - t55
+                * (t12 * t104 + t11 * t105 + t83 * t87 + t84 * t86
+                    + t91
+                        * (t22 * t112 - t21 * t113 + s_leg1_theta1 * t110
+                            - c_leg1_theta1 * t109));
+        let t115 = s_leg2_theta1 * t97;
+        let t116 = c_leg2_theta1 * t97;
+        let t117 = t31 * t116 + t30 * t96;
+        let t118 = t29 * t96 - t31 * t115;
+        let t119 = t95 - (t95 - (t30 * t115 + t29 * t116));
+        let t120 = c_leg2_theta1 * t96;
+        let t121 = s_leg2_theta1 * t96;
+        let t122 = t59
+            * (t16 * t105 - t15 * t106 + t84 * t94 - t85 * t93 + t96 * t118
+                - t97 * (t31 * t121 - c_leg2_theta1 * t119))
+            + t63
+                * (t14 * t106 + t16 * t104 - (t85 * t92 + t83 * t94) + t96 * t117
+                    + t97 * (t31 * t120 + s_leg2_theta1 * t119))
+            - t68
+                * (t15 * t104 + t14 * t105 + t83 * t93 + t84 * t92
+                    + t97
+                        * (t30 * t120 - t29 * t121 + s_leg2_theta1 * t118
+                            - c_leg2_theta1 * t117));
+        let t123 = s_leg3_theta1 * t103;
+        let t124 = c_leg3_theta1 * t103;
+        let t125 = t39 * t124 + t38 * t102;
+        let t126 = t37 * t102 - t39 * t123;
+        let t127 = t101 - (t101 - (t38 * t123 + t37 * t124));
+        let t128 = c_leg3_theta1 * t102;
+        let t129 = s_leg3_theta1 * t102;
+        let t130 = t72
+            * (t19 * t105 - t18 * t106 + t84 * t100 - t85 * t99 + t102 * t126
+                - t103 * (t39 * t129 - c_leg3_theta1 * t127))
+            + t76
+                * (t17 * t106 + t19 * t104 - (t85 * t98 + t83 * t100) + t102 * t125
+                    + t103 * (t39 * t128 + s_leg3_theta1 * t127))
+            - t81
+                * (t18 * t104 + t17 * t105 + t83 * t99 + t84 * t98
+                    + t103
+                        * (t38 * t128 - t37 * t129 + s_leg3_theta1 * t126
+                            - c_leg3_theta1 * t125));
         ::agebot_model::__private::check_chain(
             "leg1",
             &::agebot_model::__private::matrix(
                 &[[0.0, t24, t25], [0.0, t21, t26], [1.0, 0.0, t27]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t45, t48, t51], [t46, t49, 0.0], [t47, t50, 0.0]],
+                &[[t46, t50, t56], [t47, t52, 0.0], [t49, t54, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
@@ -1050,7 +1071,7 @@ impl AgebotWrist {
                 &[[0.0, t32, t33], [0.0, t29, t34], [1.0, 0.0, t35]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t53, t56, t59], [t54, t57, 0.0], [t55, t58, 0.0]],
+                &[[t59, t63, t69], [t60, t65, 0.0], [t62, t67, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
@@ -1059,10 +1080,10 @@ impl AgebotWrist {
                 &[[0.0, t40, t41], [0.0, t37, t42], [1.0, 0.0, t43]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t61, t64, t67], [t62, t65, 0.0], [t63, t66, 0.0]],
+                &[[t72, t76, t82], [t73, t78, 0.0], [t75, t80, 0.0]],
             ),
         )?;
-        Ok([t99, t107, t115])
+        Ok([t114, t122, t130])
     }
     ///The inverse platform Jacobian `(J_e^b)^-1` (paper eq. 26), M x M: row k gives actuated velocity k per unit of the platform's velocity coordinates (spherical: `omega_e^b` in F_b, rad/s; planar: the point's velocity, m/s).
     ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1124,65 +1145,71 @@ impl AgebotWrist {
         let t39 = c_leg3_theta1 * t37;
         let t40 = s_leg3_theta1 * t37;
         let t41 = s_leg3_theta1 * t36 + c_leg3_theta1 * t35;
-        let t42 = -(t20 * t24 + t19 * t23);
-        let t43 = t19 * t25 / t42;
-        let t44 = t24 / t42;
-        let t45 = -t19 / t42;
-        let t46 = t20 * t25 / t42;
-        let t47 = -t23 / t42;
-        let t48 = t22 / t42;
-        let t49 = t42 / t42;
-        let t50 = -(t28 * t32 + t27 * t31);
-        let t51 = t27 * t33 / t50;
-        let t52 = t32 / t50;
-        let t53 = -t27 / t50;
-        let t54 = t28 * t33 / t50;
-        let t55 = -t31 / t50;
-        let t56 = t30 / t50;
-        let t57 = t50 / t50;
-        let t58 = -(t36 * t40 + t35 * t39);
-        let t59 = t35 * t41 / t58;
-        let t60 = t40 / t58;
-        let t61 = -t35 / t58;
-        let t62 = t36 * t41 / t58;
-        let t63 = -t39 / t58;
-        let t64 = t38 / t58;
-        let t65 = t58 / t58;
-        let t66 = t11 * t46 + t10 * t49;
-        let t67 = t11 * t43 + t9 * t49;
-        let t68 = -t67;
-        let t69 = t10 * t43 - t9 * t46;
-        let t70 = -t69;
-        let t71 = t14 * t54 + t13 * t57;
-        let t72 = t14 * t51 + t12 * t57;
-        let t73 = -t72;
-        let t74 = t13 * t51 - t12 * t54;
-        let t75 = -t74;
-        let t76 = t17 * t62 + t16 * t65;
-        let t77 = t17 * t59 + t15 * t65;
-        let t78 = -t77;
-        let t79 = t16 * t59 - t15 * t62;
-        let t80 = -t79;
-        let t81 = t72 * t79 - t74 * t77;
-        let t82 = t74 * t76 - t71 * t79;
-        let t83 = t71 * t77 - t72 * t76;
-        let t84 = t66 * t81 + t67 * t82 + t69 * t83;
-        let t85 = t81 / t84;
-        let t86 = -t82 / t84;
-        let t87 = -t83 / t84;
-        let t88 = (t69 * t77 - t67 * t79) / t84;
-        let t89 = -(t66 * t79 - t69 * t76) / t84;
-        let t90 = -(t67 * t76 - t66 * t77) / t84;
-        let t91 = (t67 * t74 - t69 * t72) / t84;
-        let t92 = -(t69 * t71 - t66 * t74) / t84;
-        let t93 = -(t66 * t72 - t67 * t71) / t84;
+        let t42 = t20 * t24 + t19 * t23;
+        let t43 = 1.0 / -t42;
+        let t44 = t19 * t25 * t43;
+        let t45 = t24 * t43;
+        let t46 = -(t19 * t43);
+        let t47 = t43 * t20 * t25;
+        let t48 = -(t23 * t43);
+        let t49 = -(t20 * t43);
+        let t50 = t42 * t43;
+        let t51 = -t50;
+        let t52 = t28 * t32 + t27 * t31;
+        let t53 = 1.0 / -t52;
+        let t54 = t27 * t33 * t53;
+        let t55 = t32 * t53;
+        let t56 = -(t27 * t53);
+        let t57 = t53 * t28 * t33;
+        let t58 = -(t31 * t53);
+        let t59 = -(t28 * t53);
+        let t60 = t52 * t53;
+        let t61 = -t60;
+        let t62 = t36 * t40 + t35 * t39;
+        let t63 = 1.0 / -t62;
+        let t64 = t35 * t41 * t63;
+        let t65 = t40 * t63;
+        let t66 = -(t35 * t63);
+        let t67 = t63 * t36 * t41;
+        let t68 = -(t39 * t63);
+        let t69 = -(t36 * t63);
+        let t70 = t62 * t63;
+        let t71 = -t70;
+        let t72 = t11 * t47 - t10 * t50;
+        let t73 = t11 * t44 - t9 * t50;
+        let t74 = -t73;
+        let t75 = t10 * t44 - t9 * t47;
+        let t76 = -t75;
+        let t77 = t14 * t57 - t13 * t60;
+        let t78 = t14 * t54 - t12 * t60;
+        let t79 = -t78;
+        let t80 = t13 * t54 - t12 * t57;
+        let t81 = -t80;
+        let t82 = t17 * t67 - t16 * t70;
+        let t83 = t17 * t64 - t15 * t70;
+        let t84 = -t83;
+        let t85 = t16 * t64 - t15 * t67;
+        let t86 = -t85;
+        let t87 = t78 * t85 - t80 * t83;
+        let t88 = t80 * t82 - t77 * t85;
+        let t89 = t77 * t83 - t78 * t82;
+        let t90 = 1.0 / (t72 * t87 + t73 * t88 + t75 * t89);
+        let t91 = t87 * t90;
+        let t92 = -(t88 * t90);
+        let t93 = -(t89 * t90);
+        let t94 = t90 * (t75 * t83 - t73 * t85);
+        let t95 = -(t90 * (t72 * t85 - t75 * t82));
+        let t96 = -(t90 * (t73 * t82 - t72 * t83));
+        let t97 = t90 * (t73 * t80 - t75 * t78);
+        let t98 = -(t90 * (t75 * t77 - t72 * t80));
+        let t99 = -(t90 * (t72 * t78 - t73 * t77));
         ::agebot_model::__private::check_chain(
             "leg1",
             &::agebot_model::__private::matrix(
                 &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t43, t46, t49], [t44, t47, 0.0], [t45, t48, 0.0]],
+                &[[t44, t47, t51], [t45, t48, 0.0], [t46, t49, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
@@ -1191,7 +1218,7 @@ impl AgebotWrist {
                 &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t51, t54, t57], [t52, t55, 0.0], [t53, t56, 0.0]],
+                &[[t54, t57, t61], [t55, t58, 0.0], [t56, t59, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
@@ -1200,18 +1227,18 @@ impl AgebotWrist {
                 &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t59, t62, t65], [t60, t63, 0.0], [t61, t64, 0.0]],
+                &[[t64, t67, t71], [t65, t68, 0.0], [t66, t69, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_platform(
             &::agebot_model::__private::matrix(
-                &[[t66, t68, t70], [t71, t73, t75], [t76, t78, t80]],
+                &[[t72, t74, t76], [t77, t79, t81], [t82, t84, t86]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t85, t88, t91], [t86, t89, t92], [t87, t90, t93]],
+                &[[t91, t94, t97], [t92, t95, t98], [t93, t96, t99]],
             ),
         )?;
-        Ok([[t66, t68, t70], [t71, t73, t75], [t76, t78, t80]])
+        Ok([[t72, t74, t76], [t77, t79, t81], [t82, t84, t86]])
     }
     ///Gravity compensation (paper eqs. 27–34, five steps): the actuator forces (N) or torques (N m) that hold the part still, `tau = dV/dq`.
     ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1273,89 +1300,110 @@ impl AgebotWrist {
         let t39 = c_leg3_theta1 * t37;
         let t40 = s_leg3_theta1 * t37;
         let t41 = s_leg3_theta1 * t36 + c_leg3_theta1 * t35;
-        let t42 = -(t20 * t24 + t19 * t23);
-        let t43 = t19 * t25 / t42;
-        let t44 = t24 / t42;
-        let t45 = -t19 / t42;
-        let t46 = t20 * t25 / t42;
-        let t47 = -t23 / t42;
-        let t48 = t22 / t42;
-        let t49 = t42 / t42;
-        let t50 = -(t28 * t32 + t27 * t31);
-        let t51 = t27 * t33 / t50;
-        let t52 = t32 / t50;
-        let t53 = -t27 / t50;
-        let t54 = t28 * t33 / t50;
-        let t55 = -t31 / t50;
-        let t56 = t30 / t50;
-        let t57 = t50 / t50;
-        let t58 = -(t36 * t40 + t35 * t39);
-        let t59 = t35 * t41 / t58;
-        let t60 = t40 / t58;
-        let t61 = -t35 / t58;
-        let t62 = t36 * t41 / t58;
-        let t63 = -t39 / t58;
-        let t64 = t38 / t58;
-        let t65 = t58 / t58;
-        let t66 = t11 * t46 + t10 * t49;
-        let t67 = t11 * t43 + t9 * t49;
-        let t68 = -t67;
-        let t69 = t10 * t43 - t9 * t46;
-        let t70 = -t69;
-        let t71 = t14 * t54 + t13 * t57;
-        let t72 = t14 * t51 + t12 * t57;
-        let t73 = -t72;
-        let t74 = t13 * t51 - t12 * t54;
+        let t42 = t20 * t24 + t19 * t23;
+        let t43 = 1.0 / -t42;
+        let t44 = t19 * t25 * t43;
+        let t45 = t24 * t43;
+        let t46 = t19 * t43;
+        let t47 = -t46;
+        let t48 = t43 * t20 * t25;
+        let t49 = -(t23 * t43);
+        let t50 = t20 * t43;
+        let t51 = -t50;
+        let t52 = t42 * t43;
+        let t53 = -t52;
+        let t54 = t28 * t32 + t27 * t31;
+        let t55 = 1.0 / -t54;
+        let t56 = t27 * t33 * t55;
+        let t57 = t32 * t55;
+        let t58 = t27 * t55;
+        let t59 = -t58;
+        let t60 = t55 * t28 * t33;
+        let t61 = -(t31 * t55);
+        let t62 = t28 * t55;
+        let t63 = -t62;
+        let t64 = t54 * t55;
+        let t65 = -t64;
+        let t66 = t36 * t40 + t35 * t39;
+        let t67 = 1.0 / -t66;
+        let t68 = t35 * t41 * t67;
+        let t69 = t40 * t67;
+        let t70 = t35 * t67;
+        let t71 = -t70;
+        let t72 = t67 * t36 * t41;
+        let t73 = -(t39 * t67);
+        let t74 = t36 * t67;
         let t75 = -t74;
-        let t76 = t17 * t62 + t16 * t65;
-        let t77 = t17 * t59 + t15 * t65;
-        let t78 = -t77;
-        let t79 = t16 * t59 - t15 * t62;
+        let t76 = t66 * t67;
+        let t77 = -t76;
+        let t78 = t11 * t48 - t10 * t52;
+        let t79 = t11 * t44 - t9 * t52;
         let t80 = -t79;
-        let t81 = s_leg1_theta1 * (t20 + s_leg1_theta1 * c_leg1_theta2 * -0.07325)
+        let t81 = t10 * t44 - t9 * t48;
+        let t82 = -t81;
+        let t83 = t14 * t60 - t13 * t64;
+        let t84 = t14 * t56 - t12 * t64;
+        let t85 = -t84;
+        let t86 = t13 * t56 - t12 * t60;
+        let t87 = -t86;
+        let t88 = t17 * t72 - t16 * t76;
+        let t89 = t17 * t68 - t15 * t76;
+        let t90 = -t89;
+        let t91 = t16 * t68 - t15 * t72;
+        let t92 = -t91;
+        let t93 = s_leg1_theta1 * (t20 + s_leg1_theta1 * c_leg1_theta2 * -0.07325)
             * 19.62
             + c_leg1_theta1 * (t19 + c_leg1_theta1 * c_leg1_theta2 * -0.07325) * 19.62;
-        let t82 = t43 * 34.335 + t45 * t81;
-        let t83 = t46 * 34.335 + t48 * t81;
-        let t84 = t49 * 34.335;
-        let t85 = s_leg2_theta1 * (t28 + -0.07325 * s_leg2_theta1 * c_leg2_theta2)
+        let t94 = t44 * 34.335 - t46 * t93;
+        let t95 = t48 * 34.335 - t50 * t93;
+        let t96 = t52 * 34.335;
+        let t97 = s_leg2_theta1 * (t28 + -0.07325 * s_leg2_theta1 * c_leg2_theta2)
             * 19.62
             + c_leg2_theta1 * (t27 + -0.07325 * c_leg2_theta1 * c_leg2_theta2) * 19.62;
-        let t86 = t51 * 34.335 + t53 * t85;
-        let t87 = t54 * 34.335 + t56 * t85;
-        let t88 = t57 * 34.335;
-        let t89 = s_leg3_theta1 * (t36 + -0.07325 * s_leg3_theta1 * c_leg3_theta2)
+        let t98 = t56 * 34.335 - t58 * t97;
+        let t99 = t60 * 34.335 - t62 * t97;
+        let t100 = t64 * 34.335;
+        let t101 = s_leg3_theta1 * (t36 + -0.07325 * s_leg3_theta1 * c_leg3_theta2)
             * 19.62
             + c_leg3_theta1 * (t35 + -0.07325 * c_leg3_theta1 * c_leg3_theta2) * 19.62;
-        let t90 = t59 * 34.335 + t61 * t89;
-        let t91 = t62 * 34.335 + t64 * t89;
-        let t92 = t65 * 34.335;
-        let t93 = t10 * t84 + t11 * t83 + t13 * t88 + t14 * t87 + t16 * t92 + t17 * t91;
-        let t94 = t11 * t82 + t9 * t84 + t14 * t86 + t12 * t88 + t17 * t90 + t15 * t92;
-        let t95 = t9 * t83 - t10 * t82 + t12 * t87 - t13 * t86 + t15 * t91 - t16 * t90;
-        let t96 = t72 * t79 - t74 * t77;
-        let t97 = t74 * t76 - t71 * t79;
-        let t98 = t71 * t77 - t72 * t76;
-        let t99 = t66 * t96 + t67 * t97 + t69 * t98;
-        let t100 = t96 / t99;
-        let t101 = -t97 / t99;
-        let t102 = -t98 / t99;
-        let t103 = (t69 * t77 - t67 * t79) / t99;
-        let t104 = -(t66 * t79 - t69 * t76) / t99;
-        let t105 = -(t67 * t76 - t66 * t77) / t99;
-        let t106 = (t67 * t74 - t69 * t72) / t99;
-        let t107 = -(t69 * t71 - t66 * t74) / t99;
-        let t108 = -(t66 * t72 - t67 * t71) / t99;
-        let t109 = t93 * t100 - t94 * t101 + t95 * t102;
-        let t110 = t93 * t103 - t94 * t104 + t95 * t105;
-        let t111 = t93 * t106 - t94 * t107 + t95 * t108;
+        let t102 = t68 * 34.335 - t70 * t101;
+        let t103 = t72 * 34.335 - t74 * t101;
+        let t104 = t76 * 34.335;
+        let t105 = t10 * t96 - t11 * t95 + t13 * t100 - t14 * t99 + t16 * t104
+            - t17 * t103;
+        let t106 = t11 * t94 - t9 * t96 + t14 * t98 - t12 * t100 + t17 * t102
+            - t15 * t104;
+        let t107 = t9 * t95 - t10 * t94 + t12 * t99 - t13 * t98 + t15 * t103
+            - t16 * t102;
+        let t108 = t84 * t91 - t86 * t89;
+        let t109 = t86 * t88 - t83 * t91;
+        let t110 = t83 * t89 - t84 * t88;
+        let t111 = 1.0 / (t78 * t108 + t79 * t109 + t81 * t110);
+        let t112 = t108 * t111;
+        let t113 = t109 * t111;
+        let t114 = -t113;
+        let t115 = t110 * t111;
+        let t116 = -t115;
+        let t117 = t111 * (t81 * t89 - t79 * t91);
+        let t118 = t111 * (t78 * t91 - t81 * t88);
+        let t119 = -t118;
+        let t120 = t111 * (t79 * t88 - t78 * t89);
+        let t121 = -t120;
+        let t122 = t111 * (t79 * t86 - t81 * t84);
+        let t123 = t111 * (t81 * t83 - t78 * t86);
+        let t124 = -t123;
+        let t125 = t111 * (t78 * t84 - t79 * t83);
+        let t126 = -t125;
+        let t127 = -(t105 * t112 - t106 * t113 + t107 * t115);
+        let t128 = -(t105 * t117 - t106 * t118 + t107 * t120);
+        let t129 = -(t105 * t122 - t106 * t123 + t107 * t125);
         ::agebot_model::__private::check_chain(
             "leg1",
             &::agebot_model::__private::matrix(
                 &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t43, t46, t49], [t44, t47, 0.0], [t45, t48, 0.0]],
+                &[[t44, t48, t53], [t45, t49, 0.0], [t47, t51, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
@@ -1364,7 +1412,7 @@ impl AgebotWrist {
                 &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t51, t54, t57], [t52, t55, 0.0], [t53, t56, 0.0]],
+                &[[t56, t60, t65], [t57, t61, 0.0], [t59, t63, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
@@ -1373,18 +1421,18 @@ impl AgebotWrist {
                 &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t59, t62, t65], [t60, t63, 0.0], [t61, t64, 0.0]],
+                &[[t68, t72, t77], [t69, t73, 0.0], [t71, t75, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_platform(
             &::agebot_model::__private::matrix(
-                &[[t66, t68, t70], [t71, t73, t75], [t76, t78, t80]],
+                &[[t78, t80, t82], [t83, t85, t87], [t88, t90, t92]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t100, t103, t106], [t101, t104, t107], [t102, t105, t108]],
+                &[[t112, t117, t122], [t114, t119, t124], [t116, t121, t126]],
             ),
         )?;
-        Ok([t109, t110, t111])
+        Ok([t127, t128, t129])
     }
     ///The potential energy `V = -sum m g . p_cg` of every chain link and the platform, in J, positions in F_b.
     ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1403,7 +1451,7 @@ impl AgebotWrist {
             + -13.635900000000003);
         t4
     }
-    ///One controller tick at the platform pose `x` moving with rates `xd` and accelerations `xdd`: the IGM (eqs. 11, 22), the IIGM velocities and accelerations (eqs. 23–25), `(J_e^b)^-1` (eq. 26) and gravity compensation (eqs. 27–34), computed together so they share their subexpressions.
+    ///One controller tick at the platform pose `x` moving with rates `xd` and accelerations `xdd`: the actuated coordinates of the IGM (eq. 11), the IIGM velocities and accelerations (eqs. 23–25), `(J_e^b)^-1` (eq. 26) and gravity compensation (eqs. 27–34), computed together so they share their subexpressions. The passive joint angles are not computed (only their sines and cosines): `igm` gives them.
     ///
     ///# Errors
     ///The interpreter's, in its order: `NonFinite`; `ChainUnreachable`; `ChainSingular`; `Singular`. `Unsupported` for a part with a numeric chain IGM.
@@ -1413,7 +1461,7 @@ impl AgebotWrist {
         xd: &[f64; 3],
         xdd: &[f64; 3],
     ) -> Result<
-        ::agebot_model::__private::ParallelTick<3, 3, 3>,
+        ::agebot_model::__private::ParallelTick<3>,
         ::agebot_model::__private::KinematicsError,
     > {
         ::agebot_model::__private::check_finite("xd", xd)?;
@@ -1476,276 +1524,281 @@ impl AgebotWrist {
         let t24 = -t23;
         let t25 = (t11 - 0.07494006494081343) * 6.825938566552901;
         let t26 = t12 * 6.825938566552901;
-        let t27 = ((t14 + t23) * 6.825938566552901)
-            .atan2((t25 * t25 + t26 * t26).sqrt());
-        let t28 = t26.atan2(t25);
+        let t27 = (t14 + t23) * 6.825938566552901;
+        let t28 = (t25 * t25 + t26 * t26).sqrt();
         let t29 = roots[1] - t18;
         let t30 = -t29;
         let t31 = (t15 - -0.0374700324704067) * 6.825938566552901;
         let t32 = (t16 - 0.06490000000000001) * 6.825938566552901;
-        let t33 = (6.825938566552901 * (t18 + t29))
-            .atan2((t31 * t31 + t32 * t32).sqrt());
-        let t34 = t32.atan2(t31);
+        let t33 = 6.825938566552901 * (t18 + t29);
+        let t34 = (t31 * t31 + t32 * t32).sqrt();
         let t35 = roots[2] - t22;
         let t36 = -t35;
         let t37 = (t19 - -0.03747003247040675) * 6.825938566552901;
         let t38 = (t20 - -0.06489999999999999) * 6.825938566552901;
-        let t39 = (6.825938566552901 * (t22 + t35))
-            .atan2((t37 * t37 + t38 * t38).sqrt());
-        let t40 = t38.atan2(t37);
-        let (s1, c1) = t28.sin_cos();
-        let (s3, c3) = t27.sin_cos();
-        let t41 = 0.1465 * c3;
-        let t42 = c1 * t41;
-        let t43 = s1 * t41;
-        let t44 = t23 - (t23 - 0.1465 * s3);
-        let t45 = -t43;
-        let t46 = c1 * t44;
-        let t47 = -t46;
-        let t48 = s1 * t44;
-        let t49 = -t48;
-        let t50 = s1 * t43 + c1 * t42;
-        let (s5, c5) = t34.sin_cos();
-        let (s7, c7) = t33.sin_cos();
-        let t51 = 0.1465 * c7;
-        let t52 = c5 * t51;
-        let t53 = s5 * t51;
-        let t54 = t29 - (t29 - 0.1465 * s7);
-        let t55 = -t53;
-        let t56 = c5 * t54;
-        let t57 = -t56;
-        let t58 = s5 * t54;
-        let t59 = -t58;
-        let t60 = s5 * t53 + c5 * t52;
-        let (s9, c9) = t40.sin_cos();
-        let (s11, c11) = t39.sin_cos();
-        let t61 = 0.1465 * c11;
-        let t62 = c9 * t61;
-        let t63 = s9 * t61;
-        let t64 = t35 - (t35 - 0.1465 * s11);
+        let t39 = 6.825938566552901 * (t22 + t35);
+        let t40 = (t37 * t37 + t38 * t38).sqrt();
+        let t41 = 1.0 / t28;
+        let t42 = t26 * t41;
+        let t43 = t25 * t41;
+        let t44 = 1.0 / (t28 * t28 + t27 * t27).sqrt();
+        let t45 = t28 * t44;
+        let t46 = 0.1465 * t45;
+        let t47 = t43 * t46;
+        let t48 = t42 * t46;
+        let t49 = t23 - (t23 - 0.1465 * t27 * t44);
+        let t50 = -t48;
+        let t51 = t43 * t49;
+        let t52 = -t51;
+        let t53 = t42 * t49;
+        let t54 = -t53;
+        let t55 = t42 * t48 + t43 * t47;
+        let t56 = 1.0 / t34;
+        let t57 = t32 * t56;
+        let t58 = t31 * t56;
+        let t59 = 1.0 / (t34 * t34 + t33 * t33).sqrt();
+        let t60 = t34 * t59;
+        let t61 = 0.1465 * t60;
+        let t62 = t58 * t61;
+        let t63 = t57 * t61;
+        let t64 = t29 - (t29 - 0.1465 * t33 * t59);
         let t65 = -t63;
-        let t66 = c9 * t64;
+        let t66 = t58 * t64;
         let t67 = -t66;
-        let t68 = s9 * t64;
+        let t68 = t57 * t64;
         let t69 = -t68;
-        let t70 = s9 * t63 + c9 * t62;
-        let t71 = t43 * t48 + t42 * t46;
-        let t72 = t42 * t50 / t71;
-        let t73 = t49 / t71;
-        let t74 = -t42 / t71;
-        let t75 = t43 * t50 / t71;
-        let t76 = t46 / t71;
-        let t77 = t45 / t71;
-        let t78 = t71 / t71;
-        let t79 = t53 * t58 + t52 * t56;
-        let t80 = t52 * t60 / t79;
-        let t81 = t59 / t79;
-        let t82 = -t52 / t79;
-        let t83 = t53 * t60 / t79;
-        let t84 = t56 / t79;
-        let t85 = t55 / t79;
-        let t86 = t79 / t79;
-        let t87 = t63 * t68 + t62 * t66;
-        let t88 = t62 * t70 / t87;
-        let t89 = t69 / t87;
-        let t90 = -t62 / t87;
-        let t91 = t63 * t70 / t87;
-        let t92 = t66 / t87;
-        let t93 = t65 / t87;
-        let t94 = t87 / t87;
-        let t95 = xd[0] + xd[2] * s_beta;
-        let t96 = xd[1] * c_alpha - xd[2] * t3;
-        let t97 = xd[1] * s_alpha + xd[2] * t4;
-        let t98 = t13 * t96 + t12 * t97;
-        let t99 = t11 * t97 + t13 * t95;
-        let t100 = t12 * t95 - t11 * t96;
-        let t101 = t72 * t98 - t75 * t99 - t78 * t100;
+        let t70 = t57 * t63 + t58 * t62;
+        let t71 = 1.0 / t40;
+        let t72 = t38 * t71;
+        let t73 = t37 * t71;
+        let t74 = 1.0 / (t40 * t40 + t39 * t39).sqrt();
+        let t75 = t40 * t74;
+        let t76 = 0.1465 * t75;
+        let t77 = t73 * t76;
+        let t78 = t72 * t76;
+        let t79 = t35 - (t35 - 0.1465 * t39 * t74);
+        let t80 = -t78;
+        let t81 = t73 * t79;
+        let t82 = -t81;
+        let t83 = t72 * t79;
+        let t84 = -t83;
+        let t85 = t72 * t78 + t73 * t77;
+        let t86 = t48 * t53 + t47 * t51;
+        let t87 = 1.0 / t86;
+        let t88 = t47 * t55 * t87;
+        let t89 = t53 * t87;
+        let t90 = -t89;
+        let t91 = t47 * t87;
+        let t92 = -t91;
+        let t93 = t87 * t48 * t55;
+        let t94 = t51 * t87;
+        let t95 = t48 * t87;
+        let t96 = -t95;
+        let t97 = t86 * t87;
+        let t98 = t63 * t68 + t62 * t66;
+        let t99 = 1.0 / t98;
+        let t100 = t62 * t70 * t99;
+        let t101 = t68 * t99;
         let t102 = -t101;
-        let t103 = t73 * t98 - t76 * t99;
-        let t104 = t74 * t98 - t77 * t99;
-        let t105 = t17 * t96 + t16 * t97;
-        let t106 = t15 * t97 + t17 * t95;
-        let t107 = t16 * t95 - t15 * t96;
-        let t108 = t80 * t105 - t83 * t106 - t86 * t107;
-        let t109 = -t108;
-        let t110 = t81 * t105 - t84 * t106;
-        let t111 = t82 * t105 - t85 * t106;
-        let t112 = t21 * t96 + t20 * t97;
-        let t113 = t19 * t97 + t21 * t95;
-        let t114 = t20 * t95 - t19 * t96;
-        let t115 = t88 * t112 - t91 * t113 - t94 * t114;
+        let t103 = t62 * t99;
+        let t104 = -t103;
+        let t105 = t99 * t63 * t70;
+        let t106 = t66 * t99;
+        let t107 = t63 * t99;
+        let t108 = -t107;
+        let t109 = t98 * t99;
+        let t110 = t78 * t83 + t77 * t81;
+        let t111 = 1.0 / t110;
+        let t112 = t77 * t85 * t111;
+        let t113 = t83 * t111;
+        let t114 = -t113;
+        let t115 = t77 * t111;
         let t116 = -t115;
-        let t117 = t89 * t112 - t92 * t113;
-        let t118 = t90 * t112 - t93 * t113;
-        let t119 = xd[2] * xd[1] * c_beta + xdd[0] + xdd[2] * s_beta;
-        let t120 = xd[1] * xd[0] * s_alpha + xd[2] * (xd[0] * t4 - xd[1] * t1)
+        let t117 = t111 * t78 * t85;
+        let t118 = t81 * t111;
+        let t119 = t78 * t111;
+        let t120 = -t119;
+        let t121 = t110 * t111;
+        let t122 = xd[0] + xd[2] * s_beta;
+        let t123 = xd[1] * c_alpha - xd[2] * t3;
+        let t124 = xd[1] * s_alpha + xd[2] * t4;
+        let t125 = t13 * t123 + t12 * t124;
+        let t126 = t11 * t124 + t13 * t122;
+        let t127 = t12 * t122 - t11 * t123;
+        let t128 = t88 * t125 - t93 * t126 - t97 * t127;
+        let t129 = -t128;
+        let t130 = t89 * t125 + t94 * t126;
+        let t131 = t91 * t125 - t95 * t126;
+        let t132 = t17 * t123 + t16 * t124;
+        let t133 = t15 * t124 + t17 * t122;
+        let t134 = t16 * t122 - t15 * t123;
+        let t135 = t100 * t132 - t105 * t133 - t109 * t134;
+        let t136 = -t135;
+        let t137 = t101 * t132 + t106 * t133;
+        let t138 = t103 * t132 - t107 * t133;
+        let t139 = t21 * t123 + t20 * t124;
+        let t140 = t19 * t124 + t21 * t122;
+        let t141 = t20 * t122 - t19 * t123;
+        let t142 = t112 * t139 - t117 * t140 - t121 * t141;
+        let t143 = -t142;
+        let t144 = t113 * t139 + t118 * t140;
+        let t145 = t115 * t139 - t119 * t140;
+        let t146 = xd[2] * xd[1] * c_beta + xdd[0] + xdd[2] * s_beta;
+        let t147 = xd[1] * xd[0] * s_alpha + xd[2] * (xd[0] * t4 - xd[1] * t1)
             - (xdd[1] * c_alpha - xdd[2] * t3);
-        let t121 = xd[1] * xd[0] * c_alpha - xd[2] * (xd[0] * t3 + xd[1] * t2)
+        let t148 = xd[1] * xd[0] * c_alpha - xd[2] * (xd[0] * t3 + xd[1] * t2)
             + xdd[1] * s_alpha + xdd[2] * t4;
-        let t122 = s1 * t104;
-        let t123 = c1 * t104;
-        let t124 = t44 * t123 + t43 * t103;
-        let t125 = t42 * t103 - t44 * t122;
-        let t126 = t101 - (t101 + t43 * t122 + t42 * t123);
-        let t127 = c1 * t103;
-        let t128 = s1 * t103;
-        let t129 = t72
-            * (t13 * t120 - t12 * t121 + t96 * t100 - t97 * t99 + t103 * t125
-                - t104 * (t44 * t128 + c1 * t126))
-            + t75
-                * (t11 * t121 + t13 * t119 - (t97 * t98 + t95 * t100) + t103 * t124
-                    + t104 * (t44 * t127 - s1 * t126))
-            + t78
-                * (t12 * t119 + t11 * t120 + t95 * t99 + t96 * t98
-                    - t104 * (t43 * t127 - t42 * t128 + s1 * t125 - c1 * t124));
-        let t130 = s5 * t111;
-        let t131 = c5 * t111;
-        let t132 = t54 * t131 + t53 * t110;
-        let t133 = t52 * t110 - t54 * t130;
-        let t134 = t108 - (t108 + t53 * t130 + t52 * t131);
-        let t135 = c5 * t110;
-        let t136 = s5 * t110;
-        let t137 = t80
-            * (t17 * t120 - t16 * t121 + t96 * t107 - t97 * t106 + t110 * t133
-                - t111 * (t54 * t136 + c5 * t134))
-            + t83
-                * (t15 * t121 + t17 * t119 - (t97 * t105 + t95 * t107) + t110 * t132
-                    + t111 * (t54 * t135 - s5 * t134))
-            + t86
-                * (t16 * t119 + t15 * t120 + t95 * t106 + t96 * t105
-                    - t111 * (t53 * t135 - t52 * t136 + s5 * t133 - c5 * t132));
-        let t138 = s9 * t118;
-        let t139 = c9 * t118;
-        let t140 = t64 * t139 + t63 * t117;
-        let t141 = t62 * t117 - t64 * t138;
-        let t142 = t115 - (t115 + t63 * t138 + t62 * t139);
-        let t143 = c9 * t117;
-        let t144 = s9 * t117;
-        let t145 = t88
-            * (t21 * t120 - t20 * t121 + t96 * t114 - t97 * t113 + t117 * t141
-                - t118 * (t64 * t144 + c9 * t142))
-            + t91
-                * (t19 * t121 + t21 * t119 - (t97 * t112 + t95 * t114) + t117 * t140
-                    + t118 * (t64 * t143 - s9 * t142))
-            + t94
-                * (t20 * t119 + t19 * t120 + t95 * t113 + t96 * t112
-                    - t118 * (t63 * t143 - t62 * t144 + s9 * t141 - c9 * t140));
-        let t146 = t13 * t75 + t12 * t78;
-        let t147 = t13 * t72 + t11 * t78;
-        let t148 = -t147;
-        let t149 = t12 * t72 - t11 * t75;
-        let t150 = -t149;
-        let t151 = t17 * t83 + t16 * t86;
-        let t152 = t17 * t80 + t15 * t86;
-        let t153 = -t152;
-        let t154 = t16 * t80 - t15 * t83;
-        let t155 = -t154;
-        let t156 = t21 * t91 + t20 * t94;
-        let t157 = t21 * t88 + t19 * t94;
-        let t158 = -t157;
-        let t159 = t20 * t88 - t19 * t91;
-        let t160 = -t159;
-        let t161 = s1 * (t43 + s1 * c3 * -0.07325) * 19.62
-            + c1 * (t42 + c1 * c3 * -0.07325) * 19.62;
-        let t162 = t72 * 34.335 + t74 * t161;
-        let t163 = t75 * 34.335 + t77 * t161;
-        let t164 = t78 * 34.335;
-        let t165 = s5 * (t53 + -0.07325 * s5 * c7) * 19.62
-            + c5 * (t52 + -0.07325 * c5 * c7) * 19.62;
-        let t166 = t80 * 34.335 + t82 * t165;
-        let t167 = t83 * 34.335 + t85 * t165;
-        let t168 = t86 * 34.335;
-        let t169 = s9 * (t63 + -0.07325 * s9 * c11) * 19.62
-            + c9 * (t62 + -0.07325 * c9 * c11) * 19.62;
-        let t170 = t88 * 34.335 + t90 * t169;
-        let t171 = t91 * 34.335 + t93 * t169;
-        let t172 = t94 * 34.335;
-        let t173 = t12 * t164 + t13 * t163 + t16 * t168 + t17 * t167 + t20 * t172
-            + t21 * t171;
-        let t174 = t13 * t162 + t11 * t164 + t17 * t166 + t15 * t168 + t21 * t170
-            + t19 * t172;
-        let t175 = t11 * t163 - t12 * t162 + t15 * t167 - t16 * t166 + t19 * t171
-            - t20 * t170;
-        let t176 = t152 * t159 - t154 * t157;
-        let t177 = t154 * t156 - t151 * t159;
-        let t178 = t151 * t157 - t152 * t156;
-        let t179 = t146 * t176 + t147 * t177 + t149 * t178;
-        let t180 = t176 / t179;
-        let t181 = -t177 / t179;
-        let t182 = -t178 / t179;
-        let t183 = (t149 * t157 - t147 * t159) / t179;
-        let t184 = -(t146 * t159 - t149 * t156) / t179;
-        let t185 = -(t147 * t156 - t146 * t157) / t179;
-        let t186 = (t147 * t154 - t149 * t152) / t179;
-        let t187 = -(t149 * t151 - t146 * t154) / t179;
-        let t188 = -(t146 * t152 - t147 * t151) / t179;
-        let t189 = t173 * t180 - t174 * t181 + t175 * t182;
-        let t190 = t173 * t183 - t174 * t184 + t175 * t185;
-        let t191 = t173 * t186 - t174 * t187 + t175 * t188;
+        let t149 = t42 * t131;
+        let t150 = t43 * t131;
+        let t151 = t49 * t150 + t48 * t130;
+        let t152 = t47 * t130 - t49 * t149;
+        let t153 = t128 - (t128 - (t48 * t149 + t47 * t150));
+        let t154 = t43 * t130;
+        let t155 = t42 * t130;
+        let t156 = t88
+            * (t13 * t147 - t12 * t148 + t123 * t127 - t124 * t126 + t130 * t152
+                - t131 * (t49 * t155 - t43 * t153))
+            + t93
+                * (t11 * t148 + t13 * t146 - (t124 * t125 + t122 * t127) + t130 * t151
+                    + t131 * (t49 * t154 + t42 * t153))
+            + t97
+                * (t12 * t146 + t11 * t147 + t122 * t126 + t123 * t125
+                    - t131 * (t48 * t154 - t47 * t155 + t42 * t152 - t43 * t151));
+        let t157 = t57 * t138;
+        let t158 = t58 * t138;
+        let t159 = t64 * t158 + t63 * t137;
+        let t160 = t62 * t137 - t64 * t157;
+        let t161 = t135 - (t135 - (t63 * t157 + t62 * t158));
+        let t162 = t58 * t137;
+        let t163 = t57 * t137;
+        let t164 = t100
+            * (t17 * t147 - t16 * t148 + t123 * t134 - t124 * t133 + t137 * t160
+                - t138 * (t64 * t163 - t58 * t161))
+            + t105
+                * (t15 * t148 + t17 * t146 - (t124 * t132 + t122 * t134) + t137 * t159
+                    + t138 * (t64 * t162 + t57 * t161))
+            + t109
+                * (t16 * t146 + t15 * t147 + t122 * t133 + t123 * t132
+                    - t138 * (t63 * t162 - t62 * t163 + t57 * t160 - t58 * t159));
+        let t165 = t72 * t145;
+        let t166 = t73 * t145;
+        let t167 = t79 * t166 + t78 * t144;
+        let t168 = t77 * t144 - t79 * t165;
+        let t169 = t142 - (t142 - (t78 * t165 + t77 * t166));
+        let t170 = t73 * t144;
+        let t171 = t72 * t144;
+        let t172 = t112
+            * (t21 * t147 - t20 * t148 + t123 * t141 - t124 * t140 + t144 * t168
+                - t145 * (t79 * t171 - t73 * t169))
+            + t117
+                * (t19 * t148 + t21 * t146 - (t124 * t139 + t122 * t141) + t144 * t167
+                    + t145 * (t79 * t170 + t72 * t169))
+            + t121
+                * (t20 * t146 + t19 * t147 + t122 * t140 + t123 * t139
+                    - t145 * (t78 * t170 - t77 * t171 + t72 * t168 - t73 * t167));
+        let t173 = t13 * t93 + t12 * t97;
+        let t174 = t13 * t88 + t11 * t97;
+        let t175 = -t174;
+        let t176 = t12 * t88 - t11 * t93;
+        let t177 = -t176;
+        let t178 = t17 * t105 + t16 * t109;
+        let t179 = t17 * t100 + t15 * t109;
+        let t180 = -t179;
+        let t181 = t16 * t100 - t15 * t105;
+        let t182 = -t181;
+        let t183 = t21 * t117 + t20 * t121;
+        let t184 = t21 * t112 + t19 * t121;
+        let t185 = -t184;
+        let t186 = t20 * t112 - t19 * t117;
+        let t187 = -t186;
+        let t188 = t42 * (t48 + t42 * t45 * -0.07325) * 19.62
+            + t43 * (t47 + t43 * t45 * -0.07325) * 19.62;
+        let t189 = t88 * 34.335 - t91 * t188;
+        let t190 = t93 * 34.335 - t95 * t188;
+        let t191 = t97 * 34.335;
+        let t192 = t57 * (t63 + -0.07325 * t57 * t60) * 19.62
+            + t58 * (t62 + -0.07325 * t58 * t60) * 19.62;
+        let t193 = t100 * 34.335 - t103 * t192;
+        let t194 = t105 * 34.335 - t107 * t192;
+        let t195 = t109 * 34.335;
+        let t196 = t72 * (t78 + -0.07325 * t72 * t75) * 19.62
+            + t73 * (t77 + -0.07325 * t73 * t75) * 19.62;
+        let t197 = t112 * 34.335 - t115 * t196;
+        let t198 = t117 * 34.335 - t119 * t196;
+        let t199 = t121 * 34.335;
+        let t200 = t12 * t191 + t13 * t190 + t16 * t195 + t17 * t194 + t20 * t199
+            + t21 * t198;
+        let t201 = t13 * t189 + t11 * t191 + t17 * t193 + t15 * t195 + t21 * t197
+            + t19 * t199;
+        let t202 = t11 * t190 - t12 * t189 + t15 * t194 - t16 * t193 + t19 * t198
+            - t20 * t197;
+        let t203 = t179 * t186 - t181 * t184;
+        let t204 = t181 * t183 - t178 * t186;
+        let t205 = t178 * t184 - t179 * t183;
+        let t206 = 1.0 / (t173 * t203 + t174 * t204 + t176 * t205);
+        let t207 = t203 * t206;
+        let t208 = t204 * t206;
+        let t209 = -t208;
+        let t210 = t205 * t206;
+        let t211 = -t210;
+        let t212 = t206 * (t176 * t184 - t174 * t186);
+        let t213 = t206 * (t173 * t186 - t176 * t183);
+        let t214 = -t213;
+        let t215 = t206 * (t174 * t183 - t173 * t184);
+        let t216 = -t215;
+        let t217 = t206 * (t174 * t181 - t176 * t179);
+        let t218 = t206 * (t176 * t178 - t173 * t181);
+        let t219 = -t218;
+        let t220 = t206 * (t173 * t179 - t174 * t178);
+        let t221 = -t220;
+        let t222 = t200 * t207 + t201 * t208 - t202 * t210;
+        let t223 = t200 * t212 + t201 * t213 - t202 * t215;
+        let t224 = t200 * t217 + t201 * t218 - t202 * t220;
         ::agebot_model::__private::check_chain(
             "leg1",
             &::agebot_model::__private::matrix(
-                &[[0.0, t45, t47], [0.0, t42, t49], [1.0, 0.0, t50]],
+                &[[0.0, t50, t52], [0.0, t47, t54], [1.0, 0.0, t55]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t72, t75, t78], [t73, t76, 0.0], [t74, t77, 0.0]],
+                &[[t88, t93, t97], [t90, t94, 0.0], [t92, t96, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
             "leg2",
             &::agebot_model::__private::matrix(
-                &[[0.0, t55, t57], [0.0, t52, t59], [1.0, 0.0, t60]],
+                &[[0.0, t65, t67], [0.0, t62, t69], [1.0, 0.0, t70]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t80, t83, t86], [t81, t84, 0.0], [t82, t85, 0.0]],
+                &[[t100, t105, t109], [t102, t106, 0.0], [t104, t108, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_chain(
             "leg3",
             &::agebot_model::__private::matrix(
-                &[[0.0, t65, t67], [0.0, t62, t69], [1.0, 0.0, t70]],
+                &[[0.0, t80, t82], [0.0, t77, t84], [1.0, 0.0, t85]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t88, t91, t94], [t89, t92, 0.0], [t90, t93, 0.0]],
+                &[[t112, t117, t121], [t114, t118, 0.0], [t116, t120, 0.0]],
             ),
         )?;
         ::agebot_model::__private::check_platform(
             &::agebot_model::__private::matrix(
-                &[[t146, t148, t150], [t151, t153, t155], [t156, t158, t160]],
+                &[[t173, t175, t177], [t178, t180, t182], [t183, t185, t187]],
             ),
             &::agebot_model::__private::matrix(
-                &[[t180, t183, t186], [t181, t184, t187], [t182, t185, t188]],
+                &[[t207, t212, t217], [t209, t214, t219], [t211, t216, t221]],
             ),
         )?;
-        let joints = [[t24, t28, t27], [t30, t34, t33], [t36, t40, t39]];
-        let chain_q = [
-            [
-                joints[0][0],
-                ::agebot_model::__private::wrap_angle(joints[0][1]),
-                ::agebot_model::__private::wrap_angle(joints[0][2]),
-            ],
-            [
-                joints[1][0],
-                ::agebot_model::__private::wrap_angle(joints[1][1]),
-                ::agebot_model::__private::wrap_angle(joints[1][2]),
-            ],
-            [
-                joints[2][0],
-                ::agebot_model::__private::wrap_angle(joints[2][1]),
-                ::agebot_model::__private::wrap_angle(joints[2][2]),
-            ],
-        ];
         Ok(::agebot_model::__private::ParallelTick {
-            q: [chain_q[0][0], chain_q[1][0], chain_q[2][0]],
-            chain_q,
-            qd: [t102, t109, t116],
-            qdd: [t129, t137, t145],
+            q: [t24, t30, t36],
+            qd: [t129, t136, t143],
+            qdd: [t156, t164, t172],
             jacobian_inverse: [
-                [t146, t148, t150],
-                [t151, t153, t155],
-                [t156, t158, t160],
+                [t173, t175, t177],
+                [t178, t180, t182],
+                [t183, t185, t187],
             ],
-            gravity: [t189, t190, t191],
+            gravity: [t222, t223, t224],
         })
     }
     ///The DGM's loop closure (paper §I-B) at `state` for the actuated coordinates `q`: the residual `e_i = FK_i(q_i) - R_i^T (O_e + R_e^b D_i^e - B_i)` on the closure rows, stacked chain by chain (N = K C, m), and its Jacobian (N x N) with respect to the platform's velocity coordinates (spherical: a rotation `exp(S(w)) R` on the left) and the passive joints, chain by chain. The actuated entries of `state.chain_q` are not read.
@@ -1872,11 +1925,8 @@ impl AgebotWrist {
         ::agebot_model::__private::KinematicsError,
     > {
         let (r, j) = Self::loop_closure(q, state);
-        match ::agebot_model::__private::newton_direction(
-            &::agebot_model::__private::nalgebra::SVector::<f64, 9>::from(r),
-            &::agebot_model::__private::matrix(&j),
-        ) {
-            Some(delta) => Ok(Self::dgm_retract(state, &delta.into())),
+        match ::agebot_model::__private::newton_direction(&r, &j, 3) {
+            Some(delta) => Ok(Self::dgm_retract(state, &delta)),
             None => {
                 Err(::agebot_model::__private::KinematicsError::Singular {
                     condition: f64::INFINITY,
@@ -1980,14 +2030,14 @@ impl AgebotWrist {
         start.chain_q[2][0] = q[2];
         let solution = ::agebot_model::__private::solve_fixed(
             start,
-            |s| {
-                let (r, j) = Self::loop_closure(q, s);
-                (
-                    ::agebot_model::__private::nalgebra::SVector::<f64, 9>::from(r),
-                    ::agebot_model::__private::matrix(&j),
-                )
-            },
-            |s, delta| Self::dgm_retract(s, &(*delta).into()),
+            |s| Self::loop_closure(q, s),
+            Self::dgm_retract,
+            (
+                3,
+                |j| ::agebot_model::__private::condition_of(
+                    &::agebot_model::__private::matrix(j),
+                ),
+            ),
             max_iterations,
             observe,
         )?;
@@ -1997,18 +2047,18 @@ impl AgebotWrist {
             chain_q: [
                 [
                     state.chain_q[0][0],
-                    ::agebot_model::__private::wrap_angle(state.chain_q[0][1]),
-                    ::agebot_model::__private::wrap_angle(state.chain_q[0][2]),
+                    ::agebot_model::__private::wrap_chain_angle(state.chain_q[0][1]),
+                    ::agebot_model::__private::wrap_chain_angle(state.chain_q[0][2]),
                 ],
                 [
                     state.chain_q[1][0],
-                    ::agebot_model::__private::wrap_angle(state.chain_q[1][1]),
-                    ::agebot_model::__private::wrap_angle(state.chain_q[1][2]),
+                    ::agebot_model::__private::wrap_chain_angle(state.chain_q[1][1]),
+                    ::agebot_model::__private::wrap_chain_angle(state.chain_q[1][2]),
                 ],
                 [
                     state.chain_q[2][0],
-                    ::agebot_model::__private::wrap_angle(state.chain_q[2][1]),
-                    ::agebot_model::__private::wrap_angle(state.chain_q[2][2]),
+                    ::agebot_model::__private::wrap_chain_angle(state.chain_q[2][1]),
+                    ::agebot_model::__private::wrap_chain_angle(state.chain_q[2][2]),
                 ],
             ],
             state,
@@ -2118,11 +2168,13 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
             &::agebot_model::__private::array::<3>(xd),
             &::agebot_model::__private::array::<3>(xdd),
         )?;
+        let igm = Self::igm(x)?;
         Ok(
             ::agebot_model::__private::parallel_evaluation(
+                &igm,
                 &tick,
                 &Self::ACTUATED,
-                Self::potential_energy(x, &tick.chain_q),
+                Self::potential_energy(x, &igm.chain_q),
             ),
         )
     }
