@@ -14,6 +14,7 @@ pub struct AgebotArm;
     clippy::double_parens,
     clippy::unnecessary_cast,
     clippy::approx_constant,
+    clippy::similar_names,
 )]
 impl AgebotArm {
     ///Number of joints.

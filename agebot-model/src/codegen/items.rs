@@ -250,19 +250,9 @@ fn serial_items(model: &SerialModel, ident: &Ident, source_name: &str, hash: u64
     let iigm = (m == n && m > 0).then(|| iigm_items(model));
     let igm = matches!(model.igm, IgmMethod::PlanarPrrr { .. }).then(|| igm_item(model));
     let backend = backend_impl(model, ident);
+    let lints = generated_lints();
     quote! {
-        #[allow(
-            unused_variables, // a constant output does not read its input
-            clippy::many_single_char_names, // locals are named after the paper (s1, c1, t1)
-            clippy::unreadable_literal, // constants are printed with every digit
-            clippy::excessive_precision,
-            clippy::too_many_lines, // straight-line code is long by design
-            clippy::suboptimal_flops, // the expression order is the reference algorithm's
-            clippy::neg_multiply,
-            clippy::double_parens,
-            clippy::unnecessary_cast,
-            clippy::approx_constant, // constants come from the description, e.g. 90deg folded to 1.5707963267948966
-        )]
+        #lints
         impl #ident {
             #[doc = "Number of joints."]
             pub const NQ: usize = #nl;
@@ -289,6 +279,26 @@ fn serial_items(model: &SerialModel, ident: &Ident, source_name: &str, hash: u64
             #igm
         }
         #backend
+    }
+}
+
+/// The lints generated code may trip, each with its reason; one list for serial and parallel
+/// parts, as askama keeps one for its templates.
+pub(super) fn generated_lints() -> TokenStream {
+    quote! {
+        #[allow(
+            unused_variables, // a constant output does not read its input
+            clippy::many_single_char_names, // locals are named after the paper (s1, c1, t1)
+            clippy::unreadable_literal, // constants are printed with every digit
+            clippy::excessive_precision,
+            clippy::too_many_lines, // straight-line code is long by design
+            clippy::suboptimal_flops, // the expression order is the reference algorithm's
+            clippy::neg_multiply,
+            clippy::double_parens,
+            clippy::unnecessary_cast,
+            clippy::approx_constant, // constants come from the description, e.g. 90deg folded to 1.5707963267948966
+            clippy::similar_names, // s_leg1_theta1 and s_leg2_theta1 are meant to look alike
+        )]
     }
 }
 

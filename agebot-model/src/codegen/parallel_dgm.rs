@@ -35,21 +35,10 @@ pub(super) fn parallel_items(
     let tick = tick_fn(model)?;
     let dgm = dgm_fns(model)?;
     let backend = backend_impl(model, ident);
+    let lints = super::items::generated_lints();
     Ok(quote! {
         #[doc = #from]
-        #[allow(
-            unused_variables, // a constant output does not read its input
-            clippy::many_single_char_names, // locals are named after the paper (s1, c1, t1)
-            clippy::unreadable_literal, // constants are printed with every digit
-            clippy::excessive_precision,
-            clippy::too_many_lines, // straight-line code is long by design
-            clippy::suboptimal_flops, // the expression order is the reference algorithm's
-            clippy::neg_multiply,
-            clippy::double_parens,
-            clippy::unnecessary_cast,
-            clippy::approx_constant, // constants come from the description
-            clippy::similar_names, // s_leg1_theta1 and s_leg2_theta1 are meant to look alike
-        )]
+        #lints
         impl #ident {
             #[doc = "The platform's degrees of freedom: platform coordinates and actuated joints."]
             pub const M: usize = #ml;
