@@ -392,3 +392,92 @@ fn eval_parallel_dgm_returns_to_the_pose_the_igm_came_from() {
     assert_eq!(out.status.code(), Some(1));
     assert!(out.stdout.is_empty());
 }
+
+fn flatten(v: &Value, out: &mut Vec<f64>) {
+    match v {
+        Value::Number(n) => out.push(n.as_f64().unwrap()),
+        Value::Array(items) => items.iter().for_each(|i| flatten(i, out)),
+        _ => {}
+    }
+}
+
+/// `--backend generated` prints the interpreter's JSON (same keys, numbers to 1e-12) for the
+/// compiled-in files, and refuses a file whose text differs from what was compiled.
+#[test]
+fn eval_generated_backend_matches_the_interpreter_and_refuses_edited_files() {
+    let cases: [&[&str]; 3] = [
+        &[
+            "eval",
+            "robots/agebot.yaml",
+            "--part",
+            "arm",
+            "--q=-0.1,0.3,-0.5,0.2",
+            "--qd",
+            "0.1,0.2,0.3,0.4",
+            "--json",
+        ],
+        &[
+            "eval",
+            "robots/agebot.yaml",
+            "--part",
+            "wrist",
+            "--x",
+            "0.1,-0.2,0.3",
+            "--xd",
+            "0.5,0,0",
+            "--json",
+        ],
+        &[
+            "eval",
+            "robots/agebot.yaml",
+            "--part",
+            "wrist",
+            "--q",
+            "0.15,0.14,0.16",
+            "--json",
+        ],
+    ];
+    for args in cases {
+        let with = |backend: &str| json(&[args, &["--backend", backend]].concat());
+        let (i, g) = (with("interpreted"), with("generated"));
+        assert_eq!(g["backend"], "generated");
+        for (key, value) in i.as_object().unwrap() {
+            if key == "backend" {
+                continue;
+            }
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            flatten(value, &mut a);
+            flatten(&g[key], &mut b);
+            assert_eq!(a.len(), b.len(), "{key}");
+            let scale = a.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            assert!(
+                common::max_abs_diff(&a, &b) <= 1e-12 * scale,
+                "{key}: {value} vs {}",
+                g[key]
+            );
+        }
+    }
+    let dir = std::env::temp_dir().join(format!("agebot-stale-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let edited = dir.join("agebot.yaml");
+    let text = std::fs::read_to_string(common::repo_path("robots/agebot.yaml")).unwrap();
+    std::fs::write(&edited, text + "\n# an edit after the build\n").unwrap();
+    let out = agebot(&[
+        "eval",
+        edited.to_str().unwrap(),
+        "--part",
+        "arm",
+        "--q",
+        "0,0,0,0",
+        "--backend",
+        "generated",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("`robots/agebot.yaml`") && err.contains("--backend interpreted"),
+        "{err}"
+    );
+}
