@@ -98,7 +98,7 @@ pub(super) fn check_unique_names<'a>(
 }
 
 fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<SerialModel> {
-    let errors_before = count(cx);
+    let errors_before = cx.len();
     let gravity = gravity(cx, &format!("{path}.gravity"), &p.gravity);
     // Rule: a serial part has at least one joint. `joints: []` is rejected.
     if p.joints.value.is_empty() {
@@ -132,7 +132,7 @@ fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<S
         .map_or_else(Body::massless, |b| body(cx, &format!("{path}.payload"), b));
     let task = task(cx, &format!("{path}.task"), p.task.as_ref(), joints.len());
     let igm = igm(cx, path, p, &joints, &task);
-    if count(cx) > errors_before {
+    if cx.len() > errors_before {
         return None;
     }
     let model = SerialModel {
@@ -145,11 +145,7 @@ fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<S
         igm,
     };
     check_task_controllable(cx, &format!("{path}.task"), p.task.as_ref(), &model);
-    (count(cx) == errors_before).then_some(model)
-}
-
-pub(super) fn count(cx: &Diagnostics) -> usize {
-    cx.len()
+    (cx.len() == errors_before).then_some(model)
 }
 
 /// Rule: gravity is 3 finite numbers, not all zero (`gravity: [0, -9.81]` and

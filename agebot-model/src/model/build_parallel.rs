@@ -7,7 +7,7 @@
 mod chain;
 mod chain_igm;
 
-use super::build::{Dimension, at, body, check_unique_names, count, gravity, scalar, vector3};
+use super::build::{Dimension, at, body, check_unique_names, gravity, scalar, vector3};
 use super::{Body, ParallelModel, PlatformMotion};
 use crate::description::{ParallelPartDesc, PlatformDesc, PlatformMotionDesc, Spanned};
 use crate::diagnostics::{Diagnostic, Diagnostics};
@@ -24,7 +24,7 @@ pub(super) fn parts(cx: &mut Diagnostics, parts: &[ParallelPartDesc]) -> Vec<Par
 }
 
 fn part(cx: &mut Diagnostics, path: &str, p: &ParallelPartDesc) -> Option<ParallelModel> {
-    let before = count(cx);
+    let before = cx.len();
     let gravity = gravity(cx, &format!("{path}.gravity"), &p.gravity);
     let motion = motion(cx, &format!("{path}.platform"), &p.platform);
     let home = home(cx, &format!("{path}.platform.home"), &p.platform, &motion);
@@ -40,7 +40,7 @@ fn part(cx: &mut Diagnostics, path: &str, p: &ParallelPartDesc) -> Option<Parall
     }
     let mut chains = Vec::new();
     let mut origin = Vec::new();
-    let chains_before = count(cx);
+    let chains_before = cx.len();
     for (k, d) in p.chains.value.iter().enumerate() {
         let copies = chain::chains(
             cx,
@@ -65,10 +65,10 @@ fn part(cx: &mut Diagnostics, path: &str, p: &ParallelPartDesc) -> Option<Parall
         .collect();
     check_unique_names(cx, names.iter().map(|(path, n)| (path.clone(), n)), "chain");
     // A chain with problems has no copies; counting its actuators would only add noise.
-    if count(cx) == chains_before {
+    if cx.len() == chains_before {
         check_actuated_count(cx, path, p, &motion, &chains);
     }
-    if count(cx) > before {
+    if cx.len() > before {
         return None;
     }
     let model = ParallelModel {
@@ -80,7 +80,7 @@ fn part(cx: &mut Diagnostics, path: &str, p: &ParallelPartDesc) -> Option<Parall
         chains,
     };
     check_reachable_at_home(cx, path, p, &model, &origin);
-    (count(cx) == before).then_some(model)
+    (cx.len() == before).then_some(model)
 }
 
 /// Rules: a spherical platform gives its rotation centre, a planar one does not

@@ -1,6 +1,6 @@
 //! Validation of one chain description, and its expansion into copies (`repeat`).
 
-use super::super::build::{Dimension, at, body, check_unique_names, count, joint, scalar, vector3};
+use super::super::build::{Dimension, at, body, check_unique_names, joint, scalar, vector3};
 use super::super::{
     Body, Chain, IgmMethod, Joint, JointKind, PlatformMotion, SerialModel, TaskAxis, TaskCoordinate,
 };
@@ -25,7 +25,7 @@ pub(super) fn chains(
     motion: &PlatformMotion,
     gravity: Option<&Vector3<f64>>,
 ) -> Vec<Chain> {
-    let before = count(cx);
+    let before = cx.len();
     let base = vector3(cx, &format!("{path}.base"), &d.base, "a base point (m)");
     let attach = vector3(
         cx,
@@ -49,7 +49,7 @@ pub(super) fn chains(
     let (Some(base), Some(attach), Some(gravity)) = (base, attach, gravity) else {
         return Vec::new();
     };
-    if count(cx) > before {
+    if cx.len() > before {
         return Vec::new();
     }
     let frames_turn = d

@@ -4,9 +4,9 @@
 //! target is in reach is the sign of the returned `radicand`, which the `f64` caller checks
 //! (when it is negative the coordinates are not finite).
 
-use crate::math::Real;
+use crate::math::{Real, dh_transform};
 use crate::model::SerialModel;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 /// A closed-form chain solution: the chain's joint coordinates (actuated first) and the
 /// radicand of its square root; the target is reachable when `radicand >= 0`.
@@ -85,18 +85,7 @@ pub fn prismatic_distance_with_root<T: Real>(
     let rod = c(j3.dh.a);
     let slider = if slider_below { w.z - root } else { w.z + root };
     // The rotation of F_1 (constant): Rz(theta1) Rx(alpha1).
-    let r1 = Matrix3::new(
-        ct,
-        -(st * ca),
-        st * sa,
-        st,
-        ct * ca,
-        -(ct * sa),
-        0.0,
-        sa,
-        ca,
-    )
-    .map(c);
+    let r1 = dh_transform(st, ct, 0.0, 0.0, sa, ca).rot.map(c);
     let u = r1.transpose() * Vector3::new(w.x, w.y, w.z - slider) * (T::one() / rod);
     let branch = c(if passive_positive { 1.0 } else { -1.0 });
     let sigma = c(j2.sin_cos_alpha.0);
