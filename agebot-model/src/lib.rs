@@ -3,7 +3,8 @@
 //! - [`description`]: the YAML as written (serde types), parsed with located errors;
 //! - [`model`]: the checked, immutable model ([`model::Robot`]);
 //! - [`runtime`]: the interpreter, the reference every other number is checked against;
-//! - [`math`]: frames and the scalar trait the algorithms are generic over.
+//! - [`math`]: frames and the scalar trait the algorithms are generic over;
+//! - [`trajectory`] and [`scenario`]: reference motions and their YAML description.
 //!
 //! ```
 //! use agebot_model::model::Robot;
@@ -39,4 +40,6 @@ pub mod diagnostics;
 pub mod math;
 pub mod model;
 pub mod runtime;
+pub mod scenario;
 pub mod suggest;
+pub mod trajectory;

@@ -38,6 +38,18 @@ pub enum LoadError {
 /// # Errors
 /// The diagnostic of the first syntax or type error.
 pub fn from_str(text: &str) -> Result<RobotDesc, Diagnostic> {
+    parse_yaml(
+        text,
+        "a robot file needs at least `name:` and one part, see docs/robot-format.md",
+    )
+}
+
+/// Parses YAML text into any description type, with the errors of [`from_str`];
+/// `empty_help` is the hint for an empty or truncated file.
+pub(crate) fn parse_yaml<T: serde::de::DeserializeOwned>(
+    text: &str,
+    empty_help: &str,
+) -> Result<T, Diagnostic> {
     let options = serde_saphyr::options! { with_snippet: false };
     let path = RefCell::new(String::new());
     let result = serde_saphyr::with_deserializer_from_str_with_options(text, options, |de| {
@@ -51,13 +63,57 @@ pub fn from_str(text: &str) -> Result<RobotDesc, Diagnostic> {
         // `Spanned<T>` shows up as a `.value` segment; the user never wrote it.
         let path = path.into_inner().replace(".value", "");
         let path = if path == "." { String::new() } else { path };
-        diagnostic_from_parser(&e.to_string(), path, location)
+        diagnostic_from_parser(&e.to_string(), path, location, empty_help)
     })
+}
+
+/// The largest description file accepted: a description is a few kilobytes; refusing a huge
+/// file up front keeps a mistaken path (a log, a mesh) from taking the machine's memory.
+pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
+
+/// Reads a description file as text: `(the name shown in messages, the text)`. `what` names
+/// the kind of file in messages (`robot file`, `scenario file`).
+///
+/// # Errors
+/// [`LoadError::Io`] when the file cannot be read, is a directory, is larger than
+/// [`MAX_FILE_BYTES`] or is not UTF-8 text.
+pub(crate) fn read_source(
+    path: &std::path::Path,
+    what: &str,
+) -> Result<(String, String), LoadError> {
+    let shown = path.display().to_string();
+    let io = |reason: String| LoadError::Io {
+        path: shown.clone(),
+        reason,
+    };
+    let meta = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
+    if meta.is_dir() {
+        return Err(io(format!("it is a directory, not a {what}")));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(io(format!(
+            "the file has {} bytes; a {what} is limited to {MAX_FILE_BYTES}",
+            meta.len()
+        )));
+    }
+    let bytes = std::fs::read(path).map_err(|e| io(e.to_string()))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        io(format!(
+            "it is not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ))
+    })?;
+    Ok((shown, text))
 }
 
 /// Turns the parser's message into ours: the location prefix is dropped (the renderer prints
 /// it), and serde's "unknown field/variant ..., expected one of ..." gets a did-you-mean.
-fn diagnostic_from_parser(raw: &str, path: String, location: Option<Location>) -> Diagnostic {
+fn diagnostic_from_parser(
+    raw: &str,
+    path: String,
+    location: Option<Location>,
+    empty_help: &str,
+) -> Diagnostic {
     let first_line = raw.lines().next().unwrap_or(raw);
     let message = strip_location_suffix(strip_location_prefix(first_line)).to_string();
     let mut diagnostic = Diagnostic::new(path, message.clone()).at(location);
@@ -72,8 +128,7 @@ fn diagnostic_from_parser(raw: &str, path: String, location: Option<Location>) -
         }
     }
     if message.contains("end of input") || message.is_empty() {
-        diagnostic = diagnostic
-            .help("a robot file needs at least `name:` and one part, see docs/robot-format.md");
+        diagnostic = diagnostic.help(empty_help);
     }
     diagnostic
 }

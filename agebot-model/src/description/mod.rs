@@ -10,7 +10,8 @@ mod quantity;
 mod robot;
 mod serial;
 
-pub use load::{LoadError, from_str};
+pub use load::{LoadError, MAX_FILE_BYTES, from_str};
+pub(crate) use load::{parse_yaml, read_source};
 pub use parallel::{
     BranchDesc, ChainDesc, ChainIgmDesc, ChainIgmMethodDesc, ParallelPartDesc, PassiveBranchDesc,
     PlatformDesc, PlatformMotionDesc, RepeatDesc, RepeatFramesDesc,

@@ -16,9 +16,8 @@ pub struct Robot {
     pub parallel: Vec<ParallelModel>,
 }
 
-/// The largest robot file accepted: a description is a few kilobytes; refusing a huge file
-/// up front keeps a mistaken path (a log, a mesh) from taking the machine's memory.
-pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
+/// The largest robot file accepted (see [`description::MAX_FILE_BYTES`]).
+pub use description::MAX_FILE_BYTES;
 
 impl Robot {
     /// Parses and validates a description. `source_name` is the file name used in messages.
@@ -42,29 +41,7 @@ impl Robot {
     /// [`LoadError::Io`] when the file cannot be read, is a directory, is larger than
     /// [`MAX_FILE_BYTES`] or is not UTF-8 text; [`LoadError::Invalid`] otherwise.
     pub fn from_path(path: impl AsRef<std::path::Path>) -> Result<Self, LoadError> {
-        let path = path.as_ref();
-        let shown = path.display().to_string();
-        let io = |reason: String| LoadError::Io {
-            path: shown.clone(),
-            reason,
-        };
-        let meta = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
-        if meta.is_dir() {
-            return Err(io("it is a directory, not a robot file".into()));
-        }
-        if meta.len() > MAX_FILE_BYTES {
-            return Err(io(format!(
-                "the file has {} bytes; robot descriptions are limited to {MAX_FILE_BYTES}",
-                meta.len()
-            )));
-        }
-        let bytes = std::fs::read(path).map_err(|e| io(e.to_string()))?;
-        let text = String::from_utf8(bytes).map_err(|e| {
-            io(format!(
-                "it is not UTF-8 text (invalid byte at offset {})",
-                e.utf8_error().valid_up_to()
-            ))
-        })?;
+        let (shown, text) = description::read_source(path.as_ref(), "robot file")?;
         Self::from_str(&shown, &text)
     }
 

@@ -1,0 +1,163 @@
+//! Straight lines through a list of points, stopping at each.
+
+use super::{BangBang, Limits, TrajectoryError};
+
+/// The coordinates, rates and accelerations of a motion at one instant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathSample {
+    /// Time from the start, s.
+    pub t: f64,
+    /// The index of the segment being travelled (from point `segment` to `segment + 1`).
+    pub segment: usize,
+    /// Coordinates.
+    pub x: Vec<f64>,
+    /// Their rates.
+    pub xd: Vec<f64>,
+    /// Their second derivatives.
+    pub xdd: Vec<f64>,
+}
+
+/// A line motion through points `P_0 .. P_n`: segment k goes from `P_k` to `P_(k+1)` along the
+/// straight line with the [`BangBang`] profile over its Euclidean length, starting and ending
+/// at rest (paper §III: "line motion among the points A–F with bang-bang profile of an
+/// acceleration"). Every coordinate's rate and acceleration are then bounded by the limits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinePath {
+    points: Vec<Vec<f64>>,
+    profiles: Vec<BangBang>,
+    /// The start time of each segment, s.
+    starts: Vec<f64>,
+    duration: f64,
+}
+
+impl LinePath {
+    /// The motion through `points` under `limits`.
+    ///
+    /// # Errors
+    /// Fewer than two points, points of different dimensions, non-finite coordinates.
+    pub fn new(points: Vec<Vec<f64>>, limits: Limits) -> Result<Self, TrajectoryError> {
+        if points.len() < 2 {
+            return Err(TrajectoryError::TooFewPoints(points.len()));
+        }
+        let dim = points[0].len();
+        for (index, p) in points.iter().enumerate() {
+            if p.len() != dim {
+                return Err(TrajectoryError::Dimension {
+                    index,
+                    expected: dim,
+                    found: p.len(),
+                });
+            }
+            if p.iter().any(|c| !c.is_finite()) {
+                return Err(TrajectoryError::NotFinite { index });
+            }
+        }
+        let profiles: Vec<_> = points
+            .windows(2)
+            .map(|w| BangBang::new(distance(&w[0], &w[1]), limits))
+            .collect();
+        let mut starts = Vec::with_capacity(profiles.len());
+        let mut t = 0.0;
+        for p in &profiles {
+            starts.push(t);
+            t += p.duration();
+        }
+        Ok(Self {
+            points,
+            profiles,
+            starts,
+            duration: t,
+        })
+    }
+
+    /// The points, as given.
+    #[must_use]
+    pub fn points(&self) -> &[Vec<f64>] {
+        &self.points
+    }
+
+    /// The number of coordinates.
+    #[must_use]
+    pub fn dim(&self) -> usize {
+        self.points[0].len()
+    }
+
+    /// The total time, s.
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// The time at which the motion arrives at point `k` (0 for the first), s.
+    #[must_use]
+    pub fn arrival(&self, k: usize) -> f64 {
+        match k {
+            0 => 0.0,
+            // The same sums as the start times, so that a segment's arrival is bitwise the
+            // next one's start.
+            k if k < self.starts.len() => self.starts[k],
+            _ => self.duration,
+        }
+    }
+
+    /// The motion at time `t` (clamped to `[0, duration]`: at rest on the first or last point).
+    #[must_use]
+    pub fn sample(&self, t: f64) -> PathSample {
+        let t = t.clamp(0.0, self.duration);
+        // The last segment whose start is at or before t; a stop point belongs to the segment
+        // that arrives there, except the start of the motion.
+        let segment = self
+            .starts
+            .iter()
+            .rposition(|&s| s < t)
+            .unwrap_or(0)
+            .min(self.profiles.len() - 1);
+        let (from, to) = (&self.points[segment], &self.points[segment + 1]);
+        let length = distance(from, to);
+        let (s, sd, sdd) = self.profiles[segment].at(t - self.starts[segment]);
+        let direction = |k: usize| {
+            if length == 0.0 {
+                0.0
+            } else {
+                (to[k] - from[k]) / length
+            }
+        };
+        let dim = self.dim();
+        // On arrival the point is the given one exactly, not `from + direction * length`.
+        let arrived = t >= self.arrival(segment + 1);
+        PathSample {
+            t,
+            segment,
+            x: if arrived {
+                to.clone()
+            } else {
+                (0..dim).map(|k| from[k] + direction(k) * s).collect()
+            },
+            xd: (0..dim).map(|k| direction(k) * sd).collect(),
+            xdd: (0..dim).map(|k| direction(k) * sdd).collect(),
+        }
+    }
+
+    /// The motion sampled at `rate` Hz from 0 to the end, the last sample exactly at the end
+    /// (on the last point); a non-positive or non-finite rate gives the two end samples.
+    pub fn samples(&self, rate: f64) -> impl ExactSizeIterator<Item = PathSample> + '_ {
+        let steps = if rate.is_finite() && rate > 0.0 {
+            // Bounded by the caller's checks (duration and rate are finite); the cast saturates.
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let n = (self.duration * rate).ceil() as usize;
+            n.max(1)
+        } else {
+            1
+        };
+        let dt = self.duration / steps as f64;
+        (0..steps + 1).map(move |i| self.sample(i as f64 * dt))
+    }
+}
+
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (y - x) * (y - x))
+        .sum::<f64>()
+        .sqrt()
+}
