@@ -6,7 +6,8 @@
 //! (eqs. 19–21) come from the serial algorithms; this module adds only the closure: the
 //! platform pose, the chain IGMs (eqs. 11, 22), the velocity of the attachment points (eq. 23),
 //! the IIGM (eqs. 24–25), `(J_e^b)^-1` (eq. 26), the five-step statics (eqs. 27–34), the
-//! energy, and the numeric DGM with its assembly modes.
+//! inverse dynamics closed through the same Jacobians, the energy, and the numeric DGM with
+//! its assembly modes.
 //!
 //! Frames, units, signs:
 //! - F_b is the part's base frame, F_i0 the base frame of chain i (origin B_i), F_e the
@@ -16,11 +17,12 @@
 //! - the platform's velocity coordinates u: spherical, `omega_e^b = E(X) Xd` (rad/s);
 //!   planar, `(x_d, y_d)`; `(J_e^b)^-1` is m x m from u to the actuated velocities;
 //! - q: the actuated joint coordinates, chain by chain in model order;
-//! - gravity compensation is what the actuators apply to hold still, `tau = dV/dq`.
+//! - gravity compensation is what the actuators apply to hold still, `tau = dV/dq`; the
+//!   inverse dynamics is what they apply to move the part, `tau . qd = d(T + V)/dt`.
 //!
 //! Two layers:
 //! - generic over [`crate::math::Real`], straight-line, branching only on the model
-//!   (pose, closed-form IGM cores, IIGM, `(J_e^b)^-1`, statics, energy): what the code
+//!   (pose, closed-form IGM cores, IIGM, `(J_e^b)^-1`, statics, inverse dynamics, energy): what the code
 //!   generator traces. They assume a non-singular configuration;
 //! - `f64` entry points that check and iterate ([`compute_igm`], [`compute_configuration`],
 //!   [`evaluate`], [`dgm`], [`assembly_modes`]): errors with the chain named and the condition
@@ -47,6 +49,7 @@ mod evaluate;
 mod igm;
 mod igm_closed;
 mod iigm;
+mod inverse_dynamics;
 mod jacobian_inverse;
 mod linalg;
 mod newton;
@@ -78,6 +81,7 @@ pub use iigm::{
     closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,
     compute_velocities,
 };
+pub use inverse_dynamics::{compute_inverse_dynamics, inverse_dynamics};
 pub use jacobian_inverse::compute_jacobian_inverse;
 pub use linalg::{
     SINGULAR_CONDITION, check_condition, check_condition_lu, condition_number, condition_of,

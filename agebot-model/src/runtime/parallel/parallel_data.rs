@@ -44,6 +44,8 @@ pub struct ParallelData<T: Real> {
     pub(crate) gravity: DVector<T>,
     /// Actuator forces for an external platform wrench (m).
     pub(crate) forces: DVector<T>,
+    /// Actuator forces for a platform motion (m), the inverse dynamics.
+    pub(crate) inverse_dynamics: DVector<T>,
 }
 
 impl<T: Real> ParallelData<T> {
@@ -75,6 +77,7 @@ impl<T: Real> ParallelData<T> {
             platform_load: DVector::zeros(m),
             gravity: DVector::zeros(m),
             forces: DVector::zeros(m),
+            inverse_dynamics: DVector::zeros(m),
         }
     }
 
@@ -161,5 +164,11 @@ impl<T: Real> ParallelData<T> {
     #[must_use]
     pub fn gravity(&self) -> &DVector<T> {
         &self.gravity
+    }
+
+    /// The actuator forces of the last [`super::compute_inverse_dynamics`].
+    #[must_use]
+    pub fn inverse_dynamics(&self) -> &DVector<T> {
+        &self.inverse_dynamics
     }
 }

@@ -12,11 +12,14 @@
 //! For a planar platform the same steps run on the in-plane force at the platform point
 //! instead of the moment (see [`super::project_wrench`]). The virtual-work argument behind
 //! step 5: `dV = sum_i tau_i . dΘ_i + dV_e` with `dΘ_i = J_i^-1 dD_i` and `dq = (J_e^b)^-1 du`.
+//!
+//! Steps 2 and 5 serve the inverse dynamics too ([`super::compute_inverse_dynamics`]), with
+//! the chains' Newton–Euler forces in place of their gravity compensation.
 
 use super::linalg::inverse_small;
 use super::{ParallelData, project_wrench};
 use crate::math::Real;
-use crate::model::ParallelModel;
+use crate::model::{Chain, ParallelModel};
 use crate::runtime::compute_gravity as chain_gravity;
 use nalgebra::{DMatrix, DVector, Vector3};
 
@@ -32,23 +35,14 @@ pub fn compute_gravity<'d, T: Real>(
     data: &'d mut ParallelData<T>,
 ) -> &'d DVector<T> {
     debug_assert!(data.fits(model), "the workspace was made for another model");
-    let c = model.motion.closure_dim();
     let mut force = Vector3::zeros();
     let mut moment = Vector3::zeros();
     for (i, chain) in model.chains.iter().enumerate() {
         // Step 1 (eq. 27): the chain's own gravity compensation, in F_i0.
         let tau = chain_gravity(&chain.serial, &mut data.chains[i], &data.q[i]);
-        // Step 2 (eq. 30): F_Di = J_i^-T tau_i, then into F_b.
-        let inv = &data.closure_inverse[i];
-        let mut local = Vector3::zeros();
-        for r in 0..c {
-            for k in 0..chain.nq() {
-                local[r] += inv[(k, r)] * tau[k];
-            }
-        }
-        let f = chain.base.rot.map(T::from_f64) * local;
+        // Steps 2–3 (eqs. 30–31).
+        let f = attachment_force(chain, &data.closure_inverse[i], tau);
         data.chain_forces[i] = f;
-        // Step 3 (eq. 31).
         force += f;
         moment += data.attach[i].cross(&f);
     }
@@ -57,11 +51,47 @@ pub fn compute_gravity<'d, T: Real>(
     let cg = data.platform.rot * model.platform.cg.map(T::from_f64);
     force += weight;
     moment += cg.cross(&weight);
-    data.platform_load = project_wrench(&model.motion, &force, &moment);
     // Step 5 (eq. 34).
-    let load = data.platform_load.clone();
-    transpose_platform_jacobian(&data.jacobian_inverse, &load, &mut data.gravity);
+    data.platform_load = actuate_platform(
+        model,
+        &data.jacobian_inverse,
+        &force,
+        &moment,
+        &mut data.gravity,
+    );
     &data.gravity
+}
+
+/// Step 2 (eq. 30): the force `F_Di = R_i J_i^-T tau_i` at chain i's attachment point, in
+/// F_b, that its joint forces `tau_i` (all its joints, in F_i0) stand for: by virtual work,
+/// `tau_i . Θd_i = F_Di . v_Di` for every velocity `v_Di = R_i J_i Θd_i` of D_i.
+pub(super) fn attachment_force<T: Real>(
+    chain: &Chain,
+    closure_inverse: &DMatrix<T>,
+    tau: &DVector<T>,
+) -> Vector3<T> {
+    let mut local = Vector3::zeros();
+    for r in 0..closure_inverse.ncols() {
+        for k in 0..chain.nq() {
+            local[r] += closure_inverse[(k, r)] * tau[k];
+        }
+    }
+    chain.base.rot.map(T::from_f64) * local
+}
+
+/// Step 5 (eq. 34): the actuator forces `out = (J_e^b)^T L` that carry the total load, given
+/// as a force at O_e and a moment about O_e in F_b; `L` is its projection on the platform's
+/// velocity coordinates ([`project_wrench`]), which is returned.
+pub(super) fn actuate_platform<T: Real>(
+    model: &ParallelModel,
+    jacobian_inverse: &DMatrix<T>,
+    force: &Vector3<T>,
+    moment: &Vector3<T>,
+    out: &mut DVector<T>,
+) -> DVector<T> {
+    let load = project_wrench(&model.motion, force, moment);
+    transpose_platform_jacobian(jacobian_inverse, &load, out);
+    load
 }
 
 /// The actuator forces that balance an external wrench `[f_x, f_y, f_z, m_x, m_y, m_z]` (N,
@@ -79,8 +109,7 @@ pub fn compute_platform_forces<'d, T: Real>(
 ) -> &'d DVector<T> {
     let f = Vector3::new(wrench[0], wrench[1], wrench[2]);
     let m = Vector3::new(wrench[3], wrench[4], wrench[5]);
-    let load = project_wrench(&model.motion, &f, &m);
-    transpose_platform_jacobian(&data.jacobian_inverse, &load, &mut data.forces);
+    actuate_platform(model, &data.jacobian_inverse, &f, &m, &mut data.forces);
     &data.forces
 }
 
