@@ -183,7 +183,8 @@ macro_rules! agreement {
                 let v = $ty::potential_energy(&x, &ik.chain_q);
                 close("potential_energy", &[v], &[r.potential_energy])
             })?;
-            // The backend trait's evaluation (tick + IGM + energy) is the interpreter's too.
+            // The backend trait's evaluation (tick + IGM + inverse dynamics + energy) is the
+            // interpreter's too.
             both(
                 "evaluate",
                 &reference,
@@ -196,12 +197,14 @@ macro_rules! agreement {
                             .chain(&g.qd)
                             .chain(&g.qdd)
                             .chain(&g.gravity)
+                            .chain(&g.inverse_dynamics)
                             .copied()
                             .collect::<Vec<_>>(),
                         &r.q.iter()
                             .chain(&r.qd)
                             .chain(&r.qdd)
                             .chain(&r.gravity)
+                            .chain(&r.inverse_dynamics)
                             .copied()
                             .collect::<Vec<_>>(),
                     )
@@ -245,6 +248,12 @@ macro_rules! agreement {
                 &i.gravity(&x, &stacked),
                 &$ty::gravity(&x, &chain_q),
                 |a, b| close("gravity", b, a.as_slice()),
+            )?;
+            both(
+                "inverse_dynamics",
+                &i.inverse_dynamics(&x, &stacked, &xd, &xdd),
+                &$ty::inverse_dynamics(&x, &chain_q, &xd, &xdd),
+                |a, b| close("inverse_dynamics", b, a.as_slice()),
             )?;
             close(
                 "energy at a configuration",

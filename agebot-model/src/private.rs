@@ -137,12 +137,13 @@ pub fn euler_coordinates(rotation: &[[f64; 3]; 3]) -> [f64; 3] {
     crate::runtime::parallel::euler_coordinates(&matrix(rotation))
 }
 
-/// The IGM, a tick and the energy as the interpreter's evaluation (`actuated[i]`: chain i's
-/// actuated joints), for the backend trait.
+/// The IGM, a tick, the inverse dynamics and the energy as the interpreter's evaluation
+/// (`actuated[i]`: chain i's actuated joints), for the backend trait.
 #[must_use]
 pub fn parallel_evaluation<const M: usize, const K: usize, const C: usize>(
     igm: &ParallelIgm<M, K, C>,
     tick: &ParallelTick<M>,
+    inverse_dynamics: &[f64; M],
     actuated: &[usize; K],
     potential_energy: f64,
 ) -> ParallelEvaluation {
@@ -153,6 +154,7 @@ pub fn parallel_evaluation<const M: usize, const K: usize, const C: usize>(
         qdd: tick.qdd.to_vec(),
         jacobian_inverse: tick.jacobian_inverse.iter().map(|r| r.to_vec()).collect(),
         gravity: tick.gravity.to_vec(),
+        inverse_dynamics: inverse_dynamics.to_vec(),
         potential_energy,
     }
 }

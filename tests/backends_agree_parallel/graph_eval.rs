@@ -9,8 +9,8 @@ use agebot_model::codegen::parallel_trace::{self as pt, ParallelTraced};
 use agebot_model::model::ParallelModel;
 use agebot_model::runtime::parallel::{
     ParallelData, closure_jacobian, compute_accelerations, compute_gravity, compute_igm,
-    compute_velocities, evaluate, loop_jacobian, loop_residual, platform_pose, potential_energy,
-    prepare_chains, prepare_platform,
+    compute_inverse_dynamics, compute_velocities, evaluate, loop_jacobian, loop_residual,
+    platform_pose, potential_energy, prepare_chains, prepare_platform,
 };
 use proptest::test_runner::TestCaseError;
 
@@ -49,6 +49,7 @@ struct Traces {
     accelerations: ParallelTraced,
     jacobian_inverse: ParallelTraced,
     gravity: ParallelTraced,
+    inverse_dynamics: ParallelTraced,
     energy: ParallelTraced,
     loop_closure: ParallelTraced,
     seed_pose: ParallelTraced,
@@ -110,6 +111,15 @@ fn check(
         )?;
         let g: Vec<f64> = compute_gravity(model, &mut data).iter().copied().collect();
         close("graph gravity", &eval(&t.gravity, &at)[..g.len()], &g)?;
+        let id: Vec<f64> = compute_inverse_dynamics(model, &mut data, x, xd, xdd)
+            .iter()
+            .copied()
+            .collect();
+        close(
+            "graph inverse_dynamics",
+            &eval(&t.inverse_dynamics, &at)[..id.len()],
+            &id,
+        )?;
     }
     let v = potential_energy(model, &mut data);
     close("graph energy", &eval(&t.energy, &at), &[v])?;
@@ -210,6 +220,7 @@ fn run(m: &'static Mechanism, poses: usize) {
         accelerations: pt::accelerations(&model),
         jacobian_inverse: pt::jacobian_inverse(&model),
         gravity: pt::gravity(&model),
+        inverse_dynamics: pt::inverse_dynamics(&model),
         energy: pt::energy(&model),
         loop_closure: pt::loop_closure(&model),
         seed_pose: pt::seed_pose(&model),

@@ -64,10 +64,24 @@ pub trait ParallelBackend {
     /// # Errors
     /// As [`ParallelBackend::jacobian_inverse`].
     fn gravity(&mut self, x: &[f64], chain_q: &[f64]) -> Result<DVector<f64>, KinematicsError>;
+    /// The actuator forces that move the part along the platform motion `xd`, `xdd` from the
+    /// pose `x`, gravity included (the inverse dynamics, [`rt::compute_inverse_dynamics`]):
+    /// N or N m, the sign of [`ParallelBackend::gravity`], which it equals when
+    /// `xd = xdd = 0`.
+    ///
+    /// # Errors
+    /// As [`ParallelBackend::jacobian_inverse`].
+    fn inverse_dynamics(
+        &mut self,
+        x: &[f64],
+        chain_q: &[f64],
+        xd: &[f64],
+        xdd: &[f64],
+    ) -> Result<DVector<f64>, KinematicsError>;
     /// The potential energy of the chains and the platform, J.
     fn potential_energy(&mut self, x: &[f64], chain_q: &[f64]) -> f64;
-    /// Everything `agebot eval` prints at a pose: IGM, IIGM, `(J_e^b)^-1`, gravity, energy,
-    /// with the interpreter's checks ([`rt::evaluate`]).
+    /// Everything `agebot eval` prints at a pose: IGM, IIGM, `(J_e^b)^-1`, gravity, inverse
+    /// dynamics, energy, with the interpreter's checks ([`rt::evaluate`]).
     ///
     /// # Errors
     /// As [`rt::evaluate`].
@@ -213,6 +227,16 @@ impl ParallelBackend for InterpretedParallel<'_> {
     fn gravity(&mut self, x: &[f64], chain_q: &[f64]) -> Result<DVector<f64>, KinematicsError> {
         self.at_platform(x, chain_q)?;
         Ok(rt::compute_gravity(self.model, &mut self.data).clone())
+    }
+    fn inverse_dynamics(
+        &mut self,
+        x: &[f64],
+        chain_q: &[f64],
+        xd: &[f64],
+        xdd: &[f64],
+    ) -> Result<DVector<f64>, KinematicsError> {
+        self.at_platform(x, chain_q)?;
+        Ok(rt::compute_inverse_dynamics(self.model, &mut self.data, x, xd, xdd).clone())
     }
     fn potential_energy(&mut self, x: &[f64], chain_q: &[f64]) -> f64 {
         set_configuration(self.model, &mut self.data, x, chain_q);

@@ -288,15 +288,19 @@ fn backend_impl(model: &ParallelModel, ident: &Ident) -> TokenStream {
             fn gravity(&mut self, x: &[f64], chain_q: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
                 Self::gravity(#x, #chains).map(#vector)
             }
+            fn inverse_dynamics(&mut self, x: &[f64], chain_q: &[f64], xd: &[f64], xdd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
+                Self::inverse_dynamics(#x, #chains, #xd, #xdd).map(#vector)
+            }
             fn potential_energy(&mut self, x: &[f64], chain_q: &[f64]) -> f64 {
                 Self::potential_energy(#x, #chains)
             }
             fn evaluate(&mut self, x: &[f64], xd: &[f64], xdd: &[f64]) -> Result<#p::ParallelEvaluation, #p::KinematicsError> {
-                let x = #x;
-                let tick = Self::tick(x, #xd, #xdd)?;
+                let (x, xd, xdd) = (#x, #xd, #xdd);
+                let tick = Self::tick(x, xd, xdd)?;
                 // The passive angles and the energy from the IGM (the tick has no passive angles).
                 let igm = Self::igm(x)?;
-                Ok(#p::parallel_evaluation(&igm, &tick, &Self::ACTUATED, Self::potential_energy(x, &igm.chain_q)))
+                let inverse_dynamics = Self::inverse_dynamics(x, &igm.chain_q, xd, xdd)?;
+                Ok(#p::parallel_evaluation(&igm, &tick, &inverse_dynamics, &Self::ACTUATED, Self::potential_energy(x, &igm.chain_q)))
             }
             fn dgm(&mut self, q: &[f64], seed: Option<&[f64]>) -> Result<#p::DgmSolution, #p::KinematicsError> {
                 let mut residuals = Vec::new();

@@ -1,6 +1,6 @@
 //! The generated functions of a parallel part for a pose or a configuration: IGM, IIGM,
-//! `(J_e^b)^-1`, statics, energy and the tick (the DGM, the `impl` block and the
-//! [`crate::backend::ParallelBackend`] adapter are in `parallel_dgm`).
+//! `(J_e^b)^-1`, statics, energy, inverse dynamics and the tick (the DGM, the `impl` block and
+//! the [`crate::backend::ParallelBackend`] adapter are in `parallel_dgm`).
 //!
 //! Sizes: `M` platform coordinates (= actuated joints), `K` chains of `C` joints each (`C` the
 //! closure rows, 3 spherical, 2 planar). A configuration is `(x, chain_q)`: `chain_q[i]` holds
@@ -224,13 +224,39 @@ pub(super) fn configuration_fns(model: &ParallelModel) -> Result<TokenStream, St
         },
     )?;
     let energy = energy_fn(model)?;
+    let inverse_dynamics = inverse_dynamics_fn(model)?;
     Ok(quote! {
         #velocities
         #accelerations
         #jacobian_inverse
         #gravity
         #energy
+        #inverse_dynamics
     })
+}
+
+/// `inverse_dynamics(x, chain_q, xd, xdd)`.
+fn inverse_dynamics_fn(model: &ParallelModel) -> Result<TokenStream, String> {
+    let ml = lit(model.dim());
+    at_configuration(
+        model,
+        AtConfiguration {
+            name: "inverse_dynamics",
+            doc: docs(&[
+                "Inverse dynamics: the actuator forces (N) or torques (N m) that move the part along the platform motion `xd`, `xdd` (as `accelerations`), gravity included; every chain's recursive Newton–Euler and the platform's Newton–Euler load closed through the statics' Jacobians (as eqs. 30–34). Equals `gravity` when `xd = xdd = 0`.",
+                CONFIGURATION,
+                "",
+                "# Errors",
+                PLATFORM_ERRORS,
+            ]),
+            extra: &["xd", "xdd"],
+            traced: pt::inverse_dynamics(model),
+            outputs: model.dim(),
+            platform: true,
+            result: &|o: &[TokenStream]| quote! { [#(#o),*] },
+            result_type: quote! { [f64; #ml] },
+        },
+    )
 }
 
 /// `potential_energy(x, chain_q)`.

@@ -2,12 +2,12 @@
 //!
 //! Every function runs the interpreter's generic layer (`runtime::parallel`) on [`Sym`]: the
 //! platform pose, the closed-form chain IGMs, the chain Jacobians and their adjugate inverses,
-//! the IIGM, `(J_e^b)^-1`, the five-step statics, the energy and the DGM's loop closure. The
-//! functions at a configuration take it as inputs `(x, chain_q)`; the IGM and the tick split at
-//! the reach check (stage 1: the radicands; stage 2: from the square roots on), as the serial
-//! closed-form IGM does. Besides its results, a function whose answer needs a regular matrix
-//! outputs that matrix and its traced inverse, so generated code can run the interpreter's
-//! singularity check ([`crate::runtime::parallel::check_condition`]) on them.
+//! the IIGM, `(J_e^b)^-1`, the five-step statics, the inverse dynamics, the energy and the
+//! DGM's loop closure. The functions at a configuration take it as inputs `(x, chain_q)`; the
+//! IGM and the tick split at the reach check (stage 1: the radicands; stage 2: from the square
+//! roots on), as the serial closed-form IGM does. Besides its results, a function whose answer
+//! needs a regular matrix outputs that matrix and its traced inverse, so generated code can run
+//! the interpreter's singularity check ([`crate::runtime::parallel::check_condition`]) on them.
 
 use super::graph::{Graph, NodeId};
 use super::items::ident_hint;
@@ -17,10 +17,10 @@ use crate::math::{Frame, Real};
 use crate::model::{ChainIgm, ParallelModel, PlatformMotion};
 use crate::runtime::parallel::{
     ParallelData, closure_jacobian, compute_accelerations, compute_chain_jacobians,
-    compute_closure_inverses, compute_gravity, compute_jacobian_inverse, compute_platform_pose,
-    compute_velocities, inverse_small, loop_jacobian, loop_residual, planar_rr_radicand,
-    planar_rr_with_root, platform_pose, potential_energy, prismatic_distance_radicand,
-    prismatic_distance_with_root,
+    compute_closure_inverses, compute_gravity, compute_inverse_dynamics, compute_jacobian_inverse,
+    compute_platform_pose, compute_velocities, inverse_small, loop_jacobian, loop_residual,
+    planar_rr_radicand, planar_rr_with_root, platform_pose, potential_energy,
+    prismatic_distance_radicand, prismatic_distance_with_root,
 };
 use nalgebra::{Matrix3, Vector3};
 
@@ -313,6 +313,24 @@ pub fn gravity(model: &ParallelModel) -> ParallelTraced {
         let (_, mut data) = at_configuration(inputs, model);
         compute_jacobian_inverse(model, &mut data);
         let mut out: Vec<Sym> = compute_gravity(model, &mut data).iter().copied().collect();
+        out.extend(chain_checks(model, &data));
+        out.extend(platform_check(&data));
+        out
+    })
+}
+
+/// Inverse dynamics: inputs `x`, `chain_q`, `xd`, `xdd`; outputs M, chain and platform checks.
+#[must_use]
+pub fn inverse_dynamics(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let (x, mut data) = at_configuration(inputs, model);
+        let xd = inputs.group("xd", model.dim(), None);
+        let xdd = inputs.group("xdd", model.dim(), None);
+        compute_jacobian_inverse(model, &mut data);
+        let mut out: Vec<Sym> = compute_inverse_dynamics(model, &mut data, &x, &xd, &xdd)
+            .iter()
+            .copied()
+            .collect();
         out.extend(chain_checks(model, &data));
         out.extend(platform_check(&data));
         out

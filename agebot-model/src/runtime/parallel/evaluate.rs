@@ -4,8 +4,8 @@
 use super::igm::check_input;
 use super::linalg::{check_condition, inverse_small};
 use super::{
-    ParallelData, closure_jacobian, compute_accelerations, compute_chain_jacobians,
-    compute_closure_inverses, compute_gravity, compute_igm, compute_jacobian_inverse,
+    ParallelData, closure_jacobian, compute_chain_jacobians, compute_closure_inverses,
+    compute_gravity, compute_igm, compute_inverse_dynamics, compute_jacobian_inverse,
     compute_platform_forces, compute_platform_pose, potential_energy,
 };
 use crate::model::ParallelModel;
@@ -14,8 +14,8 @@ use crate::runtime::KinematicsError;
 /// Prepares every configuration-dependent quantity at the pose `x`, with checks: the IGM
 /// ([`compute_igm`]), the chain Jacobians and their inverses, and `(J_e^b)^-1`. After it
 /// succeeds the generic algorithms ([`super::compute_velocities`],
-/// [`super::compute_accelerations`], [`compute_gravity`], [`compute_platform_forces`],
-/// [`potential_energy`]) give finite results.
+/// [`super::compute_accelerations`], [`compute_gravity`], [`compute_inverse_dynamics`],
+/// [`compute_platform_forces`], [`potential_energy`]) give finite results.
 ///
 /// # Errors
 /// [`KinematicsError::ChainUnreachable`] (a chain cannot reach its attachment point);
@@ -117,6 +117,9 @@ pub struct ParallelEvaluation {
     pub jacobian_inverse: Vec<Vec<f64>>,
     /// Actuator forces holding the part still, `tau = dV/dq` (N or N m; eqs. 27–34).
     pub gravity: Vec<f64>,
+    /// Actuator forces moving the part along the platform motion, gravity included (N or
+    /// N m; [`super::compute_inverse_dynamics`]): equals `gravity` when `xd = xdd = 0`.
+    pub inverse_dynamics: Vec<f64>,
     /// The potential energy of the chains and the platform in F_b, J.
     pub potential_energy: f64,
 }
@@ -138,7 +141,8 @@ pub fn evaluate(
     check_input(model, "xd", xd)?;
     check_input(model, "xdd", xdd)?;
     compute_configuration(model, data, x)?;
-    compute_accelerations(model, data, x, xd, xdd);
+    // Runs the IIGM (eqs. 23–25) for `qd`, `qdd` on the way.
+    compute_inverse_dynamics(model, data, x, xd, xdd);
     compute_gravity(model, data);
     let potential_energy = potential_energy(model, data);
     let m = model.dim();
@@ -156,6 +160,7 @@ pub fn evaluate(
             .map(|r| (0..m).map(|c| data.jacobian_inverse()[(r, c)]).collect())
             .collect(),
         gravity: data.gravity().iter().copied().collect(),
+        inverse_dynamics: data.inverse_dynamics().iter().copied().collect(),
         potential_energy,
     })
 }
