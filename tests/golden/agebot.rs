@@ -1452,6 +1452,476 @@ impl AgebotWrist {
             + -13.635900000000003);
         t4
     }
+    ///Inverse dynamics: the actuator forces (N) or torques (N m) that move the part along the platform motion `xd`, `xdd` (as `accelerations`), gravity included; every chain's recursive Newton–Euler and the platform's Newton–Euler load closed through the statics' Jacobians (as eqs. 30–34). Equals `gravity` when `xd = xdd = 0`.
+    ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
+    ///
+    ///# Errors
+    ///`ChainSingular` as `velocities`; `Singular` when `(J_e^b)^-1` has a condition number above 1e8 (the actuators do not hold the platform).
+    #[inline]
+    pub fn inverse_dynamics(
+        x: &[f64; 3],
+        chain_q: &[[f64; 3]; 3],
+        xd: &[f64; 3],
+        xdd: &[f64; 3],
+    ) -> Result<[f64; 3], ::agebot_model::__private::KinematicsError> {
+        let (s_alpha, c_alpha) = x[0].sin_cos();
+        let (s_beta, c_beta) = x[1].sin_cos();
+        let (s_gamma, c_gamma) = x[2].sin_cos();
+        let t1 = s_alpha * s_beta;
+        let t2 = c_alpha * s_beta;
+        let t3 = s_alpha * c_beta;
+        let t4 = c_alpha * c_beta;
+        let t5 = c_beta * c_gamma;
+        let t6 = c_gamma * t1 + c_alpha * s_gamma;
+        let t7 = c_gamma * t2 - s_alpha * s_gamma;
+        let t8 = c_beta * s_gamma;
+        let t9 = s_gamma * t1 - c_alpha * c_gamma;
+        let t10 = s_gamma * t2 + s_alpha * c_gamma;
+        let t11 = t5 * 0.029179282604843697 - t8 * 0.05054;
+        let t12 = t6 * 0.029179282604843697 - t9 * 0.05054;
+        let t13 = t7 * 0.029179282604843697 - t10 * 0.05054;
+        let t14 = t5 * -0.05835856520968738 - t8 * 0.000000000000000020816681711721685;
+        let t15 = t6 * -0.05835856520968738 - t9 * 0.000000000000000020816681711721685;
+        let t16 = t7 * -0.05835856520968738 - t10 * 0.000000000000000020816681711721685;
+        let t17 = t5 * 0.029179282604843655 - t8 * -0.05054000000000002;
+        let t18 = t6 * 0.029179282604843655 - t9 * -0.05054000000000002;
+        let t19 = t7 * 0.029179282604843655 - t10 * -0.05054000000000002;
+        let (s_leg1_theta1, c_leg1_theta1) = chain_q[0][1].sin_cos();
+        let (s_leg1_theta2, c_leg1_theta2) = chain_q[0][2].sin_cos();
+        let t20 = c_leg1_theta2 * 0.1465;
+        let t21 = c_leg1_theta1 * c_leg1_theta2;
+        let t22 = s_leg1_theta1 * c_leg1_theta2;
+        let t23 = c_leg1_theta1 * s_leg1_theta2;
+        let t24 = s_leg1_theta1 * s_leg1_theta2;
+        let t25 = c_leg1_theta1 * t20;
+        let t26 = s_leg1_theta1 * t20;
+        let t27 = chain_q[0][0] + s_leg1_theta2 * 0.1465;
+        let t28 = t25 + t21 * -0.07325;
+        let t29 = t26 + t22 * -0.07325;
+        let t30 = t27 + s_leg1_theta2 * -0.07325;
+        let t31 = chain_q[0][0] - t27;
+        let t32 = -t26;
+        let t33 = c_leg1_theta1 * t31;
+        let t34 = s_leg1_theta1 * t31;
+        let t35 = s_leg1_theta1 * t26 + c_leg1_theta1 * t25;
+        let (s_leg2_theta1, c_leg2_theta1) = chain_q[1][1].sin_cos();
+        let (s_leg2_theta2, c_leg2_theta2) = chain_q[1][2].sin_cos();
+        let t36 = 0.1465 * c_leg2_theta2;
+        let t37 = c_leg2_theta1 * c_leg2_theta2;
+        let t38 = s_leg2_theta1 * c_leg2_theta2;
+        let t39 = c_leg2_theta1 * s_leg2_theta2;
+        let t40 = s_leg2_theta1 * s_leg2_theta2;
+        let t41 = c_leg2_theta1 * t36;
+        let t42 = s_leg2_theta1 * t36;
+        let t43 = chain_q[1][0] + 0.1465 * s_leg2_theta2;
+        let t44 = t41 + -0.07325 * t37;
+        let t45 = t42 + -0.07325 * t38;
+        let t46 = t43 + -0.07325 * s_leg2_theta2;
+        let t47 = chain_q[1][0] - t43;
+        let t48 = -t42;
+        let t49 = c_leg2_theta1 * t47;
+        let t50 = s_leg2_theta1 * t47;
+        let t51 = s_leg2_theta1 * t42 + c_leg2_theta1 * t41;
+        let (s_leg3_theta1, c_leg3_theta1) = chain_q[2][1].sin_cos();
+        let (s_leg3_theta2, c_leg3_theta2) = chain_q[2][2].sin_cos();
+        let t52 = 0.1465 * c_leg3_theta2;
+        let t53 = c_leg3_theta1 * c_leg3_theta2;
+        let t54 = s_leg3_theta1 * c_leg3_theta2;
+        let t55 = c_leg3_theta1 * s_leg3_theta2;
+        let t56 = s_leg3_theta1 * s_leg3_theta2;
+        let t57 = c_leg3_theta1 * t52;
+        let t58 = s_leg3_theta1 * t52;
+        let t59 = chain_q[2][0] + 0.1465 * s_leg3_theta2;
+        let t60 = t57 + -0.07325 * t53;
+        let t61 = t58 + -0.07325 * t54;
+        let t62 = t59 + -0.07325 * s_leg3_theta2;
+        let t63 = chain_q[2][0] - t59;
+        let t64 = -t58;
+        let t65 = c_leg3_theta1 * t63;
+        let t66 = s_leg3_theta1 * t63;
+        let t67 = s_leg3_theta1 * t58 + c_leg3_theta1 * t57;
+        let t68 = t26 * t34 + t25 * t33;
+        let t69 = 1.0 / -t68;
+        let t70 = t25 * t35 * t69;
+        let t71 = t34 * t69;
+        let t72 = t25 * t69;
+        let t73 = -t72;
+        let t74 = t69 * t26 * t35;
+        let t75 = t33 * t69;
+        let t76 = -t75;
+        let t77 = t26 * t69;
+        let t78 = -t77;
+        let t79 = t68 * t69;
+        let t80 = -t79;
+        let t81 = t42 * t50 + t41 * t49;
+        let t82 = 1.0 / -t81;
+        let t83 = t41 * t51 * t82;
+        let t84 = t50 * t82;
+        let t85 = t41 * t82;
+        let t86 = -t85;
+        let t87 = t82 * t42 * t51;
+        let t88 = t49 * t82;
+        let t89 = -t88;
+        let t90 = t42 * t82;
+        let t91 = -t90;
+        let t92 = t81 * t82;
+        let t93 = -t92;
+        let t94 = t58 * t66 + t57 * t65;
+        let t95 = 1.0 / -t94;
+        let t96 = t57 * t67 * t95;
+        let t97 = t66 * t95;
+        let t98 = t57 * t95;
+        let t99 = -t98;
+        let t100 = t95 * t58 * t67;
+        let t101 = t65 * t95;
+        let t102 = -t101;
+        let t103 = t58 * t95;
+        let t104 = -t103;
+        let t105 = t94 * t95;
+        let t106 = -t105;
+        let t107 = t13 * t74 - t12 * t79;
+        let t108 = t13 * t70 - t11 * t79;
+        let t109 = -t108;
+        let t110 = t12 * t70 - t11 * t74;
+        let t111 = -t110;
+        let t112 = t16 * t87 - t15 * t92;
+        let t113 = t16 * t83 - t14 * t92;
+        let t114 = -t113;
+        let t115 = t15 * t83 - t14 * t87;
+        let t116 = -t115;
+        let t117 = t19 * t100 - t18 * t105;
+        let t118 = t19 * t96 - t17 * t105;
+        let t119 = -t118;
+        let t120 = t18 * t96 - t17 * t100;
+        let t121 = -t120;
+        let t122 = xd[0] + s_beta * xd[2];
+        let t123 = c_alpha * xd[1] - t3 * xd[2];
+        let t124 = s_alpha * xd[1] + t4 * xd[2];
+        let t125 = t13 * t123 + t12 * t124;
+        let t126 = t11 * t124 + t13 * t122;
+        let t127 = t12 * t122 - t11 * t123;
+        let t128 = t70 * t125 - t74 * t126 + t79 * t127;
+        let t129 = t71 * t125 + t75 * t126;
+        let t130 = t72 * t125 - t77 * t126;
+        let t131 = t16 * t123 + t15 * t124;
+        let t132 = t14 * t124 + t16 * t122;
+        let t133 = t15 * t122 - t14 * t123;
+        let t134 = t83 * t131 - t87 * t132 + t92 * t133;
+        let t135 = t84 * t131 + t88 * t132;
+        let t136 = t85 * t131 - t90 * t132;
+        let t137 = t19 * t123 + t18 * t124;
+        let t138 = t17 * t124 + t19 * t122;
+        let t139 = t18 * t122 - t17 * t123;
+        let t140 = t96 * t137 - t100 * t138 + t105 * t139;
+        let t141 = t97 * t137 + t101 * t138;
+        let t142 = t98 * t137 - t103 * t138;
+        let t143 = xd[2] * c_beta * xd[1] + xdd[0] + s_beta * xdd[2];
+        let t144 = xd[1] * s_alpha * xd[0] + xd[2] * (t4 * xd[0] - t1 * xd[1])
+            - (c_alpha * xdd[1] - t3 * xdd[2]);
+        let t145 = xd[1] * c_alpha * xd[0] - xd[2] * (t3 * xd[0] + t2 * xd[1])
+            + s_alpha * xdd[1] + t4 * xdd[2];
+        let t146 = s_leg1_theta1 * t130;
+        let t147 = c_leg1_theta1 * t130;
+        let t148 = t31 * t147 + t26 * t129;
+        let t149 = t25 * t129 - t31 * t146;
+        let t150 = t26 * t146 + t25 * t147;
+        let t151 = t128 - (t128 - t150);
+        let t152 = c_leg1_theta1 * t129;
+        let t153 = s_leg1_theta1 * t129;
+        let t154 = t129 * t149;
+        let t155 = t13 * t144 - t12 * t145 + t123 * t127 - t124 * t126 + t154
+            - t130 * (t31 * t153 - c_leg1_theta1 * t151);
+        let t156 = t129 * t148;
+        let t157 = t11 * t145 + t13 * t143 - (t124 * t125 + t122 * t127) + t156
+            + t130 * (t31 * t152 + s_leg1_theta1 * t151);
+        let t158 = t71 * t155 - t75 * t157;
+        let t159 = t72 * t155 + t77 * t157;
+        let t160 = s_leg2_theta1 * t136;
+        let t161 = c_leg2_theta1 * t136;
+        let t162 = t47 * t161 + t42 * t135;
+        let t163 = t41 * t135 - t47 * t160;
+        let t164 = t42 * t160 + t41 * t161;
+        let t165 = t134 - (t134 - t164);
+        let t166 = c_leg2_theta1 * t135;
+        let t167 = s_leg2_theta1 * t135;
+        let t168 = t135 * t163;
+        let t169 = t16 * t144 - t15 * t145 + t123 * t133 - t124 * t132 + t168
+            - t136 * (t47 * t167 - c_leg2_theta1 * t165);
+        let t170 = t135 * t162;
+        let t171 = t14 * t145 + t16 * t143 - (t124 * t131 + t122 * t133) + t170
+            + t136 * (t47 * t166 + s_leg2_theta1 * t165);
+        let t172 = t84 * t169 - t88 * t171;
+        let t173 = t85 * t169 + t90 * t171;
+        let t174 = s_leg3_theta1 * t142;
+        let t175 = c_leg3_theta1 * t142;
+        let t176 = t63 * t175 + t58 * t141;
+        let t177 = t57 * t141 - t63 * t174;
+        let t178 = t58 * t174 + t57 * t175;
+        let t179 = t140 - (t140 - t178);
+        let t180 = c_leg3_theta1 * t141;
+        let t181 = s_leg3_theta1 * t141;
+        let t182 = t141 * t177;
+        let t183 = t19 * t144 - t18 * t145 + t123 * t139 - t124 * t138 + t182
+            - t142 * (t63 * t181 - c_leg3_theta1 * t179);
+        let t184 = t141 * t176;
+        let t185 = t17 * t145 + t19 * t143 - (t124 * t137 + t122 * t139) + t184
+            + t142 * (t63 * t180 + s_leg3_theta1 * t179);
+        let t186 = t97 * t183 - t101 * t185;
+        let t187 = t98 * t183 + t103 * t185;
+        let t188 = t70 * t155 + t74 * t157
+            - t79
+                * (t12 * t143 + t11 * t144 + t122 * t126 + t123 * t125
+                    + t130
+                        * (t26 * t152 - t25 * t153 + s_leg1_theta1 * t149
+                            - c_leg1_theta1 * t148)) + 9.81;
+        let t189 = s_leg1_theta1 * t159 + t129 * t147;
+        let t190 = c_leg1_theta1 * t159 - t129 * t146;
+        let t191 = t25 - t28;
+        let t192 = t26 - t29;
+        let t193 = t27 - t30;
+        let t194 = t147 * t193 - t129 * t192;
+        let t195 = t129 * t191 + t146 * t193;
+        let t196 = t146 * t192 + t147 * t191;
+        let t197 = 2.0
+            * (t31 * t190 + t26 * t158 + t154 + t147 * t150 + t190 * t193 - t158 * t192
+                - (t147 * t196 + t129 * t195));
+        let t198 = 2.0
+            * (t25 * t158 - t31 * t189 - (t156 + t146 * t150)
+                - (t158 * t191 + t189 * t193) - (t129 * t194 - t146 * t196));
+        let t199 = 2.0
+            * (t188 - (t26 * t189 + t25 * t190 + t146 * t149 - t147 * t148) + t189 * t192
+                + t190 * t191 + t146 * t195 + t147 * t194);
+        let t200 = t21 * 0.0001;
+        let t201 = t22 * 0.0001;
+        let t202 = s_leg1_theta2 * 0.0001;
+        let t203 = t23 * 0.003577;
+        let t204 = t24 * 0.003577;
+        let t205 = c_leg1_theta2 * 0.003577;
+        let t206 = s_leg1_theta1 * 0.003577;
+        let t207 = c_leg1_theta1 * 0.003577;
+        let t208 = t21 * t202 - t23 * t205;
+        let t209 = t21 * t200 + t23 * t203 + s_leg1_theta1 * t206;
+        let t210 = t21 * t201 + t23 * t204 - s_leg1_theta1 * t207;
+        let t211 = t22 * t202 - t24 * t205;
+        let t212 = t22 * t200 + t24 * t203 - c_leg1_theta1 * t206;
+        let t213 = t22 * t201 + t24 * t204 + c_leg1_theta1 * t207;
+        let t214 = s_leg1_theta2 * t200 - c_leg1_theta2 * t203;
+        let t215 = s_leg1_theta2 * t201 - c_leg1_theta2 * t204;
+        let t216 = s_leg1_theta2 * t202 + c_leg1_theta2 * t205;
+        let t217 = t146 * t209 - t147 * t212 - t129 * t214;
+        let t218 = t146 * t210 - t147 * t213 - t129 * t215;
+        let t219 = t146 * t208 - t147 * t211 - t129 * t216;
+        let t220 = t189 * t208 - t190 * t211 - t158 * t216 - (t146 * t218 + t147 * t217)
+            - (t28 * t198 + t29 * t197);
+        let t221 = s_leg1_theta1
+            * (t189 * t209 - t190 * t212 - t158 * t214 + t147 * t219 - t129 * t218
+                - (t29 * t199 - t30 * t198) - chain_q[0][0] * t198)
+            - c_leg1_theta1
+                * (t189 * t210 - t190 * t213 - t158 * t215 + t129 * t217 + t146 * t219
+                    + t30 * t197 + t28 * t199 - chain_q[0][0] * t197);
+        let t222 = t199 + t188 * 1.5;
+        let t223 = t70 * t222 - t71 * t220 + t72 * t221;
+        let t224 = t74 * t222 + t75 * t220 + t77 * t221;
+        let t225 = t79 * t222;
+        let t226 = t83 * t169 + t87 * t171
+            - t92
+                * (t15 * t143 + t14 * t144 + t122 * t132 + t123 * t131
+                    + t136
+                        * (t42 * t166 - t41 * t167 + s_leg2_theta1 * t163
+                            - c_leg2_theta1 * t162)) + 9.81;
+        let t227 = s_leg2_theta1 * t173 + t135 * t161;
+        let t228 = c_leg2_theta1 * t173 - t135 * t160;
+        let t229 = t41 - t44;
+        let t230 = t42 - t45;
+        let t231 = t43 - t46;
+        let t232 = t161 * t231 - t135 * t230;
+        let t233 = t135 * t229 + t160 * t231;
+        let t234 = t160 * t230 + t161 * t229;
+        let t235 = 2.0
+            * (t47 * t228 + t42 * t172 + t168 + t161 * t164 + t228 * t231 - t172 * t230
+                - (t161 * t234 + t135 * t233));
+        let t236 = 2.0
+            * (t41 * t172 - t47 * t227 - (t170 + t160 * t164)
+                - (t172 * t229 + t227 * t231) - (t135 * t232 - t160 * t234));
+        let t237 = 2.0
+            * (t226 - (t42 * t227 + t41 * t228 + t160 * t163 - t161 * t162) + t227 * t230
+                + t228 * t229 + t160 * t233 + t161 * t232);
+        let t238 = t37 * 0.0001;
+        let t239 = t38 * 0.0001;
+        let t240 = s_leg2_theta2 * 0.0001;
+        let t241 = t39 * 0.003577;
+        let t242 = t40 * 0.003577;
+        let t243 = c_leg2_theta2 * 0.003577;
+        let t244 = s_leg2_theta1 * 0.003577;
+        let t245 = c_leg2_theta1 * 0.003577;
+        let t246 = t37 * t240 - t39 * t243;
+        let t247 = t37 * t238 + t39 * t241 + s_leg2_theta1 * t244;
+        let t248 = t37 * t239 + t39 * t242 - s_leg2_theta1 * t245;
+        let t249 = t38 * t240 - t40 * t243;
+        let t250 = t38 * t238 + t40 * t241 - c_leg2_theta1 * t244;
+        let t251 = t38 * t239 + t40 * t242 + c_leg2_theta1 * t245;
+        let t252 = s_leg2_theta2 * t238 - c_leg2_theta2 * t241;
+        let t253 = s_leg2_theta2 * t239 - c_leg2_theta2 * t242;
+        let t254 = s_leg2_theta2 * t240 + c_leg2_theta2 * t243;
+        let t255 = t160 * t247 - t161 * t250 - t135 * t252;
+        let t256 = t160 * t248 - t161 * t251 - t135 * t253;
+        let t257 = t160 * t246 - t161 * t249 - t135 * t254;
+        let t258 = t227 * t246 - t228 * t249 - t172 * t254 - (t160 * t256 + t161 * t255)
+            - (t44 * t236 + t45 * t235);
+        let t259 = s_leg2_theta1
+            * (t227 * t247 - t228 * t250 - t172 * t252 + t161 * t257 - t135 * t256
+                - (t45 * t237 - t46 * t236) - chain_q[1][0] * t236)
+            - c_leg2_theta1
+                * (t227 * t248 - t228 * t251 - t172 * t253 + t135 * t255 + t160 * t257
+                    + t46 * t235 + t44 * t237 - chain_q[1][0] * t235);
+        let t260 = t237 + 1.5 * t226;
+        let t261 = t83 * t260 - t84 * t258 + t85 * t259;
+        let t262 = t87 * t260 + t88 * t258 + t90 * t259;
+        let t263 = t92 * t260;
+        let t264 = t96 * t183 + t100 * t185
+            - t105
+                * (t18 * t143 + t17 * t144 + t122 * t138 + t123 * t137
+                    + t142
+                        * (t58 * t180 - t57 * t181 + s_leg3_theta1 * t177
+                            - c_leg3_theta1 * t176)) + 9.81;
+        let t265 = s_leg3_theta1 * t187 + t141 * t175;
+        let t266 = c_leg3_theta1 * t187 - t141 * t174;
+        let t267 = t57 - t60;
+        let t268 = t58 - t61;
+        let t269 = t59 - t62;
+        let t270 = t175 * t269 - t141 * t268;
+        let t271 = t141 * t267 + t174 * t269;
+        let t272 = t174 * t268 + t175 * t267;
+        let t273 = 2.0
+            * (t63 * t266 + t58 * t186 + t182 + t175 * t178 + t266 * t269 - t186 * t268
+                - (t175 * t272 + t141 * t271));
+        let t274 = 2.0
+            * (t57 * t186 - t63 * t265 - (t184 + t174 * t178)
+                - (t186 * t267 + t265 * t269) - (t141 * t270 - t174 * t272));
+        let t275 = 2.0
+            * (t264 - (t58 * t265 + t57 * t266 + t174 * t177 - t175 * t176) + t265 * t268
+                + t266 * t267 + t174 * t271 + t175 * t270);
+        let t276 = t53 * 0.0001;
+        let t277 = t54 * 0.0001;
+        let t278 = s_leg3_theta2 * 0.0001;
+        let t279 = t55 * 0.003577;
+        let t280 = t56 * 0.003577;
+        let t281 = c_leg3_theta2 * 0.003577;
+        let t282 = s_leg3_theta1 * 0.003577;
+        let t283 = c_leg3_theta1 * 0.003577;
+        let t284 = t53 * t278 - t55 * t281;
+        let t285 = t53 * t276 + t55 * t279 + s_leg3_theta1 * t282;
+        let t286 = t53 * t277 + t55 * t280 - s_leg3_theta1 * t283;
+        let t287 = t54 * t278 - t56 * t281;
+        let t288 = t54 * t276 + t56 * t279 - c_leg3_theta1 * t282;
+        let t289 = t54 * t277 + t56 * t280 + c_leg3_theta1 * t283;
+        let t290 = s_leg3_theta2 * t276 - c_leg3_theta2 * t279;
+        let t291 = s_leg3_theta2 * t277 - c_leg3_theta2 * t280;
+        let t292 = s_leg3_theta2 * t278 + c_leg3_theta2 * t281;
+        let t293 = t174 * t285 - t175 * t288 - t141 * t290;
+        let t294 = t174 * t286 - t175 * t289 - t141 * t291;
+        let t295 = t174 * t284 - t175 * t287 - t141 * t292;
+        let t296 = t265 * t284 - t266 * t287 - t186 * t292 - (t174 * t294 + t175 * t293)
+            - (t60 * t274 + t61 * t273);
+        let t297 = s_leg3_theta1
+            * (t265 * t285 - t266 * t288 - t186 * t290 + t175 * t295 - t141 * t294
+                - (t61 * t275 - t62 * t274) - chain_q[2][0] * t274)
+            - c_leg3_theta1
+                * (t265 * t286 - t266 * t289 - t186 * t291 + t141 * t293 + t174 * t295
+                    + t62 * t273 + t60 * t275 - chain_q[2][0] * t273);
+        let t298 = t275 + 1.5 * t264;
+        let t299 = t96 * t298 - t97 * t296 + t98 * t297;
+        let t300 = t100 * t298 + t101 * t296 + t103 * t297;
+        let t301 = t105 * t298;
+        let t302 = t5 * 0.006125;
+        let t303 = t6 * 0.006125;
+        let t304 = t7 * 0.006125;
+        let t305 = t8 * 0.006125;
+        let t306 = t9 * 0.006125;
+        let t307 = t10 * 0.006125;
+        let t308 = s_beta * 0.01225;
+        let t309 = t3 * 0.01225;
+        let t310 = t4 * 0.01225;
+        let t311 = t5 * t302 + t8 * t305 + s_beta * t308;
+        let t312 = t5 * t303 + t8 * t306 - s_beta * t309;
+        let t313 = t5 * t304 + t8 * t307 - s_beta * t310;
+        let t314 = t6 * t302 + t9 * t305 - t3 * t308;
+        let t315 = t6 * t303 + t9 * t306 + t3 * t309;
+        let t316 = t6 * t304 + t9 * t307 + t3 * t310;
+        let t317 = t7 * t302 + t10 * t305 - t4 * t308;
+        let t318 = t7 * t303 + t10 * t306 + t4 * t309;
+        let t319 = t7 * t304 + t10 * t307 + t4 * t310;
+        let t320 = t122 * t311 + t123 * t314 - t124 * t317;
+        let t321 = t122 * t312 + t123 * t315 - t124 * t318;
+        let t322 = t122 * t313 + t123 * t316 - t124 * t319;
+        let t323 = t12 * t225 - t13 * t224 + t15 * t263 - t16 * t262 + t18 * t301
+            - t19 * t300
+            - (t143 * t311 - t144 * t314 - t145 * t317 - (t123 * t322 + t124 * t321));
+        let t324 = t13 * t223 - t11 * t225 + t16 * t261 - t14 * t263 + t19 * t299
+            - t17 * t301
+            - (t143 * t312 - t144 * t315 - t145 * t318 + t124 * t320 + t122 * t322);
+        let t325 = t11 * t224 - t12 * t223 + t14 * t262 - t15 * t261 + t17 * t300
+            - t18 * t299
+            - (t143 * t313 - t144 * t316 - t145 * t319 - (t122 * t321 - t123 * t320));
+        let t326 = t113 * t120 - t115 * t118;
+        let t327 = t115 * t117 - t112 * t120;
+        let t328 = t112 * t118 - t113 * t117;
+        let t329 = 1.0 / (t107 * t326 + t108 * t327 + t110 * t328);
+        let t330 = t326 * t329;
+        let t331 = t327 * t329;
+        let t332 = -t331;
+        let t333 = t328 * t329;
+        let t334 = -t333;
+        let t335 = t329 * (t110 * t118 - t108 * t120);
+        let t336 = t329 * (t107 * t120 - t110 * t117);
+        let t337 = -t336;
+        let t338 = t329 * (t108 * t117 - t107 * t118);
+        let t339 = -t338;
+        let t340 = t329 * (t108 * t115 - t110 * t113);
+        let t341 = t329 * (t110 * t112 - t107 * t115);
+        let t342 = -t341;
+        let t343 = t329 * (t107 * t113 - t108 * t112);
+        let t344 = -t343;
+        let t345 = -(t323 * t330 - t324 * t331 + t325 * t333);
+        let t346 = -(t323 * t335 - t324 * t336 + t325 * t338);
+        let t347 = -(t323 * t340 - t324 * t341 + t325 * t343);
+        ::agebot_model::__private::check_chain(
+            "leg1",
+            &::agebot_model::__private::matrix(
+                &[[0.0, t32, t33], [0.0, t25, t34], [1.0, 0.0, t35]],
+            ),
+            &::agebot_model::__private::matrix(
+                &[[t70, t74, t80], [t71, t76, 0.0], [t73, t78, 0.0]],
+            ),
+        )?;
+        ::agebot_model::__private::check_chain(
+            "leg2",
+            &::agebot_model::__private::matrix(
+                &[[0.0, t48, t49], [0.0, t41, t50], [1.0, 0.0, t51]],
+            ),
+            &::agebot_model::__private::matrix(
+                &[[t83, t87, t93], [t84, t89, 0.0], [t86, t91, 0.0]],
+            ),
+        )?;
+        ::agebot_model::__private::check_chain(
+            "leg3",
+            &::agebot_model::__private::matrix(
+                &[[0.0, t64, t65], [0.0, t57, t66], [1.0, 0.0, t67]],
+            ),
+            &::agebot_model::__private::matrix(
+                &[[t96, t100, t106], [t97, t102, 0.0], [t99, t104, 0.0]],
+            ),
+        )?;
+        ::agebot_model::__private::check_platform(
+            &::agebot_model::__private::matrix(
+                &[[t107, t109, t111], [t112, t114, t116], [t117, t119, t121]],
+            ),
+            &::agebot_model::__private::matrix(
+                &[[t330, t335, t340], [t332, t337, t342], [t334, t339, t344]],
+            ),
+        )?;
+        Ok([t345, t346, t347])
+    }
     ///One controller tick at the platform pose `x` moving with rates `xd` and accelerations `xdd`: the actuated coordinates of the IGM (eq. 11), the IIGM velocities and accelerations (eqs. 23–25), `(J_e^b)^-1` (eq. 26) and gravity compensation (eqs. 27–34), computed together so they share their subexpressions. The passive joint angles are not computed (only their sines and cosines): `igm` gives them.
     ///
     ///# Errors
@@ -2148,6 +2618,24 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
             )
             .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
     }
+    fn inverse_dynamics(
+        &mut self,
+        x: &[f64],
+        chain_q: &[f64],
+        xd: &[f64],
+        xdd: &[f64],
+    ) -> Result<
+        ::agebot_model::__private::nalgebra::DVector<f64>,
+        ::agebot_model::__private::KinematicsError,
+    > {
+        Self::inverse_dynamics(
+                &::agebot_model::__private::array::<3>(x),
+                &::agebot_model::__private::chains::<3, 3>(chain_q),
+                &::agebot_model::__private::array::<3>(xd),
+                &::agebot_model::__private::array::<3>(xdd),
+            )
+            .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
+    }
     fn potential_energy(&mut self, x: &[f64], chain_q: &[f64]) -> f64 {
         Self::potential_energy(
             &::agebot_model::__private::array::<3>(x),
@@ -2163,17 +2651,19 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
         ::agebot_model::__private::ParallelEvaluation,
         ::agebot_model::__private::KinematicsError,
     > {
-        let x = &::agebot_model::__private::array::<3>(x);
-        let tick = Self::tick(
-            x,
+        let (x, xd, xdd) = (
+            &::agebot_model::__private::array::<3>(x),
             &::agebot_model::__private::array::<3>(xd),
             &::agebot_model::__private::array::<3>(xdd),
-        )?;
+        );
+        let tick = Self::tick(x, xd, xdd)?;
         let igm = Self::igm(x)?;
+        let inverse_dynamics = Self::inverse_dynamics(x, &igm.chain_q, xd, xdd)?;
         Ok(
             ::agebot_model::__private::parallel_evaluation(
                 &igm,
                 &tick,
+                &inverse_dynamics,
                 &Self::ACTUATED,
                 Self::potential_energy(x, &igm.chain_q),
             ),
