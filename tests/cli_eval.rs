@@ -279,9 +279,22 @@ fn eval_parallel_json_has_the_contract_keys_and_the_paper_values() {
         "--json",
     ]);
     assert_eq!(v["kind"], "parallel");
-    for key in ["x", "xd", "xdd", "q", "qd", "qdd", "gravity"] {
+    for key in [
+        "x",
+        "xd",
+        "xdd",
+        "q",
+        "qd",
+        "qdd",
+        "gravity",
+        "inverse_dynamics",
+    ] {
         assert_eq!(numbers(&v[key]).len(), 3, "{key}");
     }
+    // At rest the inverse dynamics is the gravity compensation.
+    assert!(
+        common::max_abs_diff(&numbers(&v["inverse_dynamics"]), &numbers(&v["gravity"])) < 1e-12
+    );
     assert_eq!(
         matrix(&v["passive"])
             .iter()
@@ -425,6 +438,8 @@ fn eval_generated_backend_matches_the_interpreter_and_refuses_edited_files() {
             "0.1,-0.2,0.3",
             "--xd",
             "0.5,0,0",
+            "--xdd",
+            "0.2,-1,0.4",
             "--json",
         ],
         &[

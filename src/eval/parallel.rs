@@ -90,6 +90,7 @@ pub fn evaluate(
     if let Some(keys) = dgm_keys {
         out.extend(keys);
     }
+    out.insert("inverse_dynamics".into(), vector(&e.inverse_dynamics));
     // Added keys: names, in the order of the vectors above.
     out.insert("backend".into(), backend.backend_name().into());
     out.insert(
