@@ -31,6 +31,47 @@ pub enum Command {
     /// Print the generated Rust code of a description's parts, formatted, to vendor into a
     /// controller crate (the same code `#[derive(Robot)]` generates).
     Codegen(CodegenArgs),
+    /// Simulate scenarios: static against total (static + dynamic) actuator forces along a
+    /// motion, as the paper's Figs. 4–5.
+    ///
+    /// For each scenario (docs/scenario-format.md) writes into --out: SCENARIO.csv (one row
+    /// per sample: time, task coordinates, actuator positions, static and total forces),
+    /// SCENARIO.svg and SCENARIO.png (one panel per actuator, total solid, static dashed),
+    /// SCENARIO-summary.md and SCENARIO-summary.json (per actuator the peak static, peak total
+    /// and peak dynamic force, and the dynamic share). The summary table is printed too.
+    Simulate(SimulateArgs),
+}
+
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// The robot description (YAML).
+    pub file: PathBuf,
+    /// One or more scenario files (YAML), e.g. scenarios/agebot-arm.yaml.
+    #[arg(required = true)]
+    pub scenarios: Vec<PathBuf>,
+    /// The directory the results are written to (created if missing).
+    #[arg(long, default_value = "agebot-out")]
+    pub out: PathBuf,
+    /// The implementation that computes the numbers.
+    #[arg(long, value_enum, default_value_t = Backend::Interpreted)]
+    pub backend: Backend,
+    /// The largest dynamic share (|total - static| / peak |static|) that counts as negligible,
+    /// as a fraction.
+    #[arg(long, default_value_t = 0.1, value_parser = parse_share)]
+    pub threshold: f64,
+    /// Print the summaries as one JSON array on stdout instead of tables.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn parse_share(text: &str) -> Result<f64, String> {
+    let v: f64 = text.parse().map_err(|e| format!("{e}"))?;
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err("the threshold is a fraction >= 0, e.g. 0.1 for 10 %".into())
+    }
 }
 
 #[derive(Debug, Args)]

@@ -3,11 +3,13 @@
 //! Exit status: 0 on success; 1 when the description is invalid or a request has no answer
 //! (unreachable, singular); 2 for usage errors (clap's convention) and internal errors.
 
+mod backends;
 mod check;
 mod cli;
 mod codegen;
 mod eval;
 mod report;
+mod simulate;
 mod vector_arg;
 
 use clap::Parser as _;
@@ -19,6 +21,7 @@ fn main() -> ExitCode {
         cli::Command::Check(args) => check::run(args),
         cli::Command::Eval(args) => eval::run(args),
         cli::Command::Codegen(args) => codegen::run(args),
+        cli::Command::Simulate(args) => simulate::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

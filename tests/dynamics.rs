@@ -213,3 +213,53 @@ proptest! {
         check_lagrange(&arm, &mut AgebotArm, &q[..4.min(n)].iter().chain(&[0.1; 4]).take(4).copied().collect::<Vec<_>>(), &[0.5; 4], t);
     }
 }
+
+/// The power balance along the paper's arm scenario (`scenarios/agebot-arm.yaml`), sample by
+/// sample as `agebot simulate` computes it: the total actuator forces times the joint rates
+/// against `d(T + V)/dt` by central differences in time of the path mapped through the IGM and
+/// IIGM (the same step and tolerance as [`check_power`]). Samples within the step of a
+/// bang-bang switch are skipped: the acceleration jumps there, so `dE/dt` has a kink.
+#[test]
+fn power_balance_holds_along_the_paper_arm_scenario() {
+    use agebot_model::scenario::Scenario;
+    use agebot_model::simulation::simulate_serial;
+    let robot = agebot();
+    let arm = robot.serial_part("arm").unwrap();
+    let scenario = Scenario::from_path(repo_path("scenarios/agebot-arm.yaml"), &robot).unwrap();
+    let mut interpreted = InterpretedSerial::new(arm);
+    for b in [&mut interpreted as &mut dyn SerialBackend, &mut AgebotArm] {
+        let simulation = simulate_serial(arm, b, &scenario, &mut |_, _| {}).unwrap();
+        let d = 1e-4;
+        let mut state = |t: f64| {
+            let s = scenario.path.sample(t);
+            let q = b.igm(&s.x, scenario.elbow_positive, None).unwrap();
+            let qd = b.task_velocities(&q, &s.xd).unwrap();
+            (q, qd.iter().copied().collect::<Vec<_>>())
+        };
+        let mut checked = 0;
+        for s in simulation.samples.iter().step_by(5) {
+            let t = s.motion.t;
+            let (before, after) = (scenario.path.sample(t - d), scenario.path.sample(t + d));
+            if t < d || t > scenario.path.duration() - d || before.xdd != after.xdd {
+                continue;
+            }
+            let (qp, qdp) = state(t + d);
+            let (qm, qdm) = state(t - d);
+            let de = (energy(arm, &qp, &qdp) - energy(arm, &qm, &qdm)) / (2.0 * d);
+            let power: f64 = s.total_forces.iter().zip(&s.qd).map(|(f, v)| f * v).sum();
+            let scale = s
+                .total_forces
+                .iter()
+                .zip(&s.qd)
+                .map(|(f, v)| (f * v).abs())
+                .sum::<f64>()
+                .max(1.0);
+            assert!(
+                (power - de).abs() < 1e-5 * scale,
+                "t = {t}: tau.qd = {power}, dE/dt = {de}"
+            );
+            checked += 1;
+        }
+        assert!(checked > 2000, "only {checked} samples checked");
+    }
+}

@@ -41,5 +41,6 @@ pub mod math;
 pub mod model;
 pub mod runtime;
 pub mod scenario;
+pub mod simulation;
 pub mod suggest;
 pub mod trajectory;

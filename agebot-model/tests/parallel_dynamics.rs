@@ -363,3 +363,63 @@ fn the_test_motions_load_the_actuators_dynamically() {
         assert!(share > 1e-3, "{}: dynamic share {share:.2e}", m.label);
     }
 }
+
+/// The power balance along the paper's wrist scenario (`scenarios/agebot-wrist.yaml`), with
+/// the total forces as the simulation computes them sample by sample (through the backend
+/// trait), `qd` from central differences of the IGM in time and `d(T + V)/dt` from the
+/// energies, as [`power_balance`]. Samples within the step of a bang-bang switch are skipped:
+/// the acceleration jumps there.
+#[test]
+fn power_balance_holds_along_the_paper_wrist_scenario() {
+    use agebot_model::backend::InterpretedParallel;
+    use agebot_model::model::Robot;
+    use agebot_model::scenario::Scenario;
+    use agebot_model::simulation::simulate_parallel;
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+    let robot = Robot::from_path(format!("{root}/robots/agebot.yaml")).unwrap();
+    let wrist = robot.parallel_part("wrist").unwrap();
+    let scenario =
+        Scenario::from_path(format!("{root}/scenarios/agebot-wrist.yaml"), &robot).unwrap();
+    let mut backend = InterpretedParallel::new(wrist);
+    let simulation = simulate_parallel(wrist, &mut backend, &scenario, &mut |_, _| {}).unwrap();
+    let mut data = ParallelData::new(wrist);
+    let (d, h) = (1e-4, 1e-6);
+    let (mut checked, mut worst) = (0, 0.0f64);
+    for s in simulation.samples.iter().step_by(3) {
+        let t = s.motion.t;
+        let path = &scenario.path;
+        if t < d || t > path.duration() - d || path.sample(t - d).xdd != path.sample(t + d).xdd {
+            continue;
+        }
+        let qd = (actuated(wrist, &mut data, &path.sample(t + h).x)
+            - actuated(wrist, &mut data, &path.sample(t - h).x))
+            / (2.0 * h);
+        let mut energy = |t: f64| {
+            let p = path.sample(t);
+            kinetic(wrist, &mut data, &p.x, &p.xd) + potential(wrist, &mut data, &p.x)
+        };
+        let de = (energy(t + d) - energy(t - d)) / (2.0 * d);
+        let power: f64 = s.total_forces.iter().zip(&qd).map(|(f, v)| f * v).sum();
+        let scale: f64 = s
+            .total_forces
+            .iter()
+            .zip(&qd)
+            .map(|(f, v)| (f * v).abs())
+            .sum();
+        // Near each stop the power vanishes and the differenced energies (about 10 J, steps of
+        // 1e-4 s and 1e-5 s) bound the comparison in absolute terms: 1e-8 W.
+        let error = (power - de).abs();
+        worst = worst.max(error / scale.max(1e-2));
+        assert!(
+            error < 1e-6 * scale + 1e-8,
+            "t = {t}: tau.qd = {power}, dE/dt = {de}"
+        );
+        checked += 1;
+    }
+    assert!(checked > 800, "only {checked} samples checked");
+    report(
+        "paper wrist scenario",
+        "|tau.qd - d(T+V)/dt| / max(sum|tau_k qd_k|, 0.01 W)",
+        worst,
+    );
+}

@@ -6,7 +6,8 @@ mod output;
 mod parallel;
 mod serial;
 
-use crate::cli::{Backend, EvalArgs};
+use crate::backends::{parallel_backend, serial_backend};
+use crate::cli::EvalArgs;
 use crate::report::Failure;
 use agebot_model::model::Robot;
 use agebot_model::suggest::did_you_mean;
@@ -15,10 +16,10 @@ pub fn run(args: &EvalArgs) -> Result<(), Failure> {
     let robot = Robot::from_path(&args.file)?;
     let name = resolve_part(&robot, args.part.as_deref())?;
     let object = if let Some(part) = robot.serial_part(name) {
-        let mut backend = serial_backend(part, args)?;
+        let mut backend = serial_backend(part, args.backend, &args.file)?;
         serial::evaluate(part, backend.as_mut(), args)?
     } else if let Some(part) = robot.parallel_part(name) {
-        let mut backend = parallel_backend(part, args)?;
+        let mut backend = parallel_backend(part, args.backend, &args.file)?;
         parallel::evaluate(part, backend.as_mut(), args)?
     } else {
         return Err(Failure::Request(format!(
@@ -28,57 +29,11 @@ pub fn run(args: &EvalArgs) -> Result<(), Failure> {
     output::print(&object, args.json)
 }
 
-/// The backend `--backend` asks for. Generated code is used only for a file whose text is
-/// exactly what was compiled in: anything else would be a stale answer.
-fn serial_backend<'m>(
-    part: &'m agebot_model::model::SerialModel,
-    args: &EvalArgs,
-) -> Result<Box<dyn agebot_model::backend::SerialBackend + 'm>, Failure> {
-    match args.backend {
-        Backend::Interpreted => Ok(Box::new(agebot_model::backend::InterpretedSerial::new(
-            part,
-        ))),
-        Backend::Generated => {
-            let hash = source_hash(args)?;
-            agebot::generated::serial_backend(hash, &part.name)
-                .ok_or_else(|| not_compiled(&part.name, args))
-        }
-    }
-}
-
-/// [`serial_backend`] for a parallel part.
-fn parallel_backend<'m>(
-    part: &'m agebot_model::model::ParallelModel,
-    args: &EvalArgs,
-) -> Result<Box<dyn agebot_model::backend::ParallelBackend + 'm>, Failure> {
-    match args.backend {
-        Backend::Interpreted => Ok(Box::new(agebot_model::backend::InterpretedParallel::new(
-            part,
-        ))),
-        Backend::Generated => {
-            let hash = source_hash(args)?;
-            agebot::generated::parallel_backend(hash, &part.name)
-                .ok_or_else(|| not_compiled(&part.name, args))
-        }
-    }
-}
-
-fn source_hash(args: &EvalArgs) -> Result<u64, Failure> {
-    let text = std::fs::read_to_string(&args.file).map_err(|e| Failure::Request(e.to_string()))?;
-    Ok(agebot_model::codegen::source_hash(&text))
-}
-
-fn not_compiled(part: &str, args: &EvalArgs) -> Failure {
-    Failure::Request(format!(
-        "no generated code for part `{part}` of `{}` as it is now: the compiled-in descriptions are {}; \
-         a file edited since the build needs a rebuild (`cargo build --release`), any other file --backend interpreted",
-        args.file.display(),
-        agebot::generated::compiled_list()
-    ))
-}
-
 /// The part named by `--part`, or the only part when the robot has one.
-fn resolve_part<'r>(robot: &'r Robot, requested: Option<&str>) -> Result<&'r str, Failure> {
+pub(crate) fn resolve_part<'r>(
+    robot: &'r Robot,
+    requested: Option<&str>,
+) -> Result<&'r str, Failure> {
     let names = robot.part_names();
     let list = names
         .iter()

@@ -1,0 +1,108 @@
+//! `agebot simulate`: static against total actuator forces along scenarios (paper Figs. 4–5).
+
+mod csv_table;
+mod plot;
+mod summary_report;
+
+use crate::backends::{parallel_backend, serial_backend};
+use crate::cli::SimulateArgs;
+use crate::report::Failure;
+use agebot_model::model::Robot;
+use agebot_model::scenario::Scenario;
+use agebot_model::simulation::{Simulation, simulate_parallel, simulate_serial, summarize};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::{Path, PathBuf};
+
+/// The files written for one scenario.
+pub struct Written {
+    pub csv: PathBuf,
+    pub svg: PathBuf,
+    pub png: PathBuf,
+    pub markdown: PathBuf,
+    pub json: PathBuf,
+}
+
+impl Written {
+    fn new(out: &Path, scenario: &str) -> Self {
+        let file = |suffix: &str| out.join(format!("{scenario}{suffix}"));
+        Self {
+            csv: file(".csv"),
+            svg: file(".svg"),
+            png: file(".png"),
+            markdown: file("-summary.md"),
+            json: file("-summary.json"),
+        }
+    }
+}
+
+pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
+    let robot = Robot::from_path(&args.file)?;
+    // Check every scenario before the first one runs: a typo in the last file should not cost
+    // the time of the others.
+    let scenarios = args
+        .scenarios
+        .iter()
+        .map(|path| Scenario::from_path(path, &robot))
+        .collect::<Result<Vec<_>, _>>()?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| Failure::Request(format!("cannot create `{}`: {e}", args.out.display())))?;
+    let mut reports = Vec::new();
+    for scenario in &scenarios {
+        let simulation = simulate(&robot, scenario, args)?;
+        let summary = summarize(&simulation);
+        let written = Written::new(&args.out, &scenario.name);
+        let io = |what: &Path, e: String| {
+            Failure::Request(format!("cannot write `{}`: {e}", what.display()))
+        };
+        csv_table::write(&simulation, &written.csv).map_err(|e| io(&written.csv, e))?;
+        plot::write_svg(&simulation, &written.svg).map_err(|e| io(&written.svg, e))?;
+        plot::write_png(&simulation, &written.png).map_err(|e| io(&written.png, e))?;
+        let report =
+            summary_report::Report::new(scenario, &simulation, &summary, args.threshold, &written);
+        std::fs::write(&written.markdown, report.markdown())
+            .map_err(|e| io(&written.markdown, e.to_string()))?;
+        std::fs::write(&written.json, report.json_text())
+            .map_err(|e| io(&written.json, e.to_string()))?;
+        if !args.json {
+            println!("{}", report.markdown());
+        }
+        reports.push(report.json());
+    }
+    if args.json {
+        let text = serde_json::to_string(&reports)
+            .map_err(|e| Failure::Request(format!("cannot print the summary: {e}")))?;
+        println!("{text}");
+    }
+    Ok(())
+}
+
+fn simulate(
+    robot: &Robot,
+    scenario: &Scenario,
+    args: &SimulateArgs,
+) -> Result<Simulation, Failure> {
+    let bar = ProgressBar::new(scenario.sample_count() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{msg:>12} [{bar:40}] {pos}/{len} samples, {eta} left")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.set_message(scenario.name.clone());
+    // indicatif redraws at most 20 times a second, so a position per sample costs little.
+    let mut progress = |done: usize, _total: usize| bar.set_position(done as u64);
+    let result = if let Some(part) = robot.serial_part(&scenario.part) {
+        let mut backend = serial_backend(part, args.backend, &args.file)?;
+        simulate_serial(part, backend.as_mut(), scenario, &mut progress)
+    } else if let Some(part) = robot.parallel_part(&scenario.part) {
+        let mut backend = parallel_backend(part, args.backend, &args.file)?;
+        simulate_parallel(part, backend.as_mut(), scenario, &mut progress)
+    } else {
+        // Scenario::from_path checked the part.
+        return Err(Failure::Request(format!(
+            "robot has no part `{}`",
+            scenario.part
+        )));
+    };
+    bar.finish_and_clear();
+    result.map_err(|e| Failure::Rejected(format!("error: {e}")))
+}

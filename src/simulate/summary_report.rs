@@ -1,0 +1,150 @@
+//! The summary of a simulation: per actuator the peaks and the dynamic share, and whether the
+//! paper's "dynamic effects can be neglected" holds, as Markdown and as JSON.
+
+use super::Written;
+use agebot_model::scenario::Scenario;
+use agebot_model::simulation::{ActuatorSummary, Simulation};
+use serde_json::{Value, json};
+use std::fmt::Write as _;
+
+/// What `agebot simulate` reports for one scenario.
+pub struct Report<'a> {
+    scenario: &'a Scenario,
+    simulation: &'a Simulation,
+    summary: &'a [ActuatorSummary],
+    threshold: f64,
+    files: [(&'static str, String); 5],
+}
+
+impl<'a> Report<'a> {
+    pub fn new(
+        scenario: &'a Scenario,
+        simulation: &'a Simulation,
+        summary: &'a [ActuatorSummary],
+        threshold: f64,
+        written: &Written,
+    ) -> Self {
+        let name = |p: &std::path::Path| p.display().to_string();
+        Self {
+            scenario,
+            simulation,
+            summary,
+            threshold,
+            files: [
+                ("csv", name(&written.csv)),
+                ("svg", name(&written.svg)),
+                ("png", name(&written.png)),
+                ("markdown", name(&written.markdown)),
+                ("json", name(&written.json)),
+            ],
+        }
+    }
+
+    /// The actuators that carry a static load, and whether all their dynamic shares are
+    /// within the threshold.
+    fn verdict(&self) -> bool {
+        self.summary
+            .iter()
+            .filter(|a| a.dynamic_share.is_some())
+            .all(|a| a.negligible(self.threshold))
+    }
+
+    fn unloaded(&self) -> Vec<&ActuatorSummary> {
+        self.summary
+            .iter()
+            .filter(|a| a.dynamic_share.is_none())
+            .collect()
+    }
+
+    pub fn markdown(&self) -> String {
+        let s = self.simulation;
+        let mut out = String::new();
+        let _ = writeln!(out, "## Scenario `{}`: part `{}`\n", s.scenario, s.part);
+        if let Some(d) = &self.scenario.description {
+            let _ = writeln!(out, "{}\n", d.trim());
+        }
+        let _ = writeln!(
+            out,
+            "{} samples over {:.3} s at {} Hz through {} ({} backend). Forces are what the \
+             actuators apply (N for prismatic, N m for revolute joints); static = gravity \
+             compensation, total = inverse dynamics; dynamic share = max |total − static| / \
+             max |static|.\n",
+            s.samples.len(),
+            self.scenario.path.duration(),
+            self.scenario.sample_rate,
+            self.scenario.point_names.join(" → "),
+            s.backend,
+        );
+        let _ = writeln!(
+            out,
+            "| actuator | unit | peak static | peak total | peak dynamic (at t) | dynamic share |"
+        );
+        let _ = writeln!(out, "|---|---|---:|---:|---:|---:|");
+        for a in self.summary {
+            let share = a.dynamic_share.map_or_else(
+                || "no static load".to_string(),
+                |v| format!("{:.2} %", 100.0 * v),
+            );
+            let _ = writeln!(
+                out,
+                "| {} | {} | {:.3} | {:.3} | {:.3} ({:.3} s) | {} |",
+                a.name,
+                a.unit,
+                a.peak_static,
+                a.peak_total,
+                a.peak_dynamic,
+                a.peak_dynamic_at,
+                share
+            );
+        }
+        let percent = 100.0 * self.threshold;
+        let _ = writeln!(
+            out,
+            "\nDynamic effects negligible (every loaded actuator's dynamic share at most {percent} %): **{}**.",
+            if self.verdict() { "yes" } else { "no" }
+        );
+        for a in self.unloaded() {
+            let _ = writeln!(
+                out,
+                "`{}` carries no static load: its whole force is dynamic, up to {:.3} {}.",
+                a.name, a.peak_dynamic, a.unit
+            );
+        }
+        let _ = writeln!(out, "\nFiles:");
+        for (_, f) in &self.files {
+            let _ = writeln!(out, "- `{f}`");
+        }
+        out
+    }
+
+    pub fn json(&self) -> Value {
+        let s = self.simulation;
+        json!({
+            "scenario": s.scenario,
+            "part": s.part,
+            "backend": s.backend,
+            "samples": s.samples.len(),
+            "duration": self.scenario.path.duration(),
+            "sample_rate": self.scenario.sample_rate,
+            "points": self.scenario.point_names,
+            "threshold": self.threshold,
+            "actuators": self.summary.iter().map(|a| json!({
+                "name": a.name,
+                "unit": a.unit,
+                "peak_static": a.peak_static,
+                "peak_total": a.peak_total,
+                "peak_dynamic": a.peak_dynamic,
+                "peak_dynamic_at": a.peak_dynamic_at,
+                "dynamic_share": a.dynamic_share,
+                "negligible": a.negligible(self.threshold),
+            })).collect::<Vec<_>>(),
+            "dynamic_effects_negligible": self.verdict(),
+            "unloaded_actuators": self.unloaded().iter().map(|a| a.name.clone()).collect::<Vec<_>>(),
+            "files": self.files.iter().map(|(k, v)| (k.to_string(), Value::from(v.clone()))).collect::<serde_json::Map<_, _>>(),
+        })
+    }
+
+    pub fn json_text(&self) -> String {
+        serde_json::to_string_pretty(&self.json()).unwrap_or_default()
+    }
+}
