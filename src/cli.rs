@@ -40,8 +40,22 @@ pub enum Command {
     /// SCENARIO-summary.md and SCENARIO-summary.json (per actuator the peak static, peak total
     /// and peak dynamic force, and the dynamic share). The summary table is printed too.
     Simulate(SimulateArgs),
+    /// Print a part as URDF, to look at it in the tools that read URDF (RViz, Pinocchio, ...).
+    ///
+    /// A serial part is its DH chain with every link's mass properties; a parallel part is
+    /// the spanning tree of its loops (chains from the base, the platform on virtual joints
+    /// realising its coordinates), the loop closures listed in a comment.
+    Urdf(UrdfArgs),
 }
 
+#[derive(Debug, Args)]
+pub struct UrdfArgs {
+    /// The robot description (YAML).
+    pub file: PathBuf,
+    /// The part to export (default: the only part, when there is one).
+    #[arg(long)]
+    pub part: Option<String>,
+}
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {

@@ -10,6 +10,7 @@ mod codegen;
 mod eval;
 mod report;
 mod simulate;
+mod urdf;
 mod vector_arg;
 
 use clap::Parser as _;
@@ -22,6 +23,7 @@ fn main() -> ExitCode {
         cli::Command::Eval(args) => eval::run(args),
         cli::Command::Codegen(args) => codegen::run(args),
         cli::Command::Simulate(args) => simulate::run(args),
+        cli::Command::Urdf(args) => urdf::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

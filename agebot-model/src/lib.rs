@@ -44,3 +44,4 @@ pub mod scenario;
 pub mod simulation;
 pub mod suggest;
 pub mod trajectory;
+pub mod urdf;

@@ -1,0 +1,230 @@
+//! URDF export, so that a robot described for agebot can be looked at (and cross-checked) in
+//! the tools that read URDF: RViz, Pinocchio, the `k` crate, MuJoCo's importer.
+//!
+//! - A serial part becomes a chain of links `<part>_F0 .. <part>_Fn`, the DH frames, each with
+//!   its body's inertial data (mass, centre of gravity, inertia about it in the link's axes, as
+//!   in the YAML). A standard DH row `Rz(theta) Tz(d) Tx(a) Rx(alpha)` becomes the joint's
+//!   motion (the joint `<part>_<joint>`: `Rz(q)` or `Tz(q)`, about z of the previous frame)
+//!   followed by a fixed joint `<part>_<joint>_dh` holding the constant rest of the row (rotations commute with translations
+//!   along the same axis, so the variable can come first); the massless link between them is
+//!   `<part>_<joint>_moved`. The payload is the link `<part>_payload`, fixed to the flange.
+//! - A parallel part's closed loops cannot be written in URDF, which describes trees. Its
+//!   spanning tree is exported: every chain as a serial chain from the part's base `<part>_base`,
+//!   its first joint placed at the chain's base pose, names prefixed `<part>_<chain>_`, and the platform as its own branch moved by virtual
+//!   joints that realise its generalized coordinates (spherical: three revolute joints about x,
+//!   y, z through the centre, `R = Rx(alpha) Ry(beta) Rz(gamma)`; planar: two prismatic joints
+//!   along x and y). The loop closures (chain flange origin = platform point D_i, a spherical
+//!   joint) are listed in a comment at the top of the file, and which joints are actuated.
+//!
+//! agebot models have no joint limits: revolute joints are `continuous`, prismatic joints get
+//! limits of ±1000 m (URDF requires some).
+
+mod xml;
+
+use crate::math::{Frame, dh_transform};
+use crate::model::{Body, JointKind, ParallelModel, PlatformMotion, SerialModel};
+use nalgebra::{Rotation3, Vector3};
+use xml::Urdf;
+
+/// The URDF of a serial part, as a complete document; `robot` names the `<robot>`.
+#[must_use]
+pub fn serial_part(robot: &str, model: &SerialModel) -> String {
+    let mut u = Urdf::new(robot);
+    u.comment(&format!(
+        "Serial part `{}`: {} joints, all actuated, from link `{}_F0`.",
+        model.name,
+        model.nq(),
+        model.name
+    ));
+    let base = format!("{}_F0", model.name);
+    u.link(&base, None);
+    chain(&mut u, &model.name, &base, &Frame::identity(), model);
+    u.finish()
+}
+
+/// Writes the chain's links and joints below `parent`, the first joint at `origin` in it;
+/// returns the name of the flange link.
+fn chain(
+    u: &mut Urdf,
+    prefix: &str,
+    parent: &str,
+    origin: &Frame<f64>,
+    model: &SerialModel,
+) -> String {
+    let mut parent = parent.to_string();
+    let mut origin = *origin;
+    for (i, (joint, body)) in model.joints.iter().zip(&model.links).enumerate() {
+        let moved = format!("{prefix}_{}_moved", joint.name);
+        let frame = format!("{prefix}_F{}", i + 1);
+        u.link(&moved, None);
+        let kind = match joint.kind {
+            JointKind::Revolute => "continuous",
+            JointKind::Prismatic => "prismatic",
+        };
+        u.joint(
+            &format!("{prefix}_{}", joint.name),
+            kind,
+            &parent,
+            &moved,
+            &origin,
+            Some([0.0, 0.0, 1.0]),
+        );
+        // The constant rest of the row; theta holds a revolute joint's offset, d a prismatic
+        // one's (see `Dh`), so one formula serves both.
+        let (st, ct) = joint.sin_cos_theta;
+        let (sa, ca) = joint.sin_cos_alpha;
+        let fixed = dh_transform(st, ct, joint.dh.d, joint.dh.a, sa, ca);
+        u.link(&frame, Some(body));
+        u.joint(
+            &format!("{prefix}_{}_dh", joint.name),
+            "fixed",
+            &moved,
+            &frame,
+            &fixed,
+            None,
+        );
+        parent = frame;
+        origin = Frame::identity();
+    }
+    if model.payload.mass > 0.0 {
+        let payload = format!("{prefix}_payload");
+        u.link(&payload, Some(&model.payload));
+        u.joint(
+            &format!("{prefix}_payload_mount"),
+            "fixed",
+            &parent,
+            &payload,
+            &Frame::identity(),
+            None,
+        );
+    }
+    parent
+}
+
+/// The URDF of a parallel part's spanning tree, as a complete document (see the module doc).
+#[must_use]
+pub fn parallel_part(robot: &str, model: &ParallelModel) -> String {
+    let mut u = Urdf::new(robot);
+    let base = format!("{}_base", model.name);
+    let mut closures = Vec::new();
+    u.link(&base, None);
+    for chain_model in &model.chains {
+        let prefix = format!("{}_{}", model.name, chain_model.name);
+        let flange = chain(
+            &mut u,
+            &prefix,
+            &base,
+            &chain_model.base,
+            &chain_model.serial,
+        );
+        let actuated: Vec<_> = chain_model.serial.joints[..chain_model.actuated]
+            .iter()
+            .map(|j| format!("{prefix}_{}", j.name))
+            .collect();
+        closures.push(format!(
+            "loop closure: the origin of link `{flange}` coincides with the platform point \
+             {} of link `{}_platform` (a spherical joint); actuated: {}",
+            vector(&chain_model.attach),
+            model.name,
+            actuated.join(", ")
+        ));
+    }
+    let platform = format!("{}_platform", model.name);
+    match &model.motion {
+        PlatformMotion::Spherical { centre } => {
+            let centre_frame = Frame {
+                rot: nalgebra::Matrix3::identity(),
+                pos: *centre,
+            };
+            let names = ["alpha", "beta", "gamma"];
+            let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+            let mut parent = base.clone();
+            for (k, (name, axis)) in names.iter().zip(axes).enumerate() {
+                let child = if k == 2 {
+                    platform.clone()
+                } else {
+                    format!("{}_{name}_moved", model.name)
+                };
+                let origin = if k == 0 {
+                    centre_frame
+                } else {
+                    Frame::identity()
+                };
+                u.link(&child, (k == 2).then_some(&model.platform));
+                u.joint(
+                    &format!("{}_{name}", model.name),
+                    "continuous",
+                    &parent,
+                    &child,
+                    &origin,
+                    Some(axis),
+                );
+                parent = child;
+            }
+            closures.insert(0, format!(
+                "platform: virtual joints {0}_alpha, {0}_beta, {0}_gamma about x, y, z through the centre {1}: R = Rx(alpha) Ry(beta) Rz(gamma), the part's X",
+                model.name,
+                vector(centre)
+            ));
+        }
+        PlatformMotion::Planar => {
+            let moved = format!("{}_x_moved", model.name);
+            u.link(&moved, None);
+            u.joint(
+                &format!("{}_x", model.name),
+                "prismatic",
+                &base,
+                &moved,
+                &Frame::identity(),
+                Some([1.0, 0.0, 0.0]),
+            );
+            u.link(&platform, Some(&model.platform));
+            u.joint(
+                &format!("{}_y", model.name),
+                "prismatic",
+                &moved,
+                &platform,
+                &Frame::identity(),
+                Some([0.0, 1.0, 0.0]),
+            );
+            closures.insert(0, format!(
+                "platform: virtual prismatic joints {0}_x, {0}_y: the platform point (x, y, 0), the part's X",
+                model.name
+            ));
+        }
+    }
+    u.comment_first(&format!(
+        "Parallel part `{}`: the spanning tree of its closed loops (URDF describes trees).\n{}",
+        model.name,
+        closures.join("\n")
+    ));
+    u.finish()
+}
+
+fn vector(v: &Vector3<f64>) -> String {
+    format!("({}, {}, {})", v.x, v.y, v.z)
+}
+
+/// `(xyz, rpy)` of a frame, URDF's fixed-axis roll-pitch-yaw: `R = Rz(yaw) Ry(pitch) Rx(roll)`.
+fn origin(frame: &Frame<f64>) -> ([f64; 3], [f64; 3]) {
+    let (r, p, y) = Rotation3::from_matrix_unchecked(frame.rot).euler_angles();
+    ([frame.pos.x, frame.pos.y, frame.pos.z], [r, p, y])
+}
+
+/// Mass properties as URDF writes them: the centre of gravity as the inertial origin, the
+/// inertia about it in the link's axes.
+fn inertial(body: &Body) -> (f64, [f64; 3], [f64; 6]) {
+    let i = &body.inertia;
+    (
+        body.mass,
+        [body.cg.x, body.cg.y, body.cg.z],
+        [
+            i[(0, 0)],
+            i[(0, 1)],
+            i[(0, 2)],
+            i[(1, 1)],
+            i[(1, 2)],
+            i[(2, 2)],
+        ],
+    )
+}
