@@ -196,6 +196,24 @@ fn both_backends_simulate_the_same_forces() {
     }
 }
 
+/// Runs `agebot simulate` on the AGEBOT robot and `scenarios`, expecting exit status 1;
+/// returns stdout and stderr.
+fn rejected(scenarios: &[&Path], out: &Path) -> (String, String) {
+    let output = agebot()
+        .arg("simulate")
+        .arg(repo_path("robots/agebot.yaml"))
+        .args(scenarios)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(1));
+    (
+        String::from_utf8_lossy(&output.stdout).into_owned(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
 #[test]
 fn a_motion_out_of_the_workspace_stops_at_its_first_unreachable_sample() {
     let dir = tempfile::tempdir().unwrap();
@@ -205,20 +223,11 @@ fn a_motion_out_of_the_workspace_stops_at_its_first_unreachable_sample() {
         "name: far\npart: arm\nsample_rate: 100\nlimits: {velocity: 1, acceleration: 1}\npoints:\n  - {name: A, at: [-0.12, 1.98, 0, 0.3]}\n  - {name: Far, at: [-3.0, 1.98, 0, 0.3]}\n",
     )
     .unwrap();
-    let output = agebot()
-        .arg("simulate")
-        .arg(repo_path("robots/agebot.yaml"))
-        .arg(&scenario)
-        .arg("--out")
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(1));
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let (stdout, stderr) = rejected(&[&scenario], dir.path());
     assert!(stderr.contains("scenario `far`: at t = "), "{stderr}");
     assert!(stderr.contains("on the way from `A` to `Far`"), "{stderr}");
     assert!(stderr.contains("out of reach"), "{stderr}");
-    assert!(output.stdout.is_empty());
+    assert!(stdout.is_empty());
     assert!(!dir.path().join("far.csv").exists());
 }
 
@@ -227,17 +236,8 @@ fn a_bad_scenario_is_reported_with_its_file_and_line_before_anything_runs() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = dir.path().join("bad.yaml");
     std::fs::write(&scenario, "name: bad\npart: arm\nsample_rate: 100\nlimits: {velocity: 1, acceleration: 1}\npoints:\n  - {name: A, at: [0, 2, 0]}\n  - {name: B, at: [0, 1, 0, 0]}\n").unwrap();
-    let output = agebot()
-        .arg("simulate")
-        .arg(repo_path("robots/agebot.yaml"))
-        .arg(repo_path("scenarios/agebot-wrist.yaml"))
-        .arg(&scenario)
-        .arg("--out")
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(1));
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let wrist = repo_path("scenarios/agebot-wrist.yaml");
+    let (_, stderr) = rejected(&[&wrist, &scenario], dir.path());
     assert!(stderr.contains("bad.yaml:6:"), "{stderr}");
     assert!(stderr.contains("points[0].at"), "{stderr}");
     // Checked before the first scenario ran: nothing was written.

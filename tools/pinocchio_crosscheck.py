@@ -8,7 +8,7 @@ our parser nor our interpreter feeds the reference. Run by hand; the tests do no
     cargo build --release && python3 tools/pinocchio_crosscheck.py [--samples 200]
 
 Prints the largest absolute and relative differences of pose, Jacobian, Jacobian derivative,
-gravity and potential energy over random configurations.
+gravity, potential energy and inverse dynamics (Pinocchio's RNEA) over random (q, qd, qdd).
 """
 import argparse, json, subprocess, sys
 import numpy as np
@@ -51,9 +51,10 @@ def build():
     return model, flange
 
 
-def agebot(q, qd):
-    out = subprocess.run(["target/release/agebot", "eval", "robots/agebot.yaml", "--part", "arm",
-                          "--q=" + ",".join(repr(float(v)) for v in q), "--qd=" + ",".join(repr(float(v)) for v in qd), "--json"],
+def agebot(binary, q, qd, qdd):
+    values = lambda v: ",".join(repr(float(x)) for x in v)
+    out = subprocess.run([binary, "eval", "robots/agebot.yaml", "--part", "arm",
+                          "--q=" + values(q), "--qd=" + values(qd), "--qdd=" + values(qdd), "--json"],
                          capture_output=True, text=True, check=True)
     return json.loads(out.stdout)
 
@@ -61,6 +62,7 @@ def agebot(q, qd):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--samples", type=int, default=200)
+    parser.add_argument("--agebot", default="target/release/agebot", help="the agebot binary")
     args = parser.parse_args()
     model, flange = build()
     data = model.createData()
@@ -69,7 +71,8 @@ def main():
     for _ in range(args.samples):
         q = rng.uniform(-3, 3, 4)
         qd = rng.uniform(-2, 2, 4)
-        ours = agebot(list(q), list(qd))
+        qdd = rng.uniform(-3, 3, 4)
+        ours = agebot(args.agebot, q, qd, qdd)
         pin.computeJointJacobians(model, data, q)
         pin.computeJointJacobiansTimeVariation(model, data, q, qd)
         pin.updateFramePlacements(model, data)
@@ -79,6 +82,7 @@ def main():
             "jacobian_dot": pin.getFrameJacobianTimeVariation(model, data, flange, pin.LOCAL_WORLD_ALIGNED),
             "gravity": pin.computeGeneralizedGravity(model, data, q),
             "potential_energy": np.array([pin.computePotentialEnergy(model, data, q)]),
+            "inverse_dynamics": pin.rnea(model, data, q, qd, qdd).copy(),
         }
         for key, value in ref.items():
             mine = np.atleast_1d(np.array(ours[key], dtype=float))
@@ -86,7 +90,7 @@ def main():
             rel = err / max(np.abs(value).max(), 1e-300)
             a, r = worst.get(key, (0.0, 0.0))
             worst[key] = (max(a, err), max(r, rel))
-    print(f"agebot vs Pinocchio {pin.__version__}, AGEBOT arm, {args.samples} random (q, qd):")
+    print(f"agebot vs Pinocchio {pin.__version__}, AGEBOT arm, {args.samples} random (q, qd, qdd):")
     for key, (a, r) in worst.items():
         print(f"  {key:17s} max abs diff {a:.3e}   max rel diff {r:.3e}")
     return 0 if all(r < 1e-9 for _, r in worst.values()) else 1
