@@ -136,9 +136,9 @@ fn unknown_fields_get_a_suggestion_and_too_many_samples_are_refused() {
         e.contains("unknown field `sample_rat`") && e.contains("did you mean `sample_rate`?"),
         "{e}"
     );
-    let e = error(&format!(
-        "name: s\npart: arm\nsample_rate: 1e7\nlimits: {{velocity: 1, acceleration: 1}}\npoints:\n  - {{name: A, at: [0, 2, 0, 0]}}\n  - {{name: B, at: [0, 1, 0, 0]}}\n"
-    ));
+    let e = error(
+        "name: s\npart: arm\nsample_rate: 1e7\nlimits: {velocity: 1, acceleration: 1}\npoints:\n  - {name: A, at: [0, 2, 0, 0]}\n  - {name: B, at: [0, 1, 0, 0]}\n",
+    );
     assert!(
         e.contains("more than the 2000000 allowed") && e.contains("lower the sample rate"),
         "{e}"

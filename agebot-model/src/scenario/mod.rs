@@ -76,6 +76,6 @@ impl Scenario {
     /// The number of samples the simulation takes (both ends included).
     #[must_use]
     pub fn sample_count(&self) -> usize {
-        self.path.samples(self.sample_rate).len()
+        self.path.sample_count(self.sample_rate)
     }
 }

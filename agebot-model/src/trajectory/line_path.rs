@@ -138,17 +138,27 @@ impl LinePath {
         }
     }
 
-    /// The motion sampled at `rate` Hz from 0 to the end, the last sample exactly at the end
-    /// (on the last point); a non-positive or non-finite rate gives the two end samples.
-    pub fn samples(&self, rate: f64) -> impl ExactSizeIterator<Item = PathSample> + '_ {
-        let steps = if rate.is_finite() && rate > 0.0 {
+    /// The number of samples [`LinePath::samples`] gives at `rate` Hz (both ends included).
+    #[must_use]
+    pub fn sample_count(&self, rate: f64) -> usize {
+        self.steps(rate) + 1
+    }
+
+    fn steps(&self, rate: f64) -> usize {
+        if rate.is_finite() && rate > 0.0 {
             // Bounded by the caller's checks (duration and rate are finite); the cast saturates.
             #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
             let n = (self.duration * rate).ceil() as usize;
             n.max(1)
         } else {
             1
-        };
+        }
+    }
+
+    /// The motion sampled at `rate` Hz from 0 to the end, the last sample exactly at the end
+    /// (on the last point); a non-positive or non-finite rate gives the two end samples.
+    pub fn samples(&self, rate: f64) -> impl ExactSizeIterator<Item = PathSample> + '_ {
+        let steps = self.steps(rate);
         let dt = self.duration / steps as f64;
         (0..steps + 1).map(move |i| self.sample(i as f64 * dt))
     }
