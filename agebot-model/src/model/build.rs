@@ -17,6 +17,23 @@ pub(super) fn at<T>(s: &Spanned<T>) -> Option<Location> {
     Location::from_yaml(&s.defined)
 }
 
+/// The largest magnitude of a number in a description (m, kg, kg m², m/s², rad). Rule: a
+/// finite number beyond it is rejected (`a: 1e308`, `mass: 1e300`): no robot is that big, it
+/// is a typo or a unit mistake, and products of such numbers overflow to infinity in the models.
+pub const MAX_MAGNITUDE: f64 = 1e9;
+
+/// The diagnostic of a number out of range, if `v` is (finite numbers only).
+pub(super) fn out_of_range(path: &str, v: f64, location: Option<Location>) -> Option<Diagnostic> {
+    (v.abs() > MAX_MAGNITUDE).then(|| {
+        Diagnostic::new(
+            path,
+            format!("`{v:e}` is out of range: numbers in a description are at most 1e9 in magnitude"),
+        )
+        .at(location)
+        .help("lengths are in m, masses in kg, inertias in kg m², gravity in m/s²; a value this large is a typo or a unit mistake")
+    })
+}
+
 /// Builds the checked robot, or returns every problem of the description.
 pub(super) fn robot(d: &RobotDesc) -> Result<Robot, Vec<Diagnostic>> {
     let mut cx = Diagnostics::default();
@@ -194,6 +211,15 @@ pub(super) fn vector3(
         );
         return None;
     }
+    if let Some(d) = v
+        .value
+        .iter()
+        .enumerate()
+        .find_map(|(k, x)| out_of_range(&format!("{path}[{k}]"), *x, at(v)))
+    {
+        cx.push(d);
+        return None;
+    }
     Some(Vector3::new(v.value[0], v.value[1], v.value[2]))
 }
 
@@ -217,6 +243,10 @@ pub(super) fn scalar(
         cx.push(
             Diagnostic::new(path, format!("`{}` is not a finite number", q.value.value)).at(at(q)),
         );
+        return 0.0;
+    }
+    if let Some(d) = out_of_range(path, q.value.value, at(q)) {
+        cx.push(d);
         return 0.0;
     }
     if dim == Dimension::Length && q.value.unit.is_some() {
@@ -326,6 +356,8 @@ pub(super) fn body(cx: &mut Diagnostics, path: &str, b: &BodyDesc) -> Body {
             Diagnostic::new(mass_path, format!("mass `{mass}` is not a finite number"))
                 .at(at(&b.mass)),
         );
+    } else if let Some(d) = out_of_range(&mass_path, mass, at(&b.mass)) {
+        cx.push(d);
     } else if mass < 0.0 {
         cx.push(
             Diagnostic::new(mass_path, format!("mass {mass} kg is negative"))
@@ -365,6 +397,14 @@ fn inertia(cx: &mut Diagnostics, path: &str, i: &Spanned<Vec<Vec<f64>>>) -> Opti
     }
     if rows.iter().flatten().any(|x| !x.is_finite()) {
         cx.push(Diagnostic::new(path, "the inertia has a non-finite number").at(at(i)));
+        return None;
+    }
+    if let Some(d) = rows
+        .iter()
+        .flatten()
+        .find_map(|x| out_of_range(path, *x, at(i)))
+    {
+        cx.push(d);
         return None;
     }
     let m = Matrix3::from_fn(|r, c| rows[r][c]);
