@@ -60,6 +60,9 @@ pub fn from_str(text: &str) -> Result<RobotDesc, Diagnostic> {
 fn diagnostic_from_parser(raw: &str, path: String, location: Option<Location>) -> Diagnostic {
     let first_line = raw.lines().next().unwrap_or(raw);
     let message = strip_location_suffix(strip_location_prefix(first_line)).to_string();
+    if let Some((message, help)) = reworded(&message) {
+        return Diagnostic::new(path, message).at(location).help(help);
+    }
     let mut diagnostic = Diagnostic::new(path, message.clone()).at(location);
     if let Some((word, expected)) = unknown_word_and_expected(&message) {
         let candidates: Vec<&str> = expected
@@ -76,6 +79,45 @@ fn diagnostic_from_parser(raw: &str, path: String, location: Option<Location>) -
             .help("a robot file needs at least `name:` and one part, see docs/robot-format.md");
     }
     diagnostic
+}
+
+/// The parser's messages that speak of its own API or its internals, in the user's terms.
+fn reworded(message: &str) -> Option<(String, &'static str)> {
+    if let Some(rest) = message.strip_prefix("duplicate mapping key: ") {
+        let key = rest
+            .split(", set DuplicateKeyPolicy")
+            .next()
+            .unwrap_or(rest);
+        return Some((
+            format!("duplicate key `{key}`"),
+            "a key appears once in a mapping; remove or rename the repeated one",
+        ));
+    }
+    let (message, help) = match message {
+        m if m.starts_with("multiple YAML documents detected") => (
+            "the file holds several YAML documents",
+            "a robot file is one document: remove the `---` separators, or split the file",
+        ),
+        "expected string scalar" => (
+            "expected a string",
+            "write a plain value, e.g. `name: arm` (not a list or a mapping)",
+        ),
+        "expected mapping start" => (
+            "expected a mapping",
+            "write `key: value` entries here (see docs/robot-format.md)",
+        ),
+        "expected sequence start" => (
+            "expected a list",
+            "write a list here: `[a, b]` or lines starting with `- `",
+        ),
+        "invalid floating point" => ("expected a number", "write a plain number, e.g. `2.5`"),
+        "invalid u32" => (
+            "expected a whole number from 0 to 4294967295",
+            "write a plain non-negative integer, e.g. `3`",
+        ),
+        _ => return None,
+    };
+    Some((message.to_string(), help))
 }
 
 fn strip_location_prefix(message: &str) -> &str {
