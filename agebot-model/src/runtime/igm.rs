@@ -68,10 +68,27 @@ pub fn igm_numeric(
     let n = model.nq();
     let m = model.task.len();
     let mut q = seed.map_or_else(|| vec![0.0; n], <[f64]>::to_vec);
-    if q.len() != n || q.iter().any(|v| !v.is_finite()) {
+    if q.len() != n {
+        return Err(KinematicsError::Unsupported {
+            reason: format!(
+                "part `{}` has {n} joints, the seed has {} values",
+                model.name,
+                q.len()
+            ),
+        });
+    }
+    if q.iter().any(|v| !v.is_finite()) {
         return Err(KinematicsError::NonFinite {
             name: "seed".into(),
         });
+    }
+    // Start from the seed's angles wrapped to (-pi, pi]: the solution's angles are wrapped at
+    // the end, and wrapping a huge angle (a seed of 1e12 rad) by the rounded 2 pi would move
+    // it by 1e-5 rad, off the solution. The start moves instead, which is harmless.
+    for (v, j) in q.iter_mut().zip(&model.joints) {
+        if j.kind == crate::model::JointKind::Revolute {
+            *v = wrap(*v);
+        }
     }
     let mut current = vec![0.0; m];
     let residual =
@@ -84,7 +101,7 @@ pub fn igm_numeric(
                     *o = wrap(*o);
                 }
             }
-            out.iter().map(|r| r * r).sum::<f64>().sqrt()
+            crate::math::residual_norm(out)
         };
     let mut norm = residual(model, data, &q, &mut current);
     let mut lambda = 1e-3;

@@ -44,6 +44,19 @@ fn check_square(model: &SerialModel) -> Result<(), KinematicsError> {
     }
 }
 
+/// Rejects NaN and infinite inputs up front: the IIGM would otherwise answer NaN.
+fn check_finite(inputs: &[(&str, &[f64])]) -> Result<(), KinematicsError> {
+    match inputs
+        .iter()
+        .find(|(_, v)| v.iter().any(|x| !x.is_finite()))
+    {
+        Some((name, _)) => Err(KinematicsError::NonFinite {
+            name: (*name).into(),
+        }),
+        None => Ok(()),
+    }
+}
+
 fn solve(j: &Mat<f64>, rhs: &[f64]) -> Result<DVector<f64>, KinematicsError> {
     let condition = condition_number(j);
     if condition.is_nan() || condition > SINGULAR_CONDITION {
@@ -60,7 +73,8 @@ fn solve(j: &Mat<f64>, rhs: &[f64]) -> Result<DVector<f64>, KinematicsError> {
 ///
 /// # Errors
 /// [`KinematicsError::Singular`] with the condition number when the task Jacobian is
-/// singular; [`KinematicsError::Unsupported`] when the task is not square.
+/// singular; [`KinematicsError::Unsupported`] when the task is not square;
+/// [`KinematicsError::NonFinite`] for a NaN or infinite input.
 pub fn task_velocities(
     model: &SerialModel,
     data: &mut SerialData<f64>,
@@ -68,6 +82,7 @@ pub fn task_velocities(
     xd: &[f64],
 ) -> Result<DVector<f64>, KinematicsError> {
     check_square(model)?;
+    check_finite(&[("q", q), ("xd", xd)])?;
     let j = task_jacobian(model, compute_jacobian(model, data, q));
     solve(&j, xd)
 }
@@ -84,6 +99,7 @@ pub fn task_accelerations(
     xdd: &[f64],
 ) -> Result<DVector<f64>, KinematicsError> {
     check_square(model)?;
+    check_finite(&[("q", q), ("qd", qd), ("xdd", xdd)])?;
     let rows = model.task_rows();
     let jd = compute_jacobian_dot(model, data, q, qd);
     let bias: Vec<f64> = rows

@@ -142,6 +142,22 @@ pub fn evaluate(
     compute_gravity(model, data);
     let potential_energy = potential_energy(model, data);
     let m = model.dim();
+    // A platform whose geometry is degenerate in absolute terms (attachment points 1e-209 m
+    // from its centre, found by the fuzzer) has a well-conditioned but vanishing `(J_e^b)^-1`:
+    // the relative checks pass and the statics overflow. The actuators do not hold it.
+    let outputs = data
+        .q()
+        .iter()
+        .chain(data.qd().iter())
+        .chain(data.qdd().iter());
+    let outputs = outputs
+        .chain(data.jacobian_inverse().iter())
+        .chain(data.gravity().iter());
+    if !potential_energy.is_finite() || outputs.into_iter().any(|v| !v.is_finite()) {
+        return Err(KinematicsError::Singular {
+            condition: f64::INFINITY,
+        });
+    }
     Ok(ParallelEvaluation {
         q: data.q().iter().copied().collect(),
         passive: model

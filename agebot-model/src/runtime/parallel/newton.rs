@@ -142,6 +142,5 @@ fn descend<P: Problem>(
 }
 
 fn finite_norm(r: &DVector<f64>) -> f64 {
-    let n = r.norm();
-    if n.is_finite() { n } else { f64::INFINITY }
+    crate::math::residual_norm(r.as_slice())
 }

@@ -292,8 +292,7 @@ fn descend<S, const N: usize>(
 }
 
 fn finite_norm<const N: usize>(r: &[f64; N]) -> f64 {
-    let n = r.iter().map(|v| v * v).sum::<f64>().sqrt();
-    if n.is_finite() { n } else { f64::INFINITY }
+    crate::math::residual_norm(r)
 }
 
 #[cfg(test)]
