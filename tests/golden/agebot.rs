@@ -373,22 +373,27 @@ impl AgebotArm {
     ///IIGM velocities `qd = J^-1 xd` on the task rows (paper eq. 14).
     ///
     ///# Errors
-    ///`Singular` with the condition number when it exceeds 1e8.
+    ///`Singular` with the condition number when it exceeds 1e8; `NonFinite` for a NaN or infinite input.
     pub fn task_velocities(
         q: &[f64; 4],
         xd: &[f64; 4],
     ) -> Result<[f64; 4], ::agebot_model::__private::KinematicsError> {
+        ::agebot_model::__private::check_finite("q", q)?;
+        ::agebot_model::__private::check_finite("xd", xd)?;
         Self::solve_task(&Self::task_jacobian(q), xd)
     }
     ///IIGM accelerations `qdd = J^-1 (xdd - Jd qd)` on the task rows (paper eq. 15).
     ///
     ///# Errors
-    ///`Singular` with the condition number when it exceeds 1e8.
+    ///`Singular` with the condition number when it exceeds 1e8; `NonFinite` for a NaN or infinite input.
     pub fn task_accelerations(
         q: &[f64; 4],
         qd: &[f64; 4],
         xdd: &[f64; 4],
     ) -> Result<[f64; 4], ::agebot_model::__private::KinematicsError> {
+        ::agebot_model::__private::check_finite("q", q)?;
+        ::agebot_model::__private::check_finite("qd", qd)?;
+        ::agebot_model::__private::check_finite("xdd", xdd)?;
         let bias = Self::task_bias(q, qd);
         Self::solve_task(
             &Self::task_jacobian(q),
@@ -452,11 +457,12 @@ impl AgebotArm {
     ///The closed-form IGM (paper eqs. 5–8): joint coordinates for task coordinates `x`, on the elbow branch `sin(theta2) >= 0` when `elbow_positive`; angles in (-pi, pi].
     ///
     ///# Errors
-    ///`Unreachable` with the distance out of reach in m.
+    ///`Unreachable` with the distance out of reach in m; `NonFinite` for a NaN or infinite `x`.
     pub fn igm(
         x: &[f64; 4],
         elbow_positive: bool,
     ) -> Result<[f64; 4], ::agebot_model::__private::KinematicsError> {
+        ::agebot_model::__private::check_finite("x", x)?;
         let [wx, wy, psi, c2] = {
             let (s_in11, c_in11) = x[3].sin_cos();
             let t1 = x[1] - 0.26 - c_in11 * 0.84;

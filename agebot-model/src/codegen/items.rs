@@ -19,10 +19,17 @@ pub struct Source<'a> {
     pub text: &'a str,
 }
 
+/// The most joints of a serial part that the generator accepts. Straight-line code grows with
+/// the square of the joints (the Jacobian's derivative pairs every joint with every other):
+/// 200 joints take a third of a second and 50 MB, 1000 joints 4 s and 500 MB, 20,000 would
+/// not finish. Real serial arms have fewer than 10.
+pub const MAX_GENERATED_JOINTS: usize = 64;
+
 /// The generated items for part `part` of `robot`, on the type `ident`.
 ///
 /// # Errors
-/// A message when the robot has no such part, or the part cannot be generated.
+/// A message when the robot has no such part, or the part cannot be generated (a numeric chain
+/// IGM, more than [`MAX_GENERATED_JOINTS`] joints).
 pub fn expand(
     robot: &Robot,
     part: &str,
@@ -41,6 +48,13 @@ pub fn expand(
         quote! { const _: &[u8] = ::core::include_bytes!(#p); }
     });
     let items = if let Some(model) = robot.serial_part(part) {
+        if model.nq() > MAX_GENERATED_JOINTS {
+            return Err(format!(
+                "part `{part}` of robot `{}` has {} joints; generated code is limited to {MAX_GENERATED_JOINTS} (its size grows with the square of the joints): use the interpreter",
+                robot.name,
+                model.nq()
+            ));
+        }
         serial_items(model, ident, source.display_name, hash)
     } else if let Some(model) = robot.parallel_part(part) {
         super::parallel_dgm::parallel_items(model, ident, source.display_name, hash)
@@ -327,16 +341,21 @@ fn iigm_items(model: &SerialModel) -> TokenStream {
         #[doc = "IIGM velocities `qd = J^-1 xd` on the task rows (paper eq. 14)."]
         #[doc = ""]
         #[doc = "# Errors"]
-        #[doc = "`Singular` with the condition number when it exceeds 1e8."]
+        #[doc = "`Singular` with the condition number when it exceeds 1e8; `NonFinite` for a NaN or infinite input."]
         pub fn task_velocities(q: &[f64; #nl], xd: &[f64; #nl]) -> Result<[f64; #nl], ::agebot_model::__private::KinematicsError> {
+            ::agebot_model::__private::check_finite("q", q)?;
+            ::agebot_model::__private::check_finite("xd", xd)?;
             Self::solve_task(&Self::task_jacobian(q), xd)
         }
 
         #[doc = "IIGM accelerations `qdd = J^-1 (xdd - Jd qd)` on the task rows (paper eq. 15)."]
         #[doc = ""]
         #[doc = "# Errors"]
-        #[doc = "`Singular` with the condition number when it exceeds 1e8."]
+        #[doc = "`Singular` with the condition number when it exceeds 1e8; `NonFinite` for a NaN or infinite input."]
         pub fn task_accelerations(q: &[f64; #nl], qd: &[f64; #nl], xdd: &[f64; #nl]) -> Result<[f64; #nl], ::agebot_model::__private::KinematicsError> {
+            ::agebot_model::__private::check_finite("q", q)?;
+            ::agebot_model::__private::check_finite("qd", qd)?;
+            ::agebot_model::__private::check_finite("xdd", xdd)?;
             let bias = Self::task_bias(q, qd);
             Self::solve_task(&Self::task_jacobian(q), &[#(xdd[#idx] - bias[#idx]),*])
         }
@@ -403,8 +422,9 @@ fn igm_item(model: &SerialModel) -> TokenStream {
         #[doc = "The closed-form IGM (paper eqs. 5–8): joint coordinates for task coordinates `x`, on the elbow branch `sin(theta2) >= 0` when `elbow_positive`; angles in (-pi, pi]."]
         #[doc = ""]
         #[doc = "# Errors"]
-        #[doc = "`Unreachable` with the distance out of reach in m."]
+        #[doc = "`Unreachable` with the distance out of reach in m; `NonFinite` for a NaN or infinite `x`."]
         pub fn igm(x: &[f64; #ml], elbow_positive: bool) -> Result<[f64; #nl], ::agebot_model::__private::KinematicsError> {
+            ::agebot_model::__private::check_finite("x", x)?;
             let [wx, wy, psi, c2] = { #(#s1)* [#(#o1),*] };
             let c2 = ::agebot_model::__private::planar_prrr_check_reach(#l2, #l3, wx, wy, c2)?;
             let s2 = if elbow_positive { 1.0 } else { -1.0 } * (1.0 - c2 * c2).sqrt();
