@@ -57,9 +57,11 @@ fn quote_struct(
     ts
 }
 
-/// `agebot` + `arm` -> `AgebotArm`.
+/// `agebot` + `arm` -> `AgebotArm`. Always a valid Rust type name: names are free text, and
+/// `Ident::new` panics on `""` or `"12"` (a robot `1` with a part `2`), so such a name gets a
+/// `Robot` prefix.
 fn type_name(robot: &str, part: &str) -> String {
-    format!("{robot}_{part}")
+    let name: String = format!("{robot}_{part}")
         .split(|c: char| !c.is_ascii_alphanumeric())
         .filter(|w| !w.is_empty())
         .map(|w| {
@@ -68,5 +70,26 @@ fn type_name(robot: &str, part: &str) -> String {
                 f.to_ascii_uppercase().to_string() + c.as_str()
             })
         })
-        .collect()
+        .collect();
+    if name.starts_with(|c: char| c.is_ascii_alphabetic()) && name != "Self" {
+        name
+    } else {
+        format!("Robot{name}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::type_name;
+
+    #[test]
+    fn type_names_are_identifiers_whatever_the_names() {
+        assert_eq!(type_name("agebot", "arm"), "AgebotArm");
+        for (robot, part) in [("1", "2"), ("-", "_"), ("é", "ü"), ("self", ""), ("", "")] {
+            let name = type_name(robot, part);
+            // Panics if it is not an identifier.
+            let _ = proc_macro2::Ident::new(&name, proc_macro2::Span::call_site());
+            assert!(syn::parse_str::<syn::Ident>(&name).is_ok(), "{name}");
+        }
+    }
 }

@@ -11,7 +11,17 @@ use crate::report::Failure;
 use agebot_model::model::Robot;
 use agebot_model::suggest::did_you_mean;
 
+/// Runs `agebot eval`. A request error names the file it is about, like a description error.
 pub fn run(args: &EvalArgs) -> Result<(), Failure> {
+    run_unnamed(args).map_err(|f| match f {
+        Failure::Request(m) if !m.contains(&args.file.display().to_string()) => {
+            Failure::Request(format!("{}: {m}", args.file.display()))
+        }
+        other => other,
+    })
+}
+
+fn run_unnamed(args: &EvalArgs) -> Result<(), Failure> {
     let robot = Robot::from_path(&args.file)?;
     let name = resolve_part(&robot, args.part.as_deref())?;
     let object = if let Some(part) = robot.serial_part(name) {

@@ -7,15 +7,18 @@ use serde_json::{Map, Value};
 pub type Object = Map<String, Value>;
 
 /// Prints `object` as JSON or as text. Refuses to print a non-finite number: every number of
-/// the contract is finite, and an evaluation that produced NaN is a bug to report, not data.
+/// the contract is finite (JSON has no infinity, and NaN is not data).
 pub fn print(object: &Object, json: bool) -> Result<(), Failure> {
     if let Some(key) = object
         .iter()
         .find(|(_, v)| has_non_finite(v))
         .map(|(k, _)| k)
     {
+        // Every input is finite (the argument parser refuses NaN and infinity), so a non-finite
+        // result is an overflow of inputs too large for double precision (`--qd 1e200` squares
+        // to infinity in the inverse dynamics).
         return Err(Failure::Request(format!(
-            "internal error: `{key}` is not finite at this configuration; please report it with the command line"
+            "`{key}` is not a finite number at this configuration: the inputs are too large for double precision (a result overflows); give smaller values, or report it with the command line if they are not large"
         )));
     }
     if json {
