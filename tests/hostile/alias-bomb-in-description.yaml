@@ -1,0 +1,3 @@
+name: r
+description: &d [x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x]
+serial: [*d, *d, *d]

@@ -1,0 +1,3 @@
+? [complex, key]
+: value
+name: r

@@ -1,0 +1,1 @@
+{"name": "r", "serial": [{"name": "arm", "gravity": [0, 0, -9.81], "joints": [{"name": "q1", "type": "revolute", "a": 1e400}]}]}

@@ -1,0 +1,7 @@
+---
+name: a
+serial: []
+---
+name: b
+...
+---

@@ -1,0 +1,4 @@
+name: r
+serial:
+	- name: arm
+	  gravity: [0, 0, -9.81]

@@ -1,0 +1,3 @@
+name: !!binary aGVsbG8=
+serial: !!set {a, b}
+parallel: !custom [1]

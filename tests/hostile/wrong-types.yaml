@@ -1,0 +1,3 @@
+name: [not, a, name]
+serial: arm
+parallel: {name: wrist}
