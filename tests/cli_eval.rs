@@ -2,16 +2,8 @@
 
 mod common;
 
+use common::run_agebot as agebot;
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn agebot(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_agebot"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the agebot binary runs")
-}
 
 fn json(args: &[&str]) -> Value {
     let out = agebot(args);

@@ -6,6 +6,15 @@ use agebot_model::model::{Robot, SerialModel};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::path::PathBuf;
 
+/// Runs the `agebot` binary from the repository's root.
+pub fn run_agebot(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_agebot"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the agebot binary runs")
+}
+
 /// A file of the repository.
 pub fn repo_path(relative: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(relative)
