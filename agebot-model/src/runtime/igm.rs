@@ -109,7 +109,7 @@ pub fn igm_numeric(
     let mut trial_residual = vec![0.0; m];
     for iteration in 0..NUMERIC_IGM_MAX_ITERATIONS {
         if norm < NUMERIC_IGM_TOLERANCE {
-            return Ok(q
+            let wrapped: Vec<f64> = q
                 .iter()
                 .zip(&model.joints)
                 .map(|(v, j)| {
@@ -119,7 +119,16 @@ pub fn igm_numeric(
                         *v
                     }
                 })
-                .collect());
+                .collect();
+            // Wrapping moves an angle by a rounded multiple of 2 pi; behind a long prismatic
+            // joint that can move the flange by more than the tolerance. Then iterate on from
+            // the wrapped angles.
+            let wrapped_norm = residual(model, data, &wrapped, &mut current);
+            if wrapped_norm < NUMERIC_IGM_TOLERANCE {
+                return Ok(wrapped);
+            }
+            q = wrapped;
+            norm = wrapped_norm;
         }
         let jac = compute_jacobian(model, data, &q);
         let jt = super::task_jacobian(model, jac);
