@@ -217,8 +217,12 @@ fn assert_catalogued(templates: &[(String, String)], what: &str) {
 #[test]
 fn every_validation_message_is_catalogued() {
     let mut templates = Vec::new();
-    for file in rust_files(&repo_path("agebot-model/src/model")) {
-        let src = std::fs::read_to_string(&file).unwrap();
+    let files = [
+        rust_files(&repo_path("agebot-model/src/model")),
+        rust_files(&repo_path("agebot-model/src/scenario")),
+    ];
+    for file in files.iter().flatten() {
+        let src = std::fs::read_to_string(file).unwrap();
         let name = file.file_name().unwrap().to_string_lossy().to_string();
         for t in call_literals(&src, "Diagnostic::new(", Some(1)) {
             templates.push((name.clone(), t));
