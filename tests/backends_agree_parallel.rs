@@ -297,6 +297,88 @@ macro_rules! agreement {
     };
 }
 
+/// The reduced DGM (`dgm_from_reduced`) against the interpreter's loop-closure DGM from the
+/// previous pose: a controller's next tick (1 ms of motion) and a 20 ms jump, from the
+/// previous solution's state. The reduced solve must answer (these poses are regular), with
+/// the interpreter's pose and passive joints, and its residual must be the loop closure's.
+macro_rules! reduced_agreement {
+    ($name:ident, $ty:ident, $model:expr, $mech:expr) => {
+        fn $name(u: &[f64], v: &[f64]) -> Result<(), TestCaseError> {
+            MECHANISM.set(stringify!($ty));
+            let (model, mech): (&ParallelModel, &Mechanism) = ($model, $mech);
+            let x: [f64; 3] = std::array::from_fn(|k| model.home[k] + mech.span[k] * u[k]);
+            let Ok(ik) = $ty::igm(&x) else {
+                return Ok(());
+            };
+            let Ok(previous) = $ty::dgm(&ik.q, &x) else {
+                return Ok(());
+            };
+            let mut interpreted = InterpretedParallel::new(model);
+            for dt in [1e-3, 2e-2] {
+                let next: [f64; 3] = std::array::from_fn(|k| x[k] + dt * v[k]);
+                let Ok(ik) = $ty::igm(&next) else { continue };
+                let reference = interpreted.dgm(&ik.q, Some(&x));
+                let Ok(reference) = reference else { continue };
+                let reduced =
+                    $ty::dgm_from_reduced(&ik.q, &previous.state, 10).ok_or_else(|| {
+                        TestCaseError::fail(format!(
+                            "the reduced DGM declined at {next:?} (dt {dt})"
+                        ))
+                    })?;
+                // Two solves that each close the loops to 1e-12 m are apart by up to
+                // |J_e^b| 2e-12 (|E^-1| < 1.1 on this box for the Euler angles): the bound.
+                let tick = $ty::tick(&next, &[0.0; 3], &[0.0; 3])
+                    .map_err(|e| TestCaseError::fail(e.to_string()))?;
+                let je = nalgebra::Matrix3::from_fn(|r, c| tick.jacobian_inverse[r][c])
+                    .try_inverse()
+                    .ok_or_else(|| TestCaseError::fail("singular"))?;
+                let tolerance = 1e-12 + 2.2 * 2e-12 * je.norm();
+                agree(
+                    "reduced dgm x",
+                    relative(&reduced.x, &reference.x, false) / tolerance,
+                    1.0,
+                )?;
+                agree("reduced dgm pose", relative(&reduced.x, &next, false), 1e-9)?;
+                let passive: Vec<f64> = reduced
+                    .chain_q
+                    .iter()
+                    .zip($ty::ACTUATED)
+                    .flat_map(|(c, a)| c[a..].to_vec())
+                    .collect();
+                // The passive angles follow the attachment points (|D_i^e| / l < 0.5 rad/rad).
+                agree(
+                    "reduced dgm passive",
+                    relative(&passive, &reference.passive.concat(), true) / tolerance,
+                    1.0,
+                )?;
+                prop_assert!(reduced.iterations <= 3, "{} steps", reduced.iterations);
+                prop_assert!(reduced.residual < 1e-12, "{}", reduced.residual);
+                // The residual is the loop closure's at the returned state.
+                let (r, _) = $ty::loop_closure(&ik.q, &reduced.state);
+                let closure = r.iter().map(|v| v * v).sum::<f64>().sqrt();
+                agree(
+                    "reduced dgm residual",
+                    (closure - reduced.residual).abs(),
+                    1e-14,
+                )?;
+                // `dgm_from` returns it.
+                let from = $ty::dgm_from(&ik.q, &previous.state, 10)
+                    .map_err(|e| TestCaseError::fail(format!("dgm_from: {e}")))?;
+                prop_assert_eq!(from, reduced);
+            }
+            Ok(())
+        }
+    };
+}
+
+reduced_agreement!(wrist_reduced_agrees, AgebotWrist, &MODELS[0], &WRIST);
+reduced_agreement!(
+    offcentre_reduced_agrees,
+    OffcentreWrist,
+    &MODELS[1],
+    &OFFCENTRE
+);
+
 agreement!(wrist_agrees, AgebotWrist, &MODELS[0], &WRIST);
 agreement!(offcentre_agrees, OffcentreWrist, &MODELS[1], &OFFCENTRE);
 agreement!(five_bar_agrees, FiveBar, &MODELS[2], &FIVE_BAR);
@@ -325,6 +407,16 @@ proptest! {
     #[test]
     fn offcentre_wrist_generated_equals_interpreted(u in unit3(), v in unit3(), w in unit3(), e in unit3()) {
         offcentre_agrees(&u, &v, &w, &e)?;
+    }
+
+    #[test]
+    fn agebot_wrist_reduced_dgm_equals_the_loop_closure_dgm(u in unit3(), v in unit3()) {
+        wrist_reduced_agrees(&u, &v)?;
+    }
+
+    #[test]
+    fn offcentre_wrist_reduced_dgm_equals_the_loop_closure_dgm(u in unit3(), v in unit3()) {
+        offcentre_reduced_agrees(&u, &v)?;
     }
 
     #[test]
@@ -359,6 +451,35 @@ fn det3(m: &nalgebra::DMatrix<f64>) -> f64 {
     nalgebra::Matrix3::from_fn(|r, c| m[(r, c)]).determinant()
 }
 
+/// A path of wrist poses through a platform singularity.
+fn singular_path(t: f64) -> [f64; 3] {
+    [0.4, 2.5 * t - 1.25, 0.9]
+}
+
+/// The parameter of [`singular_path`] where det (J_e^b)^-1 changes sign, bisected to rounding.
+fn wrist_platform_singularity() -> f64 {
+    let wrist = &MODELS[0];
+    let mut data = ParallelData::new(wrist);
+    let mut det = |t: f64| {
+        compute_igm(wrist, &mut data, &singular_path(t)).expect("the wrist reaches every pose");
+        compute_chain_jacobians(wrist, &mut data);
+        compute_closure_inverses(wrist, &mut data);
+        det3(compute_jacobian_inverse(wrist, &mut data))
+    };
+    let (mut lo, mut hi) = (0.0, 1.0);
+    let d0 = det(lo);
+    assert!(d0 * det(hi) < 0.0, "no sign change on the path");
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if det(mid) * d0 > 0.0 {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    lo
+}
+
 /// Out of reach and at singularities the generated code refuses exactly where the
 /// interpreter does, with the same error (the same message when out of reach).
 #[test]
@@ -383,29 +504,97 @@ fn generated_code_refuses_where_the_interpreter_does() {
     let t = 70f64.to_radians();
     let stretched = [-0.1 + 0.55 * t.cos(), 0.55 * t.sin()];
     assert_eq!(refusal(five_bar, &mut FiveBar, &stretched), "ChainSingular");
-    // A platform singularity of the wrist: where det (J_e^b)^-1 changes sign along a path
-    // (bisected to rounding, far past the threshold of both backends' checks).
+    // A platform singularity of the wrist, far past the threshold of both backends' checks.
     let wrist = &MODELS[0];
-    let mut data = ParallelData::new(wrist);
-    let path = |t: f64| [0.4, 2.5 * t - 1.25, 0.9];
-    let mut det = |t: f64| {
-        compute_igm(wrist, &mut data, &path(t)).expect("the wrist reaches every pose");
-        compute_chain_jacobians(wrist, &mut data);
-        compute_closure_inverses(wrist, &mut data);
-        det3(compute_jacobian_inverse(wrist, &mut data))
-    };
-    let (mut lo, mut hi) = (0.0, 1.0);
-    let d0 = det(lo);
-    assert!(d0 * det(hi) < 0.0, "no sign change on the path");
-    for _ in 0..100 {
-        let mid = 0.5 * (lo + hi);
-        if det(mid) * d0 > 0.0 {
-            lo = mid
-        } else {
-            hi = mid
-        }
-    }
-    assert_eq!(refusal(wrist, &mut AgebotWrist, &path(lo)), "Singular");
+    let lo = wrist_platform_singularity();
+    assert_eq!(
+        refusal(wrist, &mut AgebotWrist, &singular_path(lo)),
+        "Singular"
+    );
     let err = AgebotWrist::tick(&[f64::NAN, 0.0, 0.0], &[0.0; 3], &[0.0; 3]).unwrap_err();
     assert_eq!(err, KinematicsError::NonFinite { name: "x".into() });
+}
+
+/// Where the reduced DGM cannot answer for the loop-closure DGM it declines, and `dgm_from`
+/// gives the loop-closure solve's answer: no assembly for the sliders, a far start, a start
+/// on the other passive representation (kept by the loop closure), a singular platform.
+#[test]
+fn reduced_dgm_declines_and_dgm_from_falls_back() {
+    let wrist = &MODELS[0];
+    let home = AgebotWrist::dgm(
+        &AgebotWrist::igm(&AgebotWrist::HOME).expect("reach").q,
+        &AgebotWrist::HOME,
+    )
+    .expect("home");
+    let mut interpreted = InterpretedParallel::new(wrist);
+    // Sliders at 0.05 m: no assembly exists (agebot-model/tests/parallel_dgm.rs).
+    let none = [0.05; 3];
+    assert_eq!(AgebotWrist::dgm_from_reduced(&none, &home.state, 50), None);
+    let err = AgebotWrist::dgm_from(&none, &home.state, 50).unwrap_err();
+    assert!(
+        matches!(err, KinematicsError::NoConvergence { .. }),
+        "{err}"
+    );
+    assert!(same_error(&err, &interpreted.dgm(&none, None).unwrap_err()));
+    // A far start: wherever it ends, `dgm_from` answers as the loop-closure solve from it
+    // (with it the reduced solve declines; without it, it solves the same assembly).
+    let far = [0.6, -0.5, 0.8];
+    let q = AgebotWrist::igm(&far).expect("reach").q;
+    let reduced = AgebotWrist::dgm_from_reduced(&q, &home.state, 50);
+    let from = AgebotWrist::dgm_from(&q, &home.state, 50);
+    match &reduced {
+        None => println!("far start: the reduced DGM declines"),
+        Some(r) => {
+            println!("far start: the reduced DGM converged to {:?}", r.x);
+            assert!(relative(&r.x, &far, false) < 1e-9, "{:?}", r.x);
+        }
+    }
+    if let (Some(r), Ok(f)) = (&reduced, &from) {
+        assert_eq!(r, f);
+    }
+    // The other passive representation of the same rods: the loop closure keeps it.
+    let x = [0.1, -0.2, 0.3];
+    let at_x = AgebotWrist::dgm(&AgebotWrist::igm(&x).expect("reach").q, &x).expect("x");
+    let mut flipped = at_x.state;
+    for c in &mut flipped.chain_q {
+        (c[1], c[2]) = (c[1] + std::f64::consts::PI, std::f64::consts::PI - c[2]);
+    }
+    let next = [0.1001, -0.2, 0.3];
+    let q = AgebotWrist::igm(&next).expect("reach").q;
+    assert_eq!(AgebotWrist::dgm_from_reduced(&q, &flipped, 10), None);
+    let kept = AgebotWrist::dgm_from(&q, &flipped, 10).expect("converges");
+    for (k, f) in kept.chain_q.iter().zip(&flipped.chain_q) {
+        assert!(angle_diff(k[2], f[2]).abs() < 1e-3, "{k:?} vs {f:?}");
+    }
+    assert!(relative(&kept.x, &next, false) < 1e-9);
+    // A singular platform (the path of `generated_code_refuses_where_the_interpreter_does`):
+    // the condition bound is not small, so the loop closure decides.
+    let (path, lo) = (singular_path, wrist_platform_singularity());
+    let near = |t: f64| AgebotWrist::igm(&path(t)).expect("reach").q;
+    let before = AgebotWrist::dgm(&near(lo - 1e-3), &path(lo - 1e-3)).expect("regular");
+    let reduced = AgebotWrist::dgm_from_reduced(&near(lo), &before.state, 10);
+    let reference = interpreted.dgm(&near(lo), Some(&path(lo - 1e-3)));
+    let generated = AgebotWrist::dgm_from(&near(lo), &before.state, 10);
+    // Near a singularity each solve stops where its residual is below the tolerance, which
+    // can be up to sqrt(1e-12) away along the singular direction: the two can decide
+    // differently there, but the reduced solve answers only where the loop-closure Jacobian at
+    // its own solution passes the loop closure's check.
+    if let Some(r) = &reduced {
+        let (_, j) = AgebotWrist::loop_closure(&near(lo), &r.state);
+        let j = nalgebra::DMatrix::from_fn(9, 9, |a, b| j[a][b]);
+        let condition = agebot_model::runtime::parallel::condition_number(&j);
+        assert!(
+            condition <= 1e8,
+            "the reduced DGM answered at condition {condition:e}"
+        );
+        println!("singular path: the reduced DGM answered at condition {condition:.3e}");
+    }
+    assert_eq!(
+        reference.is_ok(),
+        generated.is_ok(),
+        "{reference:?} vs {generated:?}"
+    );
+    if let (Err(a), Err(b)) = (&reference, &generated) {
+        assert!(same_error(a, b), "{a} vs {b}");
+    }
 }

@@ -3,15 +3,17 @@
 
 mod parallel_common;
 
+use agebot_model::model::ChainIgm;
 use agebot_model::model::{ParallelModel, PlatformMotion};
-use agebot_model::runtime::KinematicsError;
 use agebot_model::runtime::parallel::{
-    DgmSolution, ParallelData, assembly_modes, compute_igm, dgm,
+    DgmSolution, ParallelData, PrismaticDistanceBranch, assembly_modes, chain_igm,
+    compute_configuration, compute_igm, condition_number, dgm, loop_condition_bound, loop_jacobian,
 };
+use agebot_model::runtime::{KinematicsError, SerialData};
 use nalgebra::{Vector2, Vector3};
 use parallel_common::{
-    FIVE_BAR, Mechanism, ORACLE_MECHANISMS, PAPER_WRIST, Rng, agebot, config, igm, model, pose,
-    rotation_xyz,
+    FIVE_BAR, Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, PAPER_WRIST, RUS_WRIST, Rng, agebot,
+    config, igm, model, pose, rotation_xyz,
 };
 use proptest::prelude::*;
 use std::f64::consts::{PI, TAU};
@@ -287,6 +289,94 @@ fn five_bar_assembly_modes_are_the_two_circle_intersections() {
                     .iter()
                     .any(|s| same_pose(&model, &s.x, &[p.x, p.y], 1e-9)),
                 "{p} not among {modes:?}"
+            );
+        }
+    }
+}
+
+/// The reduced DGM's singularity decision rests on `loop_condition_bound`: at random
+/// configurations it bounds the loop-closure Jacobian's condition number (exact, by SVD) from
+/// above, and loosely only by a modest factor, so away from singularities the reduced solve
+/// answers.
+#[test]
+fn loop_condition_bound_bounds_the_loop_closure_condition_number() {
+    let mut rng = Rng::new(0x0B0D_C0DE);
+    for m in [&PAPER_WRIST, &OFFCENTRE_WRIST, &RUS_WRIST] {
+        let model = model(m);
+        let (mut data, mut scratch) = (ParallelData::new(&model), ParallelData::new(&model));
+        let (mut loosest, mut checked) = (1.0f64, 0);
+        for _ in 0..300 {
+            let x = pose(m, &model, &rng.units(3));
+            if compute_configuration(&model, &mut data, &x).is_err() {
+                continue;
+            }
+            let chains: Vec<Vec<f64>> = (0..model.chains.len())
+                .map(|i| data.chain_q(i).to_vec())
+                .collect();
+            let exact = condition_number(&loop_jacobian(
+                &model,
+                &mut scratch,
+                data.platform(),
+                &chains,
+            ));
+            let bound = loop_condition_bound(&model, &data);
+            assert!(
+                bound >= exact * (1.0 - 1e-12),
+                "{}: bound {bound} below the condition number {exact} at {x:?}",
+                m.label
+            );
+            loosest = loosest.max(bound / exact);
+            checked += 1;
+        }
+        println!("{}: bound / condition number <= {loosest:.1}", m.label);
+        assert!(
+            checked > 100 && loosest < 100.0,
+            "{}: {checked} cases, {loosest}",
+            m.label
+        );
+    }
+}
+
+/// The branch test of the reduced DGM's start: the IGM's joints are on the description's
+/// branch; the other passive representation (`theta_i1 + pi`, `pi - theta_i2`: the same rod)
+/// and the slider above its platform point (the other root of eq. 11) are not.
+#[test]
+fn prismatic_distance_branch_tells_the_igm_branches_apart() {
+    let model = model(&PAPER_WRIST);
+    let mut data = ParallelData::new(&model);
+    let mut rng = Rng::new(0x00B2_A9C4);
+    for _ in 0..50 {
+        let x = pose(&PAPER_WRIST, &model, &rng.units(3));
+        compute_igm(&model, &mut data, &x).expect("in reach");
+        for (i, chain) in model.chains.iter().enumerate() {
+            let ChainIgm::PrismaticDistance {
+                slider_below,
+                passive_positive,
+            } = chain.igm
+            else {
+                panic!("the wrist's chains have the closed form")
+            };
+            let branch = PrismaticDistanceBranch::of(&chain.serial, slider_below, passive_positive);
+            let q: [f64; 3] = data.chain_q(i).try_into().expect("three joints");
+            assert!(branch.contains(&q), "chain {i}: {q:?}");
+            assert!(
+                !branch.contains(&[q[0], q[1] + PI, PI - q[2]]),
+                "chain {i}: other passive"
+            );
+            let above = ChainIgm::PrismaticDistance {
+                slider_below: !slider_below,
+                passive_positive,
+            };
+            // D_i in F_i0 (= F_b for the wrist), from AGEBOT.md's geometry.
+            let target = agebot::bd(i, &x);
+            let mut serial = SerialData::new(&chain.serial);
+            let other: [f64; 3] = chain_igm(chain, &above, &mut serial, &target)
+                .expect("in reach")
+                .try_into()
+                .expect("three joints");
+            assert!(
+                !branch.contains(&other),
+                "chain {i}: slider above {other:?}"
             );
         }
     }

@@ -31,10 +31,52 @@ pub fn emit(
     input: &dyn Fn(u32) -> TokenStream,
     input_hint: &dyn Fn(u32) -> Option<String>,
 ) -> Body {
-    let plan = schedule(graph, outputs, input_hint);
+    let mut bodies = emit_phases(graph, &[outputs], input, input_hint);
+    bodies.pop().unwrap_or(Body {
+        statements: Vec::new(),
+        outputs: Vec::new(),
+    })
+}
+
+/// Phase of every node: the first phase whose outputs need it (`usize::MAX`: none).
+fn phase_of(graph: &Graph, phases: &[&[NodeId]]) -> Vec<usize> {
+    let mut phase = vec![usize::MAX; graph.len()];
+    for (k, outputs) in phases.iter().enumerate() {
+        let mut stack = outputs.to_vec();
+        while let Some(id) = stack.pop() {
+            if phase[id as usize] != usize::MAX {
+                continue;
+            }
+            phase[id as usize] = k;
+            stack.extend(super::schedule::children(graph.node(id)));
+        }
+    }
+    phase
+}
+
+/// Emits the outputs of one graph in phases that run one after the other in one scope: phase
+/// k's statements compute only what no earlier phase did, and may use the earlier phases'
+/// locals. Generated code can then stop after a phase (a Newton loop needs its check only
+/// at the solution) without recomputing what the phases share.
+pub fn emit_phases(
+    graph: &Graph,
+    phases: &[&[NodeId]],
+    input: &dyn Fn(u32) -> TokenStream,
+    input_hint: &dyn Fn(u32) -> Option<String>,
+) -> Vec<Body> {
+    let all: Vec<NodeId> = phases.concat();
+    let plan = schedule(graph, &all, input_hint);
+    let phase = phase_of(graph, phases);
     let mut exprs: HashMap<NodeId, (TokenStream, Prec)> = HashMap::new();
-    let mut statements = Vec::new();
+    let mut statements = vec![Vec::new(); phases.len()];
     let mut bound_pairs: HashSet<String> = HashSet::new();
+    let mut sin_cos_phase: HashMap<NodeId, usize> = HashMap::new();
+    for &id in &plan.order {
+        if let Node::Sin(a) | Node::Cos(a) = graph.node(id) {
+            let p = sin_cos_phase.entry(a).or_insert(usize::MAX);
+            *p = (*p).min(phase[id as usize]);
+        }
+    }
     for &id in &plan.order {
         let (expr, prec) = expression(graph, &plan, &exprs, id, input);
         match &plan.bindings[&id] {
@@ -43,7 +85,7 @@ pub fn emit(
             }
             Binding::Local(name) => {
                 let ident = Ident::new(name, Span::call_site());
-                statements.push(quote! { let #ident = #expr; });
+                statements[phase[id as usize]].push(quote! { let #ident = #expr; });
                 exprs.insert(id, (quote! { #ident }, Prec::Atom));
             }
             Binding::SinCos { sin, cos, is_sin } => {
@@ -56,7 +98,8 @@ pub fn emit(
                         unreachable!("a sin_cos binding is a Sin or Cos node")
                     };
                     let a = wrap(&exprs[&arg], Prec::Atom);
-                    statements.push(quote! { let (#s, #c) = #a.sin_cos(); });
+                    // The pair is bound in the first phase that needs either half.
+                    statements[sin_cos_phase[&arg]].push(quote! { let (#s, #c) = #a.sin_cos(); });
                 }
                 exprs.insert(
                     id,
@@ -72,11 +115,14 @@ pub fn emit(
             }
         }
     }
-    let outputs = outputs.iter().map(|o| exprs[o].0.clone()).collect();
-    Body {
-        statements,
-        outputs,
-    }
+    phases
+        .iter()
+        .zip(statements)
+        .map(|(outputs, statements)| Body {
+            statements,
+            outputs: outputs.iter().map(|o| exprs[o].0.clone()).collect(),
+        })
+        .collect()
 }
 
 fn wrap(e: &(TokenStream, Prec), at_least: Prec) -> TokenStream {

@@ -15,6 +15,7 @@ pub mod emit;
 pub mod graph;
 pub mod items;
 mod parallel_dgm;
+mod parallel_dgm_reduced;
 mod parallel_emit;
 mod parallel_items;
 pub mod parallel_trace;

@@ -110,7 +110,7 @@ fn fallback_chains(model: &ParallelModel) -> TokenStream {
 }
 
 /// `chain_q[i][k] = q[row];` for every actuated joint.
-fn set_actuated(model: &ParallelModel, place: &TokenStream) -> TokenStream {
+pub(super) fn set_actuated(model: &ParallelModel, place: &TokenStream) -> TokenStream {
     let mut row = 0;
     let mut sets = Vec::new();
     for (i, chain) in model.chains.iter().enumerate() {
@@ -125,8 +125,9 @@ fn set_actuated(model: &ParallelModel, place: &TokenStream) -> TokenStream {
 
 fn dgm_fns(model: &ParallelModel) -> Result<TokenStream, String> {
     let step = dgm_step_fns(model)?;
-    let solve = dgm_solve_fns(model)?;
-    Ok(quote! { #step #solve })
+    let reduced = super::parallel_dgm_reduced::reduced_dgm_fns(model)?;
+    let solve = dgm_solve_fns(model, reduced.is_some())?;
+    Ok(quote! { #step #solve #reduced })
 }
 
 /// `loop_closure`, `dgm_retract`, `dgm_step`.
@@ -175,8 +176,9 @@ fn dgm_step_fns(model: &ParallelModel) -> Result<TokenStream, String> {
     })
 }
 
-/// `dgm_start`, `dgm`, `dgm_from` and the private solve they share.
-fn dgm_solve_fns(model: &ParallelModel) -> Result<TokenStream, String> {
+/// `dgm_start`, `dgm`, `dgm_from` (trying `dgm_from_reduced` first when `reduced`) and the
+/// private solve they share.
+fn dgm_solve_fns(model: &ParallelModel, reduced: bool) -> Result<TokenStream, String> {
     let s = Sizes::of(model);
     let (ml, kl, cl, g) = (lit(s.m), lit(s.k), lit(s.c), s.generics());
     let p = private();
@@ -200,6 +202,21 @@ fn dgm_solve_fns(model: &ParallelModel) -> Result<TokenStream, String> {
         PlatformMotion::Planar => quote! { [state.position[0], state.position[1]] },
     };
     let chain_q = wrapped(model, &quote! { state.chain_q });
+    let (from_doc, try_reduced) = if reduced {
+        (
+            "The DGM from a previous solution's `state` (a controller's last tick) with at most `max_iterations` Newton steps: first the reduced solve (`dgm_from_reduced`, one or two steps of an M x M system near the solution), else the loop-closure solve from the same start (at most `max_iterations` steps again).",
+            quote! {
+                if let Some(solution) = Self::dgm_from_reduced(q, start, max_iterations) {
+                    return Ok(solution);
+                }
+            },
+        )
+    } else {
+        (
+            "The DGM from a previous solution's `state` (a controller's last tick) with at most `max_iterations` Newton steps: near the solution one or two steps.",
+            quote! {},
+        )
+    };
     Ok(quote! {
         #[doc = "The start of the DGM from the pose `seed`, as the interpreter: the pose, the actuated coordinates `q`, the passive ones of the IGM at the seed (the chains' numeric seeds, or zeros, when it has none)."]
         #[must_use]
@@ -219,12 +236,13 @@ fn dgm_solve_fns(model: &ParallelModel) -> Result<TokenStream, String> {
             Self::dgm_observed(q, seed, |_| {})
         }
 
-        #[doc = "The DGM from a previous solution's `state` (a controller's last tick) with at most `max_iterations` Newton steps: near the solution one or two steps."]
+        #[doc = #from_doc]
         #[doc = ""]
         #[doc = "# Errors"]
-        #[doc = "As `dgm`."]
+        #[doc = "As `dgm` (the loop-closure solve's)."]
         pub fn dgm_from(q: &[f64; #ml], start: &#state_ty, max_iterations: usize) -> Result<#p::ParallelDgm<#g>, #p::KinematicsError> {
             #p::check_finite("q", q)?;
+            #try_reduced
             Self::dgm_solve(q, start, max_iterations, |_| {})
         }
 

@@ -2,7 +2,7 @@
 //! literals, docs, the straight-line body of a traced function with its inputs written as
 //! array places, and the calls of the singularity checks.
 
-use super::emit::{Body, emit};
+use super::emit::{Body, emit_phases};
 use super::graph::Node;
 use super::parallel_trace::ParallelTraced;
 use super::schedule::children;
@@ -84,6 +84,16 @@ fn input_expr(t: &ParallelTraced, index: u32) -> TokenStream {
 /// When the trace left a non-finite constant (a division by an exact zero of the model):
 /// reported, never emitted (`Literal::f64_unsuffixed` would panic).
 pub(super) fn body(t: &ParallelTraced) -> Result<Body, String> {
+    let mut bodies = phased_bodies(t, &[t.outputs.len()])?;
+    Ok(bodies.remove(0))
+}
+
+/// [`body`] in phases ([`super::emit::emit_phases`]): phase k computes the next `sizes[k]`
+/// outputs.
+///
+/// # Errors
+/// As [`body`].
+pub(super) fn phased_bodies(t: &ParallelTraced, sizes: &[usize]) -> Result<Vec<Body>, String> {
     let mut seen = vec![false; t.graph.len()];
     let mut stack = t.outputs.clone();
     while let Some(id) = stack.pop() {
@@ -106,7 +116,14 @@ pub(super) fn body(t: &ParallelTraced) -> Result<Body, String> {
             g.hints.get(j).cloned().flatten()
         })
     };
-    Ok(emit(&t.graph, &t.outputs, &|k| input_expr(t, k), &hint))
+    let mut phases = Vec::new();
+    let mut rest = &t.outputs[..];
+    for &n in sizes {
+        let (phase, after) = rest.split_at(n.min(rest.len()));
+        phases.push(phase);
+        rest = after;
+    }
+    Ok(emit_phases(&t.graph, &phases, &|k| input_expr(t, k), &hint))
 }
 
 /// `[[a, b], [c, d]]` from row-major values.

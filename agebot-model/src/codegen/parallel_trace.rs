@@ -17,10 +17,10 @@ use crate::math::{Frame, Real};
 use crate::model::{ChainIgm, ParallelModel, PlatformMotion};
 use crate::runtime::parallel::{
     ParallelData, closure_jacobian, compute_accelerations, compute_chain_jacobians,
-    compute_closure_inverses, compute_gravity, compute_jacobian_inverse, compute_platform_pose,
-    compute_velocities, inverse_small, loop_jacobian, loop_residual, planar_rr_radicand,
-    planar_rr_with_root, platform_pose, potential_energy, prismatic_distance_radicand,
-    prismatic_distance_with_root,
+    compute_closure_inverses, compute_gravity, compute_jacobian_inverse, compute_platform_frame,
+    compute_platform_pose, compute_velocities, inverse_small, loop_condition_bound, loop_jacobian,
+    loop_residual, planar_rr_radicand, planar_rr_with_root, platform_pose, potential_energy,
+    prismatic_distance_radicand, prismatic_distance_with_root,
 };
 use nalgebra::{Matrix3, Vector3};
 
@@ -222,8 +222,17 @@ pub fn igm_chains(model: &ParallelModel) -> ParallelTraced {
 /// The workspace at the configuration `(x, chain_q)` with the chain Jacobians and their
 /// inverses, as [`crate::runtime::parallel::prepare_chains`] leaves it (without the checks).
 fn configured(model: &ParallelModel, x: &[Sym], chain_q: Vec<Vec<Sym>>) -> ParallelData<Sym> {
+    configured_at(model, platform_pose(&model.motion, x), chain_q)
+}
+
+/// [`configured`] at the platform pose `platform`.
+fn configured_at(
+    model: &ParallelModel,
+    platform: Frame<Sym>,
+    chain_q: Vec<Vec<Sym>>,
+) -> ParallelData<Sym> {
     let mut data = ParallelData::<Sym>::new(model);
-    compute_platform_pose(model, &mut data, x);
+    compute_platform_frame(model, &mut data, platform);
     data.q = chain_q;
     compute_chain_jacobians(model, &mut data);
     compute_closure_inverses(model, &mut data);
@@ -375,11 +384,7 @@ pub fn loop_closure(model: &ParallelModel) -> ParallelTraced {
         let q = inputs.group("q", model.dim(), None);
         let platform = match &model.motion {
             PlatformMotion::Spherical { centre } => {
-                let r = inputs.group("state.rotation", 3, Some(3));
-                Frame {
-                    rot: Matrix3::from_row_slice(&r),
-                    pos: centre.map(Sym::from_f64),
-                }
+                rotation_frame(inputs, centre, "state.rotation")
             }
             PlatformMotion::Planar => {
                 let p = inputs.group("state.position", 3, None);
@@ -417,5 +422,98 @@ pub fn seed_pose(model: &ParallelModel) -> ParallelTraced {
             .collect();
         out.extend(f.pos.iter().copied());
         out
+    })
+}
+
+/// A spherical platform's pose with its rotation an input (`name`, rows) about `centre`.
+fn rotation_frame(inputs: &mut Inputs, centre: &Vector3<f64>, name: &'static str) -> Frame<Sym> {
+    let r = inputs.group(name, 3, Some(3));
+    Frame {
+        rot: Matrix3::from_row_slice(&r),
+        pos: centre.map(Sym::from_f64),
+    }
+}
+
+/// True when the generated `dgm_from` has the reduced solve
+/// ([`crate::runtime::parallel::solve_reduced`]): a spherical platform whose chains all have
+/// the closed-form IGM of eq. 11, with the slider (the first joint) as the only actuated one.
+#[must_use]
+pub fn has_reduced_dgm(model: &ParallelModel) -> bool {
+    matches!(model.motion, PlatformMotion::Spherical { .. })
+        && model.chains.iter().all(|c| {
+            matches!(c.igm, ChainIgm::PrismaticDistance { .. })
+                && c.actuated == 1
+                && c.serial.joints[0].kind == crate::model::JointKind::Prismatic
+        })
+}
+
+/// The platform pose of the reduced DGM: the spherical centre, rotation input `rotation`.
+fn reduced_frame(inputs: &mut Inputs, model: &ParallelModel) -> Frame<Sym> {
+    let centre = match &model.motion {
+        PlatformMotion::Spherical { centre } => *centre,
+        // Not emitted: callers check `has_reduced_dgm`.
+        PlatformMotion::Planar => Vector3::zeros(),
+    };
+    rotation_frame(inputs, &centre, "rotation")
+}
+
+/// Stage 1 of the reduced DGM's equations: inputs `rotation`; per chain the radicand of eq. 11.
+#[must_use]
+pub fn reduced_radicands(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let platform = reduced_frame(inputs, model);
+        let mut data = ParallelData::<Sym>::new(model);
+        compute_platform_frame(model, &mut data, platform);
+        radicands(model, &data)
+    })
+}
+
+/// The reduced DGM's equations from the square roots of [`reduced_radicands`]: inputs `q`,
+/// `rotation`, `roots`; outputs the residual `q_IGM(R) - q` (M), the Newton step
+/// `-J_e^b (q_IGM(R) - q)` (M) and [`loop_condition_bound`] (1). The passive angles are not
+/// outputs: only their sines and cosines are computed, as in the tick.
+#[must_use]
+pub fn reduced_equations(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let q = inputs.group("q", model.dim(), None);
+        let platform = reduced_frame(inputs, model);
+        let roots = inputs.group("roots", model.chains.len(), None);
+        let mut data = ParallelData::<Sym>::new(model);
+        compute_platform_frame(model, &mut data, platform);
+        let chain_q = chain_joints(model, &data, &roots);
+        let residual: Vec<Sym> = model
+            .chains
+            .iter()
+            .zip(&chain_q)
+            .flat_map(|(chain, c)| c[..chain.actuated].to_vec())
+            .zip(&q)
+            .map(|(a, b)| a - *b)
+            .collect();
+        let mut data = configured_at(model, platform, chain_q);
+        compute_jacobian_inverse(model, &mut data);
+        let je = inverse_small(&data.jacobian_inverse);
+        let mut out: Vec<Sym> = (0..model.dim())
+            .map(|r| {
+                let s =
+                    (0..model.dim()).fold(Sym::from_f64(0.0), |s, c| s + je[(r, c)] * residual[c]);
+                -s
+            })
+            .collect();
+        out.splice(0..0, residual);
+        out.push(loop_condition_bound(model, &data));
+        out
+    })
+}
+
+/// The IGM's joint coordinates at the reduced DGM's solution: inputs `rotation`, `roots`;
+/// outputs every chain's joints (K x C, row-major, angles not wrapped).
+#[must_use]
+pub fn reduced_joints(model: &ParallelModel) -> ParallelTraced {
+    traced(|inputs| {
+        let platform = reduced_frame(inputs, model);
+        let roots = inputs.group("roots", model.chains.len(), None);
+        let mut data = ParallelData::<Sym>::new(model);
+        compute_platform_frame(model, &mut data, platform);
+        chain_joints(model, &data, &roots).concat()
     })
 }

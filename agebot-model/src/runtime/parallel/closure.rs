@@ -6,7 +6,7 @@
 //! `e_i = FK_i(q_i) - R_i^T (O_e + R_e^b D_i^e - B_i)`. Rows are stacked chain by chain;
 //! columns are the platform's velocity coordinates (m), then the passive joints chain by chain.
 
-use super::{ParallelData, point_velocity_basis};
+use super::{ParallelData, inverse_small, point_velocity_basis};
 use crate::math::{Frame, Real};
 use crate::model::ParallelModel;
 use crate::runtime::{compute_jacobian, forward_kinematics};
@@ -71,4 +71,65 @@ pub fn loop_jacobian<T: Real>(
         col += chain.passive();
     }
     jac
+}
+
+/// An upper bound of the 2-norm condition number of [`loop_jacobian`] `M` at the
+/// configuration in `data`, from blocks the IIGM has already computed: no `N x N` matrix is
+/// formed or factored.
+///
+/// Eliminating each chain's passive joints gives `M^-1` in closed form. With the closure
+/// inverse `J_i^-1 = [G_i; H_i]` (actuated rows, then passive rows; eqs. 24–26), chain i's
+/// rows of `M (u; p) = e` read `-P_i u + Jp_i p_i = e_i` (`P_i = R_i^T [omega x r_i]`, the
+/// platform block; `Jp_i` the passive columns), so `(J_e^b)^-1 u = -G e` (eq. 26) and
+/// `p_i = H_i e_i + H_i P_i u`:
+/// `M^-1 = [[-J_e^b G], [H - (H_i P_i)_i J_e^b G]]` with `G`, `H` block diagonal. Then
+/// `|M^-1|_2 <= sqrt(t² + b²)`, `t = |J_e^b|_F |G|_F`, `b = |H|_F + |HP|_F t`,
+/// `|HP|_F² <= sum_i |H_i|_F² |P_i|_F²`, and the bound is `|M|_F` times that. It exceeds the
+/// condition number by a modest factor away from singularities and is infinite (or NaN) when
+/// a chain or the platform is singular.
+///
+/// Preconditions: chain Jacobians, closure inverses and [`super::compute_jacobian_inverse`]
+/// at the configuration ([`super::compute_configuration`]).
+#[must_use]
+pub fn loop_condition_bound<T: Real>(model: &ParallelModel, data: &ParallelData<T>) -> T {
+    let (c, m) = (model.motion.closure_dim(), model.dim());
+    let square = |v: T| v * v;
+    let zero = T::zero;
+    let (mut m2, mut g2, mut h2, mut hp2) = (zero(), zero(), zero(), zero());
+    for (i, chain) in model.chains.iter().enumerate() {
+        let basis = point_velocity_basis(&model.motion, &data.attach[i]);
+        let rt = chain.base.rot.transpose().map(T::from_f64);
+        let mut p2 = zero();
+        for k in 0..c {
+            for u in 0..m {
+                let mut s = zero();
+                for l in 0..3 {
+                    s += rt[(k, l)] * basis[(l, u)];
+                }
+                p2 += square(s);
+            }
+        }
+        let j = data.chains[i].jacobian();
+        let w = &data.closure_inverse[i];
+        let (mut jp2, mut gi2, mut hi2) = (zero(), zero(), zero());
+        for k in 0..c {
+            for p in 0..chain.nq() {
+                if p < chain.actuated {
+                    gi2 += square(w[(p, k)]);
+                } else {
+                    jp2 += square(j[(k, p)]);
+                    hi2 += square(w[(p, k)]);
+                }
+            }
+        }
+        m2 += p2 + jp2;
+        g2 += gi2;
+        h2 += hi2;
+        hp2 += hi2 * p2;
+    }
+    let je = inverse_small(&data.jacobian_inverse);
+    let a2 = je.iter().fold(zero(), |s, v| s + square(*v));
+    let t = (a2 * g2).sqrt();
+    let b = h2.sqrt() + hp2.sqrt() * t;
+    m2.sqrt() * (t * t + b * b).sqrt()
 }

@@ -42,6 +42,7 @@
 mod assembly;
 mod closure;
 mod dgm;
+mod dgm_reduced;
 mod energy;
 mod evaluate;
 mod igm;
@@ -56,23 +57,24 @@ mod pose;
 mod statics;
 
 pub use assembly::{MODE_CLOSURE_TOLERANCE, assembly_modes, same_pose};
-pub use closure::{loop_jacobian, loop_residual, loop_size};
+pub use closure::{loop_condition_bound, loop_jacobian, loop_residual, loop_size};
 pub use dgm::{
     DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, euler_coordinates, platform_coordinates,
     retract_rotation,
 };
+pub use dgm_reduced::{ReducedEquations, cayley_retraction, solve_reduced};
 pub use energy::potential_energy;
 pub use evaluate::{
     ParallelEvaluation, compute_configuration, evaluate, platform_forces, prepare_chains,
     prepare_platform, set_configuration,
 };
 pub use igm::{
-    CHAIN_IGM_MAX_ITERATIONS, CHAIN_IGM_TOLERANCE, chain_igm, compute_igm, planar_rr_root,
-    prismatic_distance_root,
+    CHAIN_IGM_MAX_ITERATIONS, CHAIN_IGM_TOLERANCE, boundary_root, chain_igm, compute_igm,
+    planar_rr_root, prismatic_distance_root,
 };
 pub use igm_closed::{
-    ClosedForm, planar_rr, planar_rr_radicand, planar_rr_with_root, prismatic_distance,
-    prismatic_distance_radicand, prismatic_distance_with_root,
+    ClosedForm, PrismaticDistanceBranch, planar_rr, planar_rr_radicand, planar_rr_with_root,
+    prismatic_distance, prismatic_distance_radicand, prismatic_distance_with_root,
 };
 pub use iigm::{
     closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,
@@ -88,7 +90,8 @@ pub use newton_fixed::{
 };
 pub use parallel_data::ParallelData;
 pub use pose::{
-    compute_platform_pose, euler_rate_matrix, euler_rate_matrix_dot, euler_xyz, platform_pose,
-    platform_twist, platform_twist_dot, point_velocity_basis, project_wrench,
+    compute_platform_frame, compute_platform_pose, euler_rate_matrix, euler_rate_matrix_dot,
+    euler_xyz, platform_pose, platform_twist, platform_twist_dot, point_velocity_basis,
+    project_wrench,
 };
 pub use statics::{compute_gravity, compute_platform_forces};

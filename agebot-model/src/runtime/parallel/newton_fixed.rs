@@ -291,7 +291,8 @@ fn descend<S, const N: usize>(
     None
 }
 
-fn finite_norm<const N: usize>(r: &[f64; N]) -> f64 {
+/// The Euclidean norm of `r`, infinite when it is not finite.
+pub(super) fn finite_norm<const N: usize>(r: &[f64; N]) -> f64 {
     let n = r.iter().map(|v| v * v).sum::<f64>().sqrt();
     if n.is_finite() { n } else { f64::INFINITY }
 }

@@ -92,8 +92,19 @@ pub fn compute_platform_pose<'d, T: Real>(
         x.len(),
         model.dim()
     );
+    compute_platform_frame(model, data, platform_pose(&model.motion, x))
+}
+
+/// [`compute_platform_pose`] for a pose given as the frame `t_b_e` itself (the DGM's state):
+/// the attachment points and the chains' targets. Returns the pose.
+#[track_caller]
+pub fn compute_platform_frame<'d, T: Real>(
+    model: &ParallelModel,
+    data: &'d mut ParallelData<T>,
+    platform: Frame<T>,
+) -> &'d Frame<T> {
     debug_assert!(data.fits(model), "the workspace was made for another model");
-    data.platform = platform_pose(&model.motion, x);
+    data.platform = platform;
     for (i, chain) in model.chains.iter().enumerate() {
         let r = data.platform.rot * chain.attach.map(T::from_f64);
         let from_base = data.platform.pos + r - chain.base.pos.map(T::from_f64);
