@@ -38,8 +38,8 @@ pub use crate::runtime::igm_closed_form::check_reach as planar_prrr_check_reach;
 pub use crate::backend::{DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick};
 pub use crate::runtime::parallel::{
     DGM_MAX_ITERATIONS, DgmSolution, FixedSolution, ParallelEvaluation, PrismaticDistanceBranch,
-    ReducedEquations, boundary_root, cayley_retraction, condition_of, newton_direction,
-    planar_rr_root, prismatic_distance_root, solve_fixed, solve_reduced,
+    REGULAR_BOUND_SQUARED, ReducedEquations, boundary_root, cayley_retraction, condition_of,
+    newton_direction, planar_rr_root, prismatic_distance_root, solve_fixed, solve_reduced,
     wrap_angle as wrap_chain_angle,
 };
 

@@ -132,28 +132,62 @@ pub(super) fn rows_of(values: &[TokenStream], ncols: usize) -> TokenStream {
     quote! { [#(#rows),*] }
 }
 
-/// The chain singularity checks on the `2 K C²` check outputs of a trace.
-pub(super) fn chain_checks(model: &ParallelModel, outs: &[TokenStream]) -> TokenStream {
+/// The check outputs of a trace after its results, split: the chains' matrices and inverses
+/// (`2 K C²`), the platform's (`2 M²` with `platform`), then the bounds (K, plus 1).
+pub(super) struct CheckOutputs<'a> {
+    pub chains: &'a [TokenStream],
+    pub platform: &'a [TokenStream],
+    pub bounds: &'a [TokenStream],
+}
+
+impl<'a> CheckOutputs<'a> {
+    pub fn split(s: Sizes, outs: &'a [TokenStream], platform: bool) -> Self {
+        let (chains, rest) = outs.split_at((2 * s.k * s.c * s.c).min(outs.len()));
+        let n = if platform { 2 * s.m * s.m } else { 0 };
+        let (platform, bounds) = rest.split_at(n.min(rest.len()));
+        Self {
+            chains,
+            platform,
+            bounds,
+        }
+    }
+}
+
+/// The chain singularity checks: per chain, the interpreter's check (`check_chain`) runs only
+/// when the traced bound `|J|_F² |J^-1|_F²` does not already prove the matrix regular; the
+/// interpreter's check starts with the same bound, so every decision is the interpreter's, and
+/// a regular configuration pays a comparison, not a call on matrices written to memory.
+pub(super) fn chain_checks(model: &ParallelModel, checks: &CheckOutputs<'_>) -> TokenStream {
     let c = model.motion.closure_dim();
     let p = private();
     let calls = model
         .chains
         .iter()
-        .zip(outs.chunks(2 * c * c))
-        .map(|(chain, o)| {
+        .zip(checks.chains.chunks(2 * c * c))
+        .zip(checks.bounds)
+        .map(|((chain, o), bound)| {
             let (j, inv) = o.split_at(c * c);
             let (j, inv, name) = (rows_of(j, c), rows_of(inv, c), &chain.name);
-            quote! { #p::check_chain(#name, &#p::matrix(&#j), &#p::matrix(&#inv))?; }
+            quote! {
+                if !(#bound <= #p::REGULAR_BOUND_SQUARED) {
+                    #p::check_chain(#name, &#p::matrix(&#j), &#p::matrix(&#inv))?;
+                }
+            }
         });
     quote! { #(#calls)* }
 }
 
-/// The platform singularity check on the `2 M²` check outputs of a trace.
-pub(super) fn platform_check(m: usize, outs: &[TokenStream]) -> TokenStream {
+/// The platform singularity check, as [`chain_checks`] with the bound of `(J_e^b)^-1`.
+pub(super) fn platform_check(m: usize, k: usize, checks: &CheckOutputs<'_>) -> TokenStream {
     let p = private();
-    let (a, inv) = outs.split_at(m * m);
+    let (a, inv) = checks.platform.split_at(m * m);
     let (a, inv) = (rows_of(a, m), rows_of(inv, m));
-    quote! { #p::check_platform(&#p::matrix(&#a), &#p::matrix(&#inv))?; }
+    let bound = &checks.bounds[k];
+    quote! {
+        if !(#bound <= #p::REGULAR_BOUND_SQUARED) {
+            #p::check_platform(&#p::matrix(&#a), &#p::matrix(&#inv))?;
+        }
+    }
 }
 
 /// Rows `joints[i][k]` with the revolute angles wrapped to `(-pi, pi]`, as the interpreter.

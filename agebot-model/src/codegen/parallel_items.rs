@@ -8,7 +8,8 @@
 
 use super::emit::Body;
 use super::parallel_emit::{
-    Sizes, actuated_of, body, chain_checks, docs, lit, platform_check, private, rows_of, wrapped,
+    CheckOutputs, Sizes, actuated_of, body, chain_checks, docs, lit, platform_check, private,
+    rows_of, wrapped,
 };
 use super::parallel_trace::{self as pt, ParallelTraced};
 use crate::model::{ChainIgm, JointKind, ParallelModel};
@@ -115,9 +116,9 @@ fn at_configuration(model: &ParallelModel, f: AtConfiguration<'_>) -> Result<Tok
         outputs,
     } = body(&f.traced)?;
     let (result, checks) = outputs.split_at(f.outputs);
-    let (chain_outs, platform_outs) = checks.split_at(2 * s.k * s.c * s.c);
-    let chain_checks = chain_checks(model, chain_outs);
-    let platform = f.platform.then(|| platform_check(s.m, platform_outs));
+    let checks = CheckOutputs::split(s, checks, f.platform);
+    let chain_checks = chain_checks(model, &checks);
+    let platform = f.platform.then(|| platform_check(s.m, s.k, &checks));
     let (name, doc, ty) = (Ident::new(f.name, Span::call_site()), f.doc, f.result_type);
     let extra = f.extra.iter().map(|e| {
         let e = Ident::new(e, Span::call_site());
@@ -281,9 +282,9 @@ pub(super) fn tick_fn(model: &ParallelModel) -> Result<TokenStream, String> {
     let (qdd, rest) = rest.split_at(s.m);
     let (jinv, rest) = rest.split_at(s.m * s.m);
     let (gravity, rest) = rest.split_at(s.m);
-    let (chain_outs, platform_outs) = rest.split_at(2 * s.k * s.c * s.c);
-    let checks = chain_checks(model, chain_outs);
-    let platform = platform_check(s.m, platform_outs);
+    let outs = CheckOutputs::split(s, rest, true);
+    let checks = chain_checks(model, &outs);
+    let platform = platform_check(s.m, s.k, &outs);
     let jinv = rows_of(jinv, s.m);
     let kinds = model
         .chains

@@ -272,7 +272,34 @@ fn platform_check(data: &ParallelData<Sym>) -> Vec<Sym> {
     out
 }
 
-/// IIGM velocities: inputs `x`, `chain_q`, `xd`; outputs `qd` (M), then the chain checks.
+/// `|A|_F² |A^-1|_F²`, the cheap bound of [`crate::runtime::parallel::check_condition`], on
+/// the traced entries (zeros and ones of the structure fold away).
+fn condition_bound_squared(a: &nalgebra::DMatrix<Sym>, inverse: &nalgebra::DMatrix<Sym>) -> Sym {
+    let norm2 = |m: &nalgebra::DMatrix<Sym>| m.iter().fold(Sym::from_f64(0.0), |s, v| s + *v * *v);
+    norm2(a) * norm2(inverse)
+}
+
+/// The cheap bounds of the singularity checks, traced so that generated code runs the
+/// interpreter's check only when a bound does not already prove the matrix regular: one per
+/// chain, then, with `platform`, one for `(J_e^b)^-1` (after `compute_jacobian_inverse`).
+/// They come after every other output, so the layouts before them stay as they were.
+fn check_bounds(model: &ParallelModel, data: &ParallelData<Sym>, platform: bool) -> Vec<Sym> {
+    let mut out: Vec<Sym> = (0..model.chains.len())
+        .map(|i| {
+            condition_bound_squared(&closure_jacobian(model, data, i), &data.closure_inverse[i])
+        })
+        .collect();
+    if platform {
+        out.push(condition_bound_squared(
+            &data.jacobian_inverse,
+            &inverse_small(&data.jacobian_inverse),
+        ));
+    }
+    out
+}
+
+/// IIGM velocities: inputs `x`, `chain_q`, `xd`; outputs `qd` (M), then the chain checks and
+/// their bounds.
 #[must_use]
 pub fn velocities(model: &ParallelModel) -> ParallelTraced {
     traced(|inputs| {
@@ -283,11 +310,13 @@ pub fn velocities(model: &ParallelModel) -> ParallelTraced {
             .copied()
             .collect();
         out.extend(chain_checks(model, &data));
+        out.extend(check_bounds(model, &data, false));
         out
     })
 }
 
-/// IIGM accelerations: inputs `x`, `chain_q`, `xd`, `xdd`; outputs `qdd` (M), chain checks.
+/// IIGM accelerations: inputs `x`, `chain_q`, `xd`, `xdd`; outputs `qdd` (M), chain checks
+/// and their bounds.
 #[must_use]
 pub fn accelerations(model: &ParallelModel) -> ParallelTraced {
     traced(|inputs| {
@@ -299,11 +328,13 @@ pub fn accelerations(model: &ParallelModel) -> ParallelTraced {
             .copied()
             .collect();
         out.extend(chain_checks(model, &data));
+        out.extend(check_bounds(model, &data, false));
         out
     })
 }
 
-/// `(J_e^b)^-1`: inputs `x`, `chain_q`; outputs M² (row-major), chain and platform checks.
+/// `(J_e^b)^-1`: inputs `x`, `chain_q`; outputs M² (row-major), chain and platform checks,
+/// their bounds.
 #[must_use]
 pub fn jacobian_inverse(model: &ParallelModel) -> ParallelTraced {
     traced(|inputs| {
@@ -311,11 +342,13 @@ pub fn jacobian_inverse(model: &ParallelModel) -> ParallelTraced {
         let mut out = flat(compute_jacobian_inverse(model, &mut data));
         out.extend(chain_checks(model, &data));
         out.extend(platform_check(&data));
+        out.extend(check_bounds(model, &data, true));
         out
     })
 }
 
-/// Gravity compensation: inputs `x`, `chain_q`; outputs M, chain and platform checks.
+/// Gravity compensation: inputs `x`, `chain_q`; outputs M, chain and platform checks, their
+/// bounds.
 #[must_use]
 pub fn gravity(model: &ParallelModel) -> ParallelTraced {
     traced(|inputs| {
@@ -324,6 +357,7 @@ pub fn gravity(model: &ParallelModel) -> ParallelTraced {
         let mut out: Vec<Sym> = compute_gravity(model, &mut data).iter().copied().collect();
         out.extend(chain_checks(model, &data));
         out.extend(platform_check(&data));
+        out.extend(check_bounds(model, &data, true));
         out
     })
 }
@@ -343,7 +377,8 @@ pub fn energy(model: &ParallelModel) -> ParallelTraced {
 
 /// The controller tick, stage 2 (stage 1 is [`igm_radicands`]): inputs `x`, `roots`, `xd`,
 /// `xdd`; outputs the actuated coordinates `q` (M, angles not wrapped), `qd` (M), `qdd` (M),
-/// `(J_e^b)^-1` (M²), gravity (M), then the chain and platform checks. One graph, so the IGM,
+/// `(J_e^b)^-1` (M²), gravity (M), then the chain and platform checks and their bounds
+/// ([`check_bounds`]). One graph, so the IGM,
 /// IIGM and statics share their subexpressions; the passive angles are not outputs, so only
 /// their sines and cosines are computed (see `super::rewrite`).
 #[must_use]
@@ -370,6 +405,7 @@ pub fn tick(model: &ParallelModel) -> ParallelTraced {
         out.extend(compute_gravity(model, &mut data).iter().copied());
         out.extend(chain_checks(model, &data));
         out.extend(platform_check(&data));
+        out.extend(check_bounds(model, &data, true));
         out
     })
 }

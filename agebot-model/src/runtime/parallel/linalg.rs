@@ -14,6 +14,10 @@ use std::f64::consts::{PI, TAU};
 /// threshold as the serial IIGM.
 pub use crate::runtime::SINGULAR_CONDITION;
 
+/// `(SINGULAR_CONDITION / 2)²`: a matrix with `|A|_F² |A^-1|_F²` at most this is regular for
+/// [`check_condition`] without an SVD (generated code compares its traced bound with it).
+pub const REGULAR_BOUND_SQUARED: f64 = (0.5 * SINGULAR_CONDITION) * (0.5 * SINGULAR_CONDITION);
+
 /// The inverse of a 1 x 1, 2 x 2 or 3 x 3 matrix, `adj(A) / det(A)`.
 ///
 /// Straight-line (no pivoting, no comparison), so it is generic over [`Real`]. On a singular
@@ -101,7 +105,7 @@ where
     DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
 {
     // Squared, to spare two square roots.
-    if a.norm_squared() * inverse.norm_squared() <= (0.5 * SINGULAR_CONDITION).powi(2) {
+    if a.norm_squared() * inverse.norm_squared() <= REGULAR_BOUND_SQUARED {
         return Ok(());
     }
     let condition = condition_of(a);

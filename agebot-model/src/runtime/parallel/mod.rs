@@ -82,8 +82,8 @@ pub use iigm::{
 };
 pub use jacobian_inverse::compute_jacobian_inverse;
 pub use linalg::{
-    SINGULAR_CONDITION, check_condition, check_condition_lu, condition_number, condition_of,
-    inverse_small, wrap_angle,
+    REGULAR_BOUND_SQUARED, SINGULAR_CONDITION, check_condition, check_condition_lu,
+    condition_number, condition_of, inverse_small, wrap_angle,
 };
 pub use newton_fixed::{
     FixedSolution, SmallLu, check_condition_fixed, newton_direction, solve_fixed,
