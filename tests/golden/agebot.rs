@@ -810,69 +810,93 @@ impl AgebotWrist {
         let t43 = 1.0 / -t42;
         let t44 = t19 * t25 * t43;
         let t45 = t24 * t43;
-        let t46 = -(t19 * t43);
-        let t47 = t43 * t20 * t25;
-        let t48 = -(t23 * t43);
-        let t49 = -(t20 * t43);
-        let t50 = t42 * t43;
-        let t51 = -t50;
-        let t52 = t28 * t32 + t27 * t31;
-        let t53 = 1.0 / -t52;
-        let t54 = t27 * t33 * t53;
-        let t55 = t32 * t53;
-        let t56 = -(t27 * t53);
-        let t57 = t53 * t28 * t33;
-        let t58 = -(t31 * t53);
-        let t59 = -(t28 * t53);
-        let t60 = t52 * t53;
-        let t61 = -t60;
-        let t62 = t36 * t40 + t35 * t39;
-        let t63 = 1.0 / -t62;
-        let t64 = t35 * t41 * t63;
-        let t65 = t40 * t63;
-        let t66 = -(t35 * t63);
-        let t67 = t63 * t36 * t41;
-        let t68 = -(t39 * t63);
-        let t69 = -(t36 * t63);
-        let t70 = t62 * t63;
-        let t71 = -t70;
-        let t72 = xd[0] + s_beta * xd[2];
-        let t73 = c_alpha * xd[1] - s_alpha * c_beta * xd[2];
-        let t74 = s_alpha * xd[1] + c_alpha * c_beta * xd[2];
-        let t75 = -(t44 * (t11 * t73 + t10 * t74) - t47 * (t9 * t74 + t11 * t72)
-            + t50 * (t10 * t72 - t9 * t73));
-        let t76 = -(t54 * (t14 * t73 + t13 * t74) - t57 * (t12 * t74 + t14 * t72)
-            + t60 * (t13 * t72 - t12 * t73));
-        let t77 = -(t64 * (t17 * t73 + t16 * t74) - t67 * (t15 * t74 + t17 * t72)
-            + t70 * (t16 * t72 - t15 * t73));
-        ::agebot_model::__private::check_chain(
-            "leg1",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t44, t47, t51], [t45, t48, 0.0], [t46, t49, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg2",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t54, t57, t61], [t55, t58, 0.0], [t56, t59, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg3",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t64, t67, t71], [t65, t68, 0.0], [t66, t69, 0.0]],
-            ),
-        )?;
-        Ok([t75, t76, t77])
+        let t46 = t19 * t43;
+        let t47 = -t46;
+        let t48 = t43 * t20 * t25;
+        let t49 = t23 * t43;
+        let t50 = -t49;
+        let t51 = t20 * t43;
+        let t52 = -t51;
+        let t53 = t42 * t43;
+        let t54 = -t53;
+        let t55 = t28 * t32 + t27 * t31;
+        let t56 = 1.0 / -t55;
+        let t57 = t27 * t33 * t56;
+        let t58 = t32 * t56;
+        let t59 = t27 * t56;
+        let t60 = -t59;
+        let t61 = t56 * t28 * t33;
+        let t62 = t31 * t56;
+        let t63 = -t62;
+        let t64 = t28 * t56;
+        let t65 = -t64;
+        let t66 = t55 * t56;
+        let t67 = -t66;
+        let t68 = t36 * t40 + t35 * t39;
+        let t69 = 1.0 / -t68;
+        let t70 = t35 * t41 * t69;
+        let t71 = t40 * t69;
+        let t72 = t35 * t69;
+        let t73 = -t72;
+        let t74 = t69 * t36 * t41;
+        let t75 = t39 * t69;
+        let t76 = -t75;
+        let t77 = t36 * t69;
+        let t78 = -t77;
+        let t79 = t68 * t69;
+        let t80 = -t79;
+        let t81 = xd[0] + s_beta * xd[2];
+        let t82 = c_alpha * xd[1] - s_alpha * c_beta * xd[2];
+        let t83 = s_alpha * xd[1] + c_alpha * c_beta * xd[2];
+        let t84 = -(t44 * (t11 * t82 + t10 * t83) - t48 * (t9 * t83 + t11 * t81)
+            + t53 * (t10 * t81 - t9 * t82));
+        let t85 = -(t57 * (t14 * t82 + t13 * t83) - t61 * (t12 * t83 + t14 * t81)
+            + t66 * (t13 * t81 - t12 * t82));
+        let t86 = -(t70 * (t17 * t82 + t16 * t83) - t74 * (t15 * t83 + t17 * t81)
+            + t79 * (t16 * t81 - t15 * t82));
+        let t87 = (1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25)
+            * (t44 * t44 + t45 * t45 + t46 * t46 + t48 * t48 + t49 * t49 + t51 * t51
+                + t53 * t53);
+        let t88 = (1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33)
+            * (t57 * t57 + t58 * t58 + t59 * t59 + t61 * t61 + t62 * t62 + t64 * t64
+                + t66 * t66);
+        let t89 = (1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41)
+            * (t70 * t70 + t71 * t71 + t72 * t72 + t74 * t74 + t75 * t75 + t77 * t77
+                + t79 * t79);
+        if !(t87 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg1",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t44, t48, t54], [t45, t50, 0.0], [t47, t52, 0.0]],
+                ),
+            )?;
+        }
+        if !(t88 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg2",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t57, t61, t67], [t58, t63, 0.0], [t60, t65, 0.0]],
+                ),
+            )?;
+        }
+        if !(t89 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg3",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t70, t74, t80], [t71, t76, 0.0], [t73, t78, 0.0]],
+                ),
+            )?;
+        }
+        Ok([t84, t85, t86])
     }
     ///IIGM accelerations (paper eqs. 23, 25): the actuated accelerations `qdd` for the platform rates `xd` and accelerations `xdd`, `Θdd_i = J_i^-1 (Ẍ_i - Jd_i Θd_i)` per chain.
     ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1057,33 +1081,48 @@ impl AgebotWrist {
                     + t103
                         * (t38 * t128 - t37 * t129 + s_leg3_theta1 * t126
                             - c_leg3_theta1 * t125));
-        ::agebot_model::__private::check_chain(
-            "leg1",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t24, t25], [0.0, t21, t26], [1.0, 0.0, t27]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t46, t50, t56], [t47, t52, 0.0], [t49, t54, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg2",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t32, t33], [0.0, t29, t34], [1.0, 0.0, t35]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t59, t63, t69], [t60, t65, 0.0], [t62, t67, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg3",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t40, t41], [0.0, t37, t42], [1.0, 0.0, t43]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t72, t76, t82], [t73, t78, 0.0], [t75, t80, 0.0]],
-            ),
-        )?;
+        let t131 = (1.0 + t22 * t22 + t21 * t21 + t25 * t25 + t26 * t26 + t27 * t27)
+            * (t46 * t46 + t47 * t47 + t48 * t48 + t50 * t50 + t51 * t51 + t53 * t53
+                + t55 * t55);
+        let t132 = (1.0 + t30 * t30 + t29 * t29 + t33 * t33 + t34 * t34 + t35 * t35)
+            * (t59 * t59 + t60 * t60 + t61 * t61 + t63 * t63 + t64 * t64 + t66 * t66
+                + t68 * t68);
+        let t133 = (1.0 + t38 * t38 + t37 * t37 + t41 * t41 + t42 * t42 + t43 * t43)
+            * (t72 * t72 + t73 * t73 + t74 * t74 + t76 * t76 + t77 * t77 + t79 * t79
+                + t81 * t81);
+        if !(t131 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg1",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t24, t25], [0.0, t21, t26], [1.0, 0.0, t27]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t46, t50, t56], [t47, t52, 0.0], [t49, t54, 0.0]],
+                ),
+            )?;
+        }
+        if !(t132 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg2",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t32, t33], [0.0, t29, t34], [1.0, 0.0, t35]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t59, t63, t69], [t60, t65, 0.0], [t62, t67, 0.0]],
+                ),
+            )?;
+        }
+        if !(t133 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg3",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t40, t41], [0.0, t37, t42], [1.0, 0.0, t43]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t72, t76, t82], [t73, t78, 0.0], [t75, t80, 0.0]],
+                ),
+            )?;
+        }
         Ok([t114, t122, t130])
     }
     ///The inverse platform Jacobian `(J_e^b)^-1` (paper eq. 26), M x M: row k gives actuated velocity k per unit of the platform's velocity coordinates (spherical: `omega_e^b` in F_b, rad/s; planar: the point's velocity, m/s).
@@ -1150,96 +1189,132 @@ impl AgebotWrist {
         let t43 = 1.0 / -t42;
         let t44 = t19 * t25 * t43;
         let t45 = t24 * t43;
-        let t46 = -(t19 * t43);
-        let t47 = t43 * t20 * t25;
-        let t48 = -(t23 * t43);
-        let t49 = -(t20 * t43);
-        let t50 = t42 * t43;
-        let t51 = -t50;
-        let t52 = t28 * t32 + t27 * t31;
-        let t53 = 1.0 / -t52;
-        let t54 = t27 * t33 * t53;
-        let t55 = t32 * t53;
-        let t56 = -(t27 * t53);
-        let t57 = t53 * t28 * t33;
-        let t58 = -(t31 * t53);
-        let t59 = -(t28 * t53);
-        let t60 = t52 * t53;
-        let t61 = -t60;
-        let t62 = t36 * t40 + t35 * t39;
-        let t63 = 1.0 / -t62;
-        let t64 = t35 * t41 * t63;
-        let t65 = t40 * t63;
-        let t66 = -(t35 * t63);
-        let t67 = t63 * t36 * t41;
-        let t68 = -(t39 * t63);
-        let t69 = -(t36 * t63);
-        let t70 = t62 * t63;
-        let t71 = -t70;
-        let t72 = t11 * t47 - t10 * t50;
-        let t73 = t11 * t44 - t9 * t50;
-        let t74 = -t73;
-        let t75 = t10 * t44 - t9 * t47;
+        let t46 = t19 * t43;
+        let t47 = -t46;
+        let t48 = t43 * t20 * t25;
+        let t49 = t23 * t43;
+        let t50 = -t49;
+        let t51 = t20 * t43;
+        let t52 = -t51;
+        let t53 = t42 * t43;
+        let t54 = -t53;
+        let t55 = t28 * t32 + t27 * t31;
+        let t56 = 1.0 / -t55;
+        let t57 = t27 * t33 * t56;
+        let t58 = t32 * t56;
+        let t59 = t27 * t56;
+        let t60 = -t59;
+        let t61 = t56 * t28 * t33;
+        let t62 = t31 * t56;
+        let t63 = -t62;
+        let t64 = t28 * t56;
+        let t65 = -t64;
+        let t66 = t55 * t56;
+        let t67 = -t66;
+        let t68 = t36 * t40 + t35 * t39;
+        let t69 = 1.0 / -t68;
+        let t70 = t35 * t41 * t69;
+        let t71 = t40 * t69;
+        let t72 = t35 * t69;
+        let t73 = -t72;
+        let t74 = t69 * t36 * t41;
+        let t75 = t39 * t69;
         let t76 = -t75;
-        let t77 = t14 * t57 - t13 * t60;
-        let t78 = t14 * t54 - t12 * t60;
-        let t79 = -t78;
-        let t80 = t13 * t54 - t12 * t57;
-        let t81 = -t80;
-        let t82 = t17 * t67 - t16 * t70;
-        let t83 = t17 * t64 - t15 * t70;
-        let t84 = -t83;
-        let t85 = t16 * t64 - t15 * t67;
-        let t86 = -t85;
-        let t87 = t78 * t85 - t80 * t83;
-        let t88 = t80 * t82 - t77 * t85;
-        let t89 = t77 * t83 - t78 * t82;
-        let t90 = 1.0 / (t72 * t87 + t73 * t88 + t75 * t89);
-        let t91 = t87 * t90;
-        let t92 = -(t88 * t90);
-        let t93 = -(t89 * t90);
-        let t94 = t90 * (t75 * t83 - t73 * t85);
-        let t95 = -(t90 * (t72 * t85 - t75 * t82));
-        let t96 = -(t90 * (t73 * t82 - t72 * t83));
-        let t97 = t90 * (t73 * t80 - t75 * t78);
-        let t98 = -(t90 * (t75 * t77 - t72 * t80));
-        let t99 = -(t90 * (t72 * t78 - t73 * t77));
-        ::agebot_model::__private::check_chain(
-            "leg1",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t44, t47, t51], [t45, t48, 0.0], [t46, t49, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg2",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t54, t57, t61], [t55, t58, 0.0], [t56, t59, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg3",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t64, t67, t71], [t65, t68, 0.0], [t66, t69, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_platform(
-            &::agebot_model::__private::matrix(
-                &[[t72, t74, t76], [t77, t79, t81], [t82, t84, t86]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t91, t94, t97], [t92, t95, t98], [t93, t96, t99]],
-            ),
-        )?;
-        Ok([[t72, t74, t76], [t77, t79, t81], [t82, t84, t86]])
+        let t77 = t36 * t69;
+        let t78 = -t77;
+        let t79 = t68 * t69;
+        let t80 = -t79;
+        let t81 = t11 * t48 - t10 * t53;
+        let t82 = t11 * t44 - t9 * t53;
+        let t83 = -t82;
+        let t84 = t10 * t44 - t9 * t48;
+        let t85 = -t84;
+        let t86 = t14 * t61 - t13 * t66;
+        let t87 = t14 * t57 - t12 * t66;
+        let t88 = -t87;
+        let t89 = t13 * t57 - t12 * t61;
+        let t90 = -t89;
+        let t91 = t17 * t74 - t16 * t79;
+        let t92 = t17 * t70 - t15 * t79;
+        let t93 = -t92;
+        let t94 = t16 * t70 - t15 * t74;
+        let t95 = -t94;
+        let t96 = t87 * t94 - t89 * t92;
+        let t97 = t89 * t91 - t86 * t94;
+        let t98 = t86 * t92 - t87 * t91;
+        let t99 = 1.0 / (t81 * t96 + t82 * t97 + t84 * t98);
+        let t100 = t96 * t99;
+        let t101 = t97 * t99;
+        let t102 = -t101;
+        let t103 = t98 * t99;
+        let t104 = -t103;
+        let t105 = t99 * (t84 * t92 - t82 * t94);
+        let t106 = t99 * (t81 * t94 - t84 * t91);
+        let t107 = -t106;
+        let t108 = t99 * (t82 * t91 - t81 * t92);
+        let t109 = -t108;
+        let t110 = t99 * (t82 * t89 - t84 * t87);
+        let t111 = t99 * (t84 * t86 - t81 * t89);
+        let t112 = -t111;
+        let t113 = t99 * (t81 * t87 - t82 * t86);
+        let t114 = -t113;
+        let t115 = (1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25)
+            * (t44 * t44 + t45 * t45 + t46 * t46 + t48 * t48 + t49 * t49 + t51 * t51
+                + t53 * t53);
+        let t116 = (1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33)
+            * (t57 * t57 + t58 * t58 + t59 * t59 + t61 * t61 + t62 * t62 + t64 * t64
+                + t66 * t66);
+        let t117 = (1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41)
+            * (t70 * t70 + t71 * t71 + t72 * t72 + t74 * t74 + t75 * t75 + t77 * t77
+                + t79 * t79);
+        let t118 = (t81 * t81 + t86 * t86 + t91 * t91 + t82 * t82 + t87 * t87 + t92 * t92
+            + t84 * t84 + t89 * t89 + t94 * t94)
+            * (t100 * t100 + t101 * t101 + t103 * t103 + t105 * t105 + t106 * t106
+                + t108 * t108 + t110 * t110 + t111 * t111 + t113 * t113);
+        if !(t115 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg1",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t44, t48, t54], [t45, t50, 0.0], [t47, t52, 0.0]],
+                ),
+            )?;
+        }
+        if !(t116 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg2",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t57, t61, t67], [t58, t63, 0.0], [t60, t65, 0.0]],
+                ),
+            )?;
+        }
+        if !(t117 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg3",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t70, t74, t80], [t71, t76, 0.0], [t73, t78, 0.0]],
+                ),
+            )?;
+        }
+        if !(t118 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_platform(
+                &::agebot_model::__private::matrix(
+                    &[[t81, t83, t85], [t86, t88, t90], [t91, t93, t95]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t100, t105, t110], [t102, t107, t112], [t104, t109, t114]],
+                ),
+            )?;
+        }
+        Ok([[t81, t83, t85], [t86, t88, t90], [t91, t93, t95]])
     }
     ///Gravity compensation (paper eqs. 27–34, five steps): the actuator forces (N) or torques (N m) that hold the part still, `tau = dV/dq`.
     ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1308,132 +1383,156 @@ impl AgebotWrist {
         let t46 = t19 * t43;
         let t47 = -t46;
         let t48 = t43 * t20 * t25;
-        let t49 = -(t23 * t43);
-        let t50 = t20 * t43;
-        let t51 = -t50;
-        let t52 = t42 * t43;
-        let t53 = -t52;
-        let t54 = t28 * t32 + t27 * t31;
-        let t55 = 1.0 / -t54;
-        let t56 = t27 * t33 * t55;
-        let t57 = t32 * t55;
-        let t58 = t27 * t55;
-        let t59 = -t58;
-        let t60 = t55 * t28 * t33;
-        let t61 = -(t31 * t55);
-        let t62 = t28 * t55;
+        let t49 = t23 * t43;
+        let t50 = -t49;
+        let t51 = t20 * t43;
+        let t52 = -t51;
+        let t53 = t42 * t43;
+        let t54 = -t53;
+        let t55 = t28 * t32 + t27 * t31;
+        let t56 = 1.0 / -t55;
+        let t57 = t27 * t33 * t56;
+        let t58 = t32 * t56;
+        let t59 = t27 * t56;
+        let t60 = -t59;
+        let t61 = t56 * t28 * t33;
+        let t62 = t31 * t56;
         let t63 = -t62;
-        let t64 = t54 * t55;
+        let t64 = t28 * t56;
         let t65 = -t64;
-        let t66 = t36 * t40 + t35 * t39;
-        let t67 = 1.0 / -t66;
-        let t68 = t35 * t41 * t67;
-        let t69 = t40 * t67;
-        let t70 = t35 * t67;
-        let t71 = -t70;
-        let t72 = t67 * t36 * t41;
-        let t73 = -(t39 * t67);
-        let t74 = t36 * t67;
-        let t75 = -t74;
-        let t76 = t66 * t67;
-        let t77 = -t76;
-        let t78 = t11 * t48 - t10 * t52;
-        let t79 = t11 * t44 - t9 * t52;
+        let t66 = t55 * t56;
+        let t67 = -t66;
+        let t68 = t36 * t40 + t35 * t39;
+        let t69 = 1.0 / -t68;
+        let t70 = t35 * t41 * t69;
+        let t71 = t40 * t69;
+        let t72 = t35 * t69;
+        let t73 = -t72;
+        let t74 = t69 * t36 * t41;
+        let t75 = t39 * t69;
+        let t76 = -t75;
+        let t77 = t36 * t69;
+        let t78 = -t77;
+        let t79 = t68 * t69;
         let t80 = -t79;
-        let t81 = t10 * t44 - t9 * t48;
-        let t82 = -t81;
-        let t83 = t14 * t60 - t13 * t64;
-        let t84 = t14 * t56 - t12 * t64;
+        let t81 = t11 * t48 - t10 * t53;
+        let t82 = t11 * t44 - t9 * t53;
+        let t83 = -t82;
+        let t84 = t10 * t44 - t9 * t48;
         let t85 = -t84;
-        let t86 = t13 * t56 - t12 * t60;
-        let t87 = -t86;
-        let t88 = t17 * t72 - t16 * t76;
-        let t89 = t17 * t68 - t15 * t76;
+        let t86 = t14 * t61 - t13 * t66;
+        let t87 = t14 * t57 - t12 * t66;
+        let t88 = -t87;
+        let t89 = t13 * t57 - t12 * t61;
         let t90 = -t89;
-        let t91 = t16 * t68 - t15 * t72;
-        let t92 = -t91;
-        let t93 = s_leg1_theta1 * (t20 + s_leg1_theta1 * c_leg1_theta2 * -0.07325)
+        let t91 = t17 * t74 - t16 * t79;
+        let t92 = t17 * t70 - t15 * t79;
+        let t93 = -t92;
+        let t94 = t16 * t70 - t15 * t74;
+        let t95 = -t94;
+        let t96 = s_leg1_theta1 * (t20 + s_leg1_theta1 * c_leg1_theta2 * -0.07325)
             * 19.62
             + c_leg1_theta1 * (t19 + c_leg1_theta1 * c_leg1_theta2 * -0.07325) * 19.62;
-        let t94 = t44 * 34.335 - t46 * t93;
-        let t95 = t48 * 34.335 - t50 * t93;
-        let t96 = t52 * 34.335;
-        let t97 = s_leg2_theta1 * (t28 + -0.07325 * s_leg2_theta1 * c_leg2_theta2)
+        let t97 = t44 * 34.335 - t46 * t96;
+        let t98 = t48 * 34.335 - t51 * t96;
+        let t99 = t53 * 34.335;
+        let t100 = s_leg2_theta1 * (t28 + -0.07325 * s_leg2_theta1 * c_leg2_theta2)
             * 19.62
             + c_leg2_theta1 * (t27 + -0.07325 * c_leg2_theta1 * c_leg2_theta2) * 19.62;
-        let t98 = t56 * 34.335 - t58 * t97;
-        let t99 = t60 * 34.335 - t62 * t97;
-        let t100 = t64 * 34.335;
-        let t101 = s_leg3_theta1 * (t36 + -0.07325 * s_leg3_theta1 * c_leg3_theta2)
+        let t101 = t57 * 34.335 - t59 * t100;
+        let t102 = t61 * 34.335 - t64 * t100;
+        let t103 = t66 * 34.335;
+        let t104 = s_leg3_theta1 * (t36 + -0.07325 * s_leg3_theta1 * c_leg3_theta2)
             * 19.62
             + c_leg3_theta1 * (t35 + -0.07325 * c_leg3_theta1 * c_leg3_theta2) * 19.62;
-        let t102 = t68 * 34.335 - t70 * t101;
-        let t103 = t72 * 34.335 - t74 * t101;
-        let t104 = t76 * 34.335;
-        let t105 = t10 * t96 - t11 * t95 + t13 * t100 - t14 * t99 + t16 * t104
-            - t17 * t103;
-        let t106 = t11 * t94 - t9 * t96 + t14 * t98 - t12 * t100 + t17 * t102
-            - t15 * t104;
-        let t107 = t9 * t95 - t10 * t94 + t12 * t99 - t13 * t98 + t15 * t103
-            - t16 * t102;
-        let t108 = t84 * t91 - t86 * t89;
-        let t109 = t86 * t88 - t83 * t91;
-        let t110 = t83 * t89 - t84 * t88;
-        let t111 = 1.0 / (t78 * t108 + t79 * t109 + t81 * t110);
-        let t112 = t108 * t111;
-        let t113 = t109 * t111;
-        let t114 = -t113;
-        let t115 = t110 * t111;
-        let t116 = -t115;
-        let t117 = t111 * (t81 * t89 - t79 * t91);
-        let t118 = t111 * (t78 * t91 - t81 * t88);
+        let t105 = t70 * 34.335 - t72 * t104;
+        let t106 = t74 * 34.335 - t77 * t104;
+        let t107 = t79 * 34.335;
+        let t108 = t10 * t99 - t11 * t98 + t13 * t103 - t14 * t102 + t16 * t107
+            - t17 * t106;
+        let t109 = t11 * t97 - t9 * t99 + t14 * t101 - t12 * t103 + t17 * t105
+            - t15 * t107;
+        let t110 = t9 * t98 - t10 * t97 + t12 * t102 - t13 * t101 + t15 * t106
+            - t16 * t105;
+        let t111 = t87 * t94 - t89 * t92;
+        let t112 = t89 * t91 - t86 * t94;
+        let t113 = t86 * t92 - t87 * t91;
+        let t114 = 1.0 / (t81 * t111 + t82 * t112 + t84 * t113);
+        let t115 = t111 * t114;
+        let t116 = t112 * t114;
+        let t117 = -t116;
+        let t118 = t113 * t114;
         let t119 = -t118;
-        let t120 = t111 * (t79 * t88 - t78 * t89);
-        let t121 = -t120;
-        let t122 = t111 * (t79 * t86 - t81 * t84);
-        let t123 = t111 * (t81 * t83 - t78 * t86);
+        let t120 = t114 * (t84 * t92 - t82 * t94);
+        let t121 = t114 * (t81 * t94 - t84 * t91);
+        let t122 = -t121;
+        let t123 = t114 * (t82 * t91 - t81 * t92);
         let t124 = -t123;
-        let t125 = t111 * (t78 * t84 - t79 * t83);
-        let t126 = -t125;
-        let t127 = -(t105 * t112 - t106 * t113 + t107 * t115);
-        let t128 = -(t105 * t117 - t106 * t118 + t107 * t120);
-        let t129 = -(t105 * t122 - t106 * t123 + t107 * t125);
-        ::agebot_model::__private::check_chain(
-            "leg1",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t44, t48, t53], [t45, t49, 0.0], [t47, t51, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg2",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t56, t60, t65], [t57, t61, 0.0], [t59, t63, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg3",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t68, t72, t77], [t69, t73, 0.0], [t71, t75, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_platform(
-            &::agebot_model::__private::matrix(
-                &[[t78, t80, t82], [t83, t85, t87], [t88, t90, t92]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t112, t117, t122], [t114, t119, t124], [t116, t121, t126]],
-            ),
-        )?;
-        Ok([t127, t128, t129])
+        let t125 = t114 * (t82 * t89 - t84 * t87);
+        let t126 = t114 * (t84 * t86 - t81 * t89);
+        let t127 = -t126;
+        let t128 = t114 * (t81 * t87 - t82 * t86);
+        let t129 = -t128;
+        let t130 = -(t108 * t115 - t109 * t116 + t110 * t118);
+        let t131 = -(t108 * t120 - t109 * t121 + t110 * t123);
+        let t132 = -(t108 * t125 - t109 * t126 + t110 * t128);
+        let t133 = (1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25)
+            * (t44 * t44 + t45 * t45 + t46 * t46 + t48 * t48 + t49 * t49 + t51 * t51
+                + t53 * t53);
+        let t134 = (1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33)
+            * (t57 * t57 + t58 * t58 + t59 * t59 + t61 * t61 + t62 * t62 + t64 * t64
+                + t66 * t66);
+        let t135 = (1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41)
+            * (t70 * t70 + t71 * t71 + t72 * t72 + t74 * t74 + t75 * t75 + t77 * t77
+                + t79 * t79);
+        let t136 = (t81 * t81 + t86 * t86 + t91 * t91 + t82 * t82 + t87 * t87 + t92 * t92
+            + t84 * t84 + t89 * t89 + t94 * t94)
+            * (t115 * t115 + t116 * t116 + t118 * t118 + t120 * t120 + t121 * t121
+                + t123 * t123 + t125 * t125 + t126 * t126 + t128 * t128);
+        if !(t133 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg1",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t44, t48, t54], [t45, t50, 0.0], [t47, t52, 0.0]],
+                ),
+            )?;
+        }
+        if !(t134 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg2",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t57, t61, t67], [t58, t63, 0.0], [t60, t65, 0.0]],
+                ),
+            )?;
+        }
+        if !(t135 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg3",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t70, t74, t80], [t71, t76, 0.0], [t73, t78, 0.0]],
+                ),
+            )?;
+        }
+        if !(t136 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_platform(
+                &::agebot_model::__private::matrix(
+                    &[[t81, t83, t85], [t86, t88, t90], [t91, t93, t95]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t115, t120, t125], [t117, t122, t127], [t119, t124, t129]],
+                ),
+            )?;
+        }
+        Ok([t130, t131, t132])
     }
     ///The potential energy `V = -sum m g . p_cg` of every chain link and the platform, in J, positions in F_b.
     ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1755,41 +1854,62 @@ impl AgebotWrist {
         let t222 = t200 * t207 + t201 * t208 - t202 * t210;
         let t223 = t200 * t212 + t201 * t213 - t202 * t215;
         let t224 = t200 * t217 + t201 * t218 - t202 * t220;
-        ::agebot_model::__private::check_chain(
-            "leg1",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t50, t52], [0.0, t47, t54], [1.0, 0.0, t55]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t88, t93, t97], [t90, t94, 0.0], [t92, t96, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg2",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t65, t67], [0.0, t62, t69], [1.0, 0.0, t70]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t100, t105, t109], [t102, t106, 0.0], [t104, t108, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_chain(
-            "leg3",
-            &::agebot_model::__private::matrix(
-                &[[0.0, t80, t82], [0.0, t77, t84], [1.0, 0.0, t85]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t112, t117, t121], [t114, t118, 0.0], [t116, t120, 0.0]],
-            ),
-        )?;
-        ::agebot_model::__private::check_platform(
-            &::agebot_model::__private::matrix(
-                &[[t173, t175, t177], [t178, t180, t182], [t183, t185, t187]],
-            ),
-            &::agebot_model::__private::matrix(
-                &[[t207, t212, t217], [t209, t214, t219], [t211, t216, t221]],
-            ),
-        )?;
+        let t225 = (1.0 + t48 * t48 + t47 * t47 + t51 * t51 + t53 * t53 + t55 * t55)
+            * (t88 * t88 + t89 * t89 + t91 * t91 + t93 * t93 + t94 * t94 + t95 * t95
+                + t97 * t97);
+        let t226 = (1.0 + t63 * t63 + t62 * t62 + t66 * t66 + t68 * t68 + t70 * t70)
+            * (t100 * t100 + t101 * t101 + t103 * t103 + t105 * t105 + t106 * t106
+                + t107 * t107 + t109 * t109);
+        let t227 = (1.0 + t78 * t78 + t77 * t77 + t81 * t81 + t83 * t83 + t85 * t85)
+            * (t112 * t112 + t113 * t113 + t115 * t115 + t117 * t117 + t118 * t118
+                + t119 * t119 + t121 * t121);
+        let t228 = (t173 * t173 + t178 * t178 + t183 * t183 + t174 * t174 + t179 * t179
+            + t184 * t184 + t176 * t176 + t181 * t181 + t186 * t186)
+            * (t207 * t207 + t208 * t208 + t210 * t210 + t212 * t212 + t213 * t213
+                + t215 * t215 + t217 * t217 + t218 * t218 + t220 * t220);
+        if !(t225 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg1",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t50, t52], [0.0, t47, t54], [1.0, 0.0, t55]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t88, t93, t97], [t90, t94, 0.0], [t92, t96, 0.0]],
+                ),
+            )?;
+        }
+        if !(t226 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg2",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t65, t67], [0.0, t62, t69], [1.0, 0.0, t70]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t100, t105, t109], [t102, t106, 0.0], [t104, t108, 0.0]],
+                ),
+            )?;
+        }
+        if !(t227 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_chain(
+                "leg3",
+                &::agebot_model::__private::matrix(
+                    &[[0.0, t80, t82], [0.0, t77, t84], [1.0, 0.0, t85]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t112, t117, t121], [t114, t118, 0.0], [t116, t120, 0.0]],
+                ),
+            )?;
+        }
+        if !(t228 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+            ::agebot_model::__private::check_platform(
+                &::agebot_model::__private::matrix(
+                    &[[t173, t175, t177], [t178, t180, t182], [t183, t185, t187]],
+                ),
+                &::agebot_model::__private::matrix(
+                    &[[t207, t212, t217], [t209, t214, t219], [t211, t216, t221]],
+                ),
+            )?;
+        }
         Ok(::agebot_model::__private::ParallelTick {
             q: [t24, t30, t36],
             qd: [t129, t136, t143],
@@ -1984,10 +2104,10 @@ impl AgebotWrist {
     > {
         Self::dgm_observed(q, seed, |_| {})
     }
-    ///The DGM from a previous solution's `state` (a controller's last tick) with at most `max_iterations` Newton steps: near the solution one or two steps.
+    ///The DGM from a previous solution's `state` (a controller's last tick) with at most `max_iterations` Newton steps: first the reduced solve (`dgm_from_reduced`, one or two steps of an M x M system near the solution), else the loop-closure solve from the same start (at most `max_iterations` steps again).
     ///
     ///# Errors
-    ///As `dgm`.
+    ///As `dgm` (the loop-closure solve's).
     pub fn dgm_from(
         q: &[f64; 3],
         start: &::agebot_model::__private::DgmState<3, 3>,
@@ -1997,6 +2117,9 @@ impl AgebotWrist {
         ::agebot_model::__private::KinematicsError,
     > {
         ::agebot_model::__private::check_finite("q", q)?;
+        if let Some(solution) = Self::dgm_from_reduced(q, start, max_iterations) {
+            return Ok(solution);
+        }
         Self::dgm_solve(q, start, max_iterations, |_| {})
     }
     fn dgm_observed(
@@ -2063,6 +2186,319 @@ impl AgebotWrist {
                 ],
             ],
             state,
+            iterations: solution.iterations,
+            residual: solution.residual,
+        })
+    }
+    ///Per chain the IGM branch (eqs. 11, 22) of the description, for `dgm_from_reduced`.
+    const DGM_BRANCHES: [::agebot_model::__private::PrismaticDistanceBranch; 3] = [
+        ::agebot_model::__private::PrismaticDistanceBranch {
+            theta_offsets: [0.0, 0.0],
+            sin_cos_alpha1: (0.0, 1.0),
+            sigma: 1.0,
+            rod: 0.1465,
+            slider_below: true,
+            passive_positive: true,
+        },
+        ::agebot_model::__private::PrismaticDistanceBranch {
+            theta_offsets: [0.0, 0.0],
+            sin_cos_alpha1: (0.0, 1.0),
+            sigma: 1.0,
+            rod: 0.1465,
+            slider_below: true,
+            passive_positive: true,
+        },
+        ::agebot_model::__private::PrismaticDistanceBranch {
+            theta_offsets: [0.0, 0.0],
+            sin_cos_alpha1: (0.0, 1.0),
+            sigma: 1.0,
+            rod: 0.1465,
+            slider_below: true,
+            passive_positive: true,
+        },
+    ];
+    ///The reduced DGM's equations at the platform orientation `rotation` (rows of `R_e^b`) for the actuated coordinates `q`: the residual `q_IGM(R) - q` (eq. 11, m), the Newton step `w = -J_e^b (q_IGM(R) - q)` (eq. 26; `R <- cay(w) R`, rad in F_b), and (computed when called, at the solution) an upper bound of the loop-closure Jacobian's condition number. `None` when a chain cannot reach its attachment point.
+    #[inline]
+    fn dgm_reduced_equations(
+        q: &[f64; 3],
+        rotation: &[[f64; 3]; 3],
+    ) -> Option<
+        ::agebot_model::__private::ReducedEquations<
+            3,
+            [f64; 3],
+            impl FnOnce() -> f64 + use<>,
+        >,
+    > {
+        let roots = {
+            let t1 = rotation[1][0] * 0.029179282604843697 + rotation[1][1] * 0.05054;
+            let t2 = rotation[0][0] * 0.029179282604843697 + rotation[0][1] * 0.05054
+                - 0.07494006494081343;
+            let t3 = rotation[0][0] * -0.05835856520968738
+                + rotation[0][1] * 0.000000000000000020816681711721685
+                - -0.0374700324704067;
+            let t4 = rotation[1][0] * -0.05835856520968738
+                + rotation[1][1] * 0.000000000000000020816681711721685
+                - 0.06490000000000001;
+            let t5 = rotation[0][0] * 0.029179282604843655
+                + rotation[0][1] * -0.05054000000000002 - -0.03747003247040675;
+            let t6 = rotation[1][0] * 0.029179282604843655
+                + rotation[1][1] * -0.05054000000000002 - -0.06489999999999999;
+            let t7 = 0.02146225 - t2 * t2 - t1 * t1;
+            let t8 = 0.02146225 - t3 * t3 - t4 * t4;
+            let t9 = 0.02146225 - t5 * t5 - t6 * t6;
+            [
+                ::agebot_model::__private::boundary_root(t7, 0.02146225)?,
+                ::agebot_model::__private::boundary_root(t8, 0.02146225)?,
+                ::agebot_model::__private::boundary_root(t9, 0.02146225)?,
+            ]
+        };
+        let t1 = rotation[0][0] * 0.029179282604843697 + rotation[0][1] * 0.05054;
+        let t2 = rotation[1][0] * 0.029179282604843697 + rotation[1][1] * 0.05054;
+        let t3 = rotation[2][0] * 0.029179282604843697 + rotation[2][1] * 0.05054;
+        let t4 = 0.278 + t3;
+        let t5 = rotation[0][0] * -0.05835856520968738
+            + rotation[0][1] * 0.000000000000000020816681711721685;
+        let t6 = rotation[1][0] * -0.05835856520968738
+            + rotation[1][1] * 0.000000000000000020816681711721685;
+        let t7 = rotation[2][0] * -0.05835856520968738
+            + rotation[2][1] * 0.000000000000000020816681711721685;
+        let t8 = 0.278 + t7;
+        let t9 = rotation[0][0] * 0.029179282604843655
+            + rotation[0][1] * -0.05054000000000002;
+        let t10 = rotation[1][0] * 0.029179282604843655
+            + rotation[1][1] * -0.05054000000000002;
+        let t11 = rotation[2][0] * 0.029179282604843655
+            + rotation[2][1] * -0.05054000000000002;
+        let t12 = 0.278 + t11;
+        let t13 = roots[0] - t4;
+        let t14 = (t1 - 0.07494006494081343) * 6.825938566552901;
+        let t15 = t2 * 6.825938566552901;
+        let t16 = (t4 + t13) * 6.825938566552901;
+        let t17 = (t14 * t14 + t15 * t15).sqrt();
+        let t18 = roots[1] - t8;
+        let t19 = (t5 - -0.0374700324704067) * 6.825938566552901;
+        let t20 = (t6 - 0.06490000000000001) * 6.825938566552901;
+        let t21 = 6.825938566552901 * (t8 + t18);
+        let t22 = (t19 * t19 + t20 * t20).sqrt();
+        let t23 = roots[2] - t12;
+        let t24 = (t9 - -0.03747003247040675) * 6.825938566552901;
+        let t25 = (t10 - -0.06489999999999999) * 6.825938566552901;
+        let t26 = 6.825938566552901 * (t12 + t23);
+        let t27 = (t24 * t24 + t25 * t25).sqrt();
+        let t28 = q[0] + t13;
+        let t29 = -t28;
+        let t30 = q[1] + t18;
+        let t31 = -t30;
+        let t32 = q[2] + t23;
+        let t33 = -t32;
+        let t34 = 1.0 / t17;
+        let t35 = t15 * t34;
+        let t36 = t14 * t34;
+        let t37 = 1.0 / (t17 * t17 + t16 * t16).sqrt();
+        let t38 = 0.1465 * t17 * t37;
+        let t39 = t36 * t38;
+        let t40 = t35 * t38;
+        let t41 = t13 - (t13 - 0.1465 * t16 * t37);
+        let t42 = t36 * t41;
+        let t43 = t35 * t41;
+        let t44 = t35 * t40 + t36 * t39;
+        let t45 = 1.0 / t22;
+        let t46 = t20 * t45;
+        let t47 = t19 * t45;
+        let t48 = 1.0 / (t22 * t22 + t21 * t21).sqrt();
+        let t49 = 0.1465 * t22 * t48;
+        let t50 = t47 * t49;
+        let t51 = t46 * t49;
+        let t52 = t18 - (t18 - 0.1465 * t21 * t48);
+        let t53 = t47 * t52;
+        let t54 = t46 * t52;
+        let t55 = t46 * t51 + t47 * t50;
+        let t56 = 1.0 / t27;
+        let t57 = t25 * t56;
+        let t58 = t24 * t56;
+        let t59 = 1.0 / (t27 * t27 + t26 * t26).sqrt();
+        let t60 = 0.1465 * t27 * t59;
+        let t61 = t58 * t60;
+        let t62 = t57 * t60;
+        let t63 = t23 - (t23 - 0.1465 * t26 * t59);
+        let t64 = t58 * t63;
+        let t65 = t57 * t63;
+        let t66 = t57 * t62 + t58 * t61;
+        let t67 = t40 * t43 + t39 * t42;
+        let t68 = 1.0 / t67;
+        let t69 = t39 * t44 * t68;
+        let t72 = t68 * t40 * t44;
+        let t75 = t67 * t68;
+        let t76 = t51 * t54 + t50 * t53;
+        let t77 = 1.0 / t76;
+        let t78 = t50 * t55 * t77;
+        let t81 = t77 * t51 * t55;
+        let t84 = t76 * t77;
+        let t85 = t62 * t65 + t61 * t64;
+        let t86 = 1.0 / t85;
+        let t87 = t61 * t66 * t86;
+        let t90 = t86 * t62 * t66;
+        let t93 = t85 * t86;
+        let t94 = t3 * t72 - t2 * t75;
+        let t95 = t3 * t69 - t1 * t75;
+        let t96 = t2 * t69 - t1 * t72;
+        let t97 = t7 * t81 - t6 * t84;
+        let t98 = t7 * t78 - t5 * t84;
+        let t99 = t6 * t78 - t5 * t81;
+        let t100 = t11 * t90 - t10 * t93;
+        let t101 = t11 * t87 - t9 * t93;
+        let t102 = t10 * t87 - t9 * t90;
+        let t103 = t98 * t102 - t99 * t101;
+        let t104 = t99 * t100 - t97 * t102;
+        let t105 = t97 * t101 - t98 * t100;
+        let t106 = 1.0 / (t94 * t103 + t95 * t104 + t96 * t105);
+        let t107 = t103 * t106;
+        let t108 = t104 * t106;
+        let t109 = t105 * t106;
+        let t110 = t106 * (t96 * t101 - t95 * t102);
+        let t111 = t106 * (t94 * t102 - t96 * t100);
+        let t112 = t106 * (t95 * t100 - t94 * t101);
+        let t113 = t106 * (t95 * t99 - t96 * t98);
+        let t114 = t106 * (t96 * t97 - t94 * t99);
+        let t115 = t106 * (t94 * t98 - t95 * t97);
+        let t116 = -(t28 * t107 + t30 * t110 + t32 * t113);
+        let t117 = t28 * t108 + t30 * t111 + t32 * t114;
+        let t118 = -(t28 * t109 + t30 * t112 + t32 * t115);
+        Some(::agebot_model::__private::ReducedEquations {
+            residual: [t29, t31, t33],
+            step: [t116, t117, t118],
+            condition_bound: move || {
+                let t70 = t43 * t68;
+                let t71 = t39 * t68;
+                let t73 = t42 * t68;
+                let t74 = t40 * t68;
+                let t79 = t54 * t77;
+                let t80 = t50 * t77;
+                let t82 = t53 * t77;
+                let t83 = t51 * t77;
+                let t88 = t65 * t86;
+                let t89 = t61 * t86;
+                let t91 = t64 * t86;
+                let t92 = t62 * t86;
+                let t119 = t3 * t3;
+                let t120 = t2 * t2;
+                let t121 = t1 * t1;
+                let t122 = t121 + t120 + t119 + t119 + t120 + t121;
+                let t123 = t70 * t70 + t71 * t71 + t73 * t73 + t74 * t74;
+                let t124 = t7 * t7;
+                let t125 = t6 * t6;
+                let t126 = t5 * t5;
+                let t127 = t126 + t125 + t124 + t124 + t125 + t126;
+                let t128 = t79 * t79 + t80 * t80 + t82 * t82 + t83 * t83;
+                let t129 = t11 * t11;
+                let t130 = t10 * t10;
+                let t131 = t9 * t9;
+                let t132 = t131 + t130 + t129 + t129 + t130 + t131;
+                let t133 = t88 * t88 + t89 * t89 + t91 * t91 + t92 * t92;
+                let t134 = ((t69 * t69 + t72 * t72 + t75 * t75 + t78 * t78 + t81 * t81
+                    + t84 * t84 + t87 * t87 + t90 * t90 + t93 * t93)
+                    * (t107 * t107 + t108 * t108 + t109 * t109 + t110 * t110
+                        + t111 * t111 + t112 * t112 + t113 * t113 + t114 * t114
+                        + t115 * t115))
+                    .sqrt();
+                let t135 = (t123 + t128 + t133).sqrt()
+                    + t134 * (t122 * t123 + t127 * t128 + t132 * t133).sqrt();
+                let t136 = (t122 + t40 * t40 + t42 * t42 + t39 * t39 + t43 * t43
+                    + t44 * t44 + t127 + t51 * t51 + t53 * t53 + t50 * t50 + t54 * t54
+                    + t55 * t55 + t132 + t62 * t62 + t64 * t64 + t61 * t61 + t65 * t65
+                    + t66 * t66)
+                    .sqrt() * (t134 * t134 + t135 * t135).sqrt();
+                t136
+            },
+            at: roots,
+        })
+    }
+    ///The DGM from a previous solution's `state` by the reduced solve (paper eqs. 11 and 26): Newton on `q_IGM(R) = q` alone, an M x M step from the IGM and `(J_e^b)^-1`, instead of the loop closure with the passive joints. It returns what `dgm_from` does, or `None` when it cannot tell: a start off the description's IGM branch, a step that does not halve the residual (no longer near the solution), a chain out of reach, the iteration limit, or a solution whose loop-closure Jacobian may be near singular. `dgm_from` then runs the loop-closure DGM from the same start.
+    ///
+    ///The passive joints of the solution are the IGM's at its pose (angles in (-pi, pi]); the residual, as the loop closure's, is in m (the sliders translate their chains).
+    #[must_use]
+    pub fn dgm_from_reduced(
+        q: &[f64; 3],
+        start: &::agebot_model::__private::DgmState<3, 3>,
+        max_iterations: usize,
+    ) -> Option<::agebot_model::__private::ParallelDgm<3, 3, 3>> {
+        if !Self::DGM_BRANCHES.iter().zip(&start.chain_q).all(|(b, c)| b.contains(c)) {
+            return None;
+        }
+        let (solution, roots) = ::agebot_model::__private::solve_reduced(
+            start.rotation,
+            |r| Self::dgm_reduced_equations(q, r),
+            ::agebot_model::__private::cayley_retraction,
+            max_iterations,
+        )?;
+        let rotation = solution.state;
+        let joints = {
+            let t1 = 0.278 + rotation[2][0] * 0.029179282604843697
+                + rotation[2][1] * 0.05054;
+            let t2 = 0.278 + rotation[2][0] * -0.05835856520968738
+                + rotation[2][1] * 0.000000000000000020816681711721685;
+            let t3 = 0.278 + rotation[2][0] * 0.029179282604843655
+                + rotation[2][1] * -0.05054000000000002;
+            let t4 = roots[0] - t1;
+            let t5 = -t4;
+            let t6 = (rotation[0][0] * 0.029179282604843697 + rotation[0][1] * 0.05054
+                - 0.07494006494081343) * 6.825938566552901;
+            let t7 = (rotation[1][0] * 0.029179282604843697 + rotation[1][1] * 0.05054)
+                * 6.825938566552901;
+            let t8 = ((t1 + t4) * 6.825938566552901).atan2((t6 * t6 + t7 * t7).sqrt());
+            let t9 = t7.atan2(t6);
+            let t10 = roots[1] - t2;
+            let t11 = -t10;
+            let t12 = (rotation[0][0] * -0.05835856520968738
+                + rotation[0][1] * 0.000000000000000020816681711721685
+                - -0.0374700324704067) * 6.825938566552901;
+            let t13 = (rotation[1][0] * -0.05835856520968738
+                + rotation[1][1] * 0.000000000000000020816681711721685
+                - 0.06490000000000001) * 6.825938566552901;
+            let t14 = (6.825938566552901 * (t2 + t10))
+                .atan2((t12 * t12 + t13 * t13).sqrt());
+            let t15 = t13.atan2(t12);
+            let t16 = roots[2] - t3;
+            let t17 = -t16;
+            let t18 = (rotation[0][0] * 0.029179282604843655
+                + rotation[0][1] * -0.05054000000000002 - -0.03747003247040675)
+                * 6.825938566552901;
+            let t19 = (rotation[1][0] * 0.029179282604843655
+                + rotation[1][1] * -0.05054000000000002 - -0.06489999999999999)
+                * 6.825938566552901;
+            let t20 = (6.825938566552901 * (t3 + t16))
+                .atan2((t18 * t18 + t19 * t19).sqrt());
+            let t21 = t19.atan2(t18);
+            [[t5, t9, t8], [t11, t15, t14], [t17, t21, t20]]
+        };
+        let mut chain_q = [
+            [
+                joints[0][0],
+                ::agebot_model::__private::wrap_chain_angle(joints[0][1]),
+                ::agebot_model::__private::wrap_chain_angle(joints[0][2]),
+            ],
+            [
+                joints[1][0],
+                ::agebot_model::__private::wrap_chain_angle(joints[1][1]),
+                ::agebot_model::__private::wrap_chain_angle(joints[1][2]),
+            ],
+            [
+                joints[2][0],
+                ::agebot_model::__private::wrap_chain_angle(joints[2][1]),
+                ::agebot_model::__private::wrap_chain_angle(joints[2][2]),
+            ],
+        ];
+        chain_q[0][0] = q[0];
+        chain_q[1][0] = q[1];
+        chain_q[2][0] = q[2];
+        Some(::agebot_model::__private::ParallelDgm {
+            x: ::agebot_model::__private::euler_coordinates(&rotation),
+            chain_q,
+            state: ::agebot_model::__private::DgmState {
+                rotation,
+                position: start.position,
+                chain_q,
+            },
             iterations: solution.iterations,
             residual: solution.residual,
         })
