@@ -108,6 +108,15 @@ where
         .map_err(|condition| KinematicsError::Singular { condition })
 }
 
+/// Whether a traced bound `|A|_F² |A^-1|_F²` leaves the singularity decision to the
+/// interpreter's check ([`check_chain`], [`check_platform`]): above
+/// [`REGULAR_BOUND_SQUARED`], or NaN (a singular matrix's inverse).
+#[must_use]
+#[inline]
+pub fn needs_check(bound_squared: f64) -> bool {
+    bound_squared.is_nan() || bound_squared > REGULAR_BOUND_SQUARED
+}
+
 /// `Err(NonFinite { name })` unless every value is finite (the interpreter's input check).
 ///
 /// # Errors

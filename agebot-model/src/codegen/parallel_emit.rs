@@ -169,7 +169,7 @@ pub(super) fn chain_checks(model: &ParallelModel, checks: &CheckOutputs<'_>) -> 
             let (j, inv) = o.split_at(c * c);
             let (j, inv, name) = (rows_of(j, c), rows_of(inv, c), &chain.name);
             quote! {
-                if !(#bound <= #p::REGULAR_BOUND_SQUARED) {
+                if #p::needs_check(#bound) {
                     #p::check_chain(#name, &#p::matrix(&#j), &#p::matrix(&#inv))?;
                 }
             }
@@ -184,7 +184,7 @@ pub(super) fn platform_check(m: usize, k: usize, checks: &CheckOutputs<'_>) -> T
     let (a, inv) = (rows_of(a, m), rows_of(inv, m));
     let bound = &checks.bounds[k];
     quote! {
-        if !(#bound <= #p::REGULAR_BOUND_SQUARED) {
+        if #p::needs_check(#bound) {
             #p::check_platform(&#p::matrix(&#a), &#p::matrix(&#inv))?;
         }
     }

@@ -68,8 +68,8 @@ pub fn solve_reduced<S, P, B: FnOnce() -> f64, const M: usize>(
         let next = retract(&state, &e.step);
         let next_e = equations(&next)?;
         let next_norm = finite_norm(&next_e.residual);
-        // Also false for a non-finite residual (`finite_norm` makes it infinite).
-        if !(next_norm < 0.5 * norm) {
+        // A non-finite residual is infinite here (`finite_norm`), never NaN.
+        if next_norm >= 0.5 * norm {
             return None;
         }
         (state, e, norm) = (next, next_e, next_norm);
