@@ -863,7 +863,7 @@ impl AgebotWrist {
         let t89 = (1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41)
             * (t70 * t70 + t71 * t71 + t72 * t72 + t74 * t74 + t75 * t75 + t77 * t77
                 + t79 * t79);
-        if !(t87 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t87) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
@@ -874,7 +874,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t88 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t88) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
@@ -885,7 +885,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t89 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t89) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
@@ -1090,7 +1090,7 @@ impl AgebotWrist {
         let t133 = (1.0 + t38 * t38 + t37 * t37 + t41 * t41 + t42 * t42 + t43 * t43)
             * (t72 * t72 + t73 * t73 + t74 * t74 + t76 * t76 + t77 * t77 + t79 * t79
                 + t81 * t81);
-        if !(t131 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t131) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
@@ -1101,7 +1101,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t132 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t132) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
@@ -1112,7 +1112,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t133 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t133) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
@@ -1271,7 +1271,7 @@ impl AgebotWrist {
             + t84 * t84 + t89 * t89 + t94 * t94)
             * (t100 * t100 + t101 * t101 + t103 * t103 + t105 * t105 + t106 * t106
                 + t108 * t108 + t110 * t110 + t111 * t111 + t113 * t113);
-        if !(t115 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t115) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
@@ -1282,7 +1282,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t116 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t116) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
@@ -1293,7 +1293,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t117 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t117) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
@@ -1304,7 +1304,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t118 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t118) {
             ::agebot_model::__private::check_platform(
                 &::agebot_model::__private::matrix(
                     &[[t81, t83, t85], [t86, t88, t90], [t91, t93, t95]],
@@ -1489,7 +1489,7 @@ impl AgebotWrist {
             + t84 * t84 + t89 * t89 + t94 * t94)
             * (t115 * t115 + t116 * t116 + t118 * t118 + t120 * t120 + t121 * t121
                 + t123 * t123 + t125 * t125 + t126 * t126 + t128 * t128);
-        if !(t133 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t133) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
@@ -1500,7 +1500,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t134 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t134) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
@@ -1511,7 +1511,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t135 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t135) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
@@ -1522,7 +1522,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t136 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t136) {
             ::agebot_model::__private::check_platform(
                 &::agebot_model::__private::matrix(
                     &[[t81, t83, t85], [t86, t88, t90], [t91, t93, t95]],
@@ -1867,7 +1867,7 @@ impl AgebotWrist {
             + t184 * t184 + t176 * t176 + t181 * t181 + t186 * t186)
             * (t207 * t207 + t208 * t208 + t210 * t210 + t212 * t212 + t213 * t213
                 + t215 * t215 + t217 * t217 + t218 * t218 + t220 * t220);
-        if !(t225 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t225) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
@@ -1878,7 +1878,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t226 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t226) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
@@ -1889,7 +1889,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t227 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t227) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
@@ -1900,7 +1900,7 @@ impl AgebotWrist {
                 ),
             )?;
         }
-        if !(t228 <= ::agebot_model::__private::REGULAR_BOUND_SQUARED) {
+        if ::agebot_model::__private::needs_check(t228) {
             ::agebot_model::__private::check_platform(
                 &::agebot_model::__private::matrix(
                     &[[t173, t175, t177], [t178, t180, t182], [t183, t185, t187]],
