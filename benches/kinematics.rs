@@ -176,6 +176,24 @@ fn bench_wrist(c: &mut Criterion) {
             AgebotWrist::dgm_from(black_box(&qs[k + 1]), &states[k], 10).map(|s| s.x[0])
         });
     });
+    // The same ticks by the 9 x 9 loop closure: from the other passive representation of the
+    // same rods (`theta_i1 + pi`, `pi - theta_i2`) the reduced solve declines at once.
+    let flipped: Vec<_> = states
+        .iter()
+        .map(|s| {
+            let mut f = *s;
+            for c in &mut f.chain_q {
+                (c[1], c[2]) = (c[1] + std::f64::consts::PI, std::f64::consts::PI - c[2]);
+            }
+            f
+        })
+        .collect();
+    group.bench_function("generated/dgm_from_previous_tick_loop_closure", |b| {
+        b.iter(|| {
+            k = (k + 1) % 1023;
+            AgebotWrist::dgm_from(black_box(&qs[k + 1]), &flipped[k], 10).map(|s| s.x[0])
+        });
+    });
     group.finish();
 }
 

@@ -23,7 +23,10 @@
 //!   out of reach, and at the iteration limit;
 //! - at the solution it answers only when [`super::loop_condition_bound`], an upper bound of
 //!   the loop-closure Jacobian's condition number, is at most half
-//!   [`super::SINGULAR_CONDITION`]: the loop-closure DGM's singularity check would pass.
+//!   [`super::SINGULAR_CONDITION`]: the loop-closure DGM's singularity check passes there.
+//!   (Within about `sqrt(DGM_TOLERANCE)` of a singularity the two solves can stop at different
+//!   points that both meet the tolerance, and so decide differently; elsewhere they return the
+//!   same solution to the tolerance.)
 //!
 //! When it declines, the caller runs the loop-closure DGM from the same start, which then
 //! decides (a solution, or its error).
