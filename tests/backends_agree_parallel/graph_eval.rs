@@ -168,15 +168,7 @@ fn check_igm(
         })
         .collect();
     let joints = eval(stage2, &[("x", x), ("roots", &roots)]);
-    let expected: Vec<f64> = (0..model.chains.len())
-        .flat_map(|i| data.chain_q(i).to_vec())
-        .collect();
-    let wrapped: Vec<f64> = joints
-        .iter()
-        .zip(&expected)
-        .map(|(a, b)| b + super::angle_diff(*a, *b))
-        .collect();
-    close("graph igm", &wrapped, &expected)?;
+    close_to_igm("graph igm", model, &data, &joints)?;
     let out = eval(
         tick,
         &[("x", x), ("roots", &roots), ("xd", xd), ("xdd", xdd)],
@@ -199,7 +191,72 @@ fn check_igm(
         "graph tick gravity",
         &out[3 * m + m * m..4 * m + m * m],
         &e.gravity,
+    )?;
+    if pt::has_reduced_dgm(model) {
+        check_reduced(model, &data, &e.q, &e.jacobian_inverse)?;
+    }
+    Ok(())
+}
+
+/// The reduced DGM's traces at the interpreter's configuration, for actuator positions `q`
+/// moved by `delta`: the residual is `-delta`, the step `J_e^b delta`, and the joints are the
+/// IGM's.
+fn check_reduced(
+    model: &ParallelModel,
+    data: &ParallelData<f64>,
+    q: &[f64],
+    jacobian_inverse: &[Vec<f64>],
+) -> Result<(), TestCaseError> {
+    let rot = data.platform().rot;
+    let rotation: Vec<f64> = (0..3)
+        .flat_map(|r| (0..3).map(move |c| rot[(r, c)]))
+        .collect();
+    let roots: Vec<f64> = eval(
+        &pt::reduced_radicands(model),
+        &[("rotation", &rotation[..])],
     )
+    .iter()
+    .map(|r| r.max(0.0).sqrt())
+    .collect();
+    let delta = [1e-4, -2e-4, 3e-4];
+    let moved: Vec<f64> = q.iter().zip(delta).map(|(q, d)| q + d).collect();
+    let out = eval(
+        &pt::reduced_equations(model),
+        &[
+            ("q", &moved[..]),
+            ("rotation", &rotation[..]),
+            ("roots", &roots[..]),
+        ],
+    );
+    close("graph reduced residual", &out[..3], &delta.map(|d| -d))?;
+    let je = nalgebra::Matrix3::from_fn(|r, c| jacobian_inverse[r][c])
+        .try_inverse()
+        .ok_or_else(|| TestCaseError::fail("singular"))?;
+    let step = je * nalgebra::Vector3::from(delta);
+    close("graph reduced step", &out[3..6], step.as_slice())?;
+    let joints = eval(
+        &pt::reduced_joints(model),
+        &[("rotation", &rotation[..]), ("roots", &roots[..])],
+    );
+    close_to_igm("graph reduced joints", model, data, &joints)
+}
+
+/// Traced chain joints against the interpreter's IGM in `data`, angles modulo 2 pi.
+fn close_to_igm(
+    what: &str,
+    model: &ParallelModel,
+    data: &ParallelData<f64>,
+    joints: &[f64],
+) -> Result<(), TestCaseError> {
+    let expected: Vec<f64> = (0..model.chains.len())
+        .flat_map(|i| data.chain_q(i).to_vec())
+        .collect();
+    let wrapped: Vec<f64> = joints
+        .iter()
+        .zip(&expected)
+        .map(|(a, b)| b + super::angle_diff(*a, *b))
+        .collect();
+    close(what, &wrapped, &expected)
 }
 
 fn run(m: &'static Mechanism, poses: usize) {
