@@ -37,8 +37,9 @@ pub use crate::runtime::igm_closed_form::check_reach as planar_prrr_check_reach;
 
 pub use crate::backend::{DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick};
 pub use crate::runtime::parallel::{
-    DGM_MAX_ITERATIONS, DgmSolution, FixedSolution, ParallelEvaluation, condition_of,
-    newton_direction, planar_rr_root, prismatic_distance_root, solve_fixed,
+    DGM_MAX_ITERATIONS, DgmSolution, FixedSolution, ParallelEvaluation, PrismaticDistanceBranch,
+    REGULAR_BOUND_SQUARED, ReducedEquations, boundary_root, cayley_retraction, condition_of,
+    newton_direction, planar_rr_root, prismatic_distance_root, solve_fixed, solve_reduced,
     wrap_angle as wrap_chain_angle,
 };
 
@@ -105,6 +106,15 @@ where
 {
     crate::runtime::parallel::check_condition(jacobian_inverse, inverse)
         .map_err(|condition| KinematicsError::Singular { condition })
+}
+
+/// Whether a traced bound `|A|_F² |A^-1|_F²` leaves the singularity decision to the
+/// interpreter's check ([`check_chain`], [`check_platform`]): above
+/// [`REGULAR_BOUND_SQUARED`], or NaN (a singular matrix's inverse).
+#[must_use]
+#[inline]
+pub fn needs_check(bound_squared: f64) -> bool {
+    bound_squared.is_nan() || bound_squared > REGULAR_BOUND_SQUARED
 }
 
 /// `Err(NonFinite { name })` unless every value is finite (the interpreter's input check).

@@ -291,7 +291,9 @@ fn descend<S, const N: usize>(
     None
 }
 
-fn finite_norm<const N: usize>(r: &[f64; N]) -> f64 {
+/// The Euclidean norm of `r` without overflow ([`crate::math::residual_norm`]: `f64::MAX`
+/// when it is not finite).
+pub(super) fn finite_norm<const N: usize>(r: &[f64; N]) -> f64 {
     crate::math::residual_norm(r)
 }
 
