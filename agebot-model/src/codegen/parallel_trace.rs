@@ -20,8 +20,7 @@ use crate::runtime::parallel::{
     compute_closure_inverses, compute_gravity, compute_inverse_dynamics, compute_jacobian_inverse,
     compute_platform_frame, compute_platform_pose, compute_velocities, inverse_small,
     loop_condition_bound, loop_jacobian, loop_residual, planar_rr_radicand, planar_rr_with_root,
-    platform_pose, potential_energy,
-    prismatic_distance_radicand, prismatic_distance_with_root,
+    platform_pose, potential_energy, prismatic_distance_radicand, prismatic_distance_with_root,
 };
 use nalgebra::{Matrix3, Vector3};
 
