@@ -242,4 +242,10 @@ fn a_bad_scenario_is_reported_with_its_file_and_line_before_anything_runs() {
     assert!(stderr.contains("points[0].at"), "{stderr}");
     // Checked before the first scenario ran: nothing was written.
     assert!(!dir.path().join("agebot-wrist.csv").exists());
+    // Two scenarios of one name would write the same files.
+    let (_, stderr) = rejected(&[&wrist, &wrist], dir.path());
+    assert!(
+        stderr.contains("are both scenario `agebot-wrist`"),
+        "{stderr}"
+    );
 }

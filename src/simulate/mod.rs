@@ -44,6 +44,17 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
         .iter()
         .map(|path| Scenario::from_path(path, &robot))
         .collect::<Result<Vec<_>, _>>()?;
+    // The output files are named after the scenario: two of one name would overwrite.
+    for (i, s) in scenarios.iter().enumerate() {
+        if let Some(j) = scenarios[..i].iter().position(|t| t.name == s.name) {
+            return Err(Failure::Request(format!(
+                "`{}` and `{}` are both scenario `{}`; their output files would overwrite each other",
+                args.scenarios[j].display(),
+                args.scenarios[i].display(),
+                s.name
+            )));
+        }
+    }
     std::fs::create_dir_all(&args.out)
         .map_err(|e| Failure::Request(format!("cannot create `{}`: {e}", args.out.display())))?;
     let mut reports = Vec::new();
