@@ -398,7 +398,7 @@ pub fn energy(model: &ParallelModel) -> ParallelTraced {
 /// The controller tick, stage 2 (stage 1 is [`igm_radicands`]): inputs `x`, `roots`, `xd`,
 /// `xdd`; outputs the actuated coordinates `q` (M, angles not wrapped), `qd` (M), `qdd` (M),
 /// `(J_e^b)^-1` (M²), gravity (M), then the chain and platform checks and their bounds
-/// ([`check_bounds`]). One graph, so the IGM,
+/// (`check_bounds`). One graph, so the IGM,
 /// IIGM and statics share their subexpressions; the passive angles are not outputs, so only
 /// their sines and cosines are computed (see `super::rewrite`).
 #[must_use]
