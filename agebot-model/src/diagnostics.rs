@@ -26,6 +26,11 @@ impl Location {
     }
 }
 
+/// Where a [`crate::description::Spanned`] value is written.
+pub(crate) fn at<T>(s: &crate::description::Spanned<T>) -> Option<Location> {
+    Location::from_yaml(&s.defined)
+}
+
 /// One problem found in a description.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Diagnostic {

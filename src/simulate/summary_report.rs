@@ -13,7 +13,7 @@ pub struct Report<'a> {
     simulation: &'a Simulation,
     summary: &'a [ActuatorSummary],
     threshold: f64,
-    files: [(&'static str, String); 5],
+    written: &'a Written,
 }
 
 impl<'a> Report<'a> {
@@ -22,22 +22,28 @@ impl<'a> Report<'a> {
         simulation: &'a Simulation,
         summary: &'a [ActuatorSummary],
         threshold: f64,
-        written: &Written,
+        written: &'a Written,
     ) -> Self {
-        let name = |p: &std::path::Path| p.display().to_string();
         Self {
             scenario,
             simulation,
             summary,
             threshold,
-            files: [
-                ("csv", name(&written.csv)),
-                ("svg", name(&written.svg)),
-                ("png", name(&written.png)),
-                ("markdown", name(&written.markdown)),
-                ("json", name(&written.json)),
-            ],
+            written,
         }
+    }
+
+    /// The files written, by kind.
+    fn files(&self) -> [(&'static str, String); 5] {
+        let w = self.written;
+        [
+            ("csv", &w.csv),
+            ("svg", &w.svg),
+            ("png", &w.png),
+            ("markdown", &w.markdown),
+            ("json", &w.json),
+        ]
+        .map(|(kind, path)| (kind, path.display().to_string()))
     }
 
     /// The actuators that carry a static load, and whether all their dynamic shares are
@@ -111,7 +117,7 @@ impl<'a> Report<'a> {
             );
         }
         let _ = writeln!(out, "\nFiles:");
-        for (_, f) in &self.files {
+        for (_, f) in &self.files() {
             let _ = writeln!(out, "- `{f}`");
         }
         out
@@ -140,7 +146,7 @@ impl<'a> Report<'a> {
             })).collect::<Vec<_>>(),
             "dynamic_effects_negligible": self.verdict(),
             "unloaded_actuators": self.unloaded().iter().map(|a| a.name.clone()).collect::<Vec<_>>(),
-            "files": self.files.iter().map(|(k, v)| (k.to_string(), Value::from(v.clone()))).collect::<serde_json::Map<_, _>>(),
+            "files": self.files().into_iter().map(|(k, v)| (k.to_string(), Value::from(v))).collect::<serde_json::Map<_, _>>(),
         })
     }
 

@@ -298,6 +298,24 @@ fn check_bounds(model: &ParallelModel, data: &ParallelData<Sym>, platform: bool)
     out
 }
 
+/// Appends to `out` what the generated singularity checks read, in the layout they expect:
+/// the chain checks, with `platform` the platform check, then the bounds of both
+/// ([`chain_checks`], [`platform_check`], [`check_bounds`]). One function, so no traced
+/// function can forget a part.
+fn append_checks(
+    mut out: Vec<Sym>,
+    model: &ParallelModel,
+    data: &ParallelData<Sym>,
+    platform: bool,
+) -> Vec<Sym> {
+    out.extend(chain_checks(model, data));
+    if platform {
+        out.extend(platform_check(data));
+    }
+    out.extend(check_bounds(model, data, platform));
+    out
+}
+
 /// IIGM velocities: inputs `x`, `chain_q`, `xd`; outputs `qd` (M), then the chain checks and
 /// their bounds.
 #[must_use]
@@ -305,13 +323,11 @@ pub fn velocities(model: &ParallelModel) -> ParallelTraced {
     traced(|inputs| {
         let (x, mut data) = at_configuration(inputs, model);
         let xd = inputs.group("xd", model.dim(), None);
-        let mut out: Vec<Sym> = compute_velocities(model, &mut data, &x, &xd)
+        let out: Vec<Sym> = compute_velocities(model, &mut data, &x, &xd)
             .iter()
             .copied()
             .collect();
-        out.extend(chain_checks(model, &data));
-        out.extend(check_bounds(model, &data, false));
-        out
+        append_checks(out, model, &data, false)
     })
 }
 
@@ -323,13 +339,11 @@ pub fn accelerations(model: &ParallelModel) -> ParallelTraced {
         let (x, mut data) = at_configuration(inputs, model);
         let xd = inputs.group("xd", model.dim(), None);
         let xdd = inputs.group("xdd", model.dim(), None);
-        let mut out: Vec<Sym> = compute_accelerations(model, &mut data, &x, &xd, &xdd)
+        let out: Vec<Sym> = compute_accelerations(model, &mut data, &x, &xd, &xdd)
             .iter()
             .copied()
             .collect();
-        out.extend(chain_checks(model, &data));
-        out.extend(check_bounds(model, &data, false));
-        out
+        append_checks(out, model, &data, false)
     })
 }
 
@@ -339,11 +353,8 @@ pub fn accelerations(model: &ParallelModel) -> ParallelTraced {
 pub fn jacobian_inverse(model: &ParallelModel) -> ParallelTraced {
     traced(|inputs| {
         let (_, mut data) = at_configuration(inputs, model);
-        let mut out = flat(compute_jacobian_inverse(model, &mut data));
-        out.extend(chain_checks(model, &data));
-        out.extend(platform_check(&data));
-        out.extend(check_bounds(model, &data, true));
-        out
+        let out = flat(compute_jacobian_inverse(model, &mut data));
+        append_checks(out, model, &data, true)
     })
 }
 
@@ -354,11 +365,8 @@ pub fn gravity(model: &ParallelModel) -> ParallelTraced {
     traced(|inputs| {
         let (_, mut data) = at_configuration(inputs, model);
         compute_jacobian_inverse(model, &mut data);
-        let mut out: Vec<Sym> = compute_gravity(model, &mut data).iter().copied().collect();
-        out.extend(chain_checks(model, &data));
-        out.extend(platform_check(&data));
-        out.extend(check_bounds(model, &data, true));
-        out
+        let out: Vec<Sym> = compute_gravity(model, &mut data).iter().copied().collect();
+        append_checks(out, model, &data, true)
     })
 }
 
@@ -371,14 +379,11 @@ pub fn inverse_dynamics(model: &ParallelModel) -> ParallelTraced {
         let xd = inputs.group("xd", model.dim(), None);
         let xdd = inputs.group("xdd", model.dim(), None);
         compute_jacobian_inverse(model, &mut data);
-        let mut out: Vec<Sym> = compute_inverse_dynamics(model, &mut data, &x, &xd, &xdd)
+        let out: Vec<Sym> = compute_inverse_dynamics(model, &mut data, &x, &xd, &xdd)
             .iter()
             .copied()
             .collect();
-        out.extend(chain_checks(model, &data));
-        out.extend(platform_check(&data));
-        out.extend(check_bounds(model, &data, true));
-        out
+        append_checks(out, model, &data, true)
     })
 }
 
@@ -423,10 +428,7 @@ pub fn tick(model: &ParallelModel) -> ParallelTraced {
         out.extend(data.qdd().iter().copied());
         out.extend(flat(compute_jacobian_inverse(model, &mut data)));
         out.extend(compute_gravity(model, &mut data).iter().copied());
-        out.extend(chain_checks(model, &data));
-        out.extend(platform_check(&data));
-        out.extend(check_bounds(model, &data, true));
-        out
+        append_checks(out, model, &data, true)
     })
 }
 

@@ -13,9 +13,7 @@ use crate::diagnostics::{Diagnostic, Diagnostics, Location};
 use nalgebra::{Matrix3, Vector3};
 use std::collections::HashMap;
 
-pub(super) fn at<T>(s: &Spanned<T>) -> Option<Location> {
-    Location::from_yaml(&s.defined)
-}
+pub(super) use crate::diagnostics::at;
 
 /// The largest magnitude of a number in a description (m, kg, kg m², m/s², rad). Rule: a
 /// finite number beyond it is rejected (`a: 1e308`, `mass: 1e300`): no robot is that big, it

@@ -2,14 +2,10 @@
 
 use super::{MAX_SAMPLES, Scenario, ScenarioDesc};
 use crate::description::{Elbow, Quantity, Spanned};
-use crate::diagnostics::{Diagnostic, Diagnostics, Location};
+use crate::diagnostics::{Diagnostic, Diagnostics, at};
 use crate::model::{PlatformMotion, Robot};
 use crate::suggest::did_you_mean;
 use crate::trajectory::{Limits, LinePath, euler_for_direction};
-
-fn at<T>(s: &Spanned<T>) -> Option<Location> {
-    Location::from_yaml(&s.defined)
-}
 
 /// One coordinate of the moving part: its name and whether it is an angle.
 struct Coordinate {
