@@ -101,3 +101,21 @@ parallel:
               inertia: [[1e-4, 0, 0], [0, 3.577e-3, 0], [0, 0, 3.577e-3]]
         # Eq. 11 with the slider below its platform point; eq. 22 with c_i2 >= 0.
         igm: {method: prismatic_distance, branch: below, passive: positive}
+
+# The whole robot (docs/robot-format.md, "Composition"). The wrist's base frame F_b sits at the
+# arm's flange F_4 with z_b along the last link x_4 (the wrist stands upright at phi = 0) and
+# x_b along -z_0: Ry(90°). Analysed alone, each part is the paper's (the arm with its 15 kg
+# payload for the wrist, the wrist upright with its own gravity). In the whole robot the
+# wrist's real, configuration-dependent weight replaces the payload and the wrist feels
+# gravity turned by the arm's pose.
+mounts:
+  - part: wrist
+    on: arm.flange
+    rpy: [0, 90deg, 0]
+    replaces_payload: true
+
+# The whole robot's task: the arm's X_S (eq. 2) and the wrist's X_P. `home` is where a group
+# rests while the other moves (the arm at point A of scenarios/agebot-arm.yaml).
+task:
+  - {name: arm, part: arm, home: [-0.12, 1.98, 0, 17deg]}
+  - {name: wrist, part: wrist}

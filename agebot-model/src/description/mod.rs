@@ -4,12 +4,14 @@
 //! checked model. Values that a later check may reject are wrapped in [`Spanned`] so that the
 //! error can still point at their line. The format is documented in `docs/robot-format.md`.
 
+mod composition;
 mod load;
 mod parallel;
 mod quantity;
 mod robot;
 mod serial;
 
+pub use composition::{MountDesc, RobotTaskDesc};
 pub use load::{LoadError, MAX_FILE_BYTES, from_str};
 pub(crate) use load::{parse_yaml, read_source};
 pub use parallel::{

@@ -1,6 +1,6 @@
 //! The top level of a robot file.
 
-use super::{ParallelPartDesc, SerialPartDesc, Spanned};
+use super::{MountDesc, ParallelPartDesc, RobotTaskDesc, SerialPartDesc, Spanned};
 use serde::Deserialize;
 
 /// A robot file: a name and its named parts.
@@ -21,4 +21,10 @@ pub struct RobotDesc {
     /// The parallel parts (closed loops: chains that meet a common platform).
     #[serde(default)]
     pub parallel: Vec<ParallelPartDesc>,
+    /// Which part is mounted on which frame of another (the robot is a tree of parts).
+    #[serde(default)]
+    pub mounts: Vec<MountDesc>,
+    /// The whole robot's task coordinates, in groups (default: one group per root part).
+    #[serde(default)]
+    pub task: Vec<RobotTaskDesc>,
 }

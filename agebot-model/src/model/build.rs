@@ -73,11 +73,21 @@ pub(super) fn robot(d: &RobotDesc) -> Result<Robot, Vec<Diagnostic>> {
     if !cx.is_empty() {
         return Err(cx.into_sorted());
     }
+    let serial: Vec<SerialModel> = serial.into_iter().flatten().collect();
+    let parts = super::build_composition::Parts {
+        serial: &serial,
+        parallel: &parallel,
+    };
+    let composition = super::build_composition::composition(&mut cx, d, &parts);
+    if !cx.is_empty() {
+        return Err(cx.into_sorted());
+    }
     Ok(Robot {
         name: d.name.value.clone(),
         description: d.description.clone(),
-        serial: serial.into_iter().flatten().collect(),
+        serial,
         parallel,
+        composition,
     })
 }
 
@@ -431,7 +441,7 @@ fn inertia(cx: &mut Diagnostics, path: &str, i: &Spanned<Vec<Vec<f64>>>) -> Opti
 
 /// Rules: task axes are distinct, at most one per joint, and a rotation's `zero` is an angle
 /// (`task: [{axis: x}, {axis: x}]` is rejected; so is `zero:` on a position axis).
-fn task(
+pub(super) fn task(
     cx: &mut Diagnostics,
     path: &str,
     t: Option<&Spanned<Vec<desc::TaskCoordinateDesc>>>,

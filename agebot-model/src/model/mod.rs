@@ -9,7 +9,9 @@
 
 mod body;
 mod build;
+mod build_composition;
 mod build_parallel;
+mod composition;
 mod joint;
 mod parallel;
 mod robot;
@@ -17,6 +19,7 @@ mod serial;
 mod task;
 
 pub use body::Body;
+pub use composition::{Composition, Mount, PartId, Site, TaskGroup, TaskSource};
 pub use joint::{Dh, Joint, JointKind, exact_sin_cos};
 pub use parallel::{Chain, ChainIgm, ParallelModel, PlatformMotion};
 pub use robot::{MAX_FILE_BYTES, Robot};

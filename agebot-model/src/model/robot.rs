@@ -1,6 +1,6 @@
 //! A whole robot: its named parts.
 
-use super::{ParallelModel, SerialModel};
+use super::{Composition, ParallelModel, PartId, SerialModel};
 use crate::description::{self, LoadError};
 
 /// A checked robot description.
@@ -14,6 +14,8 @@ pub struct Robot {
     pub serial: Vec<SerialModel>,
     /// The parallel parts, in file order.
     pub parallel: Vec<ParallelModel>,
+    /// How the parts are mounted on each other, and the whole robot's task.
+    pub composition: Composition,
 }
 
 /// The largest robot file accepted (see [`description::MAX_FILE_BYTES`]).
@@ -64,5 +66,76 @@ impl Robot {
         serial
             .chain(self.parallel.iter().map(|p| p.name.as_str()))
             .collect()
+    }
+
+    /// The name of a part.
+    #[must_use]
+    pub fn part_name(&self, id: PartId) -> &str {
+        match id {
+            PartId::Serial(i) => &self.serial[i].name,
+            PartId::Parallel(i) => &self.parallel[i].name,
+        }
+    }
+
+    /// The part named `name`.
+    #[must_use]
+    pub fn part_id(&self, name: &str) -> Option<PartId> {
+        let serial = self.serial.iter().position(|p| p.name == name);
+        serial.map(PartId::Serial).or_else(|| {
+            let parallel = self.parallel.iter().position(|p| p.name == name);
+            parallel.map(PartId::Parallel)
+        })
+    }
+
+    /// The whole robot's actuated joints as `part.joint` (`arm.d1`, `wrist.leg1.l`), parts in
+    /// [`Composition::order`]: the order of the whole robot's actuator vectors.
+    #[must_use]
+    pub fn actuated_names(&self) -> Vec<String> {
+        let mut names = Vec::new();
+        for &id in &self.composition.order {
+            match id {
+                PartId::Serial(i) => {
+                    let p = &self.serial[i];
+                    names.extend(p.joints.iter().map(|j| format!("{}.{}", p.name, j.name)));
+                }
+                PartId::Parallel(i) => {
+                    let p = &self.parallel[i];
+                    names.extend(p.actuated_names().iter().map(|n| format!("{}.{n}", p.name)));
+                }
+            }
+        }
+        names
+    }
+
+    /// The mass of everything that moves relative to the ground, kg: every link of the serial
+    /// parts and every chain link and platform of the parallel parts, with the payloads that a
+    /// mounted part does not replace.
+    #[must_use]
+    pub fn moving_mass(&self) -> f64 {
+        let serial: f64 = self
+            .serial
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let payload = if self.payload_replaced(PartId::Serial(i)) {
+                    0.0
+                } else {
+                    p.payload.mass
+                };
+                p.moving_mass() - p.payload.mass + payload
+            })
+            .sum();
+        serial
+            + self
+                .parallel
+                .iter()
+                .map(ParallelModel::moving_mass)
+                .sum::<f64>()
+    }
+
+    /// True when a part mounted on `id`'s flange replaces its payload in the whole robot.
+    #[must_use]
+    pub fn payload_replaced(&self, id: PartId) -> bool {
+        self.composition.children(id).any(|m| m.replaces_payload)
     }
 }

@@ -29,8 +29,11 @@ mod jacobian;
 mod jacobian_dot;
 mod kinematics;
 pub mod parallel;
+mod point_load;
 mod serial_data;
 mod task;
+#[cfg(feature = "numeric")]
+pub mod whole;
 mod wrench;
 
 pub use energy::potential_energy;
@@ -48,6 +51,7 @@ pub use inverse_dynamics::compute_inverse_dynamics;
 pub use jacobian::compute_jacobian;
 pub use jacobian_dot::compute_jacobian_dot;
 pub use kinematics::forward_kinematics;
+pub use point_load::add_point_load;
 pub use serial_data::SerialData;
-pub use task::task_coordinates;
+pub use task::{frame_coordinates, task_coordinates};
 pub use wrench::compute_joint_forces;

@@ -3,7 +3,7 @@
 use super::{MAX_SAMPLES, Scenario, ScenarioDesc};
 use crate::description::{Elbow, Quantity, Spanned};
 use crate::diagnostics::{Diagnostic, Diagnostics, at};
-use crate::model::{PlatformMotion, Robot};
+use crate::model::{PlatformMotion, Robot, TaskSource};
 use crate::suggest::did_you_mean;
 use crate::trajectory::{Limits, LinePath, euler_for_direction};
 
@@ -45,6 +45,18 @@ fn coordinates(robot: &Robot, part: &Spanned<String>) -> Result<Vec<Coordinate>,
             .map(|n| Coordinate {
                 name: (*n).to_string(),
                 angle,
+            })
+            .collect());
+    }
+    // A whole-robot task group (the 2SCARA's `arm` is the last link's frame, not a part).
+    if let Some(group) = robot.composition.task.iter().find(|g| g.name == part.value)
+        && let TaskSource::Frame { coordinates, .. } = &group.source
+    {
+        return Ok(coordinates
+            .iter()
+            .map(|t| Coordinate {
+                name: t.name.clone(),
+                angle: t.axis.is_rotation(),
             })
             .collect());
     }

@@ -56,6 +56,7 @@ mod linalg;
 mod newton;
 mod newton_fixed;
 mod parallel_data;
+mod point_loads;
 mod pose;
 mod statics;
 
@@ -93,6 +94,7 @@ pub use newton_fixed::{
     FixedSolution, SmallLu, check_condition_fixed, newton_direction, solve_fixed,
 };
 pub use parallel_data::ParallelData;
+pub use point_loads::{LoadBody, PointLoad, point_load_forces};
 pub use pose::{
     compute_platform_frame, compute_platform_pose, euler_rate_matrix, euler_rate_matrix_dot,
     euler_xyz, platform_pose, platform_twist, platform_twist_dot, point_velocity_basis,
