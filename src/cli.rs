@@ -46,6 +46,54 @@ pub enum Command {
     /// the spanning tree of its loops (chains from the base, the platform on virtual joints
     /// realising its coordinates), the loop closures listed in a comment.
     Urdf(UrdfArgs),
+    /// Compare designs along the same scenarios: the paper's §IV question (does the 2SCARA
+    /// arm beat the standard one on mass, rigidity and gears?).
+    ///
+    /// For each design, the whole robot (every part mounted on its parent, docs/robot-format.md
+    /// "Composition") runs every scenario with the exact hybrid statics: per actuator the peak
+    /// and RMS static force, which body carries its drive, the task Jacobian's condition
+    /// number, the flange's smallest translational stiffness from stated gear stiffnesses, and
+    /// the reachable workspace in the x-y plane. Writes into --out: comparison.md,
+    /// comparison.html, comparison.json, workspace.svg/.png, statics-SCENARIO.svg/.png, and
+    /// prints the Markdown (or, with --json, the JSON).
+    Compare(CompareArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// Two or more robot descriptions (YAML); the claims compare the second with the first.
+    #[arg(required = true, num_args = 2..)]
+    pub designs: Vec<PathBuf>,
+    /// The scenarios to run on every design (each names a task group of every design).
+    #[arg(long, num_args = 1.., default_values = ["scenarios/agebot-arm.yaml", "scenarios/agebot-wrist.yaml"])]
+    pub scenario: Vec<PathBuf>,
+    /// The directory the report is written to (created if missing).
+    #[arg(long, default_value = "agebot-out/compare")]
+    pub out: PathBuf,
+    /// The payload for the payload-to-moving-mass ratio, kg (the paper's 5 kg).
+    #[arg(long, default_value_t = 5.0, value_parser = parse_positive)]
+    pub payload: f64,
+    /// The torsional stiffness of every rotary gear, N m/rad.
+    #[arg(long, default_value_t = 1e5, value_parser = parse_positive)]
+    pub gear_stiffness: f64,
+    /// The stiffness of every linear axis, N/m.
+    #[arg(long, default_value_t = 1e8, value_parser = parse_positive)]
+    pub axis_stiffness: f64,
+    /// The task group whose frame's workspace is measured.
+    #[arg(long, default_value = "arm")]
+    pub workspace_group: String,
+    /// Print the report as JSON on stdout instead of Markdown.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn parse_positive(text: &str) -> Result<f64, String> {
+    let v: f64 = text.parse().map_err(|e| format!("{e}"))?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err("a positive, finite number".into())
+    }
 }
 
 #[derive(Debug, Args)]

@@ -7,6 +7,7 @@ mod backends;
 mod check;
 mod cli;
 mod codegen;
+mod compare;
 mod eval;
 mod report;
 mod simulate;
@@ -24,6 +25,7 @@ fn main() -> ExitCode {
         cli::Command::Codegen(args) => codegen::run(args),
         cli::Command::Simulate(args) => simulate::run(args),
         cli::Command::Urdf(args) => urdf::run(args),
+        cli::Command::Compare(args) => compare::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -272,7 +272,7 @@ fn the_parser_and_file_examples_give_the_catalogued_messages() {
         ("name: r\nserial: arm\n".into(), "expected a list"),
         (
             "name: r\nserail: []\n".into(),
-            "unknown field `serail`, expected one of name, description, serial, parallel",
+            "unknown field `serail`, expected one of name, description, serial, parallel, mounts, task",
         ),
         (
             "name: r\nserial:\n  - name: arm\n    joints: []\n".into(),

@@ -35,6 +35,8 @@ pub mod __private;
 pub mod backend;
 #[cfg(feature = "codegen")]
 pub mod codegen;
+#[cfg(feature = "numeric")]
+pub mod comparison;
 pub mod description;
 pub mod diagnostics;
 pub mod math;

@@ -184,6 +184,24 @@ impl Workspace {
         }
     }
 
+    /// `t_world_k`: frame `F_k` (`0..=nq`) of serial part `i` in the world, from the last
+    /// placement.
+    #[must_use]
+    pub fn serial_frame(&self, i: usize, k: usize) -> Frame<f64> {
+        let s = &self.serial[i];
+        s.base.compose(s.data.frame(k))
+    }
+
+    /// Frame `F_k` (`0..=nq`) of chain `c` of parallel part `i` in the world, from the last
+    /// placement.
+    #[must_use]
+    pub fn chain_frame(&self, i: usize, c: usize, k: usize) -> Frame<f64> {
+        let p = &self.parallel[i];
+        p.base
+            .compose(&p.model.chains[c].base)
+            .compose(p.data.chain(c).frame(k))
+    }
+
     /// `t_world_base` of a part, from the last placement.
     #[must_use]
     pub fn base_frame(&self, part: PartId) -> Frame<f64> {

@@ -1,0 +1,298 @@
+//! The whole robot along a scenario: static forces, kinetostatic quality, drive carriers.
+
+use super::Stiffness;
+use crate::math::Frame;
+use crate::model::{JointKind, PartId, Robot, TaskGroup};
+use crate::runtime::parallel::condition_number;
+use crate::runtime::whole::{Configuration, Workspace, gravity, igm, task_jacobian};
+use crate::scenario::Scenario;
+use nalgebra::DMatrix;
+
+/// The Jacobian-based figures (condition number, stiffness, singular values) are taken every
+/// this many samples (every 10 ms at 1 kHz): each needs a task Jacobian by differences, and the
+/// motions are smooth on that scale.
+pub const QUALITY_STRIDE: usize = 10;
+
+/// One sample's static forces.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeriesPoint {
+    /// Time, s.
+    pub t: f64,
+    /// Every actuator's static force (N or N m), the whole robot's order.
+    pub static_forces: Vec<f64>,
+}
+
+/// What one robot does along one scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathFigures {
+    /// The scenario.
+    pub scenario: String,
+    /// The task group it moves.
+    pub group: String,
+    /// The whole robot's actuators.
+    pub actuators: Vec<String>,
+    /// Per actuator, `max |tau|` over the samples.
+    pub peak_static: Vec<f64>,
+    /// Per actuator, the RMS of tau over the samples.
+    pub rms_static: Vec<f64>,
+    /// Every sample.
+    pub series: Vec<SeriesPoint>,
+    /// The largest and the mean condition number of the group's block of the task Jacobian
+    /// (`None` when the block is not square).
+    pub condition: Option<(f64, f64)>,
+    /// The smallest translational stiffness of the group's frame along the path, N/m (`None`
+    /// for a group without position coordinates).
+    pub stiffness_min: Option<f64>,
+    /// The same at the first sample, N/m.
+    pub stiffness_start: Option<f64>,
+    /// Per parallel part (name), the smallest and largest singular value of `(J_e^b)^-1` along
+    /// the path: the first goes to zero at a serial (leg) singularity, the second to infinity
+    /// at a parallel one.
+    pub parallel_singular_values: Vec<(String, f64, f64)>,
+    /// The drive carriers' frames at the sampled configurations (see [`super::carriers`]).
+    pub carrier_frames: Vec<Vec<Frame<f64>>>,
+    /// Names and carrier bodies of the actuators.
+    pub carrier_names: Vec<(String, String)>,
+}
+
+/// Runs `robot` along `scenario` (loaded for this robot): at each sample the whole IGM (from
+/// the previous sample's configuration) with every other task group at its `home`, then the
+/// hybrid statics.
+///
+/// # Errors
+/// A message naming the time and segment where the motion leaves the workspace, or the group
+/// without a `home`.
+pub fn along_scenario(
+    robot: &Robot,
+    scenario: &Scenario,
+    stiffness: Stiffness,
+) -> Result<PathFigures, String> {
+    let groups = &robot.composition.task;
+    let Some(moving) = groups.iter().position(|g| g.name == scenario.part) else {
+        return Err(format!(
+            "robot `{}` has no task group `{}` for scenario `{}`",
+            robot.name, scenario.part, scenario.name
+        ));
+    };
+    for g in groups.iter().filter(|g| g.name != scenario.part) {
+        if g.home.is_none() {
+            return Err(format!(
+                "task group `{}` of robot `{}` has no `home` to rest at while `{}` moves",
+                g.name, robot.name, scenario.part
+            ));
+        }
+    }
+    let actuators = robot.actuated_names();
+    let (rows, columns) = block(robot, moving);
+    let mut ws = Workspace::new(robot);
+    let mut seed: Option<Configuration> = None;
+    let mut series = Vec::new();
+    let mut conditions = Vec::new();
+    let mut stiffnesses = Vec::new();
+    let mut singular: Vec<(String, f64, f64)> = robot
+        .parallel
+        .iter()
+        .map(|p| (p.name.clone(), f64::INFINITY, 0.0))
+        .collect();
+    let mut carrier_frames = Vec::new();
+    let mut carrier_names = Vec::new();
+    for (k, sample) in scenario.path.samples(scenario.sample_rate).enumerate() {
+        let mut x = Vec::new();
+        for (gi, g) in groups.iter().enumerate() {
+            if gi == moving {
+                x.extend_from_slice(&sample.x);
+            } else {
+                x.extend(g.home.iter().flatten());
+            }
+        }
+        let config = igm(robot, &mut ws, &x, seed.as_ref()).map_err(|e| {
+            format!(
+                "robot `{}`, scenario `{}`: at t = {:.3} s (segment {} -> {}) no configuration reaches {:?}: {e}",
+                robot.name,
+                scenario.name,
+                sample.t,
+                scenario.point_names.get(sample.segment).map_or("?", String::as_str),
+                scenario.point_names.get(sample.segment + 1).map_or("?", String::as_str),
+                sample.x
+            )
+        })?;
+        series.push(SeriesPoint {
+            t: sample.t,
+            static_forces: gravity(robot, &mut ws),
+        });
+        if k % QUALITY_STRIDE == 0 {
+            for (i, s) in singular.iter_mut().enumerate() {
+                let sv = ws.jacobian_inverse(i).clone().singular_values();
+                s.1 = s.1.min(sv.min());
+                s.2 = s.2.max(sv.max());
+            }
+            let frames = super::carriers::carrier_frames(robot, &ws);
+            carrier_names = frames
+                .iter()
+                .map(|(a, b, _)| (a.clone(), b.clone()))
+                .collect();
+            carrier_frames.push(frames.into_iter().map(|(_, _, f)| f).collect());
+            let j = task_jacobian(robot, &mut ws, &config).map_err(|e| {
+                format!(
+                    "robot `{}`, scenario `{}`: at t = {:.3} s: {e}",
+                    robot.name, scenario.name, sample.t
+                )
+            })?;
+            let b = j.select_rows(&rows).select_columns(&columns);
+            if b.is_square() {
+                conditions.push(condition_number(&b));
+            }
+            if let Some(k) =
+                translational_stiffness(robot, &groups[moving], &b, &columns, stiffness)
+            {
+                stiffnesses.push(k);
+            }
+        }
+        seed = Some(config);
+    }
+    let n = actuators.len();
+    let mut peak = vec![0.0_f64; n];
+    let mut sum_sq = vec![0.0_f64; n];
+    for p in &series {
+        for (k, v) in p.static_forces.iter().enumerate() {
+            peak[k] = peak[k].max(v.abs());
+            sum_sq[k] += v * v;
+        }
+    }
+    #[allow(
+        clippy::cast_precision_loss,
+        reason = "sample counts are far below 2^52"
+    )]
+    let count = series.len().max(1) as f64;
+    let condition = (!conditions.is_empty()).then(|| {
+        let max = conditions.iter().copied().fold(0.0, f64::max);
+        #[allow(
+            clippy::cast_precision_loss,
+            reason = "sample counts are far below 2^52"
+        )]
+        let mean = conditions.iter().sum::<f64>() / conditions.len() as f64;
+        (max, mean)
+    });
+    Ok(PathFigures {
+        scenario: scenario.name.clone(),
+        group: scenario.part.clone(),
+        actuators,
+        peak_static: peak,
+        rms_static: sum_sq.iter().map(|s| (s / count).sqrt()).collect(),
+        series,
+        condition,
+        stiffness_min: stiffnesses.iter().copied().reduce(f64::min),
+        stiffness_start: stiffnesses.first().copied(),
+        parallel_singular_values: singular,
+        carrier_frames,
+        carrier_names,
+    })
+}
+
+/// The rows of group `g` in the whole task, and the actuators of the parts it determines (the
+/// group's part, or for a `frame` group the parts at and above its frame not fixed by a `part`
+/// group).
+fn block(robot: &Robot, g: usize) -> (Vec<usize>, Vec<usize>) {
+    let groups = &robot.composition.task;
+    let start: usize = groups[..g].iter().map(TaskGroup::dim).sum();
+    let rows: Vec<usize> = (start..start + groups[g].dim()).collect();
+    let fixed: Vec<PartId> = groups
+        .iter()
+        .filter_map(|t| match t.source {
+            crate::model::TaskSource::Part(p) => Some(p),
+            crate::model::TaskSource::Frame { .. } => None,
+        })
+        .collect();
+    let parts: Vec<PartId> = match groups[g].source {
+        crate::model::TaskSource::Part(p) => vec![p],
+        crate::model::TaskSource::Frame { part, .. } => robot
+            .composition
+            .order
+            .iter()
+            .copied()
+            .filter(|&p| !fixed.contains(&p) && robot.composition.descends_from(part, p))
+            .collect(),
+    };
+    let mut columns = Vec::new();
+    let mut k = 0;
+    for &id in &robot.composition.order {
+        let n = match id {
+            PartId::Serial(i) => robot.serial[i].nq(),
+            PartId::Parallel(i) => robot.parallel[i].dim(),
+        };
+        if parts.contains(&id) {
+            columns.extend(k..k + n);
+        }
+        k += n;
+    }
+    (rows, columns)
+}
+
+/// The smallest eigenvalue of the translational stiffness of the group's frame: the inverse of
+/// the position block of the compliance `C_x = J C_q J^T`, `C_q` the actuators' compliances.
+fn translational_stiffness(
+    robot: &Robot,
+    group: &TaskGroup,
+    block: &DMatrix<f64>,
+    columns: &[usize],
+    stiffness: Stiffness,
+) -> Option<f64> {
+    let kinds = actuator_kinds(robot);
+    let compliance = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+        columns.len(),
+        columns.iter().map(|&c| match kinds[c] {
+            JointKind::Revolute => 1.0 / stiffness.revolute,
+            JointKind::Prismatic => 1.0 / stiffness.prismatic,
+        }),
+    ));
+    let cx = block * compliance * block.transpose();
+    let positions: Vec<usize> = position_rows(robot, group);
+    if positions.is_empty() {
+        return None;
+    }
+    let ct = cx.select_rows(&positions).select_columns(&positions);
+    let kt = ct.try_inverse()?;
+    Some(kt.symmetric_eigenvalues().min())
+}
+
+/// The group's position coordinates (x, y, z), as rows of its block.
+fn position_rows(robot: &Robot, group: &TaskGroup) -> Vec<usize> {
+    let axes: Vec<bool> = match &group.source {
+        crate::model::TaskSource::Part(PartId::Serial(i)) => robot.serial[*i]
+            .task
+            .iter()
+            .map(|t| !t.axis.is_rotation())
+            .collect(),
+        crate::model::TaskSource::Part(PartId::Parallel(i)) => {
+            let planar = matches!(
+                robot.parallel[*i].motion,
+                crate::model::PlatformMotion::Planar
+            );
+            vec![planar; group.dim()]
+        }
+        crate::model::TaskSource::Frame { coordinates, .. } => {
+            coordinates.iter().map(|t| !t.axis.is_rotation()).collect()
+        }
+    };
+    axes.iter()
+        .enumerate()
+        .filter(|(_, p)| **p)
+        .map(|(k, _)| k)
+        .collect()
+}
+
+/// Revolute or prismatic, per actuator in the whole robot's order.
+fn actuator_kinds(robot: &Robot) -> Vec<JointKind> {
+    let mut out = Vec::new();
+    for &id in &robot.composition.order {
+        match id {
+            PartId::Serial(i) => out.extend(robot.serial[i].joints.iter().map(|j| j.kind)),
+            PartId::Parallel(i) => {
+                for c in &robot.parallel[i].chains {
+                    out.extend(c.serial.joints[..c.actuated].iter().map(|j| j.kind));
+                }
+            }
+        }
+    }
+    out
+}

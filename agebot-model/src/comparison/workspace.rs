@@ -1,0 +1,137 @@
+//! The reachable workspace of a task group's frame, in the x–y plane of the world.
+
+use crate::math::Frame;
+use crate::model::{JointKind, PartId, PlatformMotion, Robot, Site, TaskSource};
+use crate::runtime::whole::{Configuration, Workspace};
+use std::collections::HashSet;
+
+/// Cells per side of the grid the reached points are counted on.
+pub const GRID: usize = 150;
+
+/// The positions the frame reaches, as occupied cells of a grid over the x–y plane.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Workspace2d {
+    /// The task group whose frame is measured.
+    pub group: String,
+    /// The grid's lower-left corner, m.
+    pub origin: [f64; 2],
+    /// The side of a cell, m.
+    pub cell: f64,
+    /// The occupied cells, `(column, row)`, sorted.
+    pub cells: Vec<(usize, usize)>,
+    /// Their total area, m².
+    pub area: f64,
+    /// Configurations drawn, and how many were valid (reachable, not singular).
+    pub drawn: usize,
+    /// How many of them were valid.
+    pub valid: usize,
+}
+
+/// Samples `draws` configurations uniformly (revolute joints over a turn, prismatic joints at
+/// zero: they move the frame out of the plane; planar platforms over their chains' reach
+/// around `home`; spherical ones within 45° of `home`), keeps those every part accepts (the
+/// parallel IGMs reach and are not singular), and counts the grid cells that the frame of
+/// group `group` falls in (a [`GRID`]-cell grid over the points' extent). Joint limits are not
+/// modelled, so this is the reach of the kinematics; the counted area converges from below as
+/// `draws` grows.
+///
+/// # Errors
+/// An unknown group, or no valid configuration at all.
+pub fn workspace(robot: &Robot, group: &str, draws: usize) -> Result<Workspace2d, String> {
+    let Some(g) = robot.composition.task.iter().find(|g| g.name == group) else {
+        return Err(format!(
+            "robot `{}` has no task group `{group}`",
+            robot.name
+        ));
+    };
+    let frame_of = |ws: &Workspace| -> Frame<f64> {
+        match &g.source {
+            TaskSource::Part(PartId::Serial(i)) => ws.serial_frame(*i, robot.serial[*i].nq()),
+            TaskSource::Part(id @ PartId::Parallel(_)) => ws.site_frame(*id, Site::Platform),
+            TaskSource::Frame { part, site, .. } => ws.site_frame(*part, *site),
+        }
+    };
+    let mut rng = 0x2545_f491_4f6c_dd1d_u64;
+    let mut unit = move || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        #[allow(clippy::cast_precision_loss, reason = "a uniform sample in [-1, 1)")]
+        let u = (rng >> 11) as f64 / (1u64 << 53) as f64;
+        2.0 * u - 1.0
+    };
+    let mut ws = Workspace::new(robot);
+    let mut points = Vec::new();
+    for _ in 0..draws {
+        let mut c = Configuration::reference(robot);
+        for (i, p) in robot.serial.iter().enumerate() {
+            for (k, j) in p.joints.iter().enumerate() {
+                c.serial[i][k] = match j.kind {
+                    JointKind::Revolute => std::f64::consts::PI * unit(),
+                    JointKind::Prismatic => 0.0,
+                };
+            }
+        }
+        for (i, p) in robot.parallel.iter().enumerate() {
+            let spread = match p.motion {
+                PlatformMotion::Planar => p
+                    .chains
+                    .iter()
+                    .map(|ch| {
+                        ch.serial
+                            .joints
+                            .iter()
+                            .map(|j| j.dh.a.abs() + j.dh.d.abs())
+                            .sum::<f64>()
+                    })
+                    .fold(0.0, f64::max),
+                PlatformMotion::Spherical { .. } => std::f64::consts::FRAC_PI_4,
+            };
+            for v in &mut c.parallel[i] {
+                *v += spread * unit();
+            }
+        }
+        if ws.place(robot, &c).is_ok() {
+            let f = frame_of(&ws);
+            points.push([f.pos.x, f.pos.y]);
+        }
+    }
+    if points.is_empty() {
+        return Err(format!(
+            "no valid configuration of robot `{}` was found",
+            robot.name
+        ));
+    }
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in &points {
+        for a in 0..2 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    #[allow(clippy::cast_precision_loss, reason = "a small grid size")]
+    let cell = ((hi[0] - lo[0]).max(hi[1] - lo[1]) / GRID as f64).max(1e-9);
+    let mut cells: HashSet<(usize, usize)> = HashSet::new();
+    for p in &points {
+        #[allow(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "non-negative cell indices within the grid"
+        )]
+        let index = |a: usize| (((p[a] - lo[a]) / cell).floor() as usize).min(GRID - 1);
+        cells.insert((index(0), index(1)));
+    }
+    let mut cells: Vec<_> = cells.into_iter().collect();
+    cells.sort_unstable();
+    #[allow(clippy::cast_precision_loss, reason = "cell counts are small")]
+    let area = cells.len() as f64 * cell * cell;
+    Ok(Workspace2d {
+        group: group.to_string(),
+        origin: lo,
+        cell,
+        cells,
+        area,
+        drawn: draws,
+        valid: points.len(),
+    })
+}

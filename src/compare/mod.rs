@@ -1,0 +1,162 @@
+//! `agebot compare`: designs side by side along the same scenarios (the paper's §IV question:
+//! does the 2SCARA arm beat the standard one on mass, rigidity and gears?).
+
+mod plot;
+mod report;
+
+use crate::cli::CompareArgs;
+use crate::report::Failure;
+use agebot_model::comparison::{
+    Carrier, PathFigures, Stiffness, Workspace2d, along_scenario, carriers, workspace,
+};
+use agebot_model::model::Robot;
+use agebot_model::scenario::Scenario;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::PathBuf;
+
+/// Everything measured on one design.
+pub struct Design {
+    /// The description file, as given.
+    pub file: PathBuf,
+    pub robot: Robot,
+    pub carriers: Vec<Carrier>,
+    pub paths: Vec<PathFigures>,
+    pub workspace: Workspace2d,
+}
+
+/// The files a comparison writes.
+pub struct Written {
+    pub markdown: PathBuf,
+    pub html: PathBuf,
+    pub json: PathBuf,
+    pub workspace_svg: PathBuf,
+    pub workspace_png: PathBuf,
+    /// Per scenario, its statics figure (SVG, PNG).
+    pub statics: Vec<(PathBuf, PathBuf)>,
+}
+
+/// Configurations drawn for each workspace.
+const WORKSPACE_DRAWS: usize = 200_000;
+
+pub fn run(args: &CompareArgs) -> Result<(), Failure> {
+    let robots = args
+        .designs
+        .iter()
+        .map(Robot::from_path)
+        .collect::<Result<Vec<_>, _>>()?;
+    // Each scenario is checked against every design before anything runs.
+    let mut scenarios = Vec::new();
+    for robot in &robots {
+        let loaded = args
+            .scenario
+            .iter()
+            .map(|path| Scenario::from_path(path, robot))
+            .collect::<Result<Vec<_>, _>>()?;
+        scenarios.push(loaded);
+    }
+    let group = args.workspace_group.clone();
+    for robot in &robots {
+        if !robot.composition.task.iter().any(|g| g.name == group) {
+            return Err(Failure::Request(format!(
+                "robot `{}` has no task group `{group}` to measure the workspace of (see --workspace-group)",
+                robot.name
+            )));
+        }
+    }
+    let stiffness = Stiffness {
+        revolute: args.gear_stiffness,
+        prismatic: args.axis_stiffness,
+    };
+    let bar = ProgressBar::new((robots.len() * (scenarios[0].len() + 1)) as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{msg:>28} [{bar:30}] {pos}/{len} steps, {elapsed}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    let mut designs = Vec::new();
+    for ((robot, file), scenarios) in robots.into_iter().zip(&args.designs).zip(&scenarios) {
+        let mut paths = Vec::new();
+        for s in scenarios {
+            bar.set_message(format!("{} / {}", robot.name, s.name));
+            paths.push(along_scenario(&robot, s, stiffness).map_err(Failure::Rejected)?);
+            bar.inc(1);
+        }
+        bar.set_message(format!("{} / workspace", robot.name));
+        let ws = workspace(&robot, &group, WORKSPACE_DRAWS).map_err(Failure::Rejected)?;
+        bar.inc(1);
+        let names = paths
+            .first()
+            .map(|p| p.carrier_names.clone())
+            .unwrap_or_default();
+        let frames: Vec<_> = paths
+            .iter()
+            .flat_map(|p| p.carrier_frames.clone())
+            .collect();
+        designs.push(Design {
+            file: file.clone(),
+            carriers: carriers(&names, &frames),
+            robot,
+            paths,
+            workspace: ws,
+        });
+    }
+    bar.finish_and_clear();
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| Failure::Request(format!("cannot create `{}`: {e}", args.out.display())))?;
+    let file = |name: &str| args.out.join(name);
+    let written = Written {
+        markdown: file("comparison.md"),
+        html: file("comparison.html"),
+        json: file("comparison.json"),
+        workspace_svg: file("workspace.svg"),
+        workspace_png: file("workspace.png"),
+        statics: scenarios[0]
+            .iter()
+            .map(|s| {
+                (
+                    file(&format!("statics-{}.svg", s.name)),
+                    file(&format!("statics-{}.png", s.name)),
+                )
+            })
+            .collect(),
+    };
+    let io = |what: &std::path::Path, e: String| {
+        Failure::Request(format!("cannot write `{}`: {e}", what.display()))
+    };
+    let arm_path = arm_path(&scenarios[0], &group);
+    plot::workspace(&designs, &arm_path, &written.workspace_svg, false)
+        .map_err(|e| io(&written.workspace_svg, e))?;
+    plot::workspace(&designs, &arm_path, &written.workspace_png, true)
+        .map_err(|e| io(&written.workspace_png, e))?;
+    for (k, (svg, png)) in written.statics.iter().enumerate() {
+        plot::statics(&designs, k, svg, false).map_err(|e| io(svg, e))?;
+        plot::statics(&designs, k, png, true).map_err(|e| io(png, e))?;
+    }
+    let report = report::Report::new(&designs, stiffness, args.payload, &written);
+    std::fs::write(&written.json, report.json_text())
+        .map_err(|e| io(&written.json, e.to_string()))?;
+    std::fs::write(&written.markdown, report.markdown())
+        .map_err(|e| io(&written.markdown, e.to_string()))?;
+    std::fs::write(&written.html, report.html()).map_err(|e| io(&written.html, e.to_string()))?;
+    if args.json {
+        println!("{}", report.json_text());
+    } else {
+        println!("{}", report.markdown());
+    }
+    Ok(())
+}
+
+/// The x–y points of the scenario that moves the workspace's group, for the workspace figure.
+fn arm_path(scenarios: &[Scenario], group: &str) -> Vec<(f64, f64)> {
+    scenarios
+        .iter()
+        .filter(|s| s.part == group)
+        .flat_map(|s| {
+            s.path
+                .samples(s.sample_rate)
+                .step_by(20)
+                .map(|p| (p.x[0], p.x[1]))
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
