@@ -74,6 +74,37 @@ pub fn run(args: &CheckArgs) -> Result<(), Failure> {
         );
         total += part.moving_mass();
     }
-    println!("  total moving mass {total:.3} kg (links, payloads and platforms of all parts)");
+    for m in &robot.composition.mounts {
+        let site = agebot_model::comparison::site_name(&robot, m.parent, m.site);
+        let replaces = if m.replaces_payload {
+            ", replacing its payload"
+        } else {
+            ""
+        };
+        println!(
+            "  part `{}` is mounted on `{site}`{replaces}",
+            robot.part_name(m.part)
+        );
+    }
+    if robot.composition.mounts.is_empty() {
+        println!("  total moving mass {total:.3} kg (links, payloads and platforms of all parts)");
+    } else {
+        println!(
+            "  whole robot: moving mass {:.3} kg (the parts as mounted; each part's own figure above is for its analysis alone), {} actuators [{}]",
+            robot.moving_mass(),
+            robot.actuated_names().len(),
+            robot.actuated_names().join(", ")
+        );
+    }
+    let groups: Vec<String> = robot
+        .composition
+        .task
+        .iter()
+        .map(|g| format!("{} [{}]", g.name, g.names.join(", ")))
+        .collect();
+    println!(
+        "  whole-robot task (agebot eval --part all --x): {}",
+        groups.join("; ")
+    );
     Ok(())
 }

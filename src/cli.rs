@@ -174,7 +174,9 @@ pub enum Elbow {
 pub struct EvalArgs {
     /// The robot description (YAML).
     pub file: PathBuf,
-    /// The part to evaluate (default: the only part, when there is one).
+    /// The part to evaluate (default: the only part, when there is one), or `all` for the
+    /// whole robot: its task (--x: every task group's coordinates in turn) or actuators (--q),
+    /// with the exact hybrid statics of every part mounted on its parent.
     #[arg(long)]
     pub part: Option<String>,
     /// The implementation that computes the numbers.

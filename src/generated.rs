@@ -22,6 +22,26 @@ pub struct AgebotWrist;
 #[robot(path = "robots/five-bar.yaml", part = "five_bar")]
 pub struct FiveBar;
 
+/// The carriage of the 2SCARA design (`robots/agebot-2scara.yaml`).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "carriage")]
+pub struct ScaraCarriage;
+
+/// The 2SCARA design's planar five-bar, its two motors on the carriage.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "scara")]
+pub struct ScaraFiveBar;
+
+/// The 2SCARA design's last link, turned by the joint-4 drive at the five-bar's point.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "forearm")]
+pub struct ScaraForearm;
+
+/// The 2SCARA design's wrist (the same as the standard design's).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "wrist")]
+pub struct ScaraWrist;
+
 /// How to make the backend of a compiled-in part.
 #[derive(Clone, Copy)]
 pub enum Constructor {
@@ -62,6 +82,30 @@ pub const COMPILED: &[Compiled] = &[
         part: FiveBar::PART,
         source_hash: FiveBar::SOURCE_HASH,
         backend: Constructor::Parallel(|| Box::new(FiveBar)),
+    },
+    Compiled {
+        file: "robots/agebot-2scara.yaml",
+        part: ScaraCarriage::PART,
+        source_hash: ScaraCarriage::SOURCE_HASH,
+        backend: Constructor::Serial(|| Box::new(ScaraCarriage)),
+    },
+    Compiled {
+        file: "robots/agebot-2scara.yaml",
+        part: ScaraFiveBar::PART,
+        source_hash: ScaraFiveBar::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(ScaraFiveBar)),
+    },
+    Compiled {
+        file: "robots/agebot-2scara.yaml",
+        part: ScaraForearm::PART,
+        source_hash: ScaraForearm::SOURCE_HASH,
+        backend: Constructor::Serial(|| Box::new(ScaraForearm)),
+    },
+    Compiled {
+        file: "robots/agebot-2scara.yaml",
+        part: ScaraWrist::PART,
+        source_hash: ScaraWrist::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(ScaraWrist)),
     },
 ];
 

@@ -8,7 +8,7 @@
 
 mod common;
 
-use agebot::generated::AgebotArm;
+use agebot::generated::{AgebotArm, ScaraCarriage, ScaraForearm};
 use agebot_model::backend::{InterpretedSerial, SerialBackend};
 use agebot_model::model::{Robot, SerialModel};
 use common::*;
@@ -86,6 +86,11 @@ fn agree(
     Ok(())
 }
 
+/// The 2SCARA design, loaded once for its serial parts' cases.
+static SCARA: std::sync::LazyLock<agebot_model::model::Robot> = std::sync::LazyLock::new(|| {
+    agebot_model::model::Robot::from_path(repo_path("robots/agebot-2scara.yaml")).expect("valid")
+});
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 10_000, ..ProptestConfig::default() })]
 
@@ -121,6 +126,13 @@ proptest! {
                 prop_assert!(angle_diff(a[k], b[k]).abs() < 1e-12, "igm joint {k}: {a:?} vs {b:?}");
             }
         }
+    }
+
+    #[test]
+    fn scara_serial_parts_generated_equal_interpreted(d in -3.0..3.0f64, theta in -3.2..3.2f64, qd in -3.0..3.0f64, w in prop::array::uniform6(-50.0..50.0f64)) {
+        let robot = &*SCARA;
+        agree(robot.serial_part("carriage").unwrap(), &mut ScaraCarriage, &[d], &[qd], &w)?;
+        agree(robot.serial_part("forearm").unwrap(), &mut ScaraForearm, &[theta], &[qd], &w)?;
     }
 
     #[test]

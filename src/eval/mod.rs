@@ -5,6 +5,7 @@
 mod output;
 mod parallel;
 mod serial;
+mod whole;
 
 use crate::backends::{parallel_backend, serial_backend};
 use crate::cli::EvalArgs;
@@ -24,6 +25,9 @@ pub fn run(args: &EvalArgs) -> Result<(), Failure> {
 
 fn run_unnamed(args: &EvalArgs) -> Result<(), Failure> {
     let robot = Robot::from_path(&args.file)?;
+    if args.part.as_deref() == Some(whole::ALL) {
+        return output::print(&whole::evaluate(&robot, args)?, args.json);
+    }
     let name = resolve_part(&robot, args.part.as_deref())?;
     let object = if let Some(part) = robot.serial_part(name) {
         let mut backend = serial_backend(part, args.backend, &args.file)?;

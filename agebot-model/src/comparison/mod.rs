@@ -18,7 +18,7 @@ mod carriers;
 mod path;
 mod workspace;
 
-pub use carriers::{Carrier, CarrierMotion, carriers};
+pub use carriers::{Carrier, CarrierMotion, carriers, site_name};
 pub use path::{PathFigures, QUALITY_STRIDE, SeriesPoint, along_scenario};
 pub use workspace::{Workspace2d, workspace};
 

@@ -56,6 +56,22 @@ impl Parts<'_> {
 /// Builds the composition of valid parts, or reports its problems.
 pub(super) fn composition(cx: &mut Diagnostics, d: &RobotDesc, parts: &Parts) -> Composition {
     let errors_before = cx.len();
+    // Rule: `all` names the whole robot (`agebot eval --part all`), so no part is called so.
+    let names = d
+        .serial
+        .iter()
+        .map(|p| &p.name)
+        .chain(d.parallel.iter().map(|p| &p.name));
+    for name in names.filter(|n| n.value == "all") {
+        cx.push(
+            Diagnostic::new(
+                "name",
+                "the part name `all` is reserved for the whole robot",
+            )
+            .at(at(name))
+            .help("`agebot eval --part all` evaluates every part together; rename the part"),
+        );
+    }
     let mut mounts: Vec<Mount> = Vec::new();
     for (i, m) in d.mounts.iter().enumerate() {
         if let Some(mount) = mount(cx, &format!("mounts[{i}]"), m, parts, &mounts) {

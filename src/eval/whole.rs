@@ -1,0 +1,108 @@
+//! `agebot eval --part all`: the whole robot, every part mounted on its parent
+//! (docs/robot-format.md "Composition"), from its whole task (`--x`, every task group's
+//! coordinates in turn) or its actuators (`--q`, every part's in the order of
+//! `actuated_names`). The per-part contract is unchanged; this adds `kind: "robot"`.
+
+use super::expect_len;
+use super::output::{Object, rows, vector};
+use crate::cli::{Backend, EvalArgs};
+use crate::report::Failure;
+use agebot_model::model::{PartId, Robot};
+use agebot_model::runtime::whole::{Workspace, dgm, gravity, igm, potential_energy, task_values};
+use serde_json::Value;
+
+/// The reserved `--part` value for the whole robot.
+pub const ALL: &str = "all";
+
+/// Evaluates the whole robot with the interpreter.
+pub fn evaluate(robot: &Robot, args: &EvalArgs) -> Result<Object, Failure> {
+    if args.backend == Backend::Generated {
+        return Err(Failure::Request(
+            "the whole robot (--part all) is evaluated by the interpreter: generated code is per part; use --backend interpreted, or --part PART --backend generated".into(),
+        ));
+    }
+    for (flag, given) in [
+        ("qd", args.qd.is_some()),
+        ("qdd", args.qdd.is_some()),
+        ("xd", args.xd.is_some()),
+        ("xdd", args.xdd.is_some()),
+        ("elbow", args.elbow.is_some()),
+        ("seed", args.seed.is_some()),
+        ("wrench", args.wrench.is_some()),
+    ] {
+        if given {
+            return Err(Failure::Request(format!(
+                "--{flag} does not apply to --part all: the whole robot is evaluated at rest, from --x (its task) or --q (its actuators)"
+            )));
+        }
+    }
+    let actuated = robot.actuated_names();
+    let task_names: Vec<String> = robot
+        .composition
+        .task
+        .iter()
+        .flat_map(|g| g.names.iter().map(move |n| format!("{}.{n}", g.name)))
+        .collect();
+    let mut ws = Workspace::new(robot);
+    let rejected = |e: agebot_model::runtime::whole::WholeError| Failure::Request(e.to_string());
+    let config = match (&args.x, &args.q) {
+        (Some(x), _) => {
+            expect_len(
+                "x",
+                &x.0,
+                task_names.len(),
+                "task coordinates (every task group's)",
+            )?;
+            igm(robot, &mut ws, &x.0, None).map_err(rejected)?
+        }
+        (None, Some(q)) => {
+            expect_len("q", &q.0, actuated.len(), "actuators (every part's)")?;
+            dgm(robot, &mut ws, &q.0, None).map_err(rejected)?
+        }
+        (None, None) => {
+            return Err(Failure::Request(format!(
+                "give the whole robot's task with --x ({} values: {}) or its actuators with --q ({} values: {})",
+                task_names.len(),
+                task_names.join(", "),
+                actuated.len(),
+                actuated.join(", ")
+            )));
+        }
+    };
+    let mut out = Object::new();
+    out.insert("part".into(), ALL.into());
+    out.insert("kind".into(), "robot".into());
+    out.insert("backend".into(), "interpreted".into());
+    out.insert("actuated_names".into(), actuated.clone().into());
+    out.insert("q".into(), vector(&ws.actuators(robot)));
+    out.insert("task_names".into(), task_names.into());
+    out.insert("x".into(), vector(&task_values(robot, &ws)));
+    out.insert("gravity".into(), vector(&gravity(robot, &mut ws)));
+    out.insert(
+        "potential_energy".into(),
+        potential_energy(robot, &mut ws).into(),
+    );
+    out.insert("moving_mass".into(), robot.moving_mass().into());
+    let mut parts = Object::new();
+    for &id in &robot.composition.order {
+        let mut p = Object::new();
+        let (kind, key) = match id {
+            PartId::Serial(_) => ("serial", "q"),
+            PartId::Parallel(_) => ("parallel", "x"),
+        };
+        p.insert("kind".into(), kind.into());
+        p.insert(key.into(), vector(config.part(id)));
+        if let PartId::Parallel(i) = id {
+            let passive: Vec<Value> = ws.passive(i).iter().map(vector).collect();
+            p.insert("passive".into(), Value::Array(passive));
+        }
+        p.insert(
+            "base_pose".into(),
+            rows(&ws.base_frame(id).to_homogeneous()),
+        );
+        p.insert("gravity_in_base".into(), vector(ws.part_gravity(id).iter()));
+        parts.insert(robot.part_name(id).to_string(), Value::Object(p));
+    }
+    out.insert("parts".into(), Value::Object(parts));
+    Ok(out)
+}

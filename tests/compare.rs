@@ -1,0 +1,273 @@
+//! `agebot compare` on the two bundled designs, and `agebot eval --part all`: the files are
+//! written and readable, the Markdown shows the JSON's figures, and the figures agree with
+//! values derived independently (hand sums of masses, the drives' carriers read off the
+//! designs, the stiffness from the arm's analytic Jacobian, the wrist's constant forces of
+//! AGEBOT.md).
+
+mod common;
+
+use agebot_model::runtime::{SerialData, compute_jacobian};
+use common::{arm, run_agebot};
+use nalgebra::{DMatrix, Matrix4};
+use serde_json::Value;
+
+fn compare(out: &std::path::Path) -> Value {
+    let out = out.to_str().unwrap();
+    let output = run_agebot(&[
+        "compare",
+        "robots/agebot.yaml",
+        "robots/agebot-2scara.yaml",
+        "--out",
+        out,
+        "--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).expect("stdout is JSON")
+}
+
+fn num(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+#[test]
+fn compare_writes_a_report_whose_markdown_shows_the_json_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let report = compare(dir.path());
+    let on_disk: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("comparison.json")).unwrap())
+            .unwrap();
+    assert_eq!(report, on_disk);
+    let md = std::fs::read_to_string(dir.path().join("comparison.md")).unwrap();
+    let html = std::fs::read_to_string(dir.path().join("comparison.html")).unwrap();
+    for d in report["designs"].as_array().unwrap() {
+        let mass = format!("{:.1}", num(&d["moving_mass_kg"]));
+        assert!(
+            md.contains(&mass) && html.contains(&mass),
+            "moving mass {mass}"
+        );
+        for a in d["actuators"].as_array().unwrap() {
+            for s in a["scenarios"].as_object().unwrap().values() {
+                for key in ["peak_static", "rms_static"] {
+                    let shown = format!("| {:.1} |", num(&s[key]));
+                    assert!(
+                        md.contains(&shown),
+                        "{}: {key} {shown} not in the Markdown",
+                        a["name"]
+                    );
+                }
+            }
+        }
+        let area = format!("{:.2}", num(&d["workspace"]["area_m2"]));
+        assert!(md.contains(&area), "area {area}");
+    }
+    for c in report["claims"].as_array().unwrap() {
+        let ratio = format!("{:.3}", num(&c["ratio"]));
+        let verdict = if c["supported"].as_bool().unwrap() {
+            "| supported |"
+        } else {
+            "| not supported |"
+        };
+        let line = md
+            .lines()
+            .find(|l| l.starts_with(&format!("| {}", c["claim"].as_str().unwrap())))
+            .expect("claim row");
+        assert!(
+            line.contains(&ratio) && line.contains(verdict),
+            "{line} vs {c}"
+        );
+    }
+    // The figures: SVGs parse, PNGs have the size drawn.
+    for name in [
+        "workspace.svg",
+        "statics-agebot-arm.svg",
+        "statics-agebot-wrist.svg",
+    ] {
+        let svg = std::fs::read_to_string(dir.path().join(name)).unwrap();
+        roxmltree::Document::parse(&svg).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+    for (name, size) in [
+        ("workspace.png", (800, 800)),
+        ("statics-agebot-arm.png", (1200, 700)),
+    ] {
+        let decoder = png::Decoder::new(std::fs::File::open(dir.path().join(name)).unwrap());
+        let info = decoder.read_info().unwrap();
+        assert_eq!((info.info().width, info.info().height), size, "{name}");
+    }
+}
+
+#[test]
+fn compare_figures_agree_with_independent_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let report = compare(dir.path());
+    let (standard, scara) = (&report["designs"][0], &report["designs"][1]);
+    // Hand sums of the YAML masses: links 282 + 106 + 52 + 84, wrist 3 x (1.5 + 2) + 5; the
+    // 2SCARA's carriage 326.571, five-bar links 2 x 43.754 + 58.315 + 39.578, forearm 84, wrist.
+    assert!((num(&standard["moving_mass_kg"]) - 539.5).abs() < 1e-9);
+    let scara_mass = 326.571 + 2.0 * 43.754 + 58.315 + 39.578 + 84.0 + 15.5;
+    assert!((num(&scara["moving_mass_kg"]) - scara_mass).abs() < 1e-9);
+    // Drives: the standard arm's theta2 and theta3 ride on links 2 and 3, which turn; the
+    // five-bar's two motors sit on the carriage, which only translates.
+    let motion = |d: &Value| -> Vec<(String, String)> {
+        d["actuators"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| {
+                (
+                    a["name"].as_str().unwrap().into(),
+                    a["carrier_motion"].as_str().unwrap().into(),
+                )
+            })
+            .collect()
+    };
+    let expect = |v: &[(String, String)], name: &str, m: &str| {
+        assert!(v.contains(&(name.into(), m.into())), "{name} {m} in {v:?}")
+    };
+    let (ms, mc) = (motion(standard), motion(scara));
+    expect(&ms, "arm.d1", "ground");
+    expect(&ms, "arm.theta1", "translating");
+    expect(&ms, "arm.theta2", "rotating");
+    expect(&ms, "arm.theta3", "rotating");
+    expect(&mc, "scara.left.q1", "translating");
+    expect(&mc, "scara.right.q2", "translating");
+    expect(&mc, "forearm.theta3", "rotating");
+    assert_eq!(
+        (
+            num(&standard["rotary_gears_on_rotating_links"]),
+            num(&scara["rotary_gears_on_rotating_links"])
+        ),
+        (2.0, 1.0)
+    );
+    // The carriage carries no static load: the rail is horizontal.
+    for d in [standard, scara] {
+        let d1 = &d["actuators"][0]["scenarios"]["agebot-arm"]["peak_static"];
+        assert!(num(d1).abs() < 1e-9, "{d1}");
+    }
+    // The standard design's flange stiffness at the first sample (point A) from the arm's
+    // analytic Jacobian: K = (P J K_q^-1 J^T P^T)^-1 on the position rows x, y, z.
+    let point_a = format!("--x=-0.12,1.98,0,{}", 17f64.to_radians());
+    let output = run_agebot(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "arm",
+        &point_a,
+        "--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let eval: Value = serde_json::from_slice(&output.stdout).unwrap();
+    let q: Vec<f64> = eval["q"].as_array().unwrap().iter().map(num).collect();
+    let arm = arm();
+    let mut data = SerialData::new(&arm);
+    let j = compute_jacobian(&arm, &mut data, &q);
+    let task = DMatrix::from_fn(4, 4, |r, c| j[([0, 1, 2, 5][r], c)]);
+    let compliance =
+        DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![1e-8, 1e-5, 1e-5, 1e-5]));
+    let cx = &task * compliance * task.transpose();
+    let kt = cx.view((0, 0), (3, 3)).into_owned().try_inverse().unwrap();
+    let expected = kt.symmetric_eigenvalues().min();
+    let got = num(&standard["scenarios"][0]["stiffness_start_n_per_m"]);
+    assert!(
+        (got - expected).abs() < 1e-5 * expected,
+        "stiffness {got} vs analytic {expected}"
+    );
+}
+
+#[test]
+fn eval_part_all_gives_the_whole_robot() {
+    // phi = 0: the last link points up, so the wrist stands upright on it and its legs carry
+    // the constant 24.525 N of AGEBOT.md's finding.
+    let output = run_agebot(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "all",
+        "--x=-0.5,1.9,0.3,0,0.1,-0.2,0.3",
+        "--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let v: Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(v["kind"], "robot");
+    let x: Vec<f64> = v["x"].as_array().unwrap().iter().map(num).collect();
+    for (a, b) in x.iter().zip([-0.5, 1.9, 0.3, 0.0, 0.1, -0.2, 0.3]) {
+        assert!((a - b).abs() < 1e-9, "{x:?}");
+    }
+    let g: Vec<f64> = v["gravity"].as_array().unwrap().iter().map(num).collect();
+    for leg in &g[4..] {
+        assert!((leg - 24.525).abs() < 1e-9, "{g:?}");
+    }
+    let base = &v["parts"]["wrist"]["base_pose"];
+    let m = Matrix4::from_fn(|r, c| num(&base[r][c]));
+    assert!((m[(1, 2)] - 1.0).abs() < 1e-12, "z_b is up: {m}");
+    // On the 2SCARA, the task through --x, then its actuators through --q (the DGM), give
+    // the same task back.
+    let task = "--x=-0.5,1.9,0.3,0.4,0.1,-0.2,0.3";
+    let there = run_agebot(&[
+        "eval",
+        "robots/agebot-2scara.yaml",
+        "--part",
+        "all",
+        task,
+        "--json",
+    ]);
+    assert!(
+        there.status.success(),
+        "{}",
+        String::from_utf8_lossy(&there.stderr)
+    );
+    let there: Value = serde_json::from_slice(&there.stdout).unwrap();
+    let q: Vec<String> = there["q"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| num(x).to_string())
+        .collect();
+    let back = run_agebot(&[
+        "eval",
+        "robots/agebot-2scara.yaml",
+        "--part",
+        "all",
+        &format!("--q={}", q.join(",")),
+        "--json",
+    ]);
+    assert!(
+        back.status.success(),
+        "{}",
+        String::from_utf8_lossy(&back.stderr)
+    );
+    let back: Value = serde_json::from_slice(&back.stdout).unwrap();
+    for (a, b) in back["x"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(there["x"].as_array().unwrap())
+    {
+        assert!((num(a) - num(b)).abs() < 1e-9, "{back} vs {there}");
+    }
+    let bad = run_agebot(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "all",
+        "--backend",
+        "generated",
+        "--q",
+        "0,0,0,0,0,0,0",
+    ]);
+    assert!(
+        !bad.status.success()
+            && String::from_utf8_lossy(&bad.stderr).contains("evaluated by the interpreter")
+    );
+}
