@@ -142,6 +142,12 @@ fn compare_figures_agree_with_independent_values() {
         ),
         (2.0, 1.0)
     );
+    // Without joint limits the standard arm's flange reaches the disc of radius
+    // L2 + L3 + L4 = 1.95 m about the shoulder: pi 1.95² = 11.95 m², counted on a grid from below
+    // (cells the samples missed) and above (cells the rim only touches).
+    let area = num(&standard["workspace"]["area_m2"]);
+    let disc = std::f64::consts::PI * 1.95 * 1.95;
+    assert!((area - disc).abs() < 0.02 * disc, "workspace {area} m² vs the disc's {disc}");
     // The carriage carries no static load: the rail is horizontal.
     for d in [standard, scara] {
         let d1 = &d["actuators"][0]["scenarios"]["agebot-arm"]["peak_static"];

@@ -36,7 +36,7 @@ pub struct Written {
 }
 
 /// Configurations drawn for each workspace.
-const WORKSPACE_DRAWS: usize = 200_000;
+const WORKSPACE_DRAWS: usize = 300_000;
 
 pub fn run(args: &CompareArgs) -> Result<(), Failure> {
     let robots = args

@@ -6,7 +6,7 @@ use crate::runtime::whole::{Configuration, Workspace};
 use std::collections::HashSet;
 
 /// Cells per side of the grid the reached points are counted on.
-pub const GRID: usize = 150;
+pub const GRID: usize = 120;
 
 /// The positions the frame reaches, as occupied cells of a grid over the x–y plane.
 #[derive(Clone, Debug, PartialEq)]
