@@ -147,7 +147,10 @@ fn compare_figures_agree_with_independent_values() {
     // (cells the samples missed) and above (cells the rim only touches).
     let area = num(&standard["workspace"]["area_m2"]);
     let disc = std::f64::consts::PI * 1.95 * 1.95;
-    assert!((area - disc).abs() < 0.02 * disc, "workspace {area} m² vs the disc's {disc}");
+    assert!(
+        (area - disc).abs() < 0.02 * disc,
+        "workspace {area} m² vs the disc's {disc}"
+    );
     // The carriage carries no static load: the rail is horizontal.
     for d in [standard, scara] {
         let d1 = &d["actuators"][0]["scenarios"]["agebot-arm"]["peak_static"];

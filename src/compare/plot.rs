@@ -152,7 +152,12 @@ fn draw_statics<DB: DrawingBackend>(
     let columns = body.split_evenly((2, designs.len().max(1)));
     for (c, d) in designs.iter().enumerate() {
         let Some(path) = d.paths.get(k) else { continue };
-        let kinds = actuator_is_revolute(d);
+        let kinds: Vec<bool> = d
+            .robot
+            .actuated_kinds()
+            .iter()
+            .map(|k| *k == agebot_model::model::JointKind::Revolute)
+            .collect();
         for (row, want_revolute) in [(0, true), (1, false)] {
             let area = &columns[row * designs.len() + c];
             let chosen: Vec<usize> = (0..path.actuators.len())
@@ -203,31 +208,6 @@ fn draw_statics<DB: DrawingBackend>(
         }
     }
     Ok(())
-}
-
-fn actuator_is_revolute(d: &Design) -> Vec<bool> {
-    let r = &d.robot;
-    let mut out = Vec::new();
-    for &id in &r.composition.order {
-        match id {
-            agebot_model::model::PartId::Serial(i) => out.extend(
-                r.serial[i]
-                    .joints
-                    .iter()
-                    .map(|j| j.kind == agebot_model::model::JointKind::Revolute),
-            ),
-            agebot_model::model::PartId::Parallel(i) => {
-                for c in &r.parallel[i].chains {
-                    out.extend(
-                        c.serial.joints[..c.actuated]
-                            .iter()
-                            .map(|j| j.kind == agebot_model::model::JointKind::Revolute),
-                    );
-                }
-            }
-        }
-    }
-    out
 }
 
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {

@@ -11,25 +11,6 @@ pub struct Report {
     value: Value,
 }
 
-/// Per actuator: revolute or prismatic, whole-robot order.
-fn kinds(d: &Design) -> Vec<JointKind> {
-    let r = &d.robot;
-    let mut out = Vec::new();
-    for &id in &r.composition.order {
-        match id {
-            agebot_model::model::PartId::Serial(i) => {
-                out.extend(r.serial[i].joints.iter().map(|j| j.kind))
-            }
-            agebot_model::model::PartId::Parallel(i) => {
-                for c in &r.parallel[i].chains {
-                    out.extend(c.serial.joints[..c.actuated].iter().map(|j| j.kind));
-                }
-            }
-        }
-    }
-    out
-}
-
 fn unit(kind: JointKind) -> &'static str {
     match kind {
         JointKind::Revolute => "N m",
@@ -89,7 +70,7 @@ impl Report {
 }
 
 fn design(d: &Design, payload: f64) -> Value {
-    let kinds = kinds(d);
+    let kinds = d.robot.actuated_kinds();
     let moving = d.robot.moving_mass();
     let actuators: Vec<Value> = d
         .carriers

@@ -237,7 +237,7 @@ fn translational_stiffness(
     columns: &[usize],
     stiffness: Stiffness,
 ) -> Option<f64> {
-    let kinds = actuator_kinds(robot);
+    let kinds = robot.actuated_kinds();
     let compliance = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
         columns.len(),
         columns.iter().map(|&c| match kinds[c] {
@@ -279,20 +279,4 @@ fn position_rows(robot: &Robot, group: &TaskGroup) -> Vec<usize> {
         .filter(|(_, p)| **p)
         .map(|(k, _)| k)
         .collect()
-}
-
-/// Revolute or prismatic, per actuator in the whole robot's order.
-fn actuator_kinds(robot: &Robot) -> Vec<JointKind> {
-    let mut out = Vec::new();
-    for &id in &robot.composition.order {
-        match id {
-            PartId::Serial(i) => out.extend(robot.serial[i].joints.iter().map(|j| j.kind)),
-            PartId::Parallel(i) => {
-                for c in &robot.parallel[i].chains {
-                    out.extend(c.serial.joints[..c.actuated].iter().map(|j| j.kind));
-                }
-            }
-        }
-    }
-    out
 }

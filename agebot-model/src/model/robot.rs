@@ -1,6 +1,6 @@
 //! A whole robot: its named parts.
 
-use super::{Composition, ParallelModel, PartId, SerialModel};
+use super::{Composition, JointKind, ParallelModel, PartId, SerialModel};
 use crate::description::{self, LoadError};
 
 /// A checked robot description.
@@ -105,6 +105,23 @@ impl Robot {
             }
         }
         names
+    }
+
+    /// Revolute or prismatic, per actuator in the order of [`Self::actuated_names`].
+    #[must_use]
+    pub fn actuated_kinds(&self) -> Vec<JointKind> {
+        let mut kinds = Vec::new();
+        for &id in &self.composition.order {
+            match id {
+                PartId::Serial(i) => kinds.extend(self.serial[i].joints.iter().map(|j| j.kind)),
+                PartId::Parallel(i) => {
+                    for c in &self.parallel[i].chains {
+                        kinds.extend(c.serial.joints[..c.actuated].iter().map(|j| j.kind));
+                    }
+                }
+            }
+        }
+        kinds
     }
 
     /// The mass of everything that moves relative to the ground, kg: every link of the serial
