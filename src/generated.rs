@@ -42,6 +42,16 @@ pub struct ScaraForearm;
 #[robot(path = "robots/agebot-2scara.yaml", part = "wrist")]
 pub struct ScaraWrist;
 
+/// The whole standard AGEBOT (the wrist mounted on the arm): its exact hybrid statics.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot.yaml", part = "all")]
+pub struct AgebotWhole;
+
+/// The whole 2SCARA design: its exact hybrid statics.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "all")]
+pub struct ScaraWhole;
+
 /// How to make the backend of a compiled-in part.
 #[derive(Clone, Copy)]
 pub enum Constructor {

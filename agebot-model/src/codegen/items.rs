@@ -47,7 +47,9 @@ pub fn expand(
         let p = Literal::string(p);
         quote! { const _: &[u8] = ::core::include_bytes!(#p); }
     });
-    let items = if let Some(model) = robot.serial_part(part) {
+    let items = if part == "all" {
+        super::whole_items::whole_items(robot, ident, source.display_name, hash)
+    } else if let Some(model) = robot.serial_part(part) {
         if model.nq() > MAX_GENERATED_JOINTS {
             return Err(format!(
                 "part `{part}` of robot `{}` has {} joints; generated code is limited to {MAX_GENERATED_JOINTS} (its size grows with the square of the joints): use the interpreter",

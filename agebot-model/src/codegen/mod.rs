@@ -23,6 +23,7 @@ mod rewrite;
 pub mod schedule;
 pub mod sym;
 pub mod trace;
+pub mod whole_items;
 
 pub use items::{Source, expand};
 

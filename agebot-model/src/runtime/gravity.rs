@@ -20,8 +20,20 @@ pub fn compute_gravity<'d, T: Real>(
     data: &'d mut SerialData<T>,
     q: &[T],
 ) -> &'d DVector<T> {
+    compute_gravity_in(model, data, q, model.gravity.map(T::from_f64))
+}
+
+/// [`compute_gravity`] with the gravity `g` (m/s², base frame) given instead of the model's:
+/// a part mounted on a moving frame feels gravity turned by its parent's configuration
+/// ([`crate::runtime::whole`]).
+#[track_caller]
+pub fn compute_gravity_in<'d, T: Real>(
+    model: &SerialModel,
+    data: &'d mut SerialData<T>,
+    q: &[T],
+    g: Vector3<T>,
+) -> &'d DVector<T> {
     forward_kinematics(model, data, q);
-    let g = model.gravity.map(T::from_f64);
     let n = model.nq();
     let weight = |mass: f64| -> Vector3<T> { g * T::from_f64(-mass) };
     let mut force = weight(model.payload.mass);

@@ -32,13 +32,12 @@ pub mod parallel;
 mod point_load;
 mod serial_data;
 mod task;
-#[cfg(feature = "numeric")]
 pub mod whole;
 mod wrench;
 
 pub use energy::potential_energy;
 pub use error::{KinematicsError, SINGULAR_CONDITION};
-pub use gravity::compute_gravity;
+pub use gravity::{compute_gravity, compute_gravity_in};
 #[cfg(feature = "numeric")]
 pub use igm::{NUMERIC_IGM_MAX_ITERATIONS, NUMERIC_IGM_TOLERANCE, igm, igm_numeric};
 pub use igm_closed_form::{

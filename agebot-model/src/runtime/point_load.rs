@@ -1,6 +1,7 @@
 //! Joint forces that hold a point force on a link of a serial chain.
 
 use super::SerialData;
+use crate::math::Real;
 use crate::model::{JointKind, SerialModel};
 use nalgebra::Vector3;
 
@@ -14,20 +15,21 @@ use nalgebra::Vector3;
 /// # Panics
 /// If `frame > nq` or `tau` is shorter than `frame`.
 #[track_caller]
-pub fn add_point_load(
+pub fn add_point_load<T: Real>(
     model: &SerialModel,
-    data: &SerialData<f64>,
+    data: &SerialData<T>,
     frame: usize,
-    point: &Vector3<f64>,
-    force: &Vector3<f64>,
-    tau: &mut [f64],
+    point: &Vector3<T>,
+    force: &Vector3<T>,
+    tau: &mut [T],
 ) {
     for (j, t) in tau.iter_mut().enumerate().take(frame) {
         let axis = data.frame(j);
         let z = axis.z_axis();
-        *t += match model.joints[j].kind {
+        let add = match model.joints[j].kind {
             JointKind::Prismatic => z.dot(force),
             JointKind::Revolute => z.dot(&(point - axis.pos).cross(force)),
         };
+        *t += add;
     }
 }

@@ -100,4 +100,4 @@ pub use pose::{
     euler_xyz, platform_pose, platform_twist, platform_twist_dot, point_velocity_basis,
     project_wrench,
 };
-pub use statics::{compute_gravity, compute_platform_forces};
+pub use statics::{compute_gravity, compute_gravity_in, compute_platform_forces};

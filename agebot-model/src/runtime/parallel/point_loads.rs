@@ -3,6 +3,7 @@
 
 use super::ParallelData;
 use super::statics::{actuate_platform, attachment_force};
+use crate::math::Real;
 use crate::model::ParallelModel;
 use crate::runtime::add_point_load;
 use nalgebra::{DVector, Vector3};
@@ -23,13 +24,13 @@ pub enum LoadBody {
 
 /// A force that the actuators must balance, acting at a point of a body of the part.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PointLoad {
+pub struct PointLoad<T: Real = f64> {
     /// The body it acts on.
     pub body: LoadBody,
     /// The point, in F_b, m.
-    pub point: Vector3<f64>,
+    pub point: Vector3<T>,
     /// The force the part must apply at that point (the load's opposite), in F_b, N.
-    pub force: Vector3<f64>,
+    pub force: Vector3<T>,
 }
 
 /// The actuator forces (m values, as [`super::compute_gravity`]) that hold `loads`, by the same
@@ -43,11 +44,11 @@ pub struct PointLoad {
 /// # Panics
 /// If a load names a chain or frame that does not exist.
 #[track_caller]
-pub fn point_load_forces(
+pub fn point_load_forces<T: Real>(
     model: &ParallelModel,
-    data: &ParallelData<f64>,
-    loads: &[PointLoad],
-) -> Vec<f64> {
+    data: &ParallelData<T>,
+    loads: &[PointLoad<T>],
+) -> Vec<T> {
     let mut force = Vector3::zeros();
     let mut moment = Vector3::zeros();
     for load in loads {
@@ -59,8 +60,9 @@ pub fn point_load_forces(
             LoadBody::ChainLink { chain, frame } => {
                 let c = &model.chains[chain];
                 // The chain's algorithms work in F_i0.
-                let point = c.base.rot.transpose() * (load.point - c.base.pos);
-                let local_force = c.base.rot.transpose() * load.force;
+                let to_chain = c.base.rot.transpose().map(T::from_f64);
+                let point = to_chain * (load.point - c.base.pos.map(T::from_f64));
+                let local_force = to_chain * load.force;
                 let mut tau = DVector::zeros(c.nq());
                 let data_i = &data.chains[chain];
                 add_point_load(

@@ -20,7 +20,7 @@ use super::linalg::inverse_small;
 use super::{ParallelData, project_wrench};
 use crate::math::Real;
 use crate::model::{Chain, ParallelModel};
-use crate::runtime::compute_gravity as chain_gravity;
+use crate::runtime::compute_gravity_in as chain_gravity_in;
 use nalgebra::{DMatrix, DVector, Vector3};
 
 /// Computes the actuator forces/torques that hold the part still against gravity (m values:
@@ -34,12 +34,40 @@ pub fn compute_gravity<'d, T: Real>(
     model: &ParallelModel,
     data: &'d mut ParallelData<T>,
 ) -> &'d DVector<T> {
+    let chain_gravity = |c: &Chain| c.serial.gravity.map(T::from_f64);
+    compute_gravity_with(model, data, model.gravity.map(T::from_f64), chain_gravity)
+}
+
+/// [`compute_gravity`] with the gravity `g` (m/s², F_b) given instead of the model's: a part
+/// mounted on a moving frame feels gravity turned by its parent's configuration
+/// ([`crate::runtime::whole`]). Each chain feels `R_i^T g` in F_i0.
+#[track_caller]
+pub fn compute_gravity_in<'d, T: Real>(
+    model: &ParallelModel,
+    data: &'d mut ParallelData<T>,
+    g: Vector3<T>,
+) -> &'d DVector<T> {
+    let chain_gravity = |c: &Chain| c.base.rot.transpose().map(T::from_f64) * g;
+    compute_gravity_with(model, data, g, chain_gravity)
+}
+
+fn compute_gravity_with<'d, T: Real>(
+    model: &ParallelModel,
+    data: &'d mut ParallelData<T>,
+    g: Vector3<T>,
+    chain_g: impl Fn(&Chain) -> Vector3<T>,
+) -> &'d DVector<T> {
     debug_assert!(data.fits(model), "the workspace was made for another model");
     let mut force = Vector3::zeros();
     let mut moment = Vector3::zeros();
     for (i, chain) in model.chains.iter().enumerate() {
         // Step 1 (eq. 27): the chain's own gravity compensation, in F_i0.
-        let tau = chain_gravity(&chain.serial, &mut data.chains[i], &data.q[i]);
+        let tau = chain_gravity_in(
+            &chain.serial,
+            &mut data.chains[i],
+            &data.q[i],
+            chain_g(chain),
+        );
         // Steps 2–3 (eqs. 30–31).
         let f = attachment_force(chain, &data.closure_inverse[i], tau);
         data.chain_forces[i] = f;
@@ -47,7 +75,7 @@ pub fn compute_gravity<'d, T: Real>(
         moment += data.attach[i].cross(&f);
     }
     // Step 4 (eqs. 32–33): the platform's weight at its centre of gravity.
-    let weight = model.gravity.map(T::from_f64) * T::from_f64(-model.platform.mass);
+    let weight = g * T::from_f64(-model.platform.mass);
     let cg = data.platform.rot * model.platform.cg.map(T::from_f64);
     force += weight;
     moment += cg.cross(&weight);

@@ -21,22 +21,36 @@
 //! arm's `payload` standing for the wrist); the whole robot drops a payload that a mounted part
 //! replaces (`replaces_payload`).
 
+#[cfg(feature = "numeric")]
 mod dgm;
+#[cfg(feature = "numeric")]
 mod energy;
+#[cfg(feature = "numeric")]
 mod igm;
+#[cfg(feature = "numeric")]
 mod jacobian;
 mod statics;
+#[cfg(feature = "numeric")]
 mod workspace;
 
+#[cfg(feature = "numeric")]
 pub use dgm::dgm;
+#[cfg(feature = "numeric")]
 pub use energy::potential_energy;
+#[cfg(feature = "numeric")]
 pub use igm::{IGM_MAX_ITERATIONS, IGM_TOLERANCE, igm, task_values};
+#[cfg(feature = "numeric")]
 pub use jacobian::task_jacobian;
+#[cfg(feature = "numeric")]
 pub use statics::gravity;
+pub use statics::{Coordinates, PartModels, hybrid_gravity};
+#[cfg(feature = "numeric")]
 pub use workspace::{Configuration, Workspace};
 
+#[cfg(feature = "numeric")]
 use super::KinematicsError;
 
+#[cfg(feature = "numeric")]
 /// Why a whole-robot request has no answer.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum WholeError {

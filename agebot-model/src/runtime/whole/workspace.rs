@@ -1,6 +1,7 @@
 //! The whole robot placed in the world at a configuration.
 
 use super::WholeError;
+use super::statics::{Coordinates, PartModels};
 use crate::math::Frame;
 use crate::model::{ParallelModel, PartId, Robot, SerialModel, Site};
 use crate::runtime::parallel::{ParallelData, compute_configuration};
@@ -71,6 +72,8 @@ pub struct Workspace {
     pub(super) parallel: Vec<ParallelSlot>,
     /// The roots' gravity, in the world frame, m/s².
     pub(super) gravity: Vector3<f64>,
+    /// The parts' models as the whole robot uses them.
+    pub(super) models: PartModels,
 }
 
 impl Workspace {
@@ -104,16 +107,30 @@ impl Workspace {
                 x: p.home.clone(),
             })
             .collect();
-        let root = robot.composition.order.first().copied();
-        let gravity = match root {
-            Some(PartId::Serial(i)) => robot.serial[i].gravity,
-            Some(PartId::Parallel(i)) => robot.parallel[i].gravity,
-            None => Vector3::zeros(),
-        };
+        let models = PartModels::new(robot);
         Self {
             serial,
             parallel,
-            gravity,
+            gravity: models.gravity,
+            models,
+        }
+    }
+
+    /// The configuration of the last placement, with every chain's joints.
+    #[must_use]
+    pub fn coordinates(&self) -> Coordinates<f64> {
+        Coordinates {
+            serial: self.serial.iter().map(|s| s.q.clone()).collect(),
+            parallel: self.parallel.iter().map(|p| p.x.clone()).collect(),
+            chains: self
+                .parallel
+                .iter()
+                .map(|p| {
+                    (0..p.model.chains.len())
+                        .map(|c| p.data.chain_q(c).to_vec())
+                        .collect()
+                })
+                .collect(),
         }
     }
 

@@ -1,0 +1,88 @@
+//! The generated whole-robot statics (`#[robot(part = "all")]`) against the interpreter's, on
+//! 2,000 random configurations of each bundled composition (the standard AGEBOT and the
+//! 2SCARA), the wrist tilted and turned. Both run the same algorithm
+//! (`runtime::whole::hybrid_gravity`); the generated expressions are folded and shared, so they
+//! differ by a few ulps of the largest intermediate: 1e-12 relative to the largest force.
+
+mod common;
+
+use agebot::generated::{AgebotWhole, ScaraWhole};
+use agebot_model::model::{PartId, Robot};
+use agebot_model::runtime::whole::{Workspace, gravity, igm};
+use common::repo_path;
+use proptest::prelude::*;
+
+/// The configuration in the generated code's order: every part's own coordinates in tree
+/// order, then the parallel parts' chain joints.
+fn config(robot: &Robot, ws: &Workspace) -> Vec<f64> {
+    let c = ws.coordinates();
+    let mut out = Vec::new();
+    for &id in &robot.composition.order {
+        match id {
+            PartId::Serial(i) => out.extend(&c.serial[i]),
+            PartId::Parallel(i) => out.extend(&c.parallel[i]),
+        }
+    }
+    for &id in &robot.composition.order {
+        if let PartId::Parallel(i) = id {
+            out.extend(c.chains[i].iter().flatten());
+        }
+    }
+    out
+}
+
+fn check(
+    robot: &Robot,
+    x: &[f64],
+    generated: impl Fn(&[f64]) -> Option<Vec<f64>>,
+) -> Result<(), TestCaseError> {
+    let mut ws = Workspace::new(robot);
+    prop_assume!(igm(robot, &mut ws, x, None).is_ok(), "unreachable task");
+    let interpreted = gravity(robot, &mut ws);
+    let g =
+        generated(&config(robot, &ws)).ok_or_else(|| TestCaseError::fail("generated refused"))?;
+    let scale = interpreted.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+    for (a, b) in g.iter().zip(&interpreted) {
+        prop_assert!((a - b).abs() <= 1e-12 * scale, "{g:?} vs {interpreted:?}");
+    }
+    Ok(())
+}
+
+fn task() -> impl Strategy<Value = Vec<f64>> {
+    (
+        -1.0..0.2f64,
+        0.9..2.0f64,
+        -0.5..0.5f64,
+        -0.2..1.8f64,
+        prop::array::uniform3(-0.4..0.4f64),
+    )
+        .prop_map(|(x, y, z, phi, w)| vec![x, y, z, phi, w[0], w[1], w[2]])
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2_000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn standard_whole_statics_generated_equal_interpreted(x in task()) {
+        let robot = Robot::from_path(repo_path("robots/agebot.yaml")).unwrap();
+        check(&robot, &x, |c| AgebotWhole::gravity(&c.try_into().unwrap()).map(|g| g.to_vec()))?;
+    }
+
+    #[test]
+    fn scara_whole_statics_generated_equal_interpreted(x in task()) {
+        let robot = Robot::from_path(repo_path("robots/agebot-2scara.yaml")).unwrap();
+        check(&robot, &x, |c| ScaraWhole::gravity(&c.try_into().unwrap()).map(|g| g.to_vec()))?;
+    }
+}
+
+#[test]
+fn the_generated_layout_is_the_documented_one() {
+    assert_eq!(AgebotWhole::ACTUATED_NAMES[..2], ["arm.d1", "arm.theta1"]);
+    assert_eq!(
+        ScaraWhole::CONFIG_NAMES[..4],
+        ["carriage.d1", "scara.x", "scara.y", "forearm.theta3"]
+    );
+    assert_eq!(ScaraWhole::NC, 1 + 2 + 1 + 3 + 4 + 9);
+    // A NaN configuration is refused, not answered.
+    assert!(ScaraWhole::gravity(&[f64::NAN; ScaraWhole::NC]).is_none());
+}
