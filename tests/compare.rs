@@ -265,6 +265,41 @@ fn eval_part_all_gives_the_whole_robot() {
     {
         assert!((num(a) - num(b)).abs() < 1e-9, "{back} vs {there}");
     }
+    // The whole IIGM: the 2SCARA's actuator velocities for a task velocity, checked against
+    // the arm's own: the standard robot's arm block is the arm's IIGM (J of eq. 16).
+    let iigm = run_agebot(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "all",
+        "--x=-0.5,1.9,0.3,0.4,0,0,0",
+        "--xd=0.1,-0.2,0.05,0.3,0,0,0",
+        "--json",
+    ]);
+    assert!(
+        iigm.status.success(),
+        "{}",
+        String::from_utf8_lossy(&iigm.stderr)
+    );
+    let iigm: Value = serde_json::from_slice(&iigm.stdout).unwrap();
+    let arm = run_agebot(&[
+        "eval",
+        "robots/agebot.yaml",
+        "--part",
+        "arm",
+        "--x=-0.5,1.9,0.3,0.4",
+        "--xd=0.1,-0.2,0.05,0.3",
+        "--json",
+    ]);
+    let arm: Value = serde_json::from_slice(&arm.stdout).unwrap();
+    for k in 0..4 {
+        assert!(
+            (num(&iigm["qd"][k]) - num(&arm["qd"][k])).abs() < 1e-7,
+            "{} vs {}",
+            iigm["qd"],
+            arm["qd"]
+        );
+    }
     let bad = run_agebot(&[
         "eval",
         "robots/agebot.yaml",

@@ -1,14 +1,17 @@
 //! `agebot eval --part all`: the whole robot, every part mounted on its parent
 //! (docs/robot-format.md "Composition"), from its whole task (`--x`, every task group's
 //! coordinates in turn) or its actuators (`--q`, every part's in the order of
-//! `actuated_names`). The per-part contract is unchanged; this adds `kind: "robot"`.
+//! `actuated_names`), and with `--xd` the whole IIGM. The per-part contract is unchanged; this
+//! adds `kind: "robot"`.
 
 use super::expect_len;
 use super::output::{Object, rows, vector};
 use crate::cli::{Backend, EvalArgs};
 use crate::report::Failure;
 use agebot_model::model::{PartId, Robot};
-use agebot_model::runtime::whole::{Workspace, dgm, gravity, igm, potential_energy, task_values};
+use agebot_model::runtime::whole::{
+    Workspace, dgm, gravity, igm, potential_energy, task_jacobian, task_values,
+};
 use serde_json::Value;
 
 /// The reserved `--part` value for the whole robot.
@@ -24,7 +27,6 @@ pub fn evaluate(robot: &Robot, args: &EvalArgs) -> Result<Object, Failure> {
     for (flag, given) in [
         ("qd", args.qd.is_some()),
         ("qdd", args.qdd.is_some()),
-        ("xd", args.xd.is_some()),
         ("xdd", args.xdd.is_some()),
         ("elbow", args.elbow.is_some()),
         ("seed", args.seed.is_some()),
@@ -32,7 +34,7 @@ pub fn evaluate(robot: &Robot, args: &EvalArgs) -> Result<Object, Failure> {
     ] {
         if given {
             return Err(Failure::Request(format!(
-                "--{flag} does not apply to --part all: the whole robot is evaluated at rest, from --x (its task) or --q (its actuators)"
+                "--{flag} does not apply to --part all: the whole robot is evaluated at rest, from --x (its task, with --xd for the IIGM) or --q (its actuators)"
             )));
         }
     }
@@ -45,6 +47,11 @@ pub fn evaluate(robot: &Robot, args: &EvalArgs) -> Result<Object, Failure> {
         .collect();
     let mut ws = Workspace::new(robot);
     let rejected = |e: agebot_model::runtime::whole::WholeError| Failure::Request(e.to_string());
+    if args.xd.is_some() && args.x.is_none() {
+        return Err(Failure::Request(
+            "--xd needs --x for --part all: the whole robot's IIGM starts from its task".into(),
+        ));
+    }
     let config = match (&args.x, &args.q) {
         (Some(x), _) => {
             expect_len(
@@ -75,9 +82,26 @@ pub fn evaluate(robot: &Robot, args: &EvalArgs) -> Result<Object, Failure> {
     out.insert("backend".into(), "interpreted".into());
     out.insert("actuated_names".into(), actuated.clone().into());
     out.insert("q".into(), vector(&ws.actuators(robot)));
-    out.insert("task_names".into(), task_names.into());
+    out.insert("task_names".into(), task_names.clone().into());
     out.insert("x".into(), vector(&task_values(robot, &ws)));
     out.insert("gravity".into(), vector(&gravity(robot, &mut ws)));
+    if let Some(xd) = &args.xd {
+        // The whole IIGM: qd = J^-1 xd with the task Jacobian over the actuators.
+        expect_len(
+            "xd",
+            &xd.0,
+            task_names.len(),
+            "task coordinates (every task group's)",
+        )?;
+        let j = task_jacobian(robot, &mut ws, &config).map_err(rejected)?;
+        let qd = j.clone()
+            .lu()
+            .solve(&nalgebra::DVector::from_column_slice(&xd.0))
+            .ok_or_else(|| Failure::Request("the whole robot's task Jacobian is singular here: no actuator velocities give --xd".into()))?;
+        out.insert("xd".into(), vector(&xd.0));
+        out.insert("qd".into(), vector(qd.iter()));
+        out.insert("task_jacobian".into(), rows(&j));
+    }
     out.insert(
         "potential_energy".into(),
         potential_energy(robot, &mut ws).into(),
