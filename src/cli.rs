@@ -95,6 +95,12 @@ pub struct CodegenArgs {
     /// The part to generate (default: every part).
     #[arg(long)]
     pub part: Option<String>,
+    /// Code for a `#![no_std]` controller crate: no heap, maths through `libm`. It calls the
+    /// `agebot-rt` crate (add it to the controller's dependencies) instead of `agebot-model`,
+    /// and leaves out the `SerialBackend`/`ParallelBackend` adapters (they need `Vec`). The
+    /// same as `#[robot(..., no_std)]`.
+    #[arg(long)]
+    pub no_std: bool,
 }
 
 #[derive(Debug, Args)]

@@ -1,4 +1,5 @@
-//! Parsing `#[robot(path = "...", part = "...")]` (or `yaml = "..."`), keeping spans.
+//! Parsing `#[robot(path = "...", part = "...")]` (or `yaml = "..."`, and the flag `no_std`),
+//! keeping spans.
 
 use proc_macro2::Span;
 use syn::{Attribute, Ident, LitStr};
@@ -18,6 +19,8 @@ pub struct RobotArgs {
     /// The span of the `path`/`yaml` literal: errors of the description point here.
     pub source_span: Span,
     pub part_span: Span,
+    /// `no_std`: code for a `#![no_std]` crate (calls `agebot_rt`, no backend adapters).
+    pub no_std: bool,
 }
 
 impl RobotArgs {
@@ -27,12 +30,21 @@ impl RobotArgs {
         })?;
         let mut description = None;
         let mut part = None;
+        let mut no_std = false;
         attr.parse_nested_meta(|meta| {
             let key = meta
                 .path
                 .get_ident()
                 .map(ToString::to_string)
                 .unwrap_or_default();
+            if key == "no_std" {
+                // A flag, as `#[serde(default)]`: `no_std = true` would invite `no_std = false`.
+                if !meta.input.is_empty() && !meta.input.peek(syn::Token![,]) {
+                    return Err(meta.error("`no_std` is a flag: write `no_std` without a value"));
+                }
+                no_std = true;
+                return Ok(());
+            }
             let value: LitStr = meta.value()?.parse()?;
             match key.as_str() {
                 "path" | "yaml" if description.is_some() => {
@@ -51,7 +63,7 @@ impl RobotArgs {
                     Ok(())
                 }
                 _ => Err(meta.error(format!(
-                    "unknown `robot` argument `{key}`; expected `path`, `yaml` or `part`"
+                    "unknown `robot` argument `{key}`; expected `path`, `yaml`, `part` or `no_std`"
                 ))),
             }
         })?;
@@ -69,6 +81,7 @@ impl RobotArgs {
             part,
             source_span,
             part_span,
+            no_std,
         })
     }
 }

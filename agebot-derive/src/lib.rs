@@ -10,7 +10,10 @@
 //! ```
 //!
 //! `path` is relative to the crate's `Cargo.toml` (`CARGO_MANIFEST_DIR`); `yaml = "..."` gives
-//! the description inline instead. The build depends on the file: editing it rebuilds. A bad
+//! the description inline instead. The flag `no_std` (`#[robot(path = "...", part = "...",
+//! no_std)]`) generates code for a `#![no_std]` crate: it calls the `agebot-rt` crate (a
+//! dependency of that crate; no heap, maths through `libm`) and leaves out the
+//! `SerialBackend`/`ParallelBackend` adapters, which need `Vec`. The build depends on the file: editing it rebuilds. A bad
 //! description is a compile error at the attribute, naming the YAML file, line and field.
 //! The generator itself lives in `agebot_model::codegen`; this crate only locates the
 //! description and reports errors (it never panics).
@@ -39,7 +42,10 @@ fn expand(input: &syn::DeriveInput) -> syn::Result<proc_macro2::TokenStream> {
     };
     let robot = agebot_model::model::Robot::from_str(&loaded.display_name, &loaded.text)
         .map_err(|e| description_errors(&e, args.source_span))?;
-    agebot_model::codegen::expand(&robot, &args.part, &input.ident, &src)
+    let options = agebot_model::codegen::Options {
+        no_std: args.no_std,
+    };
+    agebot_model::codegen::expand_with(&robot, &args.part, &input.ident, &src, options)
         .map_err(|message| syn::Error::new(args.part_span, message))
 }
 

@@ -64,18 +64,9 @@ pub trait SerialBackend {
     ) -> Result<DVector<f64>, KinematicsError>;
 }
 
-/// The results of one controller tick of a serial part: what a controller needs per cycle.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SerialTick<const N: usize> {
-    /// The flange pose `t_0_n`, rows of the 4x4 homogeneous matrix.
-    pub pose: [[f64; 4]; 4],
-    /// The geometric Jacobian, 6 rows of N.
-    pub jacobian: [[f64; N]; 6],
-    /// Its time derivative.
-    pub jacobian_dot: [[f64; N]; 6],
-    /// Gravity compensation.
-    pub gravity: [f64; N],
-}
+/// The results of one controller tick of a serial part (defined in `agebot-rt`, which `no_std`
+/// generated code uses too).
+pub use agebot_rt::SerialTick;
 
 #[cfg(feature = "numeric")]
 mod interpreted {

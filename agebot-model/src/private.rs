@@ -4,18 +4,11 @@ pub use crate::backend::{SerialBackend, SerialTick};
 pub use crate::runtime::KinematicsError;
 pub use nalgebra;
 
-pub use crate::runtime::SINGULAR_CONDITION;
+// Slice/array/matrix conversions and the traced-bound test: one definition for generated code
+// of both kinds (`no_std` code calls `agebot_rt` directly).
+pub use agebot_rt::{array, chains, matrix, needs_check, rows};
 
-/// The first `N` values of `s` (zeros past its end): slice-to-array for the backend trait,
-/// whose callers check lengths first; never panics.
-#[must_use]
-pub fn array<const N: usize>(s: &[f64]) -> [f64; N] {
-    let mut a = [0.0; N];
-    for (d, v) in a.iter_mut().zip(s) {
-        *d = *v;
-    }
-    a
-}
+pub use crate::runtime::SINGULAR_CONDITION;
 
 /// Rows of a 6 x N array as a nalgebra matrix.
 #[must_use]
@@ -44,37 +37,16 @@ pub use crate::runtime::parallel::{
 };
 
 use nalgebra::allocator::Allocator;
-use nalgebra::{DefaultAllocator, DimDiff, DimMin, DimSub, OMatrix, SMatrix, U1};
+use nalgebra::{DefaultAllocator, DimDiff, DimMin, DimSub, OMatrix, U1};
 
-/// Rows as a static matrix.
-#[must_use]
-#[inline]
-pub fn matrix<const R: usize, const C: usize>(rows: &[[f64; C]; R]) -> SMatrix<f64, R, C> {
-    SMatrix::from_fn(|r, c| rows[r][c])
-}
-
-/// A static matrix as rows.
-#[must_use]
-#[inline]
-pub fn rows<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> [[f64; C]; R] {
-    std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))
-}
-
-/// Stacked chain coordinates (chain by chain) as `K` rows of `C` (zeros past the slice's end,
-/// like [`array`]; callers check lengths).
-#[must_use]
-pub fn chains<const K: usize, const C: usize>(s: &[f64]) -> [[f64; C]; K] {
-    std::array::from_fn(|i| std::array::from_fn(|k| s.get(i * C + k).copied().unwrap_or(0.0)))
-}
-
-/// The interpreter's chain singularity check ([`crate::runtime::parallel::prepare_chains`]) on
-/// a traced closure Jacobian and its traced inverse.
+/// The chain singularity check on a traced closure Jacobian and its traced inverse
+/// ([`agebot_rt::check_chain`], the interpreter's decision), with this crate's error.
 ///
 /// # Errors
 /// [`KinematicsError::ChainSingular`] naming the chain.
 #[inline]
 pub fn check_chain<D>(
-    chain: &str,
+    chain: &'static str,
     jacobian: &OMatrix<f64, D, D>,
     inverse: &OMatrix<f64, D, D>,
 ) -> Result<(), KinematicsError>
@@ -82,16 +54,11 @@ where
     D: DimMin<D, Output = D> + DimSub<U1>,
     DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
 {
-    crate::runtime::parallel::check_condition(jacobian, inverse).map_err(|condition| {
-        KinematicsError::ChainSingular {
-            chain: chain.to_owned(),
-            condition,
-        }
-    })
+    agebot_rt::check_chain(chain, jacobian, inverse).map_err(KinematicsError::from)
 }
 
-/// The interpreter's platform singularity check
-/// ([`crate::runtime::parallel::prepare_platform`]) on `(J_e^b)^-1` and its inverse.
+/// The platform singularity check on `(J_e^b)^-1` and its inverse
+/// ([`agebot_rt::check_platform`]), with this crate's error.
 ///
 /// # Errors
 /// [`KinematicsError::Singular`].
@@ -104,30 +71,16 @@ where
     D: DimMin<D, Output = D> + DimSub<U1>,
     DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
 {
-    crate::runtime::parallel::check_condition(jacobian_inverse, inverse)
-        .map_err(|condition| KinematicsError::Singular { condition })
+    agebot_rt::check_platform(jacobian_inverse, inverse).map_err(KinematicsError::from)
 }
 
-/// Whether a traced bound `|A|_F² |A^-1|_F²` leaves the singularity decision to the
-/// interpreter's check ([`check_chain`], [`check_platform`]): above
-/// [`REGULAR_BOUND_SQUARED`], or NaN (a singular matrix's inverse).
-#[must_use]
-#[inline]
-pub fn needs_check(bound_squared: f64) -> bool {
-    bound_squared.is_nan() || bound_squared > REGULAR_BOUND_SQUARED
-}
-
-/// `Err(NonFinite { name })` unless every value is finite (the interpreter's input check).
+/// `Err(NonFinite { name })` unless every value is finite ([`agebot_rt::check_finite`]).
 ///
 /// # Errors
 /// [`KinematicsError::NonFinite`].
 #[inline]
-pub fn check_finite(name: &str, values: &[f64]) -> Result<(), KinematicsError> {
-    if values.iter().all(|v| v.is_finite()) {
-        Ok(())
-    } else {
-        Err(KinematicsError::NonFinite { name: name.into() })
-    }
+pub fn check_finite(name: &'static str, values: &[f64]) -> Result<(), KinematicsError> {
+    agebot_rt::check_finite(name, values).map_err(KinematicsError::from)
 }
 
 /// The DGM's orientation update `R <- exp(S(w)) R` on rows

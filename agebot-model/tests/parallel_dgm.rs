@@ -6,8 +6,8 @@ mod parallel_common;
 use agebot_model::model::ChainIgm;
 use agebot_model::model::{ParallelModel, PlatformMotion};
 use agebot_model::runtime::parallel::{
-    DgmSolution, ParallelData, PrismaticDistanceBranch, assembly_modes, chain_igm,
-    compute_configuration, compute_igm, condition_number, dgm, loop_condition_bound, loop_jacobian,
+    DgmSolution, ParallelData, assembly_modes, chain_igm, compute_configuration, compute_igm,
+    condition_number, dgm, loop_condition_bound, loop_jacobian, prismatic_distance_branch,
 };
 use agebot_model::runtime::{KinematicsError, SerialData};
 use nalgebra::{Vector2, Vector3};
@@ -356,7 +356,7 @@ fn prismatic_distance_branch_tells_the_igm_branches_apart() {
             else {
                 panic!("the wrist's chains have the closed form")
             };
-            let branch = PrismaticDistanceBranch::of(&chain.serial, slider_below, passive_positive);
+            let branch = prismatic_distance_branch(&chain.serial, slider_below, passive_positive);
             let q: [f64; 3] = data.chain_q(i).try_into().expect("three joints");
             assert!(branch.contains(&q), "chain {i}: {q:?}");
             assert!(

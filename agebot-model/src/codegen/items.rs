@@ -25,7 +25,17 @@ pub struct Source<'a> {
 /// not finish. Real serial arms have fewer than 10.
 pub const MAX_GENERATED_JOINTS: usize = 64;
 
-/// The generated items for part `part` of `robot`, on the type `ident`.
+/// How the generated code is built.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Options {
+    /// Code for a `#![no_std]` crate: it calls `agebot_rt` (no heap, `libm` maths) instead of
+    /// `agebot_model::__private`, and leaves out the backend-trait adapters, which build
+    /// `Vec`s for tools (see [`super::no_std`]).
+    pub no_std: bool,
+}
+
+/// The generated items for part `part` of `robot`, on the type `ident`, for a crate with `std`
+/// (with the backend-trait adapters the command line uses).
 ///
 /// # Errors
 /// A message when the robot has no such part, or the part cannot be generated (a numeric chain
@@ -35,6 +45,20 @@ pub fn expand(
     part: &str,
     ident: &Ident,
     source: &Source<'_>,
+) -> Result<TokenStream, String> {
+    expand_with(robot, part, ident, source, Options::default())
+}
+
+/// [`expand`] with the build [`Options`] (`no_std`).
+///
+/// # Errors
+/// As [`expand`].
+pub fn expand_with(
+    robot: &Robot,
+    part: &str,
+    ident: &Ident,
+    source: &Source<'_>,
+    options: Options,
 ) -> Result<TokenStream, String> {
     let names = robot
         .part_names()
@@ -55,16 +79,31 @@ pub fn expand(
                 model.nq()
             ));
         }
-        serial_items(model, ident, source.display_name, hash)
+        let items = serial_items(model, ident, source.display_name, hash);
+        if options.no_std {
+            items
+        } else {
+            let backend = backend_impl(model, ident);
+            quote! { #items #backend }
+        }
     } else if let Some(model) = robot.parallel_part(part) {
-        super::parallel_dgm::parallel_items(model, ident, source.display_name, hash)
-            .map_err(|e| format!("part `{part}` of robot `{}`: {e}", robot.name))?
+        let items = super::parallel_dgm::parallel_items(model, ident, source.display_name, hash)
+            .map_err(|e| format!("part `{part}` of robot `{}`: {e}", robot.name))?;
+        if options.no_std {
+            items
+        } else {
+            let backend = super::parallel_dgm::backend_impl(model, ident);
+            quote! { #items #backend }
+        }
     } else {
         return Err(format!(
             "robot `{}` has no part `{part}` (its parts: {names})",
             robot.name
         ));
     };
+    if options.no_std {
+        return Ok(super::no_std::retarget(quote! { #items #rebuild }));
+    }
     Ok(quote! { #items #rebuild })
 }
 
@@ -263,7 +302,6 @@ fn serial_items(model: &SerialModel, ident: &Ident, source_name: &str, hash: u64
     };
     let iigm = (m == n && m > 0).then(|| iigm_items(model));
     let igm = matches!(model.igm, IgmMethod::PlanarPrrr { .. }).then(|| igm_item(model));
-    let backend = backend_impl(model, ident);
     let lints = generated_lints();
     quote! {
         #lints
@@ -292,7 +330,6 @@ fn serial_items(model: &SerialModel, ident: &Ident, source_name: &str, hash: u64
             #iigm
             #igm
         }
-        #backend
     }
 }
 
@@ -434,6 +471,8 @@ fn igm_item(model: &SerialModel) -> TokenStream {
     }
 }
 
+/// The [`crate::backend::SerialBackend`] adapter (slices and `Vec`s, for tools: not in `no_std`
+/// code).
 fn backend_impl(model: &SerialModel, ident: &Ident) -> TokenStream {
     let n = model.nq();
     let m = model.task.len();

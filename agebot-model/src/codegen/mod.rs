@@ -14,6 +14,7 @@
 pub mod emit;
 pub mod graph;
 pub mod items;
+pub mod no_std;
 mod parallel_dgm;
 mod parallel_dgm_reduced;
 mod parallel_emit;
@@ -24,7 +25,7 @@ pub mod schedule;
 pub mod sym;
 pub mod trace;
 
-pub use items::{Source, expand};
+pub use items::{Options, Source, expand, expand_with};
 
 /// FNV-1a 64-bit hash of a description's text: how the command line recognises a file that
 /// was compiled in (it is not a cryptographic hash: it detects edits, not attacks).

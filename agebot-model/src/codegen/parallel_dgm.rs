@@ -34,7 +34,6 @@ pub(super) fn parallel_items(
     let configuration = configuration_fns(model)?;
     let tick = tick_fn(model)?;
     let dgm = dgm_fns(model)?;
-    let backend = backend_impl(model, ident);
     let lints = super::items::generated_lints();
     Ok(quote! {
         #[doc = #from]
@@ -65,7 +64,6 @@ pub(super) fn parallel_items(
             #tick
             #dgm
         }
-        #backend
     })
 }
 
@@ -275,7 +273,9 @@ fn dgm_solve_fns(model: &ParallelModel, reduced: bool) -> Result<TokenStream, St
     })
 }
 
-fn backend_impl(model: &ParallelModel, ident: &Ident) -> TokenStream {
+/// The [`crate::backend::ParallelBackend`] adapter (slices and `Vec`s, for tools: not in
+/// `no_std` code).
+pub(super) fn backend_impl(model: &ParallelModel, ident: &Ident) -> TokenStream {
     let s = Sizes::of(model);
     let (ml, kl, cl) = (lit(s.m), lit(s.k), lit(s.c));
     let p = private();

@@ -7,7 +7,7 @@ use super::emit::Body;
 use super::parallel_emit::{Sizes, body, docs, lit, phased_bodies, private, rows_of, wrapped};
 use super::parallel_trace::{self as pt};
 use crate::model::{ChainIgm, ParallelModel};
-use crate::runtime::parallel::PrismaticDistanceBranch;
+use crate::runtime::parallel::prismatic_distance_branch;
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
@@ -31,7 +31,7 @@ fn branches(model: &ParallelModel) -> Vec<TokenStream> {
             ChainIgm::PrismaticDistance {
                 slider_below,
                 passive_positive,
-            } => Some(PrismaticDistanceBranch::of(
+            } => Some(prismatic_distance_branch(
                 &chain.serial,
                 slider_below,
                 passive_positive,

@@ -1,10 +1,9 @@
 //! Why a numeric request has no answer.
 
-/// Above this condition number the task Jacobian is treated as singular. At `1/sqrt(eps)`
-/// = 1e8 a solve keeps fewer than half of the 16 digits of `f64`, and joint velocities are
-/// amplified by up to 1e8 against the task's: no actuator follows that, and the numbers would
-/// not be a reliable answer.
-pub const SINGULAR_CONDITION: f64 = 1e8;
+/// Above this condition number a Jacobian is treated as singular: 1/sqrt(eps), where a solve
+/// keeps fewer than half of the 16 digits of `f64` (one threshold with generated code,
+/// `agebot-rt`).
+pub use agebot_rt::SINGULAR_CONDITION;
 
 /// A request that the model cannot answer at this configuration. Never NaN: an error instead.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -73,5 +72,46 @@ fn format_condition(c: f64) -> String {
         format!("{c:.3e}")
     } else {
         "infinite: the Jacobian loses rank".into()
+    }
+}
+
+/// The errors of `no_std` generated code (and of the solvers shared with it) carry static text;
+/// this is the same error with owned text.
+impl From<agebot_rt::KinematicsError> for KinematicsError {
+    fn from(e: agebot_rt::KinematicsError) -> Self {
+        use agebot_rt::KinematicsError as Rt;
+        match e {
+            Rt::Unreachable { reason, margin } => Self::Unreachable {
+                reason: reason.into(),
+                margin,
+            },
+            Rt::Singular { condition } => Self::Singular { condition },
+            Rt::NoConvergence {
+                reason,
+                iterations,
+                residual,
+            } => Self::NoConvergence {
+                reason: reason.into(),
+                iterations,
+                residual,
+            },
+            Rt::Unsupported { reason } => Self::Unsupported {
+                reason: reason.into(),
+            },
+            Rt::ChainUnreachable {
+                chain,
+                reason,
+                margin,
+            } => Self::ChainUnreachable {
+                chain: chain.into(),
+                reason: reason.into(),
+                margin,
+            },
+            Rt::ChainSingular { chain, condition } => Self::ChainSingular {
+                chain: chain.into(),
+                condition,
+            },
+            Rt::NonFinite { name } => Self::NonFinite { name: name.into() },
+        }
     }
 }

@@ -19,16 +19,10 @@ use crate::model::{ChainIgm, JointKind, ParallelModel, PlatformMotion};
 use crate::runtime::KinematicsError;
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3};
 
-/// The DGM stops when every loop closes within this distance (Euclidean norm over all
-/// closure rows, m).
-pub const DGM_TOLERANCE: f64 = 1e-12;
-/// Most Newton steps of the DGM.
-pub const DGM_MAX_ITERATIONS: usize = 50;
-
-/// Why a DGM stops without a solution (shared by the interpreter and the generated DGM).
-pub(crate) const DGM_STALLED: &str = "the loop-closure residual stopped decreasing (no assembly near the seed, or none for these actuator positions)";
-/// Why a DGM stops at its iteration limit.
-pub(crate) const DGM_LIMIT: &str = "the loops did not close within the iteration limit";
+// The DGM's tolerance, iteration limit and stop reasons are shared with generated code
+// (`agebot-rt`), so both stop at the same residual with the same message.
+pub(crate) use agebot_rt::{DGM_LIMIT, DGM_STALLED};
+pub use agebot_rt::{DGM_MAX_ITERATIONS, DGM_TOLERANCE};
 
 /// A solution of the DGM: one assembly mode.
 #[derive(Clone, Debug, PartialEq)]

@@ -31,85 +31,8 @@
 //! When it declines, the caller runs the loop-closure DGM from the same start, which then
 //! decides (a solution, or its error).
 
-use super::dgm::DGM_TOLERANCE;
-use super::newton_fixed::{FixedSolution, finite_norm};
-use crate::runtime::SINGULAR_CONDITION;
-
-/// The reduced equations at one platform orientation, as generated code evaluates them.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ReducedEquations<const M: usize, P, B> {
-    /// `f = q_IGM(R) - q` (m).
-    pub residual: [f64; M],
-    /// The Newton step `w = -J_e^b f` (rad, in F_b).
-    pub step: [f64; M],
-    /// Gives [`super::loop_condition_bound`] at the configuration (infinite or NaN when
-    /// singular): called once, at the solution only, so the iterates before it do not pay for
-    /// it (generated code: the rest of the same straight-line body).
-    pub condition_bound: B,
-    /// What the caller needs again at the solution (generated code: the IGM's square roots).
-    pub at: P,
-}
-
-/// Newton on the reduced equations from `start`: `equations(s)` evaluates them (`None` when a
-/// chain is out of reach), `retract(s, w)` moves the state by a step. Returns the solution and
-/// the payload of its last evaluation, or `None` when the caller must run the loop-closure
-/// DGM instead (see the module documentation); it never returns a non-finite solution.
-pub fn solve_reduced<S, P, B: FnOnce() -> f64, const M: usize>(
-    start: S,
-    equations: impl Fn(&S) -> Option<ReducedEquations<M, P, B>>,
-    retract: impl Fn(&S, &[f64; M]) -> S,
-    max_iterations: usize,
-) -> Option<(FixedSolution<S>, P)> {
-    let mut state = start;
-    let mut e = equations(&state)?;
-    let mut norm = finite_norm(&e.residual);
-    let mut iterations = 0;
-    while norm >= DGM_TOLERANCE {
-        if iterations == max_iterations {
-            return None;
-        }
-        let next = retract(&state, &e.step);
-        let next_e = equations(&next)?;
-        let next_norm = finite_norm(&next_e.residual);
-        // A non-finite residual is `f64::MAX` here (`finite_norm`), never NaN.
-        if next_norm >= 0.5 * norm {
-            return None;
-        }
-        (state, e, norm) = (next, next_e, next_norm);
-        iterations += 1;
-    }
-    ((e.condition_bound)() <= 0.5 * SINGULAR_CONDITION).then_some((
-        FixedSolution {
-            state,
-            iterations,
-            residual: norm,
-        },
-        e.at,
-    ))
-}
-
-/// The reduced DGM's update of the platform orientation, `R <- cay(w) R` with the Cayley
-/// transform `cay(w) = I + 2 / (1 + |g|²) (S(g) + S(g)²)`, `g = w / 2` (`w` in F_b, rad; `R`
-/// by rows). Like `exp(S(w))` (the loop-closure DGM's update) it is a rotation to rounding and
-/// moves `R` by `S(w) R` to first order, so Newton keeps its quadratic convergence; it needs
-/// no trigonometry. (Its angle is `2 atan(|w| / 2)`, short of `|w|` by `|w|³ / 12`, a
-/// difference of second order that the next step absorbs.)
-#[must_use]
-#[inline]
-pub fn cayley_retraction(r: &[[f64; 3]; 3], w: &[f64; 3]) -> [[f64; 3]; 3] {
-    let [x, y, z] = w.map(|v| 0.5 * v);
-    let k = 2.0 / (1.0 + x * x + y * y + z * z);
-    // S(g) + S(g)² = S(g) + g g^T - |g|² I.
-    let (xx, yy, zz, xy, xz, yz) = (x * x, y * y, z * z, x * y, x * z, y * z);
-    let c = [
-        [1.0 - k * (yy + zz), k * (xy - z), k * (xz + y)],
-        [k * (xy + z), 1.0 - k * (xx + zz), k * (yz - x)],
-        [k * (xz - y), k * (yz + x), 1.0 - k * (xx + yy)],
-    ];
-    std::array::from_fn(|i| {
-        std::array::from_fn(|j| c[i][0] * r[0][j] + c[i][1] * r[1][j] + c[i][2] * r[2][j])
-    })
-}
+// The solver is in `agebot-rt`, shared with `no_std` generated code.
+pub use agebot_rt::{ReducedEquations, cayley_retraction, solve_reduced};
 
 #[cfg(test)]
 mod tests {

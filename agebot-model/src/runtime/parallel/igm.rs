@@ -178,22 +178,8 @@ fn planar_rr_unreachable(chain: &str, a1: f64, a2: f64, target: [f64; 2]) -> Kin
     unreachable(chain, reason, margin)
 }
 
-/// The square root of a closed form's radicand, or `None` when the target is out of reach. A
-/// radicand within `1e-12 * scale` below zero is rounding on the boundary (a stretched leg):
-/// the root is 0 there, and the configuration is reported as a chain singularity later.
-/// (The reach check of [`prismatic_distance_root`] and [`planar_rr_root`] without the error:
-/// `scale` is `rod²`, or 1 for the planar radicand.)
-#[must_use]
-#[inline]
-pub fn boundary_root(radicand: f64, scale: f64) -> Option<f64> {
-    if radicand >= 0.0 {
-        Some(radicand.sqrt())
-    } else if radicand >= -1e-12 * scale {
-        Some(0.0)
-    } else {
-        None
-    }
-}
+// The reach rule at the boundary is shared with generated code (`agebot-rt`).
+pub use agebot_rt::boundary_root;
 
 fn unreachable(chain: &str, reason: String, margin: f64) -> KinematicsError {
     KinematicsError::ChainUnreachable {

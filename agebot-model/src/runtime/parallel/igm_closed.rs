@@ -145,80 +145,23 @@ pub fn planar_rr_with_root<T: Real>(
 }
 
 /// The constants of a P U S chain that decide which branch of eqs. 11 and 22 a configuration
-/// is on, so that generated code can tell without the model (see [`Self::contains`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PrismaticDistanceBranch {
-    /// The DH `theta` offsets of joints 2 and 3 (rad).
-    pub theta_offsets: [f64; 2],
-    /// `sin alpha1`, `cos alpha1` of joint 1.
-    pub sin_cos_alpha1: (f64, f64),
-    /// `sigma = sin alpha2` (±1).
-    pub sigma: f64,
-    /// The rod `a3` (m, signed as in the description).
-    pub rod: f64,
-    /// The slider branch of eq. 11 (`slider_below` of the model).
-    pub slider_below: bool,
-    /// The passive branch of eq. 22 (`c_i2 >= 0`).
-    pub passive_positive: bool,
-}
+/// is on (defined in `agebot-rt`: generated code of both kinds tests its start against them).
+pub use agebot_rt::PrismaticDistanceBranch;
 
-impl PrismaticDistanceBranch {
-    /// The branch constants of `chain` for the IGM branch `(slider_below, passive_positive)`.
-    #[must_use]
-    pub fn of(chain: &SerialModel, slider_below: bool, passive_positive: bool) -> Self {
-        let [j1, j2, j3] = [&chain.joints[0], &chain.joints[1], &chain.joints[2]];
-        Self {
-            theta_offsets: [j2.dh.theta, j3.dh.theta],
-            sin_cos_alpha1: j1.sin_cos_alpha,
-            sigma: j2.sin_cos_alpha.0,
-            rod: j3.dh.a,
-            slider_below,
-            passive_positive,
-        }
-    }
-
-    /// Whether the chain's joint coordinates `q` (slider, two passive angles) are on this
-    /// branch: what [`prismatic_distance`] returns near them. With `phi = q + offset`, the rod
-    /// direction in F_1 is `u = (c3 c2, c3 s2, sigma s3)` (eq. 22), so the passive branch is the
-    /// sign of `c3` and the slider branch the sign of the rod's component along the slider,
-    /// `rod (R_1 u)_z = rod (s_alpha1 c3 s2 + c_alpha1 sigma s3)` (eq. 11: `+root` below).
-    /// A configuration on neither (`c3 = 0`, a horizontal rod) is on no branch.
-    #[must_use]
-    #[inline]
-    pub fn contains(&self, q: &[f64; 3]) -> bool {
-        use std::f64::consts::{FRAC_PI_2, PI};
-        let phi3 = super::linalg::wrap_angle(q[2] + self.theta_offsets[1]);
-        let c3_sign = if phi3.abs() < FRAC_PI_2 {
-            1.0
-        } else if phi3.abs() > FRAC_PI_2 {
-            -1.0
-        } else {
-            return false;
-        };
-        if (c3_sign > 0.0) != self.passive_positive {
-            return false;
-        }
-        let (sa, ca) = self.sin_cos_alpha1;
-        // Without a tilt of the slider (alpha1 = 0, the AGEBOT wrist) the sign of s3 is read
-        // off the wrapped angle, without a sine.
-        let along = if sa == 0.0 {
-            let s3_sign = if phi3 > 0.0 && phi3 < PI {
-                1.0
-            } else if phi3 < 0.0 {
-                -1.0
-            } else {
-                0.0
-            };
-            ca * self.sigma * s3_sign
-        } else {
-            let (s3, c3) = phi3.sin_cos();
-            let s2 = (q[1] + self.theta_offsets[0]).sin();
-            sa * c3 * s2 + ca * self.sigma * s3
-        } * self.rod;
-        if self.slider_below {
-            along > 0.0
-        } else {
-            along < 0.0
-        }
+/// The branch constants of `chain` for the IGM branch `(slider_below, passive_positive)`.
+#[must_use]
+pub fn prismatic_distance_branch(
+    chain: &SerialModel,
+    slider_below: bool,
+    passive_positive: bool,
+) -> PrismaticDistanceBranch {
+    let [j1, j2, j3] = [&chain.joints[0], &chain.joints[1], &chain.joints[2]];
+    PrismaticDistanceBranch {
+        theta_offsets: [j2.dh.theta, j3.dh.theta],
+        sin_cos_alpha1: j1.sin_cos_alpha,
+        sigma: j2.sin_cos_alpha.0,
+        rod: j3.dh.a,
+        slider_below,
+        passive_positive,
     }
 }

@@ -8,15 +8,14 @@
 use crate::math::Real;
 use nalgebra::allocator::Allocator;
 use nalgebra::{DMatrix, DefaultAllocator, DimDiff, DimMin, DimSub, OMatrix, U1};
-use std::f64::consts::{PI, TAU};
 
 /// Above this condition number a chain or platform Jacobian is treated as singular: the same
 /// threshold as the serial IIGM.
 pub use crate::runtime::SINGULAR_CONDITION;
 
 /// `(SINGULAR_CONDITION / 2)²`: a matrix with `|A|_F² |A^-1|_F²` at most this is regular for
-/// [`check_condition`] without an SVD (generated code compares its traced bound with it).
-pub const REGULAR_BOUND_SQUARED: f64 = (0.5 * SINGULAR_CONDITION) * (0.5 * SINGULAR_CONDITION);
+/// [`check_condition`] without an SVD (shared with generated code, `agebot-rt`).
+pub use agebot_rt::REGULAR_BOUND_SQUARED;
 
 /// The inverse of a 1 x 1, 2 x 2 or 3 x 3 matrix, `adj(A) / det(A)`.
 ///
@@ -65,56 +64,11 @@ pub fn condition_number(a: &DMatrix<f64>) -> f64 {
     condition_of(a)
 }
 
-/// [`condition_number`] of a square matrix of any storage: the same SVD on a static matrix
-/// (generated code) as on a dynamic one (the interpreter).
-#[must_use]
-pub fn condition_of<D>(a: &OMatrix<f64, D, D>) -> f64
-where
-    D: DimMin<D, Output = D> + DimSub<U1>,
-    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
-{
-    if a.is_empty() {
-        return 1.0;
-    }
-    if a.iter().any(|v| !v.is_finite()) {
-        return f64::INFINITY;
-    }
-    let sv = a.clone().svd(false, false).singular_values;
-    let (max, min) = (sv.max(), sv.min());
-    if min > 0.0 && max.is_finite() {
-        max / min
-    } else {
-        f64::INFINITY
-    }
-}
-
-/// Decides `condition_of(a) > SINGULAR_CONDITION` given `inverse`, the computed inverse of
-/// `a`, and returns the condition number when it is exceeded.
-///
-/// Cheap first: `|A|_F |A^-1|_F` bounds the 2-norm condition number from above, so when it
-/// is at most half the threshold (the half covers the rounding of an inverse whose condition
-/// is below 1e8) the matrix is regular and no SVD runs. Otherwise the SVD decides, exactly as
-/// [`condition_number`]. A controller away from singularities therefore pays a few products
-/// per check, and every decision is the interpreter's.
-///
-/// # Errors
-/// The condition number (possibly infinite) when it exceeds [`SINGULAR_CONDITION`].
-pub fn check_condition<D>(a: &OMatrix<f64, D, D>, inverse: &OMatrix<f64, D, D>) -> Result<(), f64>
-where
-    D: DimMin<D, Output = D> + DimSub<U1>,
-    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
-{
-    // Squared, to spare two square roots.
-    if a.norm_squared() * inverse.norm_squared() <= REGULAR_BOUND_SQUARED {
-        return Ok(());
-    }
-    let condition = condition_of(a);
-    if condition > SINGULAR_CONDITION {
-        Err(condition)
-    } else {
-        Ok(())
-    }
-}
+// The condition number of a square matrix of any storage (the same SVD on a static matrix in
+// generated code as on a dynamic one in the interpreter), and the singularity decision from a
+// matrix and its inverse (cheap bound first, the SVD only near the threshold): both in
+// `agebot-rt`, which `no_std` generated code calls too.
+pub use agebot_rt::checks::{check_condition, condition_of};
 
 /// [`check_condition`] with the inverse computed by LU, for matrices without a traced inverse
 /// (the DGM's loop-closure Jacobian).
@@ -137,21 +91,13 @@ where
     }
 }
 
-/// Wraps an angle to `(-pi, pi]`; an angle already there is returned as it is (the closed
-/// forms' `atan2` angles, without a remainder's cost and rounding).
-#[must_use]
-#[inline]
-pub fn wrap_angle(angle: f64) -> f64 {
-    if angle > -PI && angle <= PI {
-        return angle;
-    }
-    let a = angle.rem_euclid(TAU);
-    if a > PI { a - TAU } else { a }
-}
+/// Wraps an angle to `(-pi, pi]` (shared with generated code, `agebot-rt`).
+pub use agebot_rt::wrap_angle;
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     #[test]
     fn adjugate_inverse_is_the_inverse() {

@@ -77,7 +77,8 @@ pub use igm::{
 };
 pub use igm_closed::{
     ClosedForm, PrismaticDistanceBranch, planar_rr, planar_rr_radicand, planar_rr_with_root,
-    prismatic_distance, prismatic_distance_radicand, prismatic_distance_with_root,
+    prismatic_distance, prismatic_distance_branch, prismatic_distance_radicand,
+    prismatic_distance_with_root,
 };
 pub use iigm::{
     closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,

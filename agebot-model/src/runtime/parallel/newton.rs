@@ -10,8 +10,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
-/// An iteration whose residual has not halved over this many steps has stalled.
-pub(crate) const SLOW_WINDOW: usize = 8;
+/// An iteration whose residual has not halved over this many steps has stalled (one rule for
+/// the interpreter and generated code).
+pub(crate) use agebot_rt::SLOW_WINDOW;
 
 /// A system `r(s) = 0` on a state `s` that is updated by a retraction `s ⊕ delta` (so a
 /// rotation can be part of the state).

@@ -1,0 +1,11 @@
+#[derive(agebot_derive::Robot)]
+#[robot(yaml = "name: r
+serial:
+  - name: arm
+    gravity: [0, 0, -9.81]
+    joints:
+      - {name: q1, type: revolute, a: 0.5, link: {mass: 2}}
+", part = "arm", no_std = true)]
+struct FlagWithValue;
+
+fn main() {}

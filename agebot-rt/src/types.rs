@@ -1,0 +1,71 @@
+//! The result types of the generated functions: fixed-size, `Copy`, no heap.
+
+/// The results of one controller tick of a serial part: what a controller needs per cycle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SerialTick<const N: usize> {
+    /// The flange pose `t_0_n`, rows of the 4x4 homogeneous matrix.
+    pub pose: [[f64; 4]; 4],
+    /// The geometric Jacobian, 6 rows of N.
+    pub jacobian: [[f64; N]; 6],
+    /// Its time derivative.
+    pub jacobian_dot: [[f64; N]; 6],
+    /// Gravity compensation.
+    pub gravity: [f64; N],
+}
+
+/// The IGM of a parallel part in generated code: `M` actuated coordinates, `K` chains of `C`
+/// joints (C = the closure rows: 3 spherical, 2 planar).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParallelIgm<const M: usize, const K: usize, const C: usize> {
+    /// The actuated coordinates q, chain by chain (the wrist `[l11, l21, l31]`, m).
+    pub q: [f64; M],
+    /// Every chain's joint coordinates, actuated first, angles in `(-pi, pi]`: the passive
+    /// ones of chain i are `chain_q[i][ACTUATED[i]..]` (the wrist `[l_i1, theta_i1, theta_i2]`).
+    pub chain_q: [[f64; C]; K],
+}
+
+/// One controller tick of a parallel part: IGM, IIGM and gravity at one pose and motion.
+///
+/// It holds what a controller needs each cycle. The passive joint coordinates are left out on
+/// purpose: the Jacobians need only their sines and cosines, which the closed forms give as
+/// ratios, so the tick computes no `atan2` for them (`igm` gives them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParallelTick<const M: usize> {
+    /// The actuated coordinates (IGM, eq. 11), revolute angles in `(-pi, pi]`.
+    pub q: [f64; M],
+    /// Actuated velocities (eq. 24).
+    pub qd: [f64; M],
+    /// Actuated accelerations (eq. 25).
+    pub qdd: [f64; M],
+    /// `(J_e^b)^-1` (eq. 26), rows of the actuated joints.
+    pub jacobian_inverse: [[f64; M]; M],
+    /// Gravity compensation of the actuators (eqs. 27–34), N or N m.
+    pub gravity: [f64; M],
+}
+
+/// The unknowns of the generated DGM: the platform pose `t_b_e` and every chain's joint
+/// coordinates (the actuated ones are overwritten by `q`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DgmState<const K: usize, const C: usize> {
+    /// `R_e^b`, rows (identity for a planar platform).
+    pub rotation: [[f64; 3]; 3],
+    /// `O_e` in F_b, m (the fixed centre of a spherical platform).
+    pub position: [f64; 3],
+    /// Every chain's joint coordinates, actuated first.
+    pub chain_q: [[f64; C]; K],
+}
+
+/// A DGM solution of generated code: one assembly mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParallelDgm<const M: usize, const K: usize, const C: usize> {
+    /// The platform coordinates (spherical: XYZ Euler angles with `beta` in `[-pi/2, pi/2]`).
+    pub x: [f64; M],
+    /// Every chain's joint coordinates, actuated first, revolute angles in `(-pi, pi]`.
+    pub chain_q: [[f64; C]; K],
+    /// The converged state: pass it to the next tick's `dgm_from` (passive angles not wrapped).
+    pub state: DgmState<K, C>,
+    /// Newton steps taken.
+    pub iterations: usize,
+    /// The loop-closure residual at the solution, m.
+    pub residual: f64,
+}
