@@ -46,10 +46,12 @@ pub struct Arm;
 #[robot(path = "../robots/agebot.yaml", part = "wrist", no_std)]
 pub struct Wrist;
 
-/// The most Newton steps the wrist's DGM may take in one tick (per start: the previous
-/// solution, then the home pose if that fails). From the previous tick's solution the reduced
-/// solve needs one or two; the cap bounds the tick's time when the wrist has jumped or left
-/// its workspace.
+/// The iteration cap of the wrist's DGM: the most Newton steps of each of `Wrist::dgm_from`'s
+/// two solves (the reduced one, then, if it declines, the loop closure). A tick calls it from
+/// the previous solution and, only if that fails, once more from the home pose: at most
+/// `4 * DGM_ITERATIONS` steps, each of bounded cost (a line search of at most 12 halvings).
+/// From the previous tick's solution the reduced solve needs one or two steps; the cap bounds
+/// the tick's time when the wrist has jumped or left its workspace.
 pub const DGM_ITERATIONS: usize = 8;
 
 /// What the controller reads each tick.

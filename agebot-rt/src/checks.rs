@@ -147,7 +147,7 @@ pub fn array<const N: usize>(s: &[f64]) -> [f64; N] {
 }
 
 /// Stacked chain coordinates (chain by chain) as `K` rows of `C` (zeros past the slice's end,
-/// like [`array`]).
+/// like [`array()`]).
 #[must_use]
 pub fn chains<const K: usize, const C: usize>(s: &[f64]) -> [[f64; C]; K] {
     core::array::from_fn(|i| core::array::from_fn(|k| s.get(i * C + k).copied().unwrap_or(0.0)))
