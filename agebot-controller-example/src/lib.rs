@@ -308,3 +308,21 @@ fn arm_outputs(m: &Measurement, r: &Reference) -> Result<ArmOutput, Status> {
 fn finite(values: &[f64]) -> bool {
     values.iter().all(|v| v.is_finite())
 }
+
+/// The other bundled robots, generated for `no_std` too: not used by the loop, compiled so
+/// that this crate's build checks the generator's `no_std` output on every kind of part it
+/// has (a planar five-bar, a 3-RUS wrist with numeric chain IGMs), not only on AGEBOT's.
+#[doc(hidden)]
+pub mod other_robots {
+    use agebot_derive::Robot;
+
+    /// `robots/five-bar.yaml`.
+    #[derive(Robot)]
+    #[robot(path = "../robots/five-bar.yaml", part = "five_bar", no_std)]
+    pub struct FiveBar;
+
+    /// `robots/rus-wrist.yaml`.
+    #[derive(Robot)]
+    #[robot(path = "../robots/rus-wrist.yaml", part = "wrist", no_std)]
+    pub struct RusWrist;
+}
