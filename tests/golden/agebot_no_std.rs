@@ -31,7 +31,7 @@ const _: () = {
         ///The task coordinates' names, in order.
         pub const TASK_NAMES: [&'static str; 4] = ["x", "y", "z", "phi"];
         ///FNV-1a hash of the description's text this code was generated from.
-        pub const SOURCE_HASH: u64 = 15327539822167953086;
+        pub const SOURCE_HASH: u64 = 11919063278469466231;
         ///The flange pose `t_0_n`: rows of the 4x4 homogeneous transform of the flange frame in the base frame F_0 (paper eq. 3).
         ///
         ///Generated from part `arm` of `robots/agebot.yaml`.
@@ -532,7 +532,7 @@ const _: () = {
         ///The reference pose X of the description (the DGM's default seed).
         pub const HOME: [f64; 3] = [0.0, 0.0, 0.0];
         ///FNV-1a hash of the description's text this code was generated from.
-        pub const SOURCE_HASH: u64 = 15327539822167953086;
+        pub const SOURCE_HASH: u64 = 11919063278469466231;
         ///The IGM (paper eqs. 11 and 22): the actuated coordinates `q` (m; m or rad) and every chain's joint coordinates for the platform coordinates `x` (`X_NAMES`; spherical: XYZ Euler angles in rad, `R_e^b = Rx Ry Rz`), on the branches of the description; revolute angles in (-pi, pi].
         ///
         ///# Errors
