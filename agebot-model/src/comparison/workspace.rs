@@ -31,7 +31,7 @@ pub struct Workspace2d {
 /// zero: they move the frame out of the plane; planar platforms over their chains' reach
 /// around `home`; spherical ones within 45° of `home`), keeps those every part accepts (the
 /// parallel IGMs reach and are not singular), and counts the grid cells that the frame of
-/// group `group` falls in (a [`GRID`]-cell grid over the points' extent). Joint limits are not
+/// group `group` falls in (a `GRID`-cell grid over the points' extent). Joint limits are not
 /// modelled, so this is the reach of the kinematics; the counted area converges from below as
 /// `draws` grows.
 ///
