@@ -22,6 +22,11 @@ pub struct AgebotWrist;
 #[robot(path = "robots/five-bar.yaml", part = "five_bar")]
 pub struct FiveBar;
 
+/// The PUMA 560 arm of `robots/puma560.yaml` (6 revolute joints, spherical wrist).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/puma560.yaml", part = "arm")]
+pub struct Puma560Arm;
+
 /// How to make the backend of a compiled-in part.
 #[derive(Clone, Copy)]
 pub enum Constructor {
@@ -62,6 +67,12 @@ pub const COMPILED: &[Compiled] = &[
         part: FiveBar::PART,
         source_hash: FiveBar::SOURCE_HASH,
         backend: Constructor::Parallel(|| Box::new(FiveBar)),
+    },
+    Compiled {
+        file: "robots/puma560.yaml",
+        part: Puma560Arm::PART,
+        source_hash: Puma560Arm::SOURCE_HASH,
+        backend: Constructor::Serial(|| Box::new(Puma560Arm)),
     },
 ];
 

@@ -1,6 +1,7 @@
 //! Generated code against the interpreter, for every generated function, on many random
-//! configurations: the bundled AGEBOT arm, and a spatial robot described inline (non-zero
-//! alphas, offsets, a prismatic joint in the middle) so the generator is not AGEBOT-only.
+//! configurations: the bundled AGEBOT arm, a spatial fixture (non-zero alphas, offsets, a
+//! prismatic joint in the middle), and every serial part compiled in from `robots/` (taken
+//! from `agebot::generated::COMPILED`: the PUMA 560 runs here with no code of its own).
 //!
 //! Tolerance: both backends evaluate the same algorithm, but the generated expressions are
 //! reassociated by folding and sharing, so results may differ by a few ulps of the largest
@@ -11,6 +12,7 @@ mod common;
 use agebot::generated::AgebotArm;
 use agebot_model::backend::{InterpretedSerial, SerialBackend};
 use agebot_model::model::{Robot, SerialModel};
+use agebot_model::runtime::{SerialData, compute_jacobian, condition_number, task_jacobian};
 use common::*;
 use proptest::prelude::*;
 
@@ -129,6 +131,59 @@ proptest! {
     }
 }
 
+/// Every compiled-in serial part: every backend function, and the IIGM (same answer, or both
+/// singular), at random configurations.
+#[test]
+fn every_compiled_serial_part_generated_equals_interpreted() {
+    for part in compiled_serial_parts() {
+        let n = part.model.nq();
+        for_random_motions(&part.label, n, 2000, |q, qd, qdd| {
+            let mut generated = (part.generated)();
+            let w = [3.0, -20.0, 5.0, 0.7, -1.1, 4.0];
+            agree(&part.model, &mut *generated, q, qd, &w)?;
+            close(
+                generated.inverse_dynamics(q, qd, qdd).as_slice(),
+                InterpretedSerial::new(&part.model)
+                    .inverse_dynamics(q, qd, qdd)
+                    .as_slice(),
+                "inverse dynamics",
+            )?;
+            // The IIGM's rounding grows with the condition number: compare where it is modest
+            // (both must still agree on refusing singular configurations: the AGEBOT test).
+            let mut data = SerialData::new(&part.model);
+            let jt = task_jacobian(&part.model, compute_jacobian(&part.model, &mut data, q));
+            if part.model.task_rows().len() != n || condition_number(&jt) > 1e5 {
+                return Ok(());
+            }
+            let mut interpreted = InterpretedSerial::new(&part.model);
+            match (
+                interpreted.task_velocities(q, qd),
+                generated.task_velocities(q, qd),
+            ) {
+                (Ok(a), Ok(b)) => {
+                    let scale = a.amax().max(1.0);
+                    prop_assert!(
+                        max_abs_diff(b.iter(), a.iter()) < 1e-9 * scale,
+                        "task_velocities {a} vs {b}"
+                    );
+                    let a2 = interpreted.task_accelerations(q, qd, qdd).unwrap();
+                    let b2 = generated.task_accelerations(q, qd, qdd).unwrap();
+                    prop_assert!(
+                        max_abs_diff(b2.iter(), a2.iter()) < 1e-9 * a2.amax().max(1.0),
+                        "task_accelerations {a2} vs {b2}"
+                    );
+                }
+                (Err(_), Err(_)) => {}
+                (a, b) => prop_assert!(
+                    false,
+                    "one backend is singular, the other not: {a:?} vs {b:?}"
+                ),
+            }
+            Ok(())
+        });
+    }
+}
+
 #[test]
 fn generated_igm_reports_unreachable_targets_like_the_interpreter() {
     let err = AgebotArm::igm(&[0.0, 4.0, 0.0, 0.0], true)
@@ -140,4 +195,55 @@ fn generated_igm_reports_unreachable_targets_like_the_interpreter() {
         .to_string();
     assert_eq!(err, reference);
     assert!(AgebotArm::task_velocities(&[0.0, 0.3, 0.0, 0.5], &[0.1, 0.0, 0.0, 0.0]).is_err());
+}
+
+/// The tests that take their robots from `agebot::generated::COMPILED` cover `robots/`: every
+/// part of every bundled file that the generator accepts is compiled in, from the file as it
+/// is now (a part it refuses, or one with a numeric chain IGM, runs on the interpreter only).
+#[test]
+fn every_generable_bundled_part_is_compiled_in() {
+    let dir = repo_path("robots");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    files.sort();
+    let mut compiled = 0;
+    for path in files {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let file = format!("robots/{}", path.file_name().unwrap().to_string_lossy());
+        let robot = Robot::from_str(&file, &text).unwrap_or_else(|e| panic!("{e}"));
+        for part in robot.part_names() {
+            let source = agebot_model::codegen::Source {
+                display_name: &file,
+                absolute_path: None,
+                text: &text,
+            };
+            let ident = proc_macro2::Ident::new("Part", proc_macro2::Span::call_site());
+            // Generated code has no iterative chain IGM: such a part compiles but answers
+            // `Unsupported` for every pose, so it is checked through its traced graphs instead
+            // (tests/backends_agree_parallel/graph_eval.rs).
+            let numeric_chains = robot.parallel_part(part).is_some_and(|p| {
+                p.chains
+                    .iter()
+                    .any(|c| matches!(c.igm, agebot_model::model::ChainIgm::Numeric { .. }))
+            });
+            if numeric_chains
+                || agebot_model::codegen::expand(&robot, part, &ident, &source).is_err()
+            {
+                continue;
+            }
+            let hash = agebot_model::codegen::source_hash(&text);
+            assert!(
+                agebot::generated::COMPILED
+                    .iter()
+                    .any(|c| c.file == file && c.part == part && c.source_hash == hash),
+                "{file} part `{part}` can be generated but is not in src/generated.rs (or was edited since the build)"
+            );
+            compiled += 1;
+        }
+    }
+    assert!(compiled >= 4, "only {compiled} parts");
 }

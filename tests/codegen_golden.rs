@@ -41,12 +41,23 @@ fn agebot_generated_code_matches_its_snapshot() {
     check("agebot");
 }
 
+#[test]
+fn puma560_generated_code_matches_its_snapshot() {
+    check("puma560");
+}
+
 /// The snapshot's inherent functions (what a controller calls) are straight-line code: no
 /// loop over joints or chains, no allocation, no unwrap. The `SerialBackend` and
 /// `ParallelBackend` adapters for tools are skipped: they build `Vec`s for the command line.
 #[test]
-fn the_snapshot_has_no_loops_and_no_heap() {
-    let golden = std::fs::read_to_string(common::repo_path("tests/golden/agebot.rs")).unwrap();
+fn the_snapshots_have_no_loops_and_no_heap() {
+    no_loops_and_no_heap("agebot", 500);
+    no_loops_and_no_heap("puma560", 300);
+}
+
+fn no_loops_and_no_heap(robot: &str, lines: usize) {
+    let golden =
+        std::fs::read_to_string(common::repo_path(&format!("tests/golden/{robot}.rs"))).unwrap();
     let mut in_adapter = false;
     let mut checked = 0;
     for line in golden.lines() {
@@ -78,7 +89,7 @@ fn the_snapshot_has_no_loops_and_no_heap() {
         );
     }
     assert!(
-        checked > 500,
-        "the snapshot has only {checked} lines of inherent code"
+        checked > lines,
+        "the snapshot of {robot} has only {checked} lines of inherent code"
     );
 }

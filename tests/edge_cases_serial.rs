@@ -253,3 +253,41 @@ proptest! {
         }
     }
 }
+
+/// Every compiled-in serial part (`agebot::generated::COMPILED`), both backends: huge angles and
+/// tiny values give finite outputs, and NaN or infinity in an IIGM or IGM input is `NonFinite`.
+#[test]
+fn every_compiled_serial_part_is_finite_on_extreme_inputs_and_refuses_non_finite_ones() {
+    for part in common::compiled_serial_parts() {
+        let n = part.model.nq();
+        common::for_random_motions(&part.label, n, 100, |q, qd, _| {
+            let huge: Vec<f64> = q.iter().map(|v| v * 1e299).collect();
+            let tiny: Vec<f64> = q.iter().map(|v| v * 1e-300).collect();
+            let mut bad = qd.to_vec();
+            bad[n - 1] = f64::NAN;
+            let mut generated = (part.generated)();
+            let mut interpreted = InterpretedSerial::new(&part.model);
+            for b in [&mut interpreted as &mut dyn SerialBackend, &mut *generated] {
+                outputs_finite(b, &huge, qd, qd)?;
+                outputs_finite(b, &tiny, &tiny, &tiny)?;
+                let name = b.backend_name();
+                for r in [
+                    b.task_velocities(q, &bad).map(|_| ()),
+                    b.task_accelerations(&bad, qd, qd).map(|_| ()),
+                    b.igm(&bad[..part.model.task.len().min(n)], None, None)
+                        .map(|_| ()),
+                ] {
+                    prop_assert!(
+                        matches!(
+                            r,
+                            Err(KinematicsError::NonFinite { .. }
+                                | KinematicsError::Unsupported { .. })
+                        ),
+                        "{name}: {r:?}"
+                    );
+                }
+            }
+            Ok(())
+        });
+    }
+}

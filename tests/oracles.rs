@@ -1,7 +1,9 @@
 //! Both backends against independent physics: finite differences of the DGM and of the
 //! potential energy, virtual work. The interpreter runs on the AGEBOT arm and on random serial
 //! robots (P and R joints, non-zero alpha); the generated code on the AGEBOT arm and on a
-//! 5-joint spatial fixture. Backends are never checked only against each other.
+//! 5-joint spatial fixture; both on every serial part compiled in from `robots/` (the AGEBOT
+//! arm, the PUMA 560, ...: `agebot::generated::COMPILED`, nothing here names them). Backends are
+//! never checked only against each other.
 
 mod common;
 
@@ -147,6 +149,158 @@ proptest! {
             let back = b.task_accelerations(&q, &qd, &xdd).unwrap();
             prop_assert!(max_abs_diff(back.iter(), &qdd) < 1e-8, "{}: {back} vs {qdd:?}", b.backend_name());
         }
+    }
+}
+
+/// Every oracle on every compiled-in serial part, on both backends, at random configurations.
+#[test]
+fn every_compiled_serial_part_passes_the_oracles_on_both_backends() {
+    let parts = compiled_serial_parts();
+    assert!(
+        parts.len() >= 2,
+        "only {} serial parts compiled in",
+        parts.len()
+    );
+    for part in &parts {
+        for_random_motions(&part.label, part.model.nq(), 200, |q, qd, _| {
+            check_all(&mut InterpretedSerial::new(&part.model), q, qd);
+            check_all(&mut *(part.generated)(), q, qd);
+            Ok(())
+        });
+    }
+}
+
+/// IIGM∘DIGM (eqs. 14–15) on every compiled-in serial part with a square task Jacobian, on
+/// both backends, away from singularities; the DIGM's J is the finite-difference one.
+#[test]
+fn every_compiled_serial_part_iigm_inverts_digm() {
+    for part in compiled_serial_parts() {
+        let (model, n) = (&part.model, part.model.nq());
+        let rows = model.task_rows();
+        if rows.len() != n {
+            continue;
+        }
+        for_random_motions(&part.label, n, 200, |q, qd, qdd| {
+            let mut data = SerialData::new(model);
+            let jt = task_jacobian(model, compute_jacobian(model, &mut data, q));
+            if condition_number(&jt) > 1e4 {
+                return Ok(());
+            }
+            let mut interpreted = InterpretedSerial::new(model);
+            let mut generated = (part.generated)();
+            for b in [&mut interpreted as &mut dyn SerialBackend, &mut *generated] {
+                let name = b.backend_name();
+                let jfd = jacobian_by_differences(b, q);
+                let xd: Vec<f64> = rows
+                    .iter()
+                    .map(|&r| (0..n).map(|c| jfd[(r, c)] * qd[c]).sum())
+                    .collect();
+                let back = b.task_velocities(q, &xd).unwrap();
+                prop_assert!(
+                    max_abs_diff(back.iter(), qd) < 1e-6,
+                    "{name}: {back} vs {qd:?}"
+                );
+                let (j, jd) = (b.jacobian(q), b.jacobian_dot(q, qd));
+                let xdd: Vec<f64> = rows
+                    .iter()
+                    .map(|&r| {
+                        (0..n)
+                            .map(|c| j[(r, c)] * qdd[c] + jd[(r, c)] * qd[c])
+                            .sum()
+                    })
+                    .collect();
+                let back = b.task_accelerations(q, qd, &xdd).unwrap();
+                prop_assert!(
+                    max_abs_diff(back.iter(), qdd) < 1e-8,
+                    "{name}: {back} vs {qdd:?}"
+                );
+            }
+            Ok(())
+        });
+    }
+}
+
+/// `dx/dq` of the numeric IGM against central differences of the task coordinates, on every
+/// compiled-in part (for the PUMA's orientation angles it is not the angular-velocity rows).
+#[test]
+fn task_coordinate_jacobian_matches_finite_differences() {
+    for part in compiled_serial_parts() {
+        let model = &part.model;
+        for_random_motions(&part.label, model.nq(), 200, |q, _, _| {
+            let mut data = SerialData::new(model);
+            let flange = *forward_kinematics(model, &mut data, q);
+            let exact = agebot_model::runtime::task_coordinate_jacobian(
+                model,
+                &flange,
+                compute_jacobian(model, &mut data, q),
+            );
+            let mut b = InterpretedSerial::new(model);
+            for c in 0..q.len() {
+                let mut shifted = |s: f64| {
+                    let mut v = q.to_vec();
+                    v[c] += s * H;
+                    b.task_coordinates(&v)
+                };
+                let (p, m) = (shifted(1.0), shifted(-1.0));
+                for (k, (p, m)) in p.iter().zip(&m).enumerate() {
+                    let fd = angle_diff(*p, *m) / (2.0 * H);
+                    // Near a coordinate's singularity (a² + b² -> 0) the rate is unbounded.
+                    if fd.abs() > 1e3 {
+                        return Ok(());
+                    }
+                    prop_assert!(
+                        (exact[(k, c)] - fd).abs() < 1e-6,
+                        "row {k} column {c}: {} vs {fd}",
+                        exact[(k, c)]
+                    );
+                }
+            }
+            Ok(())
+        });
+    }
+}
+
+/// IGM∘DGM = identity on every compiled-in serial part with a numeric IGM (the interpreter's;
+/// generated code has none): from a seed 0.05 rad off a random configuration, the solver
+/// returns a configuration whose flange pose is the target's.
+#[test]
+fn every_compiled_numeric_igm_inverts_the_dgm() {
+    for part in compiled_serial_parts() {
+        let model = &part.model;
+        if model.igm != agebot_model::model::IgmMethod::Numeric || model.task.is_empty() {
+            continue;
+        }
+        let solved = std::sync::atomic::AtomicUsize::new(0);
+        for_random_motions(&part.label, model.nq(), 200, |q, _, _| {
+            let mut data = SerialData::new(model);
+            let jt = task_jacobian(model, compute_jacobian(model, &mut data, q));
+            if condition_number(&jt) > 1e3 {
+                return Ok(());
+            }
+            solved.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let flange = *forward_kinematics(model, &mut data, q);
+            let mut x = vec![0.0; model.task.len()];
+            task_coordinates(model, &flange, &mut x);
+            let seed: Vec<f64> = q.iter().map(|v| v + 0.05).collect();
+            let sol = igm_numeric(model, &mut data, &x, Some(&seed))
+                .map_err(|e| TestCaseError::fail(format!("{e} at {q:?}")))?;
+            let reached = *forward_kinematics(model, &mut data, &sol);
+            prop_assert!(
+                (reached.pos - flange.pos).norm() < 1e-10,
+                "{sol:?} vs {q:?}"
+            );
+            prop_assert!(
+                (reached.rot - flange.rot).abs().max() < 1e-10,
+                "{sol:?} vs {q:?}"
+            );
+            Ok(())
+        });
+        let solved = solved.into_inner();
+        assert!(
+            solved >= 50,
+            "{}: only {solved} regular configurations",
+            part.label
+        );
     }
 }
 

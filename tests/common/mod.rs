@@ -30,6 +30,64 @@ pub fn arm() -> SerialModel {
     agebot().serial_part("arm").expect("the arm part").clone()
 }
 
+/// One serial part compiled into `agebot::generated::COMPILED`: the tests that take their
+/// robots from here run on every bundled robot, with nothing specific to any of them.
+pub struct CompiledSerial {
+    /// `file` part `part`, for messages.
+    pub label: String,
+    /// The interpreter's model, loaded from the same file.
+    pub model: SerialModel,
+    /// Makes the generated code's backend (a unit struct: free to make per case).
+    pub generated: fn() -> Box<dyn SerialBackend>,
+}
+
+/// Every compiled-in serial part (the AGEBOT arm, the PUMA 560, ...).
+pub fn compiled_serial_parts() -> Vec<CompiledSerial> {
+    agebot::generated::COMPILED
+        .iter()
+        .filter_map(|c| match c.backend {
+            agebot::generated::Constructor::Serial(make) => Some(CompiledSerial {
+                label: format!("{} part {}", c.file, c.part),
+                model: Robot::from_path(repo_path(c.file))
+                    .unwrap_or_else(|e| panic!("{e}"))
+                    .serial_part(c.part)
+                    .unwrap_or_else(|| panic!("{} has no serial part {}", c.file, c.part))
+                    .clone(),
+                generated: make,
+            }),
+            agebot::generated::Constructor::Parallel(_) => None,
+        })
+        .collect()
+}
+
+/// Runs `test` on `cases` seeded random `(q, qd, qdd)` of `n` joints (`q` in `[-3, 3]`, the
+/// others in `[-2, 2]`), reporting a failure with its shrunk case and `label`.
+pub fn for_random_motions(
+    label: &str,
+    n: usize,
+    cases: u32,
+    test: impl Fn(&[f64], &[f64], &[f64]) -> Result<(), proptest::test_runner::TestCaseError>,
+) {
+    use proptest::prelude::*;
+    let config = ProptestConfig {
+        cases,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    };
+    let mut runner = proptest::test_runner::TestRunner::new_with_rng(
+        config,
+        proptest::test_runner::TestRng::deterministic_rng(
+            proptest::test_runner::RngAlgorithm::ChaCha,
+        ),
+    );
+    let v = |r: f64| prop::collection::vec(-r..r, n);
+    runner
+        .run(&(v(3.0), v(2.0), v(2.0)), |(q, qd, qdd)| {
+            test(&q, &qd, &qdd)
+        })
+        .unwrap_or_else(|e| panic!("{label}: {e}"));
+}
+
 /// Step of the central differences: balances truncation (h²) and round-off (eps/h).
 pub const H: f64 = 1e-6;
 

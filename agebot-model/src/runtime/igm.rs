@@ -51,9 +51,11 @@ pub const NUMERIC_IGM_TOLERANCE: f64 = 1e-12;
 /// The numeric IGM: damped least squares (Levenberg–Marquardt) on the task residual with a
 /// backtracking line search, from `seed` (default q = 0).
 ///
-/// Each step solves `(J J^T + lambda² I) y = r`, `dq = J^T y` on the task rows, halves the
-/// step until the residual decreases, and adapts `lambda`: small near a solution (quadratic
-/// convergence of Gauss–Newton), large near singularities (bounded steps).
+/// Each step solves `(J J^T + lambda² I) y = r`, `dq = J^T y` with `J = dx/dq`
+/// ([`super::task_coordinate_jacobian`]: the task rows of eq. 16, the rotation rows turned
+/// into the rates of the angle coordinates), halves the step until the residual decreases, and
+/// adapts `lambda`: small near a solution (quadratic convergence of Gauss–Newton), large near
+/// singularities (bounded steps).
 ///
 /// # Errors
 /// [`KinematicsError::NoConvergence`] when the residual does not fall below
@@ -130,8 +132,12 @@ pub fn igm_numeric(
             q = wrapped;
             norm = wrapped_norm;
         }
+        let flange = *super::forward_kinematics(model, data, &q);
         let jac = compute_jacobian(model, data, &q);
-        let jt = super::task_jacobian(model, jac);
+        // The true derivative of the coordinates, not the angular-velocity rows: they differ
+        // for a spatial arm's orientation, and Gauss–Newton then stalls (the PUMA 560).
+        let exact = super::task_coordinate_jacobian(model, &flange, jac);
+        let jt = Mat::from_fn(m, n, |r, c| exact[(r, c)]);
         let a = &jt * jt.transpose() + Mat::<f64>::identity(m, m) * (lambda * lambda);
         let r = Mat::from_fn(m, 1, |i, _| current[i]);
         let y = a.partial_piv_lu().solve(&r);

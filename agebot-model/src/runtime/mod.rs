@@ -49,5 +49,5 @@ pub use jacobian::compute_jacobian;
 pub use jacobian_dot::compute_jacobian_dot;
 pub use kinematics::forward_kinematics;
 pub use serial_data::SerialData;
-pub use task::task_coordinates;
+pub use task::{task_coordinate_jacobian, task_coordinates};
 pub use wrench::compute_joint_forces;

@@ -27,3 +27,54 @@ pub fn task_coordinates<T: Real>(model: &SerialModel, flange: &Frame<T>, out: &m
         };
     }
 }
+
+/// The derivative of the task coordinates with respect to the joints: `dx/dq`, one row per task
+/// coordinate, from the geometric Jacobian `jacobian` (6 x nq, eq. 16) at the pose `flange`.
+///
+/// Position rows are the Jacobian's. A rotation coordinate `atan2(a, b)` of two entries of a
+/// column `r` of R moves with `dr/dt = w x r`, so its rate is
+/// `(b (w x r)_a - a (w x r)_b) / (a² + b²)`, a combination of the three angular rows. It equals
+/// the angular velocity component (the row the IIGM uses) only while the flange turns about
+/// that axis alone (a planar arm); a solver that iterates on the coordinates of a spatial arm
+/// needs the true rate, or its steps point the wrong way far from the identity orientation.
+/// Where `a² + b²` vanishes the coordinate is undefined and the angular row is kept.
+#[must_use]
+pub fn task_coordinate_jacobian(
+    model: &SerialModel,
+    flange: &Frame<f64>,
+    jacobian: &nalgebra::Matrix6xX<f64>,
+) -> nalgebra::DMatrix<f64> {
+    let n = jacobian.ncols();
+    let r = &flange.rot;
+    // (w x r)_i = cross_row(r, i) . w
+    let cross_row = |c: usize, i: usize| -> [f64; 3] {
+        let (x, y, z) = (r[(0, c)], r[(1, c)], r[(2, c)]);
+        [[0.0, z, -y], [-z, 0.0, x], [y, -x, 0.0]][i]
+    };
+    let mut out = nalgebra::DMatrix::zeros(model.task.len(), n);
+    for (k, t) in model.task.iter().enumerate() {
+        let row = t.axis.jacobian_row();
+        // (column of R, row of a, row of b): the entries of `task_coordinates`.
+        let entries = match t.axis {
+            TaskAxis::Rx => Some((1, 2, 1)),
+            TaskAxis::Ry => Some((2, 0, 2)),
+            TaskAxis::Rz => Some((0, 1, 0)),
+            TaskAxis::X | TaskAxis::Y | TaskAxis::Z => None,
+        };
+        let coefficients = entries.and_then(|(c, ia, ib)| {
+            let (a, b) = (r[(ia, c)], r[(ib, c)]);
+            let norm = a * a + b * b;
+            (norm > 1e-12).then(|| {
+                let (da, db) = (cross_row(c, ia), cross_row(c, ib));
+                std::array::from_fn::<f64, 3, _>(|m| (b * da[m] - a * db[m]) / norm)
+            })
+        });
+        for j in 0..n {
+            out[(k, j)] = match coefficients {
+                Some(w) => (0..3).map(|m| w[m] * jacobian[(3 + m, j)]).sum(),
+                None => jacobian[(row, j)],
+            };
+        }
+    }
+    out
+}
