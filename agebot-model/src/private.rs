@@ -147,6 +147,13 @@ pub fn euler_coordinates(rotation: &[[f64; 3]; 3]) -> [f64; 3] {
     crate::runtime::parallel::euler_coordinates(&matrix(rotation))
 }
 
+/// A spatial platform's coordinates from its origin and rotation (rows)
+/// ([`crate::runtime::parallel::spatial_coordinates`]).
+#[must_use]
+pub fn spatial_coordinates(position: &[f64; 3], rotation: &[[f64; 3]; 3]) -> [f64; 6] {
+    crate::runtime::parallel::spatial_coordinates(&(*position).into(), &matrix(rotation))
+}
+
 /// The IGM, a tick, the inverse dynamics and the energy as the interpreter's evaluation
 /// (`actuated[i]`: chain i's actuated joints), for the backend trait.
 #[must_use]

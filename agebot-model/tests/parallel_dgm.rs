@@ -12,8 +12,8 @@ use agebot_model::runtime::parallel::{
 use agebot_model::runtime::{KinematicsError, SerialData};
 use nalgebra::{Vector2, Vector3};
 use parallel_common::{
-    FIVE_BAR, Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, PAPER_WRIST, RUS_WRIST, Rng, agebot,
-    config, igm, model, pose, rotation_xyz,
+    FIVE_BAR, MAX_DIM, Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, PAPER_WRIST, RUS_WRIST, Rng,
+    agebot, config, igm, model, pose, rotation_xyz,
 };
 use proptest::prelude::*;
 use std::f64::consts::{PI, TAU};
@@ -24,6 +24,10 @@ fn same_pose(model: &ParallelModel, a: &[f64], b: &[f64], tol: f64) -> bool {
     match model.motion {
         PlatformMotion::Spherical { .. } => (rotation_xyz(a) - rotation_xyz(b)).amax() < tol,
         PlatformMotion::Planar => a.iter().zip(b).all(|(u, v)| (u - v).abs() < tol),
+        PlatformMotion::Spatial => {
+            a[..3].iter().zip(&b[..3]).all(|(u, v)| (u - v).abs() < tol)
+                && (rotation_xyz(&a[3..]) - rotation_xyz(&b[3..])).amax() < tol
+        }
     }
 }
 
@@ -79,14 +83,14 @@ proptest! {
     #![proptest_config(config(16))]
 
     #[test]
-    fn dgm_of_igm_returns_the_pose(u in prop::collection::vec(-1.0..1.0f64, 3)) {
+    fn dgm_of_igm_returns_the_pose(u in prop::collection::vec(-1.0..1.0f64, MAX_DIM)) {
         for m in ORACLE_MECHANISMS {
             check_dgm_of_igm(m, &u);
         }
     }
 
     #[test]
-    fn igm_of_dgm_returns_the_actuator_positions(u in prop::collection::vec(-1.0..1.0f64, 3)) {
+    fn igm_of_dgm_returns_the_actuator_positions(u in prop::collection::vec(-1.0..1.0f64, MAX_DIM)) {
         for m in ORACLE_MECHANISMS {
             check_igm_of_dgm(m, &u);
         }
@@ -99,7 +103,7 @@ fn dgm_converges_quadratically() {
     for m in ORACLE_MECHANISMS {
         let model = model(m);
         let mut data = ParallelData::new(&model);
-        let x = pose(m, &model, &[0.4, -0.3, 0.5]);
+        let x = pose(m, &model, &[0.4, -0.3, 0.5, -0.2, 0.3, -0.4]);
         let q = igm(&model, &mut data, &x);
         let seed: Vec<f64> = x.iter().zip(m.span).map(|(x, s)| x + 0.15 * s).collect();
         let sol = dgm(&model, &mut data, q.as_slice(), Some(&seed))
@@ -194,7 +198,7 @@ fn assembly_modes_include_every_pose_the_igm_came_from() {
         let model = model(m);
         let mut data = ParallelData::new(&model);
         for _ in 0..3 {
-            let u: Vec<f64> = rng.units(3).iter().map(|v| 2.0 * v).collect();
+            let u: Vec<f64> = rng.units(MAX_DIM).iter().map(|v| 2.0 * v).collect();
             let x = pose(m, &model, &u);
             let Ok(q) = compute_igm(&model, &mut data, &x).cloned() else {
                 continue;

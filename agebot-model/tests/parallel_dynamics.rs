@@ -20,8 +20,8 @@ use agebot_model::runtime::parallel::{ParallelData, compute_igm, evaluate, inver
 use agebot_model::runtime::{SerialData, forward_kinematics};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use parallel_common::{
-    FIVE_BAR, Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, PAPER_WRIST, Rng, config, fd_jacobian,
-    model, pose, rotation_xyz,
+    FIVE_BAR, MAX_DIM, Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, PAPER_WRIST, Rng, config,
+    fd_jacobian, model, pose, rotation_xyz,
 };
 use proptest::prelude::*;
 
@@ -62,6 +62,7 @@ fn body_poses(
     let (origin, rot) = match &model.motion {
         PlatformMotion::Spherical { centre } => (*centre, rotation_xyz(x)),
         PlatformMotion::Planar => (Vector3::new(x[0], x[1], 0.0), Matrix3::identity()),
+        PlatformMotion::Spatial => (Vector3::new(x[0], x[1], x[2]), rotation_xyz(&x[3..])),
     };
     out.push((origin + rot * model.platform.cg, rot));
     out
@@ -250,7 +251,7 @@ proptest! {
     #![proptest_config(config(32))]
 
     #[test]
-    fn at_rest_the_inverse_dynamics_is_the_gravity_compensation(u in prop::collection::vec(-1.0..1.0f64, 3)) {
+    fn at_rest_the_inverse_dynamics_is_the_gravity_compensation(u in prop::collection::vec(-1.0..1.0f64, MAX_DIM)) {
         for m in ORACLE_MECHANISMS {
             let model = model(m);
             let mut data = ParallelData::new(&model);

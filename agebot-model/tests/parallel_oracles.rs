@@ -12,8 +12,8 @@ use agebot_model::runtime::parallel::{
 };
 use nalgebra::{DMatrix, DVector, Vector3};
 use parallel_common::{
-    Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, Rng, along, config, euler_matrix, fd_jacobian,
-    igm, model, pose, relative_error, rotation_xyz,
+    MAX_DIM, Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, Rng, along, config, euler_matrix,
+    fd_jacobian, igm, model, pose, relative_error, rotation_xyz,
 };
 use proptest::prelude::*;
 
@@ -144,6 +144,15 @@ fn check_jacobian_inverse(m: &Mechanism, u: &[f64]) {
             DMatrix::from_fn(3, 3, |r, c| e[(r, c)])
         }
         PlatformMotion::Planar => DMatrix::identity(2, 2),
+        // U = [v, omega]: the origin's rates, then E(X) of the Euler angles.
+        PlatformMotion::Spatial => {
+            let e = euler_matrix(&x[3..]);
+            DMatrix::from_fn(6, 6, |r, c| match (r, c) {
+                (0..3, 0..3) => f64::from(u8::from(r == c)),
+                (3.., 3..) => e[(r - 3, c - 3)],
+                _ => 0.0,
+            })
+        }
     };
     let fd = igm_jacobian(&model, &mut data, &x, 1e-6);
     let expected = &jinv * rates;
@@ -192,6 +201,14 @@ fn check_virtual_work(m: &Mechanism, u: &[f64], v: &[f64], wrench: &[f64]) {
             )
         }
         PlatformMotion::Planar => (Vector3::new(dx[0], dx[1], 0.0), Vector3::zeros()),
+        PlatformMotion::Spatial => {
+            let turn = |t: f64| rotation_xyz(&along(&x, &dx, &z, t)[3..]);
+            let s = (turn(h) - turn(-h)) / (2.0 * h) * turn(0.0).transpose();
+            (
+                Vector3::new(dx[0], dx[1], dx[2]),
+                Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)]),
+            )
+        }
     };
     let work_actuators = tau.dot(&dq);
     let work_platform =
@@ -208,7 +225,7 @@ proptest! {
     #![proptest_config(config(24))]
 
     #[test]
-    fn qd_matches_finite_differences_of_the_igm(u in prop::collection::vec(-1.0..1.0f64, 3), v in prop::collection::vec(-1.0..1.0f64, 3)) {
+    fn qd_matches_finite_differences_of_the_igm(u in prop::collection::vec(-1.0..1.0f64, MAX_DIM), v in prop::collection::vec(-1.0..1.0f64, MAX_DIM)) {
         for m in ORACLE_MECHANISMS {
             check_velocities(m, &u, &v);
         }
@@ -216,9 +233,9 @@ proptest! {
 
     #[test]
     fn qdd_matches_second_differences_of_the_igm(
-        u in prop::collection::vec(-1.0..1.0f64, 3),
-        v in prop::collection::vec(-1.0..1.0f64, 3),
-        w in prop::collection::vec(-2.0..2.0f64, 3),
+        u in prop::collection::vec(-1.0..1.0f64, MAX_DIM),
+        v in prop::collection::vec(-1.0..1.0f64, MAX_DIM),
+        w in prop::collection::vec(-2.0..2.0f64, MAX_DIM),
     ) {
         for m in ORACLE_MECHANISMS {
             check_accelerations(m, &u, &v, &w);
@@ -226,14 +243,14 @@ proptest! {
     }
 
     #[test]
-    fn inverse_platform_jacobian_matches_finite_differences(u in prop::collection::vec(-1.0..1.0f64, 3)) {
+    fn inverse_platform_jacobian_matches_finite_differences(u in prop::collection::vec(-1.0..1.0f64, MAX_DIM)) {
         for m in ORACLE_MECHANISMS {
             check_jacobian_inverse(m, &u);
         }
     }
 
     #[test]
-    fn five_step_statics_match_the_energy_gradient(u in prop::collection::vec(-1.0..1.0f64, 3)) {
+    fn five_step_statics_match_the_energy_gradient(u in prop::collection::vec(-1.0..1.0f64, MAX_DIM)) {
         for m in ORACLE_MECHANISMS {
             let x = pose(m, &model(m), &u);
             let err = statics_error(m, &x);
@@ -243,8 +260,8 @@ proptest! {
 
     #[test]
     fn actuator_forces_for_a_platform_wrench_do_its_virtual_work(
-        u in prop::collection::vec(-1.0..1.0f64, 3),
-        v in prop::collection::vec(-1.0..1.0f64, 3),
+        u in prop::collection::vec(-1.0..1.0f64, MAX_DIM),
+        v in prop::collection::vec(-1.0..1.0f64, MAX_DIM),
         wrench in prop::collection::vec(-10.0..10.0f64, 6),
     ) {
         for m in ORACLE_MECHANISMS {
@@ -261,7 +278,7 @@ fn statics_agree_with_the_energy_to_1e_6_over_many_poses() {
         let model = model(m);
         let mut rng = Rng::new(0x5EED_0003);
         let worst = (0..200)
-            .map(|_| statics_error(m, &pose(m, &model, &rng.units(3))))
+            .map(|_| statics_error(m, &pose(m, &model, &rng.units(MAX_DIM))))
             .fold(0.0, f64::max);
         println!(
             "{}: max relative error of the five-step statics vs dV/dq over 200 poses: {worst:.2e}",

@@ -81,6 +81,12 @@ fn retract_body(model: &ParallelModel) -> TokenStream {
             next.position[0] += delta[0];
             next.position[1] += delta[1];
         },
+        PlatformMotion::Spatial => quote! {
+            next.position[0] += delta[0];
+            next.position[1] += delta[1];
+            next.position[2] += delta[2];
+            next.rotation = #p::retract_rotation(&state.rotation, [delta[3], delta[4], delta[5]]);
+        },
     };
     let mut col = model.dim();
     let mut passive = Vec::new();
@@ -200,6 +206,9 @@ fn dgm_solve_fns(model: &ParallelModel, reduced: bool) -> Result<TokenStream, St
     let x = match model.motion {
         PlatformMotion::Spherical { .. } => quote! { #p::euler_coordinates(&state.rotation) },
         PlatformMotion::Planar => quote! { [state.position[0], state.position[1]] },
+        PlatformMotion::Spatial => {
+            quote! { #p::spatial_coordinates(&state.position, &state.rotation) }
+        }
     };
     let chain_q = wrapped(model, &quote! { state.chain_q });
     let (from_doc, try_reduced) = if reduced {

@@ -433,7 +433,8 @@ pub fn tick(model: &ParallelModel) -> ParallelTraced {
 }
 
 /// The DGM's loop closure: inputs `q` (M), the platform of the state (`state.rotation` for a
-/// spherical platform, `state.position` for a planar one) and `state.chain_q` (its actuated
+/// spherical platform, `state.position` for a planar one, both for a spatial one) and
+/// `state.chain_q` (its actuated
 /// entries are not read: `q` replaces them); outputs the residual (N = K C) and its Jacobian
 /// (N², row-major), traced together so they share the chains' forward kinematics.
 #[must_use]
@@ -449,6 +450,14 @@ pub fn loop_closure(model: &ParallelModel) -> ParallelTraced {
                 Frame {
                     rot: Matrix3::identity(),
                     pos: Vector3::new(p[0], p[1], Sym::from_f64(0.0)),
+                }
+            }
+            PlatformMotion::Spatial => {
+                let r = inputs.group("state.rotation", 3, Some(3));
+                let p = inputs.group("state.position", 3, None);
+                Frame {
+                    rot: Matrix3::from_row_slice(&r),
+                    pos: Vector3::new(p[0], p[1], p[2]),
                 }
             }
         };
@@ -510,7 +519,7 @@ fn reduced_frame(inputs: &mut Inputs, model: &ParallelModel) -> Frame<Sym> {
     let centre = match &model.motion {
         PlatformMotion::Spherical { centre } => *centre,
         // Not emitted: callers check `has_reduced_dgm`.
-        PlatformMotion::Planar => Vector3::zeros(),
+        PlatformMotion::Planar | PlatformMotion::Spatial => Vector3::zeros(),
     };
     rotation_frame(inputs, &centre, "rotation")
 }

@@ -36,10 +36,8 @@ pub struct ParallelPartDesc {
     pub chains: Spanned<Vec<ChainDesc>>,
 }
 
-/// How the platform moves: its generalized coordinates X.
-///
-/// A general spatial platform (6 coordinates, a Gough–Stewart or hexaglide) would be one more
-/// variant here and in [`crate::model::PlatformMotion`].
+/// How the platform moves: its generalized coordinates X (one variant here and in
+/// [`crate::model::PlatformMotion`] per kind of motion).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum PlatformMotionDesc {
@@ -49,13 +47,17 @@ pub enum PlatformMotionDesc {
     /// The platform point moves in the base's x–y plane without turning; X = `[x, y]` of
     /// the point in F_b. The chains close with revolute joints whose axes are along z_b.
     Planar,
+    /// Translations and rotations (a Gough–Stewart platform, a hexaglide); X = `[x, y, z,
+    /// alpha, beta, gamma]`, the origin of F_e in F_b and `R_e^b = Rx(alpha) Ry(beta)
+    /// Rz(gamma)`. The chains close with spherical joints.
+    Spatial,
 }
 
 /// The platform.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlatformDesc {
-    /// `spherical` or `planar`.
+    /// `spherical`, `planar` or `spatial`.
     pub motion: Spanned<PlatformMotionDesc>,
     /// Spherical platforms: the fixed rotation centre O_e (the origin of F_e) in F_b, m.
     #[serde(default)]

@@ -83,9 +83,9 @@ fn part(cx: &mut Diagnostics, path: &str, p: &ParallelPartDesc) -> Option<Parall
     (cx.len() == before).then_some(model)
 }
 
-/// Rules: a spherical platform gives its rotation centre, a planar one does not
-/// (`motion: spherical` without `centre:` is rejected; so is `centre:` with `motion: planar`,
-/// whose platform point is X itself).
+/// Rules: a spherical platform gives its rotation centre, a planar or spatial one does not
+/// (`motion: spherical` without `centre:` is rejected; so is `centre:` with `motion: planar`
+/// or `spatial`, whose platform point is part of X).
 fn motion(cx: &mut Diagnostics, path: &str, p: &PlatformDesc) -> PlatformMotion {
     match p.motion.value {
         PlatformMotionDesc::Spherical => {
@@ -104,22 +104,36 @@ fn motion(cx: &mut Diagnostics, path: &str, p: &PlatformDesc) -> PlatformMotion 
                 centre: centre.unwrap_or_else(nalgebra::Vector3::zeros),
             }
         }
-        PlatformMotionDesc::Planar => {
+        PlatformMotionDesc::Planar | PlatformMotionDesc::Spatial => {
+            let (motion, help) = if p.motion.value == PlatformMotionDesc::Planar {
+                (
+                    PlatformMotion::Planar,
+                    "a planar platform's coordinates X = [x, y] are its point in the base frame; remove `centre:`",
+                )
+            } else {
+                (
+                    PlatformMotion::Spatial,
+                    "a spatial platform's coordinates X = [x, y, z, alpha, beta, gamma] start with its origin in the base frame; remove `centre:`",
+                )
+            };
             if let Some(c) = &p.centre {
                 cx.push(
-                    Diagnostic::new(format!("{path}.centre"), "`centre` only applies to spherical platforms")
-                        .at(at(c))
-                        .help("a planar platform's coordinates X = [x, y] are its point in the base frame; remove `centre:`"),
+                    Diagnostic::new(
+                        format!("{path}.centre"),
+                        "`centre` only applies to spherical platforms",
+                    )
+                    .at(at(c))
+                    .help(help),
                 );
             }
-            PlatformMotion::Planar
+            motion
         }
     }
 }
 
-/// Rules: `home` has one value per platform coordinate, angles for a spherical platform and
-/// lengths for a planar one (`home: [0, 0]` on a spherical platform and `home: [0.1m, 0]` are
-/// rejected). Default: zeros.
+/// Rules: `home` has one value per platform coordinate, angles for a spherical platform,
+/// lengths for a planar one, three lengths then three angles for a spatial one (`home: [0, 0]`
+/// on a spherical platform and `home: [0.1m, 0]` are rejected). Default: zeros.
 fn home(cx: &mut Diagnostics, path: &str, p: &PlatformDesc, motion: &PlatformMotion) -> Vec<f64> {
     let Some(h) = &p.home else {
         return vec![0.0; motion.dim()];
@@ -143,14 +157,17 @@ fn home(cx: &mut Diagnostics, path: &str, p: &PlatformDesc, motion: &PlatformMot
         );
         return vec![0.0; motion.dim()];
     }
-    let dim = match motion {
-        PlatformMotion::Spherical { .. } => Dimension::Angle,
-        PlatformMotion::Planar => Dimension::Length,
-    };
     h.value
         .iter()
         .enumerate()
-        .map(|(k, v)| scalar(cx, &format!("{path}[{k}]"), Some(v), dim))
+        .map(|(k, v)| {
+            let dim = if motion.is_angle(k) {
+                Dimension::Angle
+            } else {
+                Dimension::Length
+            };
+            scalar(cx, &format!("{path}[{k}]"), Some(v), dim)
+        })
         .collect()
 }
 
@@ -175,7 +192,7 @@ fn check_planar_platform_body(
 }
 
 /// Rule: the actuated joints of all chains number the platform's degrees of freedom: a
-/// spherical platform needs 3, a planar one 2 (a tripod with `actuated: [l, theta1]` in every
+/// spherical platform needs 3, a planar one 2, a spatial one 6 (a tripod with `actuated: [l, theta1]` in every
 /// leg is rejected: 6 actuators for 3 rotations).
 fn check_actuated_count(
     cx: &mut Diagnostics,

@@ -12,9 +12,9 @@ use nalgebra::Vector3;
 
 /// How the platform moves; fixes the generalized coordinates X.
 ///
-/// Adding a general spatial platform is a new variant with `dim() == 6`, a pose with a
-/// translation and an orientation, and a 6-column velocity basis; the chain algorithms do not
-/// change.
+/// Each variant fixes the pose as a function of X, the velocity coordinates u that
+/// `(J_e^b)^-1` maps to actuator velocities, and the loads the actuators carry
+/// (`runtime::parallel::pose`); the chain algorithms are the same for all.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PlatformMotion {
     /// Three rotations about the fixed centre `centre` (the origin of F_e, in F_b):
@@ -27,6 +27,12 @@ pub enum PlatformMotion {
     /// The platform point (origin of F_e) moves in the x–y plane of F_b without turning:
     /// X = `[x, y]`, `O_e = (x, y, 0)`, `R_e^b = I`. Its velocity coordinates are `[v_x, v_y]`.
     Planar,
+    /// The general spatial platform (a Gough–Stewart platform, a hexaglide): X =
+    /// `[x, y, z, alpha, beta, gamma]`, `O_e = (x, y, z)` in F_b and `R_e^b = Rx(alpha)
+    /// Ry(beta) Rz(gamma)` as for [`Self::Spherical`]. Its velocity coordinates are
+    /// `[v, omega_e^b]` (6): the velocity of O_e and the angular velocity, in F_b. The chains
+    /// close with spherical joints.
+    Spatial,
 }
 
 impl PlatformMotion {
@@ -36,6 +42,7 @@ impl PlatformMotion {
         match self {
             Self::Spherical { .. } => 3,
             Self::Planar => 2,
+            Self::Spatial => 6,
         }
     }
 
@@ -45,9 +52,26 @@ impl PlatformMotion {
     #[must_use]
     pub fn closure_dim(&self) -> usize {
         match self {
-            Self::Spherical { .. } => 3,
+            Self::Spherical { .. } | Self::Spatial => 3,
             Self::Planar => 2,
         }
+    }
+
+    /// True when generalized coordinate `k` is an angle (rad), false for a length (m).
+    #[must_use]
+    pub fn is_angle(&self, k: usize) -> bool {
+        match self {
+            Self::Spherical { .. } => true,
+            Self::Planar => false,
+            Self::Spatial => k >= 3,
+        }
+    }
+
+    /// True when the platform turns, so X holds the XYZ Euler angles of `R_e^b` (its last
+    /// three coordinates).
+    #[must_use]
+    pub fn rotates(&self) -> bool {
+        !matches!(self, Self::Planar)
     }
 
     /// The YAML spelling.
@@ -56,6 +80,7 @@ impl PlatformMotion {
         match self {
             Self::Spherical { .. } => "spherical",
             Self::Planar => "planar",
+            Self::Spatial => "spatial",
         }
     }
 
@@ -65,6 +90,7 @@ impl PlatformMotion {
         match self {
             Self::Spherical { .. } => &["alpha", "beta", "gamma"],
             Self::Planar => &["x", "y"],
+            Self::Spatial => &["x", "y", "z", "alpha", "beta", "gamma"],
         }
     }
 }

@@ -37,14 +37,14 @@ fn coordinates(robot: &Robot, part: &Spanned<String>) -> Result<Vec<Coordinate>,
             .collect());
     }
     if let Some(parallel) = robot.parallel_part(&part.value) {
-        let angle = matches!(parallel.motion, PlatformMotion::Spherical { .. });
         return Ok(parallel
             .motion
             .coordinate_names()
             .iter()
-            .map(|n| Coordinate {
+            .enumerate()
+            .map(|(k, n)| Coordinate {
                 name: (*n).to_string(),
-                angle,
+                angle: parallel.motion.is_angle(k),
             })
             .collect());
     }

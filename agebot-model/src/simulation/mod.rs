@@ -18,7 +18,7 @@ mod summary;
 pub use summary::{ActuatorSummary, summarize};
 
 use crate::backend::{ParallelBackend, SerialBackend};
-use crate::model::{JointKind, ParallelModel, PlatformMotion, SerialModel};
+use crate::model::{JointKind, ParallelModel, SerialModel};
 use crate::runtime::KinematicsError;
 use crate::scenario::Scenario;
 use crate::trajectory::PathSample;
@@ -222,13 +222,9 @@ pub fn simulate_parallel(
             .iter()
             .map(|n| (*n).to_string())
             .collect(),
-        coordinate_units: vec![
-            match model.motion {
-                PlatformMotion::Spherical { .. } => "rad",
-                PlatformMotion::Planar => "m",
-            };
-            model.dim()
-        ],
+        coordinate_units: (0..model.dim())
+            .map(|k| if model.motion.is_angle(k) { "rad" } else { "m" })
+            .collect(),
         actuators: model
             .chains
             .iter()

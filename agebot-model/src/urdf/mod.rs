@@ -192,6 +192,35 @@ pub fn parallel_part(robot: &str, model: &ParallelModel) -> String {
                 model.name
             ));
         }
+        PlatformMotion::Spatial => {
+            // Six virtual joints in the order of X: slides along x, y, z of F_b, then turns
+            // about x, y, z (R = Rx(alpha) Ry(beta) Rz(gamma)); the last child is the platform.
+            let names = ["x", "y", "z", "alpha", "beta", "gamma"];
+            let mut parent = base.clone();
+            for (k, name) in names.iter().enumerate() {
+                let child = if k == 5 {
+                    platform.clone()
+                } else {
+                    format!("{}_{name}_moved", model.name)
+                };
+                let mut axis = [0.0; 3];
+                axis[k % 3] = 1.0;
+                u.link(&child, (k == 5).then_some(&model.platform));
+                u.joint(
+                    &format!("{}_{name}", model.name),
+                    if k < 3 { "prismatic" } else { "continuous" },
+                    &parent,
+                    &child,
+                    &Frame::identity(),
+                    Some(axis),
+                );
+                parent = child;
+            }
+            closures.insert(0, format!(
+                "platform: virtual joints {0}_x, {0}_y, {0}_z along and {0}_alpha, {0}_beta, {0}_gamma about x, y, z: O_e = (x, y, z), R = Rx(alpha) Ry(beta) Rz(gamma), the part's X",
+                model.name
+            ));
+        }
     }
     u.comment_first(&format!(
         "Parallel part `{}`: the spanning tree of its closed loops (URDF describes trees).\n{}",

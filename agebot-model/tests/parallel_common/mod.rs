@@ -59,9 +59,26 @@ pub const FIVE_BAR: Mechanism = Mechanism {
     q_span: 0.08,
 };
 
+/// The 6-P U S hexaglide of `robots/hexaglide.yaml` (a spatial platform).
+pub const HEXAGLIDE: Mechanism = Mechanism {
+    label: "hexaglide",
+    file: "robots/hexaglide.yaml",
+    part: "platform",
+    span: &[0.06, 0.06, 0.05, 0.15, 0.15, 0.25],
+    q_span: 0.02,
+};
+
 /// The mechanisms every oracle runs on.
-pub const ORACLE_MECHANISMS: [&Mechanism; 4] =
-    [&OFFCENTRE_WRIST, &PAPER_WRIST, &RUS_WRIST, &FIVE_BAR];
+pub const ORACLE_MECHANISMS: [&Mechanism; 5] = [
+    &OFFCENTRE_WRIST,
+    &PAPER_WRIST,
+    &RUS_WRIST,
+    &FIVE_BAR,
+    &HEXAGLIDE,
+];
+
+/// The most platform coordinates of a mechanism under test: random `u` have this many.
+pub const MAX_DIM: usize = 6;
 
 /// A path relative to the workspace root.
 pub fn workspace_path(file: &str) -> String {

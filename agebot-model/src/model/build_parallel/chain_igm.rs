@@ -143,7 +143,7 @@ fn seed(
 /// Why the P U S closed form (eq. 11) does not fit, if it does not.
 fn prismatic_distance_mismatch(motion: &PlatformMotion, joints: &[Joint]) -> Option<&'static str> {
     let kinds: Vec<JointKind> = joints.iter().map(|j| j.kind).collect();
-    if !matches!(motion, PlatformMotion::Spherical { .. }) {
+    if motion.closure_dim() != 3 {
         Some("it closes on a spherical joint, the platform is planar")
     } else if kinds
         != [
@@ -168,7 +168,7 @@ fn prismatic_distance_mismatch(motion: &PlatformMotion, joints: &[Joint]) -> Opt
 /// Why the planar two-link closed form does not fit, if it does not.
 fn planar_rr_mismatch(motion: &PlatformMotion, joints: &[Joint]) -> Option<&'static str> {
     if !matches!(motion, PlatformMotion::Planar) {
-        Some("it solves planar chains, the platform is spherical")
+        Some("it solves planar chains, the platform is not planar")
     } else if joints.len() != 2 || joints.iter().any(|j| j.kind != JointKind::Revolute) {
         Some("it needs two revolute joints")
     } else if joints.iter().any(|j| j.sin_cos_alpha != (0.0, 1.0)) {

@@ -19,7 +19,8 @@ pub const MODE_CLOSURE_TOLERANCE: f64 = 1e-9;
 ///
 /// Seeds: spherical platforms, the home pose and the Euler-angle grid alpha, gamma in
 /// {±30°, ±90°, ±150°}, beta in {±20°, ±60°} (145 seeds over all of SO(3)); planar platforms,
-/// a 9 x 9 grid over the square that holds every chain's reach. Singular or unconverged starts
+/// a 9 x 9 grid over the square that holds every chain's reach; spatial platforms, home and
+/// the 728 poses of a 3^6 grid about it (±half the longest link, ±30°). Singular or unconverged starts
 /// are dropped. The modes come sorted by x. A mode whose basin no seed hits can be missed:
 /// the enumeration is a search, not a proof.
 ///
@@ -61,6 +62,13 @@ pub fn same_pose(motion: &PlatformMotion, a: &[f64], b: &[f64]) -> bool {
     match motion {
         PlatformMotion::Spherical { .. } => (euler_xyz(a) - euler_xyz(b)).norm() < 1e-6,
         PlatformMotion::Planar => a.iter().zip(b).all(|(u, v)| (u - v).abs() < 1e-7),
+        PlatformMotion::Spatial => {
+            a[..3]
+                .iter()
+                .zip(&b[..3])
+                .all(|(u, v)| (u - v).abs() < 1e-7)
+                && (euler_xyz(&a[3..]) - euler_xyz(&b[3..])).norm() < 1e-6
+        }
     }
 }
 
@@ -100,6 +108,42 @@ fn seeds(model: &ParallelModel) -> Vec<Vec<f64>> {
                     seeds.push(vec![cx + half * u, cy + half * v]);
                 }
             }
+        }
+        // A grid about home: the origin moved by half a link's reach along each axis, the
+        // platform tilted by ±30° about each axis (3^6 = 729 seeds; the modes of a
+        // Gough–Stewart platform far from home, up to 40, are not all found).
+        PlatformMotion::Spatial => {
+            let reach = model
+                .chains
+                .iter()
+                .flat_map(|c| &c.serial.joints)
+                .map(|j| j.dh.a.abs() + j.dh.d.abs())
+                .fold(0.0, f64::max);
+            let steps = [-1.0, 0.0, 1.0];
+            let mut offsets = vec![Vec::new()];
+            for k in 0..6 {
+                let step = if k < 3 {
+                    0.5 * reach
+                } else {
+                    30f64.to_radians()
+                };
+                offsets = offsets
+                    .iter()
+                    .flat_map(|o| {
+                        steps.iter().map(move |s| {
+                            let mut o = o.clone();
+                            o.push(s * step);
+                            o
+                        })
+                    })
+                    .collect();
+            }
+            seeds.extend(
+                offsets
+                    .iter()
+                    .filter(|o| o.iter().any(|v| *v != 0.0))
+                    .map(|o| o.iter().zip(&model.home).map(|(d, h)| h + d).collect()),
+            );
         }
     }
     seeds

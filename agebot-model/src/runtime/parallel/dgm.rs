@@ -34,7 +34,8 @@ pub(crate) const DGM_LIMIT: &str = "the loops did not close within the iteration
 #[derive(Clone, Debug, PartialEq)]
 pub struct DgmSolution {
     /// The platform's generalized coordinates. Spherical: XYZ Euler angles with
-    /// `beta` in `[-pi/2, pi/2]`, `alpha`, `gamma` in `(-pi, pi]`; planar: the point, m.
+    /// `beta` in `[-pi/2, pi/2]`, `alpha`, `gamma` in `(-pi, pi]`; planar: the point, m;
+    /// spatial: the origin (m), then the same angles.
     pub x: Vec<f64>,
     /// Per chain its passive joint coordinates (angles wrapped to `(-pi, pi]`).
     pub passive: Vec<Vec<f64>>,
@@ -156,13 +157,23 @@ pub(super) fn solve_from(
 
 /// The generalized coordinates of a platform pose: spherical, the XYZ Euler angles of
 /// `R = Rx(alpha) Ry(beta) Rz(gamma)` with `beta = asin(R[0][2])` in `[-pi/2, pi/2]`,
-/// `alpha = atan2(-R[1][2], R[2][2])`, `gamma = atan2(-R[0][1], R[0][0])`; planar, `(x, y)`.
+/// `alpha = atan2(-R[1][2], R[2][2])`, `gamma = atan2(-R[0][1], R[0][0])`; planar, `(x, y)`;
+/// spatial, the origin then the same angles.
 #[must_use]
 pub fn platform_coordinates(motion: &PlatformMotion, platform: &Frame<f64>) -> Vec<f64> {
     match motion {
         PlatformMotion::Spherical { .. } => euler_coordinates(&platform.rot).to_vec(),
         PlatformMotion::Planar => vec![platform.pos.x, platform.pos.y],
+        PlatformMotion::Spatial => spatial_coordinates(&platform.pos, &platform.rot).to_vec(),
     }
+}
+
+/// The coordinates `[x, y, z, alpha, beta, gamma]` of a spatial platform's pose: its origin,
+/// then [`euler_coordinates`] (shared with the generated DGM).
+#[must_use]
+pub fn spatial_coordinates(position: &Vector3<f64>, r: &Matrix3<f64>) -> [f64; 6] {
+    let [a, b, g] = euler_coordinates(r);
+    [position.x, position.y, position.z, a, b, g]
 }
 
 /// The XYZ Euler angles of a rotation as [`platform_coordinates`] extracts them (shared with
@@ -210,6 +221,12 @@ impl Problem for LoopClosure<'_> {
             }
             PlatformMotion::Planar => {
                 next.platform.pos += Vector3::new(delta[0], delta[1], 0.0);
+            }
+            // The columns of u = [v, omega]: the origin moves, the rotation is retracted.
+            PlatformMotion::Spatial => {
+                next.platform.pos += Vector3::new(delta[0], delta[1], delta[2]);
+                let w = Vector3::new(delta[3], delta[4], delta[5]);
+                next.platform.rot = retract_rotation(&s.platform.rot, &w);
             }
         }
         let mut k = self.model.dim();

@@ -1,9 +1,10 @@
 //! Small dense linear algebra for the parallel algorithms.
 //!
 //! The square systems of a parallel part are tiny: a chain's closure Jacobian is 3 x 3 (2 x 2
-//! in the planar case) and the platform Jacobian is m x m with m = 3 or 2. Their inverses are
-//! written out by the adjugate, a straight-line formula the code generator can trace; whether
-//! a matrix is too close to singular is decided beforehand, in `f64`, from its condition number.
+//! in the planar case) and the platform Jacobian is m x m with m = 2, 3 or 6. Their inverses
+//! are straight-line formulas the code generator can trace (the adjugate up to 3 x 3, a
+//! Gram–Schmidt QR beyond); whether a matrix is too close to singular is decided beforehand, in
+//! `f64`, from its condition number.
 
 use crate::math::Real;
 use nalgebra::allocator::Allocator;
@@ -18,14 +19,14 @@ pub use crate::runtime::SINGULAR_CONDITION;
 /// [`check_condition`] without an SVD (generated code compares its traced bound with it).
 pub const REGULAR_BOUND_SQUARED: f64 = (0.5 * SINGULAR_CONDITION) * (0.5 * SINGULAR_CONDITION);
 
-/// The inverse of a 1 x 1, 2 x 2 or 3 x 3 matrix, `adj(A) / det(A)`.
+/// The inverse of a square matrix: `adj(A) / det(A)` up to 3 x 3, [`inverse_qr`] beyond (the
+/// 6 x 6 platform Jacobian of a spatial platform).
 ///
 /// Straight-line (no pivoting, no comparison), so it is generic over [`Real`]. On a singular
 /// matrix the entries are not finite: callers check [`condition_number`] first.
 ///
 /// # Panics
-/// If `a` is not square or larger than 3 x 3 (validation limits parallel parts to these sizes;
-/// a 6-DoF platform will need a pivoted solve here).
+/// If `a` is not square.
 #[must_use]
 #[track_caller]
 pub fn inverse_small<T: Real>(a: &DMatrix<T>) -> DMatrix<T> {
@@ -54,8 +55,69 @@ pub fn inverse_small<T: Real>(a: &DMatrix<T>) -> DMatrix<T> {
             let det = m(0, 0) * cof(0, 0) + m(0, 1) * cof(0, 1) + m(0, 2) * cof(0, 2);
             DMatrix::from_fn(3, 3, |r, c| cof(c, r) / det)
         }
-        n => panic!("inverse_small handles up to 3 x 3, got {n} x {n}"),
+        _ => inverse_qr(a),
     }
+}
+
+/// The inverse of a square matrix by modified Gram–Schmidt on its columns, with the identity
+/// carried along as right-hand sides: `A = Q R`, `A^-1 = R^-1 Q^T`.
+///
+/// Why this and not the adjugate or Gaussian elimination: the adjugate of a 6 x 6 matrix is
+/// 720 products per determinant, and elimination without pivoting (a traced algorithm cannot
+/// choose a pivot by value) divides by whatever lands on the diagonal, zero included. Here the
+/// only divisors are the norms of the orthogonalised columns, which vanish only when `A` loses
+/// rank, and applying each projection to the right-hand sides as it is made (Björck) keeps the
+/// solve backward stable although the columns of Q drift from orthogonality by `eps cond(A)`.
+#[must_use]
+pub fn inverse_qr<T: Real>(a: &DMatrix<T>) -> DMatrix<T> {
+    let n = a.nrows();
+    // [A | I]: the right-hand sides are projected with the columns of A.
+    let mut v = DMatrix::<T>::from_fn(n, 2 * n, |i, j| {
+        if j < n {
+            a[(i, j)]
+        } else if i == j - n {
+            T::one()
+        } else {
+            T::zero()
+        }
+    });
+    // Row k of [R | Q^T].
+    let mut rz = DMatrix::<T>::zeros(n, 2 * n);
+    for k in 0..n {
+        let mut norm2 = T::zero();
+        for i in 0..n {
+            norm2 += v[(i, k)] * v[(i, k)];
+        }
+        let norm = norm2.sqrt();
+        rz[(k, k)] = norm;
+        for i in 0..n {
+            v[(i, k)] = v[(i, k)] / norm;
+        }
+        for j in k + 1..2 * n {
+            let mut dot = T::zero();
+            for i in 0..n {
+                dot += v[(i, k)] * v[(i, j)];
+            }
+            rz[(k, j)] = dot;
+            for i in 0..n {
+                let w = v[(i, j)] - dot * v[(i, k)];
+                v[(i, j)] = w;
+            }
+        }
+    }
+    let (r, z) = (rz.columns(0, n), rz.columns(n, n));
+    // Back substitution R X = z.
+    let mut x = DMatrix::<T>::zeros(n, n);
+    for j in 0..n {
+        for k in (0..n).rev() {
+            let mut s = z[(k, j)];
+            for c in k + 1..n {
+                s -= r[(k, c)] * x[(c, j)];
+            }
+            x[(k, j)] = s / r[(k, k)];
+        }
+    }
+    x
 }
 
 /// The 2-norm condition number `sigma_max / sigma_min` of `a`; infinite when `a` loses rank
@@ -160,6 +222,26 @@ mod tests {
         assert!((&a * &inv - DMatrix::identity(3, 3)).norm() < 1e-14);
         let b = DMatrix::from_row_slice(2, 2, &[0.0, 2.0, -3.0, 1.0]);
         assert!((&b * inverse_small(&b) - DMatrix::identity(2, 2)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn qr_inverse_is_the_inverse_even_with_zeros_on_the_diagonal() {
+        // A permutation-like 6 x 6 matrix: elimination without pivoting would divide by zero.
+        let a = DMatrix::from_fn(6, 6, |r, c| {
+            if (r + 1) % 6 == c {
+                2.0 + r as f64
+            } else if r == c {
+                0.0
+            } else {
+                0.1 * ((r * 7 + c * 3) % 5) as f64 - 0.2
+            }
+        });
+        assert_eq!(a[(0, 0)], 0.0);
+        let inv = inverse_small(&a);
+        let err = (&a * &inv - DMatrix::identity(6, 6)).amax();
+        assert!(err < 1e-13, "{err:e}");
+        let exact = a.clone().lu().try_inverse().unwrap();
+        assert!((inv - exact).amax() < 1e-13);
     }
 
     #[test]

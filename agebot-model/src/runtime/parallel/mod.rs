@@ -63,7 +63,7 @@ pub use assembly::{MODE_CLOSURE_TOLERANCE, assembly_modes, same_pose};
 pub use closure::{loop_condition_bound, loop_jacobian, loop_residual, loop_size};
 pub use dgm::{
     DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, euler_coordinates, platform_coordinates,
-    retract_rotation,
+    retract_rotation, spatial_coordinates,
 };
 pub use dgm_reduced::{ReducedEquations, cayley_retraction, solve_reduced};
 pub use energy::potential_energy;
@@ -87,7 +87,7 @@ pub use inverse_dynamics::{compute_inverse_dynamics, inverse_dynamics};
 pub use jacobian_inverse::compute_jacobian_inverse;
 pub use linalg::{
     REGULAR_BOUND_SQUARED, SINGULAR_CONDITION, check_condition, check_condition_lu,
-    condition_number, condition_of, inverse_small, wrap_angle,
+    condition_number, condition_of, inverse_qr, inverse_small, wrap_angle,
 };
 pub use newton_fixed::{
     FixedSolution, SmallLu, check_condition_fixed, newton_direction, solve_fixed,

@@ -1,9 +1,10 @@
 //! The platform's pose and motion from its generalized coordinates X (paper §II-C).
 //!
 //! The platform's velocity is written in its *velocity coordinates* u: the angular velocity
-//! `omega_e^b` for a spherical platform, `[v_x, v_y]` of the platform point for a planar one.
+//! `omega_e^b` for a spherical platform, `[v_x, v_y]` of the platform point for a planar one,
+//! `[v, omega_e^b]` (the velocity of O_e, then the angular velocity) for a spatial one.
 //! `(J_e^b)^-1` maps u to the actuator velocities, and loads are projected on the same
-//! coordinates (a moment for a spherical platform, an in-plane force for a planar one).
+//! coordinates (a moment, an in-plane force, or the whole wrench at O_e).
 
 use super::ParallelData;
 use crate::math::{Frame, Real, skew};
@@ -58,7 +59,8 @@ pub fn euler_rate_matrix_dot<T: Real>(x: &[T], xd: &[T]) -> Matrix3<T> {
 }
 
 /// The platform pose `t_b_e` for X: spherical, `R_e^b = Rx Ry Rz(X)` about the fixed centre;
-/// planar, the platform point at `(x, y, 0)` without rotation.
+/// planar, the platform point at `(x, y, 0)` without rotation; spatial, O_e at `X[0..3]` and
+/// `R_e^b = Rx Ry Rz(X[3..6])`.
 #[must_use]
 pub fn platform_pose<T: Real>(motion: &PlatformMotion, x: &[T]) -> Frame<T> {
     match motion {
@@ -69,6 +71,10 @@ pub fn platform_pose<T: Real>(motion: &PlatformMotion, x: &[T]) -> Frame<T> {
         PlatformMotion::Planar => Frame {
             rot: Matrix3::identity(),
             pos: Vector3::new(x[0], x[1], T::zero()),
+        },
+        PlatformMotion::Spatial => Frame {
+            rot: euler_xyz(&x[3..6]),
+            pos: Vector3::new(x[0], x[1], x[2]),
         },
     }
 }
@@ -127,6 +133,10 @@ pub fn platform_twist<T: Real>(
             (Vector3::zeros(), omega)
         }
         PlatformMotion::Planar => (Vector3::new(xd[0], xd[1], T::zero()), Vector3::zeros()),
+        PlatformMotion::Spatial => {
+            let omega = euler_rate_matrix(&x[3..6]) * Vector3::new(xd[3], xd[4], xd[5]);
+            (Vector3::new(xd[0], xd[1], xd[2]), omega)
+        }
     }
 }
 
@@ -147,11 +157,19 @@ pub fn platform_twist_dot<T: Real>(
             (Vector3::zeros(), omega_dot)
         }
         PlatformMotion::Planar => (Vector3::new(xdd[0], xdd[1], T::zero()), Vector3::zeros()),
+        PlatformMotion::Spatial => {
+            let (angles, rates) = (&x[3..6], &xd[3..6]);
+            let omega_dot = euler_rate_matrix_dot(angles, rates)
+                * Vector3::new(rates[0], rates[1], rates[2])
+                + euler_rate_matrix(angles) * Vector3::new(xdd[3], xdd[4], xdd[5]);
+            (Vector3::new(xdd[0], xdd[1], xdd[2]), omega_dot)
+        }
     }
 }
 
 /// The velocity in F_b of a platform point at `r` from O_e per unit of each velocity
-/// coordinate (3 x m): spherical `omega x r = -S(r) omega` (paper eq. 26), planar `[e_x e_y]`.
+/// coordinate (3 x m): spherical `omega x r = -S(r) omega` (paper eq. 26), planar `[e_x e_y]`,
+/// spatial `v + omega x r = [I, -S(r)] u`.
 #[must_use]
 pub fn point_velocity_basis<T: Real>(motion: &PlatformMotion, r: &Vector3<T>) -> DMatrix<T> {
     match motion {
@@ -162,6 +180,14 @@ pub fn point_velocity_basis<T: Real>(motion: &PlatformMotion, r: &Vector3<T>) ->
         PlatformMotion::Planar => {
             DMatrix::from_fn(3, 2, |i, j| if i == j { T::one() } else { T::zero() })
         }
+        PlatformMotion::Spatial => {
+            let s = -skew(r);
+            DMatrix::from_fn(3, 6, |i, j| match j {
+                0..3 if i == j => T::one(),
+                0..3 => T::zero(),
+                _ => s[(i, j - 3)],
+            })
+        }
     }
 }
 
@@ -169,7 +195,8 @@ pub fn point_velocity_basis<T: Real>(motion: &PlatformMotion, r: &Vector3<T>) ->
 /// actuators carry, in the platform's velocity coordinates: the moment for a spherical platform
 /// (the spherical joint carries the force), `[f_x, f_y]` for a planar one (the plane carries
 /// `f_z`, the revolute joint at the platform point carries no moment: validation puts every
-/// load of a planar platform at that point).
+/// load of a planar platform at that point), the whole `[f, m]` for a spatial one (its power
+/// with u = `[v, omega]` is `f . v + m . omega`).
 #[must_use]
 pub fn project_wrench<T: Real>(
     motion: &PlatformMotion,
@@ -179,6 +206,7 @@ pub fn project_wrench<T: Real>(
     match motion {
         PlatformMotion::Spherical { .. } => DVector::from_column_slice(m.as_slice()),
         PlatformMotion::Planar => DVector::from_column_slice(&[f.x, f.y]),
+        PlatformMotion::Spatial => DVector::from_column_slice(&[f.x, f.y, f.z, m.x, m.y, m.z]),
     }
 }
 
