@@ -27,6 +27,11 @@ pub struct FiveBar;
 #[robot(path = "robots/puma560.yaml", part = "arm")]
 pub struct Puma560Arm;
 
+/// The 6-P U S hexaglide of `robots/hexaglide.yaml` (a parallel part with a spatial platform).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/hexaglide.yaml", part = "platform")]
+pub struct Hexaglide;
+
 /// How to make the backend of a compiled-in part.
 #[derive(Clone, Copy)]
 pub enum Constructor {
@@ -73,6 +78,12 @@ pub const COMPILED: &[Compiled] = &[
         part: Puma560Arm::PART,
         source_hash: Puma560Arm::SOURCE_HASH,
         backend: Constructor::Serial(|| Box::new(Puma560Arm)),
+    },
+    Compiled {
+        file: "robots/hexaglide.yaml",
+        part: Hexaglide::PART,
+        source_hash: Hexaglide::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(Hexaglide)),
     },
 ];
 

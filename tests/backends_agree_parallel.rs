@@ -1,7 +1,8 @@
 //! Generated code against the interpreter for parallel parts, for every generated function, on
 //! 10,000 random poses and motions per part: the AGEBOT wrist of `robots/agebot.yaml`, the
 //! same wrist with off-centre centres of gravity and tilted gravity (so its statics vary with
-//! the pose), and the planar five-bar of `robots/five-bar.yaml`. The DGM (solve from a seed,
+//! the pose), the planar five-bar of `robots/five-bar.yaml` and the spatial hexaglide of
+//! `robots/hexaglide.yaml` (2,000: its code is large). The DGM (solve from a seed,
 //! from the previous solution, single steps) must return the pose the IGM came from. The
 //! traced graphs are also checked without compiling anything (`graph_eval`).
 //!
@@ -15,7 +16,7 @@ mod common;
 #[path = "backends_agree_parallel/graph_eval.rs"]
 mod graph_eval;
 
-use agebot::generated::{AgebotWrist, FiveBar};
+use agebot::generated::{AgebotWrist, FiveBar, Hexaglide};
 use agebot_model::backend::{InterpretedParallel, ParallelBackend};
 use agebot_model::model::{ParallelModel, Robot};
 use agebot_model::runtime::KinematicsError;
@@ -57,6 +58,12 @@ pub const FIVE_BAR: Mechanism = Mechanism {
     span: &[0.08, 0.06],
 };
 
+pub const HEXAGLIDE: Mechanism = Mechanism {
+    file: "robots/hexaglide.yaml",
+    part: "platform",
+    span: &[0.06, 0.06, 0.05, 0.15, 0.15, 0.25],
+};
+
 pub fn load(m: &Mechanism) -> ParallelModel {
     Robot::from_path(repo_path(m.file))
         .unwrap_or_else(|e| panic!("{e}"))
@@ -65,8 +72,14 @@ pub fn load(m: &Mechanism) -> ParallelModel {
         .clone()
 }
 
-static MODELS: LazyLock<[ParallelModel; 3]> =
-    LazyLock::new(|| [load(&WRIST), load(&OFFCENTRE), load(&FIVE_BAR)]);
+static MODELS: LazyLock<[ParallelModel; 4]> = LazyLock::new(|| {
+    [
+        load(&WRIST),
+        load(&OFFCENTRE),
+        load(&FIVE_BAR),
+        load(&HEXAGLIDE),
+    ]
+});
 
 static WORST: Mutex<BTreeMap<String, f64>> = Mutex::new(BTreeMap::new());
 
@@ -391,6 +404,7 @@ reduced_agreement!(
 agreement!(wrist_agrees, AgebotWrist, &MODELS[0], &WRIST);
 agreement!(offcentre_agrees, OffcentreWrist, &MODELS[1], &OFFCENTRE);
 agreement!(five_bar_agrees, FiveBar, &MODELS[2], &FIVE_BAR);
+agreement!(hexaglide_agrees, Hexaglide, &MODELS[3], &HEXAGLIDE);
 
 fn config() -> Config {
     Config {
@@ -403,6 +417,10 @@ fn config() -> Config {
 
 fn unit3() -> impl Strategy<Value = [f64; 3]> {
     prop::array::uniform3(-1.0..1.0f64)
+}
+
+fn unit6() -> impl Strategy<Value = [f64; 6]> {
+    prop::array::uniform6(-1.0..1.0f64)
 }
 
 proptest! {
@@ -431,6 +449,15 @@ proptest! {
     #[test]
     fn five_bar_generated_equals_interpreted(u in unit3(), v in unit3(), w in unit3(), e in unit3()) {
         five_bar_agrees(&u, &v, &w, &e)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(Config { cases: 2_000, ..config() })]
+
+    #[test]
+    fn hexaglide_generated_equals_interpreted(u in unit6(), v in unit6(), w in unit6(), e in unit6()) {
+        hexaglide_agrees(&u, &v, &w, &e)?;
     }
 }
 

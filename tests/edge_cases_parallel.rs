@@ -6,11 +6,12 @@
 //!
 //! Mechanisms: the AGEBOT wrist (twist 60°, regular at home), the same wrist with twist 0
 //! (singular at home, AGEBOT.md), and the planar five-bar (legs 0.25 + 0.3 m from motors at
-//! x = ∓0.1: a leg is stretched, a chain singularity, at 0.55 m from its motor).
+//! x = ∓0.1: a leg is stretched, a chain singularity, at 0.55 m from its motor), and the
+//! spatial hexaglide (six sliders; out of reach a few centimetres from home).
 
 mod common;
 
-use agebot::generated::{AgebotWrist, FiveBar};
+use agebot::generated::{AgebotWrist, FiveBar, Hexaglide};
 use agebot_model::backend::{InterpretedParallel, ParallelBackend};
 use agebot_model::model::{ParallelModel, Robot};
 use agebot_model::runtime::KinematicsError;
@@ -38,16 +39,27 @@ static TWIST0: LazyLock<ParallelModel> =
     LazyLock::new(|| load("tests/fixtures/agebot-wrist-twist0.yaml", "wrist"));
 static FIVE_BAR: LazyLock<ParallelModel> =
     LazyLock::new(|| load("robots/five-bar.yaml", "five_bar"));
+static HEXAGLIDE: LazyLock<ParallelModel> =
+    LazyLock::new(|| load("robots/hexaglide.yaml", "platform"));
+
+/// The most platform coordinates of a part here: random vectors have this many.
+const MAX_DIM: usize = 6;
 
 #[derive(Clone, Copy, Debug)]
 enum Part {
     Wrist,
     Twist0,
     FiveBar,
+    Hexaglide,
 }
 
 fn part() -> impl Strategy<Value = Part> {
-    prop_oneof![Just(Part::Wrist), Just(Part::Twist0), Just(Part::FiveBar)]
+    prop_oneof![
+        Just(Part::Wrist),
+        Just(Part::Twist0),
+        Just(Part::FiveBar),
+        Just(Part::Hexaglide)
+    ]
 }
 
 /// The model and both backends of a part.
@@ -56,6 +68,7 @@ fn backends(p: Part) -> (&'static ParallelModel, [Box<dyn ParallelBackend>; 2]) 
         Part::Wrist => (&WRIST, Box::new(AgebotWrist)),
         Part::Twist0 => (&TWIST0, Box::new(Twist0Wrist)),
         Part::FiveBar => (&FIVE_BAR, Box::new(FiveBar)),
+        Part::Hexaglide => (&HEXAGLIDE, Box::new(Hexaglide)),
     };
     (
         model,
@@ -151,6 +164,16 @@ fn pose(p: Part) -> BoxedStrategy<Vec<f64>> {
             prop::collection::vec(-2.0..2.0f64, 2),
         ]
         .boxed(),
+        Part::Hexaglide => prop_oneof![
+            prop::collection::vec(-0.1..0.1f64, 6).prop_map(|d| HEXAGLIDE
+                .home
+                .iter()
+                .zip(d)
+                .map(|(h, d)| h + d)
+                .collect()),
+            prop::collection::vec(-PI..PI, 6),
+        ]
+        .boxed(),
         _ => prop_oneof![
             prop::collection::vec(-0.6..0.6f64, 3),
             prop::collection::vec(-PI..PI, 3),
@@ -161,7 +184,11 @@ fn pose(p: Part) -> BoxedStrategy<Vec<f64>> {
 
 fn case() -> impl Strategy<Value = (Part, Vec<f64>, Vec<f64>)> {
     part().prop_flat_map(|p| {
-        let n = if matches!(p, Part::FiveBar) { 2 } else { 3 };
+        let n = match p {
+            Part::FiveBar => 2,
+            Part::Hexaglide => 6,
+            Part::Wrist | Part::Twist0 => 3,
+        };
         (Just(p), pose(p), prop::collection::vec(-1.0..1.0f64, n))
     })
 }
@@ -217,7 +244,7 @@ proptest! {
     ) {
         let (model, mut bs) = backends(p);
         // A regular pose (the twist-0 wrist is singular at home).
-        let good: Vec<f64> = model.home.iter().zip([0.01, 0.02, 0.03]).map(|(h, d)| h + d).collect();
+        let good: Vec<f64> = model.home.iter().zip([0.01, 0.02, 0.03].iter().cycle()).map(|(h, d)| h + d).collect();
         let mut v = good.clone();
         v[slot] = bad;
         let zeros = vec![0.0; good.len()];
@@ -239,8 +266,8 @@ proptest! {
     /// a documented error; a tiny offset from home gives the home answer.
     #[test]
     fn huge_and_tiny_values_give_finite_answers_or_documented_errors(
-        p in part(), huge in prop::collection::vec(prop_oneof![-1e300..1e300f64, -1e12..1e12f64], 3),
-        tiny in prop::collection::vec(-1e-300..1e-300f64, 3),
+        p in part(), huge in prop::collection::vec(prop_oneof![-1e300..1e300f64, -1e12..1e12f64], MAX_DIM),
+        tiny in prop::collection::vec(-1e-300..1e-300f64, MAX_DIM),
     ) {
         let (model, mut bs) = backends(p);
         let n = model.home.len();
@@ -267,20 +294,29 @@ proptest! {
     /// `Singular` with finite figures. Actuator positions that no assembly has never "converge".
     #[test]
     fn dgm_from_far_seeds_converges_to_a_true_assembly_or_says_so(
-        p in part(), target in prop::collection::vec(-0.3..0.3f64, 3),
-        seed in prop::collection::vec(prop_oneof![-PI..PI, -1e6..1e6f64, Just(1e300)], 3),
+        p in part(), target in prop::collection::vec(-0.3..0.3f64, MAX_DIM),
+        seed in prop::collection::vec(prop_oneof![-PI..PI, -1e6..1e6f64, Just(1e300)], MAX_DIM),
         impossible in any::<bool>(),
     ) {
         let (model, mut bs) = backends(p);
         let n = model.home.len();
         let zeros = vec![0.0; n];
-        let scale = if matches!(p, Part::FiveBar) { 0.2 } else { 1.0 };
+        let scale = match p {
+            Part::FiveBar => 0.2,
+            Part::Hexaglide => 0.3,
+            Part::Wrist | Part::Twist0 => 1.0,
+        };
         let x: Vec<f64> = model.home.iter().zip(&target).map(|(h, t)| h + scale * t).collect();
         // +10 rad on a revolute actuator is just another angle: only sliders can be impossible.
         let impossible = impossible && !matches!(p, Part::FiveBar);
         for b in &mut bs {
             let Ok(e) = b.evaluate(&x, &zeros, &zeros) else { continue };
-            let q = if impossible { e.q.iter().map(|v| v + 10.0).collect() } else { e.q.clone() };
+            // One slider 10 m from where the others need it (moving them all by 10 m together
+            // is a pose of the hexaglide, whose rails are parallel).
+            let mut q = e.q.clone();
+            if impossible {
+                q[0] += 10.0;
+            }
             match b.dgm(&q, Some(&seed[..n])) {
                 Ok(s) => {
                     prop_assert!(!impossible, "{} converged for impossible q {q:?}: {s:?}", b.backend_name());

@@ -4,7 +4,7 @@
 //! here for a mechanism that no derive compiles (the 3-RUS wrist, whose chain IGM is numeric:
 //! its configurations come from the interpreter's IGM).
 
-use super::{FIVE_BAR, Mechanism, OFFCENTRE, WRIST, close, load};
+use super::{FIVE_BAR, HEXAGLIDE, Mechanism, OFFCENTRE, WRIST, close, load};
 use agebot_model::codegen::parallel_trace::{self as pt, ParallelTraced};
 use agebot_model::model::ParallelModel;
 use agebot_model::runtime::parallel::{
@@ -315,7 +315,7 @@ fn run(m: &'static Mechanism, poses: usize) {
 
 #[test]
 fn traced_graphs_evaluate_like_the_interpreter() {
-    for m in [&WRIST, &OFFCENTRE, &FIVE_BAR, &RUS] {
+    for m in [&WRIST, &OFFCENTRE, &FIVE_BAR, &RUS, &HEXAGLIDE] {
         run(m, 300);
     }
 }

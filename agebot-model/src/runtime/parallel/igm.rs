@@ -125,7 +125,17 @@ pub fn prismatic_distance_root(
 
 #[cold]
 fn prismatic_distance_unreachable(chain: &str, rod: f64, radicand: f64) -> KinematicsError {
-    let margin = (rod * rod - radicand).sqrt() - rod;
+    let distance_squared = rod * rod - radicand;
+    if !distance_squared.is_finite() {
+        // `w_x² + w_y²` overflowed (a platform 1e300 m away): the point is at least
+        // sqrt(f64::MAX) from the axis; report that bound rather than an infinite margin.
+        let bound = f64::MAX.sqrt();
+        let reason = format!(
+            "the point is more than {bound:.3e} m from the slider axis, the rod {rod:.6} m long"
+        );
+        return unreachable(chain, reason, bound - rod);
+    }
+    let margin = distance_squared.sqrt() - rod;
     let reason = format!(
         "the point is {:.6} m from the slider axis, the rod {rod:.6} m long",
         rod + margin
