@@ -67,13 +67,6 @@ impl PlatformMotion {
         }
     }
 
-    /// True when the platform turns, so X holds the XYZ Euler angles of `R_e^b` (its last
-    /// three coordinates).
-    #[must_use]
-    pub fn rotates(&self) -> bool {
-        !matches!(self, Self::Planar)
-    }
-
     /// The YAML spelling.
     #[must_use]
     pub fn as_str(&self) -> &'static str {

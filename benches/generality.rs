@@ -1,0 +1,117 @@
+//! Criterion benchmarks of the generated code of the robots that show the framework is generic
+//! (the PUMA 560 arm and the hexaglide), read as ratios within one run like the AGEBOT figures
+//! of `benches/kinematics.rs`: against a floor of bare `f64::sin_cos` calls measured in the same
+//! run (one per revolute joint of the arm, one per Euler angle of the platform), and against the
+//! interpreter doing the same work with a reused workspace.
+//!
+//! Run: `cargo bench --bench generality`. Figures and the machine: docs/benchmarks.md.
+
+use agebot::generated::{Hexaglide, Puma560Arm};
+use agebot_model::model::Robot;
+use agebot_model::runtime::parallel::{self as parallel, ParallelData};
+use agebot_model::runtime::{SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+fn robot(file: &str) -> Robot {
+    let path = format!("{}/{file}", env!("CARGO_MANIFEST_DIR"));
+    Robot::from_path(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The PUMA 560: the controller tick (pose, J, Jd, gravity) of the generated code and of the
+/// interpreter.
+fn bench_puma(c: &mut Criterion) {
+    let model = robot("robots/puma560.yaml").serial[0].clone();
+    let mut data = SerialData::new(&model);
+    let q: [f64; 6] = [0.3, -0.5, 0.4, 0.7, -0.6, 0.9];
+    let qd: [f64; 6] = [0.2, -0.3, 0.5, 0.1, -0.4, 0.6];
+    let mut group = c.benchmark_group("puma560");
+    group.bench_function("sin_cos_x6", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            (
+                q[0].sin_cos(),
+                q[1].sin_cos(),
+                q[2].sin_cos(),
+                q[3].sin_cos(),
+                q[4].sin_cos(),
+                q[5].sin_cos(),
+            )
+        });
+    });
+    group.bench_function("generated/tick", |b| {
+        b.iter(|| Puma560Arm::tick(black_box(&q), black_box(&qd)))
+    });
+    group.bench_function("interpreted/tick", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            let j = compute_jacobian(&model, &mut data, q)[(0, 1)];
+            let jd = compute_jacobian_dot(&model, &mut data, q, black_box(&qd))[(0, 1)];
+            let g = compute_gravity(&model, &mut data, q)[1];
+            j + jd + g
+        });
+    });
+    group.finish();
+}
+
+/// The hexaglide: the tick (IGM + IIGM velocities and accelerations + gravity) and the DGM
+/// from the previous tick's solution along a 1 kHz motion.
+fn bench_hexaglide(c: &mut Criterion) {
+    let model = robot("robots/hexaglide.yaml").parallel[0].clone();
+    let mut data = ParallelData::new(&model);
+    let x: [f64; 6] = [0.02, -0.01, 0.41, 0.05, -0.04, 0.1];
+    let xd: [f64; 6] = [0.1, 0.2, -0.1, 0.3, 0.2, -0.1];
+    let xdd: [f64; 6] = [1.0, -0.5, 0.3, 2.0, -1.0, 0.5];
+    // 1 kHz along a motion of about 0.1 m/s and 0.2 rad/s.
+    let pose = |k: usize| {
+        let t = k as f64 * 1e-3;
+        [
+            0.03 * t.sin(),
+            0.02 * t.cos(),
+            0.40 + 0.02 * (2.0 * t).sin(),
+            0.05 * t.sin(),
+            -0.04 * t.cos(),
+            0.1 * t.sin(),
+        ]
+    };
+    let qs: Vec<[f64; 6]> = (0..1024)
+        .map(|k| Hexaglide::igm(&pose(k)).expect("reachable").q)
+        .collect();
+    let states: Vec<_> = (0..1024)
+        .map(|k| Hexaglide::dgm(&qs[k], &pose(k)).expect("converges").state)
+        .collect();
+    let mut group = c.benchmark_group("hexaglide");
+    group.bench_function("sin_cos_x3", |b| {
+        b.iter(|| {
+            let x = black_box(&x);
+            (x[3].sin_cos(), x[4].sin_cos(), x[5].sin_cos())
+        });
+    });
+    group.bench_function("generated/tick", |b| {
+        b.iter(|| Hexaglide::tick(black_box(&x), black_box(&xd), black_box(&xdd)))
+    });
+    group.bench_function("interpreted/tick", |b| {
+        b.iter(|| {
+            parallel::compute_configuration(&model, &mut data, black_box(&x)).expect("regular");
+            let qdd = parallel::compute_accelerations(
+                &model,
+                &mut data,
+                &x,
+                black_box(&xd),
+                black_box(&xdd),
+            )[0];
+            qdd + parallel::compute_gravity(&model, &mut data)[0]
+        });
+    });
+    let mut k = 0;
+    group.bench_function("generated/dgm_from_previous_tick", |b| {
+        b.iter(|| {
+            k = (k + 1) % 1023;
+            Hexaglide::dgm_from(black_box(&qs[k + 1]), &states[k], 10).map(|s| s.x[0])
+        });
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_puma, bench_hexaglide);
+criterion_main!(benches);
