@@ -32,6 +32,36 @@ pub struct Puma560Arm;
 #[robot(path = "robots/hexaglide.yaml", part = "platform")]
 pub struct Hexaglide;
 
+/// The carriage of the 2SCARA design (`robots/agebot-2scara.yaml`).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "carriage")]
+pub struct ScaraCarriage;
+
+/// The 2SCARA design's planar five-bar, its two motors on the carriage.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "scara")]
+pub struct ScaraFiveBar;
+
+/// The 2SCARA design's last link, turned by the joint-4 drive at the five-bar's point.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "forearm")]
+pub struct ScaraForearm;
+
+/// The 2SCARA design's wrist (the same as the standard design's).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "wrist")]
+pub struct ScaraWrist;
+
+/// The whole standard AGEBOT (the wrist mounted on the arm): its exact hybrid statics.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot.yaml", part = "all")]
+pub struct AgebotWhole;
+
+/// The whole 2SCARA design: its exact hybrid statics.
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/agebot-2scara.yaml", part = "all")]
+pub struct ScaraWhole;
+
 /// How to make the backend of a compiled-in part.
 #[derive(Clone, Copy)]
 pub enum Constructor {
@@ -84,6 +114,30 @@ pub const COMPILED: &[Compiled] = &[
         part: Hexaglide::PART,
         source_hash: Hexaglide::SOURCE_HASH,
         backend: Constructor::Parallel(|| Box::new(Hexaglide)),
+    },
+    Compiled {
+        file: "robots/agebot-2scara.yaml",
+        part: ScaraCarriage::PART,
+        source_hash: ScaraCarriage::SOURCE_HASH,
+        backend: Constructor::Serial(|| Box::new(ScaraCarriage)),
+    },
+    Compiled {
+        file: "robots/agebot-2scara.yaml",
+        part: ScaraFiveBar::PART,
+        source_hash: ScaraFiveBar::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(ScaraFiveBar)),
+    },
+    Compiled {
+        file: "robots/agebot-2scara.yaml",
+        part: ScaraForearm::PART,
+        source_hash: ScaraForearm::SOURCE_HASH,
+        backend: Constructor::Serial(|| Box::new(ScaraForearm)),
+    },
+    Compiled {
+        file: "robots/agebot-2scara.yaml",
+        part: ScaraWrist::PART,
+        source_hash: ScaraWrist::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(ScaraWrist)),
     },
 ];
 

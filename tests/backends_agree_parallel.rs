@@ -1,8 +1,9 @@
 //! Generated code against the interpreter for parallel parts, for every generated function, on
 //! 10,000 random poses and motions per part: the AGEBOT wrist of `robots/agebot.yaml`, the
 //! same wrist with off-centre centres of gravity and tilted gravity (so its statics vary with
-//! the pose), the planar five-bar of `robots/five-bar.yaml` and the spatial hexaglide of
-//! `robots/hexaglide.yaml` (2,000: its code is large). The DGM (solve from a seed,
+//! the pose), the planar five-bar of `robots/five-bar.yaml`, the 2SCARA's five-bar of
+//! `robots/agebot-2scara.yaml` and the spatial hexaglide of `robots/hexaglide.yaml` (2,000: its
+//! code is large). The DGM (solve from a seed,
 //! from the previous solution, single steps) must return the pose the IGM came from. The
 //! traced graphs are also checked without compiling anything (`graph_eval`).
 //!
@@ -16,7 +17,7 @@ mod common;
 #[path = "backends_agree_parallel/graph_eval.rs"]
 mod graph_eval;
 
-use agebot::generated::{AgebotWrist, FiveBar, Hexaglide};
+use agebot::generated::{AgebotWrist, FiveBar, Hexaglide, ScaraFiveBar};
 use agebot_model::backend::{InterpretedParallel, ParallelBackend};
 use agebot_model::model::{ParallelModel, Robot};
 use agebot_model::runtime::KinematicsError;
@@ -58,6 +59,14 @@ pub const FIVE_BAR: Mechanism = Mechanism {
     span: &[0.08, 0.06],
 };
 
+/// The 2SCARA's five-bar around its home (P within 0.15 m: the arm scenario's P stays in this
+/// box's neighbourhood, away from the legs' stretch).
+pub const SCARA: Mechanism = Mechanism {
+    file: "robots/agebot-2scara.yaml",
+    part: "scara",
+    span: &[0.15, 0.15],
+};
+
 pub const HEXAGLIDE: Mechanism = Mechanism {
     file: "robots/hexaglide.yaml",
     part: "platform",
@@ -72,11 +81,12 @@ pub fn load(m: &Mechanism) -> ParallelModel {
         .clone()
 }
 
-static MODELS: LazyLock<[ParallelModel; 4]> = LazyLock::new(|| {
+static MODELS: LazyLock<[ParallelModel; 5]> = LazyLock::new(|| {
     [
         load(&WRIST),
         load(&OFFCENTRE),
         load(&FIVE_BAR),
+        load(&SCARA),
         load(&HEXAGLIDE),
     ]
 });
@@ -404,7 +414,8 @@ reduced_agreement!(
 agreement!(wrist_agrees, AgebotWrist, &MODELS[0], &WRIST);
 agreement!(offcentre_agrees, OffcentreWrist, &MODELS[1], &OFFCENTRE);
 agreement!(five_bar_agrees, FiveBar, &MODELS[2], &FIVE_BAR);
-agreement!(hexaglide_agrees, Hexaglide, &MODELS[3], &HEXAGLIDE);
+agreement!(scara_five_bar_agrees, ScaraFiveBar, &MODELS[3], &SCARA);
+agreement!(hexaglide_agrees, Hexaglide, &MODELS[4], &HEXAGLIDE);
 
 fn config() -> Config {
     Config {
@@ -449,6 +460,11 @@ proptest! {
     #[test]
     fn five_bar_generated_equals_interpreted(u in unit3(), v in unit3(), w in unit3(), e in unit3()) {
         five_bar_agrees(&u, &v, &w, &e)?;
+    }
+
+    #[test]
+    fn scara_five_bar_generated_equals_interpreted(u in unit3(), v in unit3(), w in unit3(), e in unit3()) {
+        scara_five_bar_agrees(&u, &v, &w, &e)?;
     }
 }
 

@@ -29,13 +29,15 @@ mod jacobian;
 mod jacobian_dot;
 mod kinematics;
 pub mod parallel;
+mod point_load;
 mod serial_data;
 mod task;
+pub mod whole;
 mod wrench;
 
 pub use energy::potential_energy;
 pub use error::{KinematicsError, SINGULAR_CONDITION};
-pub use gravity::compute_gravity;
+pub use gravity::{compute_gravity, compute_gravity_in};
 #[cfg(feature = "numeric")]
 pub use igm::{NUMERIC_IGM_MAX_ITERATIONS, NUMERIC_IGM_TOLERANCE, igm, igm_numeric};
 pub use igm_closed_form::{
@@ -48,6 +50,7 @@ pub use inverse_dynamics::compute_inverse_dynamics;
 pub use jacobian::compute_jacobian;
 pub use jacobian_dot::compute_jacobian_dot;
 pub use kinematics::forward_kinematics;
+pub use point_load::add_point_load;
 pub use serial_data::SerialData;
-pub use task::{task_coordinate_jacobian, task_coordinates};
+pub use task::{frame_coordinates, task_coordinate_jacobian, task_coordinates};
 pub use wrench::compute_joint_forces;
