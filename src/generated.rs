@@ -22,6 +22,16 @@ pub struct AgebotWrist;
 #[robot(path = "robots/five-bar.yaml", part = "five_bar")]
 pub struct FiveBar;
 
+/// The PUMA 560 arm of `robots/puma560.yaml` (6 revolute joints, spherical wrist).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/puma560.yaml", part = "arm")]
+pub struct Puma560Arm;
+
+/// The 6-P U S hexaglide of `robots/hexaglide.yaml` (a parallel part with a spatial platform).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/hexaglide.yaml", part = "platform")]
+pub struct Hexaglide;
+
 /// The carriage of the 2SCARA design (`robots/agebot-2scara.yaml`).
 #[derive(agebot_derive::Robot)]
 #[robot(path = "robots/agebot-2scara.yaml", part = "carriage")]
@@ -92,6 +102,18 @@ pub const COMPILED: &[Compiled] = &[
         part: FiveBar::PART,
         source_hash: FiveBar::SOURCE_HASH,
         backend: Constructor::Parallel(|| Box::new(FiveBar)),
+    },
+    Compiled {
+        file: "robots/puma560.yaml",
+        part: Puma560Arm::PART,
+        source_hash: Puma560Arm::SOURCE_HASH,
+        backend: Constructor::Serial(|| Box::new(Puma560Arm)),
+    },
+    Compiled {
+        file: "robots/hexaglide.yaml",
+        part: Hexaglide::PART,
+        source_hash: Hexaglide::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(Hexaglide)),
     },
     Compiled {
         file: "robots/agebot-2scara.yaml",

@@ -86,6 +86,9 @@ pub fn workspace(robot: &Robot, group: &str, draws: usize) -> Result<Workspace2d
                     })
                     .fold(0.0, f64::max),
                 PlatformMotion::Spherical { .. } => std::f64::consts::FRAC_PI_4,
+                // Metres and radians alike: a small box about home, where a Gough–Stewart
+                // platform or a hexaglide still assembles.
+                PlatformMotion::Spatial => 0.05,
             };
             for v in &mut c.parallel[i] {
                 *v += spread * unit();

@@ -52,5 +52,5 @@ pub use jacobian_dot::compute_jacobian_dot;
 pub use kinematics::forward_kinematics;
 pub use point_load::add_point_load;
 pub use serial_data::SerialData;
-pub use task::{frame_coordinates, task_coordinates};
+pub use task::{frame_coordinates, task_coordinate_jacobian, task_coordinates};
 pub use wrench::compute_joint_forces;
