@@ -68,13 +68,24 @@ pub const HEXAGLIDE: Mechanism = Mechanism {
     q_span: 0.02,
 };
 
+/// The five-bar of the 2SCARA design (`robots/agebot-2scara.yaml`), over the region its arm
+/// scenario uses.
+pub const SCARA_FIVE_BAR: Mechanism = Mechanism {
+    label: "2SCARA five-bar",
+    file: "robots/agebot-2scara.yaml",
+    part: "scara",
+    span: &[0.15, 0.15],
+    q_span: 0.05,
+};
+
 /// The mechanisms every oracle runs on.
-pub const ORACLE_MECHANISMS: [&Mechanism; 5] = [
+pub const ORACLE_MECHANISMS: [&Mechanism; 6] = [
     &OFFCENTRE_WRIST,
     &PAPER_WRIST,
     &RUS_WRIST,
     &FIVE_BAR,
     &HEXAGLIDE,
+    &SCARA_FIVE_BAR,
 ];
 
 /// The most platform coordinates of a mechanism under test: random `u` have this many.
