@@ -1,12 +1,13 @@
 //! Criterion benchmarks of the generated code of the robots that show the framework is generic
-//! (the PUMA 560 arm and the hexaglide), read as ratios within one run like the AGEBOT figures
+//! (the PUMA 560 arm and the hexaglide, and the whole-robot statics of the two AGEBOT designs),
+//! read as ratios within one run like the AGEBOT figures
 //! of `benches/kinematics.rs`: against a floor of bare `f64::sin_cos` calls measured in the same
 //! run (one per revolute joint of the arm, one per Euler angle of the platform), and against the
 //! interpreter doing the same work with a reused workspace.
 //!
 //! Run: `cargo bench --bench generality`. Figures and the machine: docs/benchmarks.md.
 
-use agebot::generated::{Hexaglide, Puma560Arm};
+use agebot::generated::{AgebotWhole, Hexaglide, Puma560Arm, ScaraWhole};
 use agebot_model::model::Robot;
 use agebot_model::runtime::parallel::{self as parallel, ParallelData};
 use agebot_model::runtime::{SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot};
@@ -113,5 +114,52 @@ fn bench_hexaglide(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_puma, bench_hexaglide);
+/// The whole robots' hybrid statics (every part mounted on its parent): the generated
+/// `gravity(config)` against the interpreter's `hybrid_gravity` on the same configuration, for
+/// the standard AGEBOT and the 2SCARA design at the arm scenario's point A.
+fn bench_whole(c: &mut Criterion) {
+    use agebot_model::model::PartId;
+    use agebot_model::runtime::whole::{PartModels, Workspace, hybrid_gravity, igm};
+    let x = [-0.12, 1.98, 0.0, 17f64.to_radians(), 0.1, -0.2, 0.3];
+    for (name, file) in [
+        ("agebot", "robots/agebot.yaml"),
+        ("agebot-2scara", "robots/agebot-2scara.yaml"),
+    ] {
+        let robot = robot(file);
+        let mut ws = Workspace::new(&robot);
+        igm(&robot, &mut ws, &x, None).expect("point A is reachable");
+        let coordinates = ws.coordinates();
+        let models = PartModels::new(&robot);
+        let mut config = Vec::new();
+        for &id in &robot.composition.order {
+            match id {
+                PartId::Serial(i) => config.extend(&coordinates.serial[i]),
+                PartId::Parallel(i) => config.extend(&coordinates.parallel[i]),
+            }
+        }
+        for &id in &robot.composition.order {
+            if let PartId::Parallel(i) = id {
+                config.extend(coordinates.chains[i].iter().flatten());
+            }
+        }
+        let mut group = c.benchmark_group(format!("whole_statics/{name}"));
+        if name == "agebot" {
+            let config: [f64; AgebotWhole::NC] = config.clone().try_into().expect("layout");
+            group.bench_function("generated", |b| {
+                b.iter(|| AgebotWhole::gravity(black_box(&config)))
+            });
+        } else {
+            let config: [f64; ScaraWhole::NC] = config.clone().try_into().expect("layout");
+            group.bench_function("generated", |b| {
+                b.iter(|| ScaraWhole::gravity(black_box(&config)))
+            });
+        }
+        group.bench_function("interpreted", |b| {
+            b.iter(|| hybrid_gravity(&robot, &models, black_box(&coordinates)))
+        });
+        group.finish();
+    }
+}
+
+criterion_group!(benches, bench_puma, bench_hexaglide, bench_whole);
 criterion_main!(benches);

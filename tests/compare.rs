@@ -51,7 +51,7 @@ fn compare_writes_a_report_whose_markdown_shows_the_json_figures() {
         );
         for a in d["actuators"].as_array().unwrap() {
             for s in a["scenarios"].as_object().unwrap().values() {
-                for key in ["peak_static", "rms_static"] {
+                for key in ["peak_static", "rms_static", "peak_total"] {
                     let shown = format!("| {:.1} |", num(&s[key]));
                     assert!(
                         md.contains(&shown),
@@ -151,11 +151,20 @@ fn compare_figures_agree_with_independent_values() {
         (area - disc).abs() < 0.02 * disc,
         "workspace {area} m² vs the disc's {disc}"
     );
-    // The carriage carries no static load: the rail is horizontal.
+    // The carriage carries no static load: the rail is horizontal; only dynamics move it, so
+    // its dynamic share is undefined, and its total is the carriage's whole force.
     for d in [standard, scara] {
-        let d1 = &d["actuators"][0]["scenarios"]["agebot-arm"]["peak_static"];
-        assert!(num(d1).abs() < 1e-9, "{d1}");
+        let d1 = &d["actuators"][0]["scenarios"]["agebot-arm"];
+        assert!(num(&d1["peak_static"]).abs() < 1e-9, "{d1}");
+        assert!(
+            d1["dynamic_share"].is_null() && num(&d1["peak_total"]) > 100.0,
+            "{d1}"
+        );
     }
+    // In the wrist scenario the arm stands still: its totals are its statics up to the
+    // wrist's small reactions.
+    let theta1 = &standard["actuators"][1]["scenarios"]["agebot-wrist"];
+    assert!(num(&theta1["dynamic_share"]) < 1e-3, "{theta1}");
     // The standard design's flange stiffness at the first sample (point A) from the arm's
     // analytic Jacobian: K = (P J K_q^-1 J^T P^T)^-1 on the position rows x, y, z.
     let point_a = format!("--x=-0.12,1.98,0,{}", 17f64.to_radians());

@@ -39,7 +39,7 @@ impl Report {
                 "axis_stiffness_n_per_m": stiffness.prismatic,
                 "links": "rigid in every design; the five-bar's loop enters through its kinematics",
                 "statics": "exact whole-robot statics: every mounted part's real weight at its current configuration",
-                "dynamics": "not in the comparison: the whole robot's inverse dynamics (a part on a moving mount) is not modelled; `agebot simulate` gives each part's",
+                "dynamics": "totals from the whole robot's inverse dynamics (every link, payload and platform, by virtual power; accelerations by central differences in time, 1 ms), the wrist riding the arm; dynamic share = max |total - static| / max |static|",
                 "quality_stride": agebot_model::comparison::QUALITY_STRIDE,
             },
             "claims": claims,
@@ -83,7 +83,13 @@ fn design(d: &Design, payload: f64) -> Value {
                 .map(|p| {
                     (
                         p.scenario.clone(),
-                        json!({"peak_static": p.peak_static[k], "rms_static": p.rms_static[k]}),
+                        json!({
+                            "peak_static": p.peak_static[k],
+                            "rms_static": p.rms_static[k],
+                            "peak_total": p.peak_total[k],
+                            "rms_total": p.rms_total[k],
+                            "dynamic_share": p.dynamic_share[k],
+                        }),
                     )
                 })
                 .collect();
@@ -259,7 +265,7 @@ fn render(v: &Value, style: Style) -> String {
     );
     paragraph(
         &mut out,
-        "Whole-robot exact statics (every mounted part's real weight at its configuration), SI units: N for prismatic, N m for revolute actuators; forces are what the actuators apply. Dynamics are not included (see the assumptions).",
+        "Whole robots (every mounted part's real weight and motion at its configuration), SI units: N for prismatic, N m for revolute actuators; forces are what the actuators apply. Static: the exact hybrid statics; total: the whole robot's inverse dynamics along the scenario (see the assumptions).",
     );
     heading(&mut out, 2, "The paper's claims");
     let claim_rows: Vec<Vec<String>> = v["claims"]
@@ -356,6 +362,8 @@ fn render(v: &Value, style: Style) -> String {
         for s in &scen {
             head.push(format!("{s}: peak static"));
             head.push(format!("{s}: RMS static"));
+            head.push(format!("{s}: peak total"));
+            head.push(format!("{s}: dynamic share"));
         }
         let rows: Vec<Vec<String>> = d["actuators"]
             .as_array()
@@ -368,13 +376,13 @@ fn render(v: &Value, style: Style) -> String {
                     carrier_text(a),
                 ];
                 for s in &scen {
-                    r.push(fixed(
-                        a["scenarios"][s]["peak_static"].as_f64().unwrap_or(0.0),
-                        1,
-                    ));
-                    r.push(fixed(
-                        a["scenarios"][s]["rms_static"].as_f64().unwrap_or(0.0),
-                        1,
+                    let f = &a["scenarios"][s];
+                    r.push(fixed(f["peak_static"].as_f64().unwrap_or(0.0), 1));
+                    r.push(fixed(f["rms_static"].as_f64().unwrap_or(0.0), 1));
+                    r.push(fixed(f["peak_total"].as_f64().unwrap_or(0.0), 1));
+                    r.push(f["dynamic_share"].as_f64().map_or_else(
+                        || "no static load".into(),
+                        |v| format!("{:.1} %", 100.0 * v),
                     ));
                 }
                 r

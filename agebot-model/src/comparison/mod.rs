@@ -5,7 +5,8 @@
 //! each mounted part's real weight, in SI units (N for prismatic, N m for revolute actuators),
 //! with the signs of [`crate::runtime::whole::gravity`]. What is measured, and how:
 //! - masses: [`crate::model::Robot::moving_mass`], and a stated payload;
-//! - per actuator, the peak and RMS static force along each scenario (every sample);
+//! - per actuator, the peak and RMS static and total force along each scenario (every sample),
+//!   the total from the whole robot's inverse dynamics, and the dynamic share;
 //! - which body carries each actuator's drive, and whether that body is the ground, only
 //!   translates, or rotates along the scenarios ([`carriers`]);
 //! - kinetostatic quality: the condition number of the scenario group's block of the task

@@ -4,7 +4,7 @@ use super::Stiffness;
 use crate::math::Frame;
 use crate::model::{JointKind, PartId, Robot, TaskGroup};
 use crate::runtime::parallel::condition_number;
-use crate::runtime::whole::{Configuration, Workspace, gravity, igm, task_jacobian};
+use crate::runtime::whole::{Configuration, Workspace, gravity, inverse_dynamics, task_jacobian};
 use crate::scenario::Scenario;
 use nalgebra::DMatrix;
 
@@ -20,6 +20,9 @@ pub struct SeriesPoint {
     pub t: f64,
     /// Every actuator's static force (N or N m), the whole robot's order.
     pub static_forces: Vec<f64>,
+    /// Every actuator's total force along the motion, gravity included (the whole robot's
+    /// inverse dynamics, [`crate::runtime::whole::inverse_dynamics`]).
+    pub total_forces: Vec<f64>,
 }
 
 /// What one robot does along one scenario.
@@ -35,6 +38,13 @@ pub struct PathFigures {
     pub peak_static: Vec<f64>,
     /// Per actuator, the RMS of tau over the samples.
     pub rms_static: Vec<f64>,
+    /// Per actuator, `max |tau_total|` over the samples.
+    pub peak_total: Vec<f64>,
+    /// Per actuator, the RMS of the total force.
+    pub rms_total: Vec<f64>,
+    /// Per actuator, `max |tau_total - tau_static| / max |tau_static|` (`None` without a
+    /// static load).
+    pub dynamic_share: Vec<Option<f64>>,
     /// Every sample.
     pub series: Vec<SeriesPoint>,
     /// The largest and the mean condition number of the group's block of the task Jacobian
@@ -56,8 +66,8 @@ pub struct PathFigures {
 }
 
 /// Runs `robot` along `scenario` (loaded for this robot): at each sample the whole IGM (from
-/// the previous sample's configuration) with every other task group at its `home`, then the
-/// hybrid statics.
+/// the previous sample's configuration) with every other task group at its `home`, the hybrid
+/// statics and the whole robot's inverse dynamics.
 ///
 /// # Errors
 /// A message naming the time and segment where the motion leaves the workspace, or the group
@@ -96,16 +106,20 @@ pub fn along_scenario(
         .collect();
     let mut carrier_frames = Vec::new();
     let mut carrier_names = Vec::new();
-    for (k, sample) in scenario.path.samples(scenario.sample_rate).enumerate() {
+    let whole_task = |xg: &[f64]| {
         let mut x = Vec::new();
         for (gi, g) in groups.iter().enumerate() {
             if gi == moving {
-                x.extend_from_slice(&sample.x);
+                x.extend_from_slice(xg);
             } else {
                 x.extend(g.home.iter().flatten());
             }
         }
-        let config = igm(robot, &mut ws, &x, seed.as_ref()).map_err(|e| {
+        x
+    };
+    let x_at = |t: f64| whole_task(&scenario.path.sample(t).x);
+    for (k, sample) in scenario.path.samples(scenario.sample_rate).enumerate() {
+        let (total, _, config) = inverse_dynamics(robot, &mut ws, &x_at, sample.t, seed.as_ref()).map_err(|e| {
             format!(
                 "robot `{}`, scenario `{}`: at t = {:.3} s (segment {} -> {}) no configuration reaches {:?}: {e}",
                 robot.name,
@@ -119,6 +133,7 @@ pub fn along_scenario(
         series.push(SeriesPoint {
             t: sample.t,
             static_forces: gravity(robot, &mut ws),
+            total_forces: total,
         });
         if k % QUALITY_STRIDE == 0 {
             for (i, s) in singular.iter_mut().enumerate() {
@@ -151,12 +166,17 @@ pub fn along_scenario(
         seed = Some(config);
     }
     let n = actuators.len();
-    let mut peak = vec![0.0_f64; n];
-    let mut sum_sq = vec![0.0_f64; n];
+    let (mut peak, mut sum_sq) = (vec![0.0_f64; n], vec![0.0_f64; n]);
+    let (mut peak_t, mut sum_sq_t, mut dynamic) =
+        (vec![0.0_f64; n], vec![0.0_f64; n], vec![0.0_f64; n]);
     for p in &series {
-        for (k, v) in p.static_forces.iter().enumerate() {
-            peak[k] = peak[k].max(v.abs());
-            sum_sq[k] += v * v;
+        for k in 0..n {
+            let (s, t) = (p.static_forces[k], p.total_forces[k]);
+            peak[k] = peak[k].max(s.abs());
+            sum_sq[k] += s * s;
+            peak_t[k] = peak_t[k].max(t.abs());
+            sum_sq_t[k] += t * t;
+            dynamic[k] = dynamic[k].max((t - s).abs());
         }
     }
     #[allow(
@@ -177,8 +197,15 @@ pub fn along_scenario(
         scenario: scenario.name.clone(),
         group: scenario.part.clone(),
         actuators,
-        peak_static: peak,
+        peak_static: peak.clone(),
         rms_static: sum_sq.iter().map(|s| (s / count).sqrt()).collect(),
+        peak_total: peak_t,
+        rms_total: sum_sq_t.iter().map(|s| (s / count).sqrt()).collect(),
+        dynamic_share: dynamic
+            .iter()
+            .zip(&peak)
+            .map(|(d, p)| (*p > 1e-9).then(|| d / p))
+            .collect(),
         series,
         condition,
         stiffness_min: stiffnesses.iter().copied().reduce(f64::min),

@@ -24,6 +24,8 @@
 #[cfg(feature = "numeric")]
 mod dgm;
 #[cfg(feature = "numeric")]
+mod dynamics;
+#[cfg(feature = "numeric")]
 mod energy;
 #[cfg(feature = "numeric")]
 mod igm;
@@ -35,6 +37,8 @@ mod workspace;
 
 #[cfg(feature = "numeric")]
 pub use dgm::dgm;
+#[cfg(feature = "numeric")]
+pub use dynamics::{TIME_STEP, inverse_dynamics};
 #[cfg(feature = "numeric")]
 pub use energy::potential_energy;
 #[cfg(feature = "numeric")]
