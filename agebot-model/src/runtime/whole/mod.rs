@@ -12,7 +12,11 @@
 //!   mount, its gravity turned into that frame, its IGM where it is parallel;
 //! - [`gravity`]: the exact hybrid statics: each part holds its own weight, felt in its base
 //!   frame, and the weight of everything mounted on it (downstream of a mount, at its current
-//!   configuration) as a force at the subtree's centre of gravity on the mount's body;
+//!   configuration) as a force at the subtree's centre of gravity on the mount's body. The
+//!   algorithm is [`hybrid_gravity`], generic over the scalar, which the code generator traces
+//!   (`#[robot(part = "all")]`);
+//! - [`inverse_dynamics`]: the actuator forces along a motion, by virtual power over every
+//!   rigid body (a part on a moving mount included);
 //! - [`potential_energy`], the whole robot's V, whose gradient the statics are;
 //! - [`igm`] and [`dgm`]: task groups or actuators to a configuration;
 //! - [`task_jacobian`]: `dx/dq` of the whole task over all actuators.
