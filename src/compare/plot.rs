@@ -2,11 +2,11 @@
 //! actuator forces of every design.
 
 use super::Design;
+use crate::simulate::plot::{FONT, range, register_font};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
 
-const FONT: &str = "sans-serif";
 const COLOURS: [RGBColor; 6] = [
     RGBColor(0x1f, 0x77, 0xb4),
     RGBColor(0xd6, 0x27, 0x28),
@@ -15,11 +15,6 @@ const COLOURS: [RGBColor; 6] = [
     RGBColor(0x94, 0x67, 0xbd),
     RGBColor(0x8c, 0x56, 0x4b),
 ];
-
-fn register_font() -> Result<(), String> {
-    plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular())
-        .map_err(|_| "the embedded font cannot be read".to_string())
-}
 
 /// Writes the workspaces (one colour per design) with the scenario path, SVG or PNG.
 pub fn workspace(
@@ -208,15 +203,4 @@ fn draw_statics<DB: DrawingBackend>(
         }
     }
     Ok(())
-}
-
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-        (l.min(v), h.max(v))
-    });
-    if !low.is_finite() {
-        return (-1.0, 1.0);
-    }
-    let pad = ((high - low) * 0.08).max(1e-3 * high.abs().max(low.abs()).max(1.0));
-    (low - pad, high + pad)
 }

@@ -1,7 +1,7 @@
 //! `agebot simulate`: static against total actuator forces along scenarios (paper Figs. 4–5).
 
 mod csv_table;
-mod plot;
+pub(crate) mod plot;
 mod summary_report;
 
 use crate::backends::{parallel_backend, serial_backend};

@@ -26,7 +26,8 @@ pub fn size(simulation: &Simulation) -> (u32, u32) {
 
 const TOTAL: RGBColor = RGBColor(0x1f, 0x77, 0xb4);
 const STATIC: RGBColor = RGBColor(0xd6, 0x27, 0x28);
-const FONT: &str = "sans-serif";
+/// The font family the figures use (the embedded DejaVu Sans, see [`register_font`]).
+pub const FONT: &str = "sans-serif";
 
 /// Writes the figure as SVG.
 pub fn write_svg(simulation: &Simulation, path: &Path) -> Result<(), String> {
@@ -46,7 +47,7 @@ pub fn write_png(simulation: &Simulation, path: &Path) -> Result<(), String> {
 
 /// Text is laid out (and drawn into the PNG) with the embedded DejaVu Sans, so the figures do
 /// not depend on the fonts of the machine.
-fn register_font() -> Result<(), String> {
+pub fn register_font() -> Result<(), String> {
     plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular())
         .map_err(|_| "the embedded font cannot be read".to_string())
 }
@@ -120,7 +121,7 @@ fn draw<DB: DrawingBackend>(
 
 /// A y range holding every value with a margin; a flat signal (a constant static force) gets
 /// a band around it instead of a zero-height axis.
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+pub fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
         (l.min(v), h.max(v))
     });
