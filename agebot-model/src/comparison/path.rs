@@ -217,28 +217,14 @@ pub fn along_scenario(
 }
 
 /// The rows of group `g` in the whole task, and the actuators of the parts it determines (the
-/// group's part, or for a `frame` group the parts at and above its frame not fixed by a `part`
-/// group).
+/// group's part, or for a `frame` group the parts the `frame` groups solve together).
 fn block(robot: &Robot, g: usize) -> (Vec<usize>, Vec<usize>) {
     let groups = &robot.composition.task;
     let start: usize = groups[..g].iter().map(TaskGroup::dim).sum();
     let rows: Vec<usize> = (start..start + groups[g].dim()).collect();
-    let fixed: Vec<PartId> = groups
-        .iter()
-        .filter_map(|t| match t.source {
-            crate::model::TaskSource::Part(p) => Some(p),
-            crate::model::TaskSource::Frame { .. } => None,
-        })
-        .collect();
     let parts: Vec<PartId> = match groups[g].source {
         crate::model::TaskSource::Part(p) => vec![p],
-        crate::model::TaskSource::Frame { part, .. } => robot
-            .composition
-            .order
-            .iter()
-            .copied()
-            .filter(|&p| !fixed.contains(&p) && robot.composition.descends_from(part, p))
-            .collect(),
+        crate::model::TaskSource::Frame { .. } => robot.composition.solved_by_frames(groups),
     };
     let mut columns = Vec::new();
     let mut k = 0;

@@ -571,13 +571,7 @@ fn check_task_determines_parts(
             .map(|(i, t)| (format!("task[{i}].name"), &t.name)),
         "task group",
     );
-    let fixed: Vec<PartId> = groups
-        .iter()
-        .filter_map(|g| match g.source {
-            TaskSource::Part(p) => Some(p),
-            TaskSource::Frame { .. } => None,
-        })
-        .collect();
+    let fixed = Composition::fixed_by_parts(groups);
     for (k, p) in fixed.iter().enumerate() {
         if fixed[..k].contains(p) {
             cx.push(
@@ -589,19 +583,7 @@ fn check_task_determines_parts(
             );
         }
     }
-    let frame_parts: Vec<PartId> = groups
-        .iter()
-        .filter_map(|g| match g.source {
-            TaskSource::Frame { part, .. } => Some(part),
-            TaskSource::Part(_) => None,
-        })
-        .collect();
-    let solved: Vec<PartId> = c
-        .order
-        .iter()
-        .copied()
-        .filter(|&p| !fixed.contains(&p) && frame_parts.iter().any(|&f| c.descends_from(f, p)))
-        .collect();
+    let solved = c.solved_by_frames(groups);
     let unknowns: usize = solved.iter().map(|&p| parts.dim(p)).sum();
     let equations: usize = groups
         .iter()

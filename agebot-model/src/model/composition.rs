@@ -115,6 +115,37 @@ impl Composition {
         self.mounts.iter().filter(move |m| m.parent == part)
     }
 
+    /// The parts that `part` groups of `groups` fix, in group order.
+    #[must_use]
+    pub fn fixed_by_parts(groups: &[TaskGroup]) -> Vec<PartId> {
+        groups
+            .iter()
+            .filter_map(|g| match g.source {
+                TaskSource::Part(p) => Some(p),
+                TaskSource::Frame { .. } => None,
+            })
+            .collect()
+    }
+
+    /// The parts that the `frame` groups of `groups` solve together: those at or above a
+    /// measured frame that no `part` group fixes, in tree order.
+    #[must_use]
+    pub fn solved_by_frames(&self, groups: &[TaskGroup]) -> Vec<PartId> {
+        let fixed = Self::fixed_by_parts(groups);
+        let frames: Vec<PartId> = groups
+            .iter()
+            .filter_map(|g| match g.source {
+                TaskSource::Frame { part, .. } => Some(part),
+                TaskSource::Part(_) => None,
+            })
+            .collect();
+        self.order
+            .iter()
+            .copied()
+            .filter(|&p| !fixed.contains(&p) && frames.iter().any(|&f| self.descends_from(f, p)))
+            .collect()
+    }
+
     /// True when `part` is `ancestor` or mounted (through any number of parts) on it.
     #[must_use]
     pub fn descends_from(&self, mut part: PartId, ancestor: PartId) -> bool {

@@ -111,19 +111,7 @@ pub fn igm(
             TaskSource::Frame { .. } => frame_targets.push((g, target)),
         }
     }
-    let unknowns: Vec<PartId> = robot
-        .composition
-        .order
-        .iter()
-        .copied()
-        .filter(|&p| {
-            !fixed.contains(&p)
-                && frame_targets.iter().any(|(g, _)| match g.source {
-                    TaskSource::Frame { part, .. } => robot.composition.descends_from(part, p),
-                    TaskSource::Part(_) => false,
-                })
-        })
-        .collect();
+    let unknowns = robot.composition.solved_by_frames(groups);
     if let Some(&p) = robot
         .composition
         .order
@@ -283,7 +271,7 @@ fn central_jacobian(
 }
 
 /// Differences of wrapped residuals stay small; one that jumps by a turn crossed the wrap.
-fn wrap_angle_small(d: f64) -> f64 {
+pub(super) fn wrap_angle_small(d: f64) -> f64 {
     if d.abs() > std::f64::consts::PI {
         wrap_angle(d)
     } else {

@@ -1,8 +1,8 @@
 //! The whole robot's task Jacobian over its actuators.
 
+use super::igm::wrap_angle_small;
 use super::{Configuration, WholeError, Workspace, task_values};
 use crate::model::{PartId, Robot};
-use crate::runtime::parallel::wrap_angle;
 use nalgebra::DMatrix;
 
 /// `dx/dq` of the whole task ([`task_values`], rows) over the actuators (columns, the order of
@@ -56,8 +56,8 @@ pub fn task_jacobian(
         let (xp, qp) = probe(ws, &shifted(h))?;
         let (xm, qm) = probe(ws, &shifted(-h))?;
         for r in 0..n {
-            dx[(r, col)] = difference(xp[r] - xm[r]) / (2.0 * h);
-            dq[(r, col)] = difference(qp[r] - qm[r]) / (2.0 * h);
+            dx[(r, col)] = wrap_angle_small(xp[r] - xm[r]) / (2.0 * h);
+            dq[(r, col)] = wrap_angle_small(qp[r] - qm[r]) / (2.0 * h);
         }
     }
     ws.place(robot, config)?;
@@ -69,13 +69,4 @@ pub fn task_jacobian(
         });
     };
     Ok(dx * inverse)
-}
-
-/// A difference of angles that crossed the wrap at pi is brought back.
-fn difference(d: f64) -> f64 {
-    if d.abs() > std::f64::consts::PI {
-        wrap_angle(d)
-    } else {
-        d
-    }
 }
