@@ -53,8 +53,8 @@ struct Traces {
     energy: ParallelTraced,
     loop_closure: ParallelTraced,
     seed_pose: ParallelTraced,
-    /// The closed-form IGM's stages and the tick's stage 2, when every chain has one.
-    igm: Option<(ParallelTraced, ParallelTraced, ParallelTraced)>,
+    /// The closed-form IGM and the tick, when every chain has one.
+    igm: Option<(ParallelTraced, ParallelTraced)>,
 }
 
 /// One configuration: the interpreter's IGM at `x`, then every trace against it.
@@ -153,20 +153,14 @@ fn check(
     close("graph seed pose", &eval(&t.seed_pose, &[("x", x)]), &pose)
 }
 
-/// The closed-form IGM's two stages, with the interpreter's square root between them, and the
-/// tick's stage 2 against the interpreter's evaluation.
-fn check_igm(
-    model: &ParallelModel,
-    (stage1, stage2, tick): &(ParallelTraced, ParallelTraced, ParallelTraced),
-    x: &[f64],
-    xd: &[f64],
-    xdd: &[f64],
-) -> Result<(), TestCaseError> {
-    let mut data = ParallelData::new(model);
-    let Ok(e) = evaluate(model, &mut data, x, xd, xdd) else {
-        return Ok(());
-    };
-    let radicands = eval(stage1, &[("x", x)]);
+/// A staged trace's stage-2 outputs at `values`: stage 1 (which reads no root) evaluated with
+/// the roots at zero, then the whole graph with the interpreter's square roots of its radicands
+/// (clamped at the reach boundary).
+fn eval_staged(model: &ParallelModel, t: &ParallelTraced, values: &[(&str, &[f64])]) -> Vec<f64> {
+    let zeros = vec![0.0; model.chains.len()];
+    let mut at = values.to_vec();
+    at.push(("roots", &zeros));
+    let radicands = eval(t, &at)[..t.stage1].to_vec();
     let mut next = 0;
     let roots: Vec<f64> = model
         .chains
@@ -177,12 +171,27 @@ fn check_igm(
             r
         })
         .collect();
-    let joints = eval(stage2, &[("x", x), ("roots", &roots)]);
+    at.pop();
+    at.push(("roots", &roots));
+    eval(t, &at)[t.stage1..].to_vec()
+}
+
+/// The closed-form IGM, with the interpreter's square roots between its stages, and the tick
+/// against the interpreter's evaluation.
+fn check_igm(
+    model: &ParallelModel,
+    (igm, tick): &(ParallelTraced, ParallelTraced),
+    x: &[f64],
+    xd: &[f64],
+    xdd: &[f64],
+) -> Result<(), TestCaseError> {
+    let mut data = ParallelData::new(model);
+    let Ok(e) = evaluate(model, &mut data, x, xd, xdd) else {
+        return Ok(());
+    };
+    let joints = eval_staged(model, igm, &[("x", x)]);
     close_to_igm("graph igm", model, &data, &joints)?;
-    let out = eval(
-        tick,
-        &[("x", x), ("roots", &roots), ("xd", xd), ("xdd", xdd)],
-    );
+    let out = eval_staged(model, tick, &[("x", x), ("xd", xd), ("xdd", xdd)]);
     let m = model.dim();
     let q: Vec<f64> = out[..m]
         .iter()
@@ -221,22 +230,19 @@ fn check_reduced(
     let rotation: Vec<f64> = (0..3)
         .flat_map(|r| (0..3).map(move |c| rot[(r, c)]))
         .collect();
-    let roots: Vec<f64> = eval(
-        &pt::reduced_radicands(model),
-        &[("rotation", &rotation[..])],
-    )
-    .iter()
-    .map(|r| r.max(0.0).sqrt())
-    .collect();
+    let equations = pt::reduced_equations(model);
+    let zeros = vec![0.0; model.chains.len()];
+    let at_rotation = [("q", q), ("rotation", &rotation[..]), ("roots", &zeros[..])];
+    let roots: Vec<f64> = eval(&equations, &at_rotation)[..equations.stage1]
+        .iter()
+        .map(|r| r.max(0.0).sqrt())
+        .collect();
     let delta = [1e-4, -2e-4, 3e-4];
     let moved: Vec<f64> = q.iter().zip(delta).map(|(q, d)| q + d).collect();
-    let out = eval(
-        &pt::reduced_equations(model),
-        &[
-            ("q", &moved[..]),
-            ("rotation", &rotation[..]),
-            ("roots", &roots[..]),
-        ],
+    let out = eval_staged(
+        model,
+        &equations,
+        &[("q", &moved[..]), ("rotation", &rotation[..])],
     );
     close("graph reduced residual", &out[..3], &delta.map(|d| -d))?;
     let je = nalgebra::Matrix3::from_fn(|r, c| jacobian_inverse[r][c])
@@ -281,13 +287,7 @@ fn run(m: &'static Mechanism, poses: usize) {
         energy: pt::energy(&model),
         loop_closure: pt::loop_closure(&model),
         seed_pose: pt::seed_pose(&model),
-        igm: pt::has_closed_form_igm(&model).then(|| {
-            (
-                pt::igm_radicands(&model),
-                pt::igm_chains(&model),
-                pt::tick(&model),
-            )
-        }),
+        igm: pt::has_closed_form_igm(&model).then(|| (pt::igm(&model), pt::tick(&model))),
     };
     let mut rng = 0x9E37_79B9_7F4A_7C15_u64;
     let mut unit = || {

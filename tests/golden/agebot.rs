@@ -655,80 +655,55 @@ impl AgebotWrist {
         ::agebot_model::__private::KinematicsError,
     > {
         ::agebot_model::__private::check_finite("x", x)?;
-        let roots = {
-            let (s_alpha, c_alpha) = x[0].sin_cos();
-            let (s_beta, c_beta) = x[1].sin_cos();
-            let (s_gamma, c_gamma) = x[2].sin_cos();
-            let t1 = s_alpha * s_beta;
-            let t2 = c_beta * c_gamma;
-            let t3 = c_gamma * t1 + c_alpha * s_gamma;
-            let t4 = c_beta * s_gamma;
-            let t5 = s_gamma * t1 - c_alpha * c_gamma;
-            let t6 = t3 * 0.029179282604843697 - t5 * 0.05054;
-            let t7 = t2 * 0.029179282604843697 - t4 * 0.05054 - 0.07494006494081343;
-            let t8 = t2 * -0.05835856520968738 - t4 * 0.000000000000000020816681711721685
-                - -0.0374700324704067;
-            let t9 = t3 * -0.05835856520968738 - t5 * 0.000000000000000020816681711721685
-                - 0.06490000000000001;
-            let t10 = t2 * 0.029179282604843655 - t4 * -0.05054000000000002
-                - -0.03747003247040675;
-            let t11 = t3 * 0.029179282604843655 - t5 * -0.05054000000000002
-                - -0.06489999999999999;
-            let t12 = 0.02146225 - t7 * t7 - t6 * t6;
-            let t13 = 0.02146225 - t8 * t8 - t9 * t9;
-            let t14 = 0.02146225 - t10 * t10 - t11 * t11;
-            [
-                ::agebot_model::__private::prismatic_distance_root("leg1", 0.1465, t12)?,
-                ::agebot_model::__private::prismatic_distance_root("leg2", 0.1465, t13)?,
-                ::agebot_model::__private::prismatic_distance_root("leg3", 0.1465, t14)?,
-            ]
-        };
-        let joints = {
-            let (s_alpha, c_alpha) = x[0].sin_cos();
-            let (s_beta, c_beta) = x[1].sin_cos();
-            let (s_gamma, c_gamma) = x[2].sin_cos();
-            let t1 = s_alpha * s_beta;
-            let t2 = c_alpha * s_beta;
-            let t3 = c_beta * c_gamma;
-            let t4 = c_gamma * t1 + c_alpha * s_gamma;
-            let t5 = c_gamma * t2 - s_alpha * s_gamma;
-            let t6 = c_beta * s_gamma;
-            let t7 = s_gamma * t1 - c_alpha * c_gamma;
-            let t8 = s_gamma * t2 + s_alpha * c_gamma;
-            let t9 = 0.278 - (t5 * 0.029179282604843697 - t8 * 0.05054);
-            let t10 = 0.278
-                - (t5 * -0.05835856520968738 - t8 * 0.000000000000000020816681711721685);
-            let t11 = 0.278 - (t5 * 0.029179282604843655 - t8 * -0.05054000000000002);
-            let t12 = roots[0] - t9;
-            let t13 = -t12;
-            let t14 = (t3 * 0.029179282604843697 - t6 * 0.05054 - 0.07494006494081343)
-                * 6.825938566552901;
-            let t15 = (t4 * 0.029179282604843697 - t7 * 0.05054) * 6.825938566552901;
-            let t16 = ((t9 + t12) * 6.825938566552901)
-                .atan2((t14 * t14 + t15 * t15).sqrt());
-            let t17 = t15.atan2(t14);
-            let t18 = roots[1] - t10;
-            let t19 = -t18;
-            let t20 = (t3 * -0.05835856520968738
-                - t6 * 0.000000000000000020816681711721685 - -0.0374700324704067)
-                * 6.825938566552901;
-            let t21 = (t4 * -0.05835856520968738
-                - t7 * 0.000000000000000020816681711721685 - 0.06490000000000001)
-                * 6.825938566552901;
-            let t22 = (6.825938566552901 * (t10 + t18))
-                .atan2((t20 * t20 + t21 * t21).sqrt());
-            let t23 = t21.atan2(t20);
-            let t24 = roots[2] - t11;
-            let t25 = -t24;
-            let t26 = (t3 * 0.029179282604843655 - t6 * -0.05054000000000002
-                - -0.03747003247040675) * 6.825938566552901;
-            let t27 = (t4 * 0.029179282604843655 - t7 * -0.05054000000000002
-                - -0.06489999999999999) * 6.825938566552901;
-            let t28 = (6.825938566552901 * (t11 + t24))
-                .atan2((t26 * t26 + t27 * t27).sqrt());
-            let t29 = t27.atan2(t26);
-            [[t13, t17, t16], [t19, t23, t22], [t25, t29, t28]]
-        };
+        let (s_alpha, c_alpha) = x[0].sin_cos();
+        let (s_beta, c_beta) = x[1].sin_cos();
+        let (s_gamma, c_gamma) = x[2].sin_cos();
+        let t1 = s_alpha * s_beta;
+        let t3 = c_beta * c_gamma;
+        let t4 = c_gamma * t1 + c_alpha * s_gamma;
+        let t6 = c_beta * s_gamma;
+        let t7 = s_gamma * t1 - c_alpha * c_gamma;
+        let t9 = t4 * 0.029179282604843697 - t7 * 0.05054;
+        let t10 = t3 * 0.029179282604843697 - t6 * 0.05054 - 0.07494006494081343;
+        let t11 = t3 * -0.05835856520968738 - t6 * 0.000000000000000020816681711721685
+            - -0.0374700324704067;
+        let t12 = t4 * -0.05835856520968738 - t7 * 0.000000000000000020816681711721685
+            - 0.06490000000000001;
+        let t13 = t3 * 0.029179282604843655 - t6 * -0.05054000000000002
+            - -0.03747003247040675;
+        let t14 = t4 * 0.029179282604843655 - t7 * -0.05054000000000002
+            - -0.06489999999999999;
+        let t15 = 0.02146225 - t10 * t10 - t9 * t9;
+        let t16 = 0.02146225 - t11 * t11 - t12 * t12;
+        let t17 = 0.02146225 - t13 * t13 - t14 * t14;
+        let roots = [
+            ::agebot_model::__private::prismatic_distance_root("leg1", 0.1465, t15)?,
+            ::agebot_model::__private::prismatic_distance_root("leg2", 0.1465, t16)?,
+            ::agebot_model::__private::prismatic_distance_root("leg3", 0.1465, t17)?,
+        ];
+        let t2 = c_alpha * s_beta;
+        let t5 = c_gamma * t2 - s_alpha * s_gamma;
+        let t8 = s_gamma * t2 + s_alpha * c_gamma;
+        let t18 = -(roots[0] - (0.278 - (t5 * 0.029179282604843697 - t8 * 0.05054)));
+        let t19 = t10 * 6.825938566552901;
+        let t20 = t9 * 6.825938566552901;
+        let t21 = (roots[0] * 6.825938566552901).atan2((t19 * t19 + t20 * t20).sqrt());
+        let t22 = t20.atan2(t19);
+        let t23 = -(roots[1]
+            - (0.278
+                - (t5 * -0.05835856520968738
+                    - t8 * 0.000000000000000020816681711721685)));
+        let t24 = t11 * 6.825938566552901;
+        let t25 = t12 * 6.825938566552901;
+        let t26 = (roots[1] * 6.825938566552901).atan2((t24 * t24 + t25 * t25).sqrt());
+        let t27 = t25.atan2(t24);
+        let t28 = -(roots[2]
+            - (0.278 - (t5 * 0.029179282604843655 - t8 * -0.05054000000000002)));
+        let t29 = t13 * 6.825938566552901;
+        let t30 = t14 * 6.825938566552901;
+        let t31 = (roots[2] * 6.825938566552901).atan2((t29 * t29 + t30 * t30).sqrt());
+        let t32 = t30.atan2(t29);
+        let joints = [[t18, t22, t21], [t23, t27, t26], [t28, t32, t31]];
         let chain_q = [
             [
                 joints[0][0],
@@ -2064,359 +2039,332 @@ impl AgebotWrist {
         ::agebot_model::__private::check_finite("xd", xd)?;
         ::agebot_model::__private::check_finite("xdd", xdd)?;
         ::agebot_model::__private::check_finite("x", x)?;
-        let roots = {
-            let (s_alpha, c_alpha) = x[0].sin_cos();
-            let (s_beta, c_beta) = x[1].sin_cos();
-            let (s_gamma, c_gamma) = x[2].sin_cos();
-            let t1 = s_alpha * s_beta;
-            let t2 = c_beta * c_gamma;
-            let t3 = c_gamma * t1 + c_alpha * s_gamma;
-            let t4 = c_beta * s_gamma;
-            let t5 = s_gamma * t1 - c_alpha * c_gamma;
-            let t6 = t3 * 0.029179282604843697 - t5 * 0.05054;
-            let t7 = t2 * 0.029179282604843697 - t4 * 0.05054 - 0.07494006494081343;
-            let t8 = t2 * -0.05835856520968738 - t4 * 0.000000000000000020816681711721685
-                - -0.0374700324704067;
-            let t9 = t3 * -0.05835856520968738 - t5 * 0.000000000000000020816681711721685
-                - 0.06490000000000001;
-            let t10 = t2 * 0.029179282604843655 - t4 * -0.05054000000000002
-                - -0.03747003247040675;
-            let t11 = t3 * 0.029179282604843655 - t5 * -0.05054000000000002
-                - -0.06489999999999999;
-            let t12 = 0.02146225 - t7 * t7 - t6 * t6;
-            let t13 = 0.02146225 - t8 * t8 - t9 * t9;
-            let t14 = 0.02146225 - t10 * t10 - t11 * t11;
-            [
-                ::agebot_model::__private::prismatic_distance_root("leg1", 0.1465, t12)?,
-                ::agebot_model::__private::prismatic_distance_root("leg2", 0.1465, t13)?,
-                ::agebot_model::__private::prismatic_distance_root("leg3", 0.1465, t14)?,
-            ]
-        };
         let (s_alpha, c_alpha) = x[0].sin_cos();
         let (s_beta, c_beta) = x[1].sin_cos();
         let (s_gamma, c_gamma) = x[2].sin_cos();
         let t1 = s_alpha * s_beta;
+        let t5 = c_beta * c_gamma;
+        let t6 = c_gamma * t1 + c_alpha * s_gamma;
+        let t8 = c_beta * s_gamma;
+        let t9 = s_gamma * t1 - c_alpha * c_gamma;
+        let t11 = t5 * 0.029179282604843697 - t8 * 0.05054;
+        let t12 = t6 * 0.029179282604843697 - t9 * 0.05054;
+        let t14 = t11 - 0.07494006494081343;
+        let t15 = t5 * -0.05835856520968738 - t8 * 0.000000000000000020816681711721685;
+        let t16 = t6 * -0.05835856520968738 - t9 * 0.000000000000000020816681711721685;
+        let t18 = t15 - -0.0374700324704067;
+        let t19 = t16 - 0.06490000000000001;
+        let t20 = t5 * 0.029179282604843655 - t8 * -0.05054000000000002;
+        let t21 = t6 * 0.029179282604843655 - t9 * -0.05054000000000002;
+        let t23 = t20 - -0.03747003247040675;
+        let t24 = t21 - -0.06489999999999999;
+        let t25 = 0.02146225 - t14 * t14 - t12 * t12;
+        let t26 = 0.02146225 - t18 * t18 - t19 * t19;
+        let t27 = 0.02146225 - t23 * t23 - t24 * t24;
+        let roots = [
+            ::agebot_model::__private::prismatic_distance_root("leg1", 0.1465, t25)?,
+            ::agebot_model::__private::prismatic_distance_root("leg2", 0.1465, t26)?,
+            ::agebot_model::__private::prismatic_distance_root("leg3", 0.1465, t27)?,
+        ];
         let t2 = c_alpha * s_beta;
         let t3 = s_alpha * c_beta;
         let t4 = c_alpha * c_beta;
-        let t5 = c_beta * c_gamma;
-        let t6 = c_gamma * t1 + c_alpha * s_gamma;
         let t7 = c_gamma * t2 - s_alpha * s_gamma;
-        let t8 = c_beta * s_gamma;
-        let t9 = s_gamma * t1 - c_alpha * c_gamma;
         let t10 = s_gamma * t2 + s_alpha * c_gamma;
-        let t11 = t5 * 0.029179282604843697 - t8 * 0.05054;
-        let t12 = t6 * 0.029179282604843697 - t9 * 0.05054;
         let t13 = t7 * 0.029179282604843697 - t10 * 0.05054;
-        let t14 = 0.278 - t13;
-        let t15 = t5 * -0.05835856520968738 - t8 * 0.000000000000000020816681711721685;
-        let t16 = t6 * -0.05835856520968738 - t9 * 0.000000000000000020816681711721685;
         let t17 = t7 * -0.05835856520968738 - t10 * 0.000000000000000020816681711721685;
-        let t18 = 0.278 - t17;
-        let t19 = t5 * 0.029179282604843655 - t8 * -0.05054000000000002;
-        let t20 = t6 * 0.029179282604843655 - t9 * -0.05054000000000002;
-        let t21 = t7 * 0.029179282604843655 - t10 * -0.05054000000000002;
-        let t22 = 0.278 - t21;
-        let t23 = roots[0] - t14;
-        let t24 = -t23;
-        let t25 = (t11 - 0.07494006494081343) * 6.825938566552901;
-        let t26 = t12 * 6.825938566552901;
-        let t27 = (t14 + t23) * 6.825938566552901;
-        let t28 = (t25 * t25 + t26 * t26).sqrt();
-        let t29 = roots[1] - t18;
-        let t30 = -t29;
-        let t31 = (t15 - -0.0374700324704067) * 6.825938566552901;
-        let t32 = (t16 - 0.06490000000000001) * 6.825938566552901;
-        let t33 = 6.825938566552901 * (t18 + t29);
-        let t34 = (t31 * t31 + t32 * t32).sqrt();
-        let t35 = roots[2] - t22;
-        let t36 = -t35;
-        let t37 = (t19 - -0.03747003247040675) * 6.825938566552901;
-        let t38 = (t20 - -0.06489999999999999) * 6.825938566552901;
-        let t39 = 6.825938566552901 * (t22 + t35);
-        let t40 = (t37 * t37 + t38 * t38).sqrt();
-        let t41 = 1.0 / t28;
-        let t42 = t26 * t41;
-        let t43 = t25 * t41;
-        let t44 = 1.0 / (t28 * t28 + t27 * t27).sqrt();
-        let t45 = t28 * t44;
-        let t46 = 0.1465 * t45;
-        let t47 = t43 * t46;
-        let t48 = t42 * t46;
-        let t49 = t23 - (t23 - 0.1465 * t27 * t44);
+        let t22 = t7 * 0.029179282604843655 - t10 * -0.05054000000000002;
+        let t28 = roots[0] - (0.278 - t13);
+        let t29 = -t28;
+        let t30 = t14 * 6.825938566552901;
+        let t31 = t12 * 6.825938566552901;
+        let t32 = (t30 * t30 + t31 * t31).sqrt();
+        let t33 = roots[1] - (0.278 - t17);
+        let t34 = -t33;
+        let t35 = t18 * 6.825938566552901;
+        let t36 = t19 * 6.825938566552901;
+        let t37 = (t35 * t35 + t36 * t36).sqrt();
+        let t38 = roots[2] - (0.278 - t22);
+        let t39 = -t38;
+        let t40 = t23 * 6.825938566552901;
+        let t41 = t24 * 6.825938566552901;
+        let t42 = (t40 * t40 + t41 * t41).sqrt();
+        let t43 = 1.0 / t32;
+        let t44 = t31 * t43;
+        let t45 = t30 * t43;
+        let t46 = 0.1465 * t32;
+        let t47 = t45 * t46;
+        let t48 = t44 * t46;
+        let t49 = t28 - (t28 - 0.1465 * roots[0] * 6.825938566552901);
         let t50 = -t48;
-        let t51 = t43 * t49;
+        let t51 = t45 * t49;
         let t52 = -t51;
-        let t53 = t42 * t49;
+        let t53 = t44 * t49;
         let t54 = -t53;
-        let t55 = t42 * t48 + t43 * t47;
-        let t56 = 1.0 / t34;
-        let t57 = t32 * t56;
-        let t58 = t31 * t56;
-        let t59 = 1.0 / (t34 * t34 + t33 * t33).sqrt();
-        let t60 = t34 * t59;
-        let t61 = 0.1465 * t60;
-        let t62 = t58 * t61;
-        let t63 = t57 * t61;
-        let t64 = t29 - (t29 - 0.1465 * t33 * t59);
-        let t65 = -t63;
-        let t66 = t58 * t64;
+        let t55 = t44 * t48 + t45 * t47;
+        let t56 = 1.0 / t37;
+        let t57 = t36 * t56;
+        let t58 = t35 * t56;
+        let t59 = 0.1465 * t37;
+        let t60 = t58 * t59;
+        let t61 = t57 * t59;
+        let t62 = t33 - (t33 - 0.1465 * roots[1] * 6.825938566552901);
+        let t63 = -t61;
+        let t64 = t58 * t62;
+        let t65 = -t64;
+        let t66 = t57 * t62;
         let t67 = -t66;
-        let t68 = t57 * t64;
-        let t69 = -t68;
-        let t70 = t57 * t63 + t58 * t62;
-        let t71 = 1.0 / t40;
-        let t72 = t38 * t71;
-        let t73 = t37 * t71;
-        let t74 = 1.0 / (t40 * t40 + t39 * t39).sqrt();
-        let t75 = t40 * t74;
-        let t76 = 0.1465 * t75;
-        let t77 = t73 * t76;
-        let t78 = t72 * t76;
-        let t79 = t35 - (t35 - 0.1465 * t39 * t74);
-        let t80 = -t78;
-        let t81 = t73 * t79;
-        let t82 = -t81;
-        let t83 = t72 * t79;
-        let t84 = -t83;
-        let t85 = t72 * t78 + t73 * t77;
-        let t86 = t48 * t53 + t47 * t51;
-        let t87 = 1.0 / t86;
-        let t88 = t47 * t55 * t87;
-        let t89 = t53 * t87;
-        let t90 = -t89;
-        let t91 = t47 * t87;
+        let t68 = t57 * t61 + t58 * t60;
+        let t69 = 1.0 / t42;
+        let t70 = t41 * t69;
+        let t71 = t40 * t69;
+        let t72 = 0.1465 * t42;
+        let t73 = t71 * t72;
+        let t74 = t70 * t72;
+        let t75 = t38 - (t38 - 0.1465 * roots[2] * 6.825938566552901);
+        let t76 = -t74;
+        let t77 = t71 * t75;
+        let t78 = -t77;
+        let t79 = t70 * t75;
+        let t80 = -t79;
+        let t81 = t70 * t74 + t71 * t73;
+        let t82 = t48 * t53 + t47 * t51;
+        let t83 = 1.0 / t82;
+        let t84 = t47 * t55 * t83;
+        let t85 = t53 * t83;
+        let t86 = -t85;
+        let t87 = t47 * t83;
+        let t88 = -t87;
+        let t89 = t83 * t48 * t55;
+        let t90 = t51 * t83;
+        let t91 = t48 * t83;
         let t92 = -t91;
-        let t93 = t87 * t48 * t55;
-        let t94 = t51 * t87;
-        let t95 = t48 * t87;
-        let t96 = -t95;
-        let t97 = t86 * t87;
-        let t98 = t63 * t68 + t62 * t66;
-        let t99 = 1.0 / t98;
-        let t100 = t62 * t70 * t99;
-        let t101 = t68 * t99;
-        let t102 = -t101;
-        let t103 = t62 * t99;
+        let t93 = t82 * t83;
+        let t94 = t61 * t66 + t60 * t64;
+        let t95 = 1.0 / t94;
+        let t96 = t60 * t68 * t95;
+        let t97 = t66 * t95;
+        let t98 = -t97;
+        let t99 = t60 * t95;
+        let t100 = -t99;
+        let t101 = t95 * t61 * t68;
+        let t102 = t64 * t95;
+        let t103 = t61 * t95;
         let t104 = -t103;
-        let t105 = t99 * t63 * t70;
-        let t106 = t66 * t99;
-        let t107 = t63 * t99;
-        let t108 = -t107;
-        let t109 = t98 * t99;
-        let t110 = t78 * t83 + t77 * t81;
-        let t111 = 1.0 / t110;
-        let t112 = t77 * t85 * t111;
-        let t113 = t83 * t111;
-        let t114 = -t113;
-        let t115 = t77 * t111;
+        let t105 = t94 * t95;
+        let t106 = t74 * t79 + t73 * t77;
+        let t107 = 1.0 / t106;
+        let t108 = t73 * t81 * t107;
+        let t109 = t79 * t107;
+        let t110 = -t109;
+        let t111 = t73 * t107;
+        let t112 = -t111;
+        let t113 = t107 * t74 * t81;
+        let t114 = t77 * t107;
+        let t115 = t74 * t107;
         let t116 = -t115;
-        let t117 = t111 * t78 * t85;
-        let t118 = t81 * t111;
-        let t119 = t78 * t111;
-        let t120 = -t119;
-        let t121 = t110 * t111;
-        let t122 = xd[0] + xd[2] * s_beta;
-        let t123 = xd[1] * c_alpha - xd[2] * t3;
-        let t124 = xd[1] * s_alpha + xd[2] * t4;
-        let t125 = t13 * t123 + t12 * t124;
-        let t126 = t11 * t124 + t13 * t122;
-        let t127 = t12 * t122 - t11 * t123;
-        let t128 = t88 * t125 - t93 * t126 - t97 * t127;
-        let t129 = -t128;
-        let t130 = t89 * t125 + t94 * t126;
-        let t131 = t91 * t125 - t95 * t126;
-        let t132 = t17 * t123 + t16 * t124;
-        let t133 = t15 * t124 + t17 * t122;
-        let t134 = t16 * t122 - t15 * t123;
-        let t135 = t100 * t132 - t105 * t133 - t109 * t134;
-        let t136 = -t135;
-        let t137 = t101 * t132 + t106 * t133;
-        let t138 = t103 * t132 - t107 * t133;
-        let t139 = t21 * t123 + t20 * t124;
-        let t140 = t19 * t124 + t21 * t122;
-        let t141 = t20 * t122 - t19 * t123;
-        let t142 = t112 * t139 - t117 * t140 - t121 * t141;
-        let t143 = -t142;
-        let t144 = t113 * t139 + t118 * t140;
-        let t145 = t115 * t139 - t119 * t140;
-        let t146 = xd[2] * xd[1] * c_beta + xdd[0] + xdd[2] * s_beta;
-        let t147 = xd[1] * xd[0] * s_alpha + xd[2] * (xd[0] * t4 - xd[1] * t1)
+        let t117 = t106 * t107;
+        let t118 = xd[0] + xd[2] * s_beta;
+        let t119 = xd[1] * c_alpha - xd[2] * t3;
+        let t120 = xd[1] * s_alpha + xd[2] * t4;
+        let t121 = t13 * t119 + t12 * t120;
+        let t122 = t11 * t120 + t13 * t118;
+        let t123 = t12 * t118 - t11 * t119;
+        let t124 = t84 * t121 - t89 * t122 - t93 * t123;
+        let t125 = -t124;
+        let t126 = t85 * t121 + t90 * t122;
+        let t127 = t87 * t121 - t91 * t122;
+        let t128 = t17 * t119 + t16 * t120;
+        let t129 = t15 * t120 + t17 * t118;
+        let t130 = t16 * t118 - t15 * t119;
+        let t131 = t96 * t128 - t101 * t129 - t105 * t130;
+        let t132 = -t131;
+        let t133 = t97 * t128 + t102 * t129;
+        let t134 = t99 * t128 - t103 * t129;
+        let t135 = t22 * t119 + t21 * t120;
+        let t136 = t20 * t120 + t22 * t118;
+        let t137 = t21 * t118 - t20 * t119;
+        let t138 = t108 * t135 - t113 * t136 - t117 * t137;
+        let t139 = -t138;
+        let t140 = t109 * t135 + t114 * t136;
+        let t141 = t111 * t135 - t115 * t136;
+        let t142 = xd[2] * xd[1] * c_beta + xdd[0] + xdd[2] * s_beta;
+        let t143 = xd[1] * xd[0] * s_alpha + xd[2] * (xd[0] * t4 - xd[1] * t1)
             - (xdd[1] * c_alpha - xdd[2] * t3);
-        let t148 = xd[1] * xd[0] * c_alpha - xd[2] * (xd[0] * t3 + xd[1] * t2)
+        let t144 = xd[1] * xd[0] * c_alpha - xd[2] * (xd[0] * t3 + xd[1] * t2)
             + xdd[1] * s_alpha + xdd[2] * t4;
-        let t149 = t42 * t131;
-        let t150 = t43 * t131;
-        let t151 = t49 * t150 + t48 * t130;
-        let t152 = t47 * t130 - t49 * t149;
-        let t153 = t128 - (t128 - (t48 * t149 + t47 * t150));
-        let t154 = t43 * t130;
-        let t155 = t42 * t130;
-        let t156 = t88
-            * (t13 * t147 - t12 * t148 + t123 * t127 - t124 * t126 + t130 * t152
-                - t131 * (t49 * t155 - t43 * t153))
+        let t145 = t44 * t127;
+        let t146 = t45 * t127;
+        let t147 = t49 * t146 + t48 * t126;
+        let t148 = t47 * t126 - t49 * t145;
+        let t149 = t124 - (t124 - (t48 * t145 + t47 * t146));
+        let t150 = t45 * t126;
+        let t151 = t44 * t126;
+        let t152 = t84
+            * (t13 * t143 - t12 * t144 + t119 * t123 - t120 * t122 + t126 * t148
+                - t127 * (t49 * t151 - t45 * t149))
+            + t89
+                * (t11 * t144 + t13 * t142 - (t120 * t121 + t118 * t123) + t126 * t147
+                    + t127 * (t49 * t150 + t44 * t149))
             + t93
-                * (t11 * t148 + t13 * t146 - (t124 * t125 + t122 * t127) + t130 * t151
-                    + t131 * (t49 * t154 + t42 * t153))
-            + t97
-                * (t12 * t146 + t11 * t147 + t122 * t126 + t123 * t125
-                    - t131 * (t48 * t154 - t47 * t155 + t42 * t152 - t43 * t151));
-        let t157 = t57 * t138;
-        let t158 = t58 * t138;
-        let t159 = t64 * t158 + t63 * t137;
-        let t160 = t62 * t137 - t64 * t157;
-        let t161 = t135 - (t135 - (t63 * t157 + t62 * t158));
-        let t162 = t58 * t137;
-        let t163 = t57 * t137;
-        let t164 = t100
-            * (t17 * t147 - t16 * t148 + t123 * t134 - t124 * t133 + t137 * t160
-                - t138 * (t64 * t163 - t58 * t161))
+                * (t12 * t142 + t11 * t143 + t118 * t122 + t119 * t121
+                    - t127 * (t48 * t150 - t47 * t151 + t44 * t148 - t45 * t147));
+        let t153 = t57 * t134;
+        let t154 = t58 * t134;
+        let t155 = t62 * t154 + t61 * t133;
+        let t156 = t60 * t133 - t62 * t153;
+        let t157 = t131 - (t131 - (t61 * t153 + t60 * t154));
+        let t158 = t58 * t133;
+        let t159 = t57 * t133;
+        let t160 = t96
+            * (t17 * t143 - t16 * t144 + t119 * t130 - t120 * t129 + t133 * t156
+                - t134 * (t62 * t159 - t58 * t157))
+            + t101
+                * (t15 * t144 + t17 * t142 - (t120 * t128 + t118 * t130) + t133 * t155
+                    + t134 * (t62 * t158 + t57 * t157))
             + t105
-                * (t15 * t148 + t17 * t146 - (t124 * t132 + t122 * t134) + t137 * t159
-                    + t138 * (t64 * t162 + t57 * t161))
-            + t109
-                * (t16 * t146 + t15 * t147 + t122 * t133 + t123 * t132
-                    - t138 * (t63 * t162 - t62 * t163 + t57 * t160 - t58 * t159));
-        let t165 = t72 * t145;
-        let t166 = t73 * t145;
-        let t167 = t79 * t166 + t78 * t144;
-        let t168 = t77 * t144 - t79 * t165;
-        let t169 = t142 - (t142 - (t78 * t165 + t77 * t166));
-        let t170 = t73 * t144;
-        let t171 = t72 * t144;
-        let t172 = t112
-            * (t21 * t147 - t20 * t148 + t123 * t141 - t124 * t140 + t144 * t168
-                - t145 * (t79 * t171 - t73 * t169))
+                * (t16 * t142 + t15 * t143 + t118 * t129 + t119 * t128
+                    - t134 * (t61 * t158 - t60 * t159 + t57 * t156 - t58 * t155));
+        let t161 = t70 * t141;
+        let t162 = t71 * t141;
+        let t163 = t75 * t162 + t74 * t140;
+        let t164 = t73 * t140 - t75 * t161;
+        let t165 = t138 - (t138 - (t74 * t161 + t73 * t162));
+        let t166 = t71 * t140;
+        let t167 = t70 * t140;
+        let t168 = t108
+            * (t22 * t143 - t21 * t144 + t119 * t137 - t120 * t136 + t140 * t164
+                - t141 * (t75 * t167 - t71 * t165))
+            + t113
+                * (t20 * t144 + t22 * t142 - (t120 * t135 + t118 * t137) + t140 * t163
+                    + t141 * (t75 * t166 + t70 * t165))
             + t117
-                * (t19 * t148 + t21 * t146 - (t124 * t139 + t122 * t141) + t144 * t167
-                    + t145 * (t79 * t170 + t72 * t169))
-            + t121
-                * (t20 * t146 + t19 * t147 + t122 * t140 + t123 * t139
-                    - t145 * (t78 * t170 - t77 * t171 + t72 * t168 - t73 * t167));
-        let t173 = t13 * t93 + t12 * t97;
-        let t174 = t13 * t88 + t11 * t97;
-        let t175 = -t174;
-        let t176 = t12 * t88 - t11 * t93;
-        let t177 = -t176;
-        let t178 = t17 * t105 + t16 * t109;
-        let t179 = t17 * t100 + t15 * t109;
-        let t180 = -t179;
-        let t181 = t16 * t100 - t15 * t105;
-        let t182 = -t181;
-        let t183 = t21 * t117 + t20 * t121;
-        let t184 = t21 * t112 + t19 * t121;
-        let t185 = -t184;
-        let t186 = t20 * t112 - t19 * t117;
-        let t187 = -t186;
-        let t188 = t42 * (t48 + t42 * t45 * -0.07325) * 19.62
-            + t43 * (t47 + t43 * t45 * -0.07325) * 19.62;
-        let t189 = t88 * 34.335 - t91 * t188;
-        let t190 = t93 * 34.335 - t95 * t188;
-        let t191 = t97 * 34.335;
-        let t192 = t57 * (t63 + -0.07325 * t57 * t60) * 19.62
-            + t58 * (t62 + -0.07325 * t58 * t60) * 19.62;
-        let t193 = t100 * 34.335 - t103 * t192;
-        let t194 = t105 * 34.335 - t107 * t192;
-        let t195 = t109 * 34.335;
-        let t196 = t72 * (t78 + -0.07325 * t72 * t75) * 19.62
-            + t73 * (t77 + -0.07325 * t73 * t75) * 19.62;
-        let t197 = t112 * 34.335 - t115 * t196;
-        let t198 = t117 * 34.335 - t119 * t196;
-        let t199 = t121 * 34.335;
-        let t200 = t12 * t191 + t13 * t190 + t16 * t195 + t17 * t194 + t20 * t199
-            + t21 * t198;
-        let t201 = t13 * t189 + t11 * t191 + t17 * t193 + t15 * t195 + t21 * t197
-            + t19 * t199;
-        let t202 = t11 * t190 - t12 * t189 + t15 * t194 - t16 * t193 + t19 * t198
-            - t20 * t197;
-        let t203 = t179 * t186 - t181 * t184;
-        let t204 = t181 * t183 - t178 * t186;
-        let t205 = t178 * t184 - t179 * t183;
-        let t206 = 1.0 / (t173 * t203 + t174 * t204 + t176 * t205);
-        let t207 = t203 * t206;
-        let t208 = t204 * t206;
-        let t209 = -t208;
-        let t210 = t205 * t206;
-        let t211 = -t210;
-        let t212 = t206 * (t176 * t184 - t174 * t186);
-        let t213 = t206 * (t173 * t186 - t176 * t183);
-        let t214 = -t213;
-        let t215 = t206 * (t174 * t183 - t173 * t184);
-        let t216 = -t215;
-        let t217 = t206 * (t174 * t181 - t176 * t179);
-        let t218 = t206 * (t176 * t178 - t173 * t181);
-        let t219 = -t218;
-        let t220 = t206 * (t173 * t179 - t174 * t178);
-        let t221 = -t220;
-        let t222 = t200 * t207 + t201 * t208 - t202 * t210;
-        let t223 = t200 * t212 + t201 * t213 - t202 * t215;
-        let t224 = t200 * t217 + t201 * t218 - t202 * t220;
-        let t225 = (1.0 + t48 * t48 + t47 * t47 + t51 * t51 + t53 * t53 + t55 * t55)
-            * (t88 * t88 + t89 * t89 + t91 * t91 + t93 * t93 + t94 * t94 + t95 * t95
-                + t97 * t97);
-        let t226 = (1.0 + t63 * t63 + t62 * t62 + t66 * t66 + t68 * t68 + t70 * t70)
-            * (t100 * t100 + t101 * t101 + t103 * t103 + t105 * t105 + t106 * t106
-                + t107 * t107 + t109 * t109);
-        let t227 = (1.0 + t78 * t78 + t77 * t77 + t81 * t81 + t83 * t83 + t85 * t85)
-            * (t112 * t112 + t113 * t113 + t115 * t115 + t117 * t117 + t118 * t118
-                + t119 * t119 + t121 * t121);
-        let t228 = (t173 * t173 + t178 * t178 + t183 * t183 + t174 * t174 + t179 * t179
-            + t184 * t184 + t176 * t176 + t181 * t181 + t186 * t186)
-            * (t207 * t207 + t208 * t208 + t210 * t210 + t212 * t212 + t213 * t213
-                + t215 * t215 + t217 * t217 + t218 * t218 + t220 * t220);
-        if ::agebot_model::__private::needs_check(t225) {
+                * (t21 * t142 + t20 * t143 + t118 * t136 + t119 * t135
+                    - t141 * (t74 * t166 - t73 * t167 + t70 * t164 - t71 * t163));
+        let t169 = t13 * t89 + t12 * t93;
+        let t170 = t13 * t84 + t11 * t93;
+        let t171 = -t170;
+        let t172 = t12 * t84 - t11 * t89;
+        let t173 = -t172;
+        let t174 = t17 * t101 + t16 * t105;
+        let t175 = t17 * t96 + t15 * t105;
+        let t176 = -t175;
+        let t177 = t16 * t96 - t15 * t101;
+        let t178 = -t177;
+        let t179 = t22 * t113 + t21 * t117;
+        let t180 = t22 * t108 + t20 * t117;
+        let t181 = -t180;
+        let t182 = t21 * t108 - t20 * t113;
+        let t183 = -t182;
+        let t184 = t44 * (t48 + t32 * t44 * -0.07325) * 19.62
+            + t45 * (t47 + t32 * t45 * -0.07325) * 19.62;
+        let t185 = t84 * 34.335 - t87 * t184;
+        let t186 = t89 * 34.335 - t91 * t184;
+        let t187 = t93 * 34.335;
+        let t188 = t57 * (t61 + -0.07325 * t37 * t57) * 19.62
+            + t58 * (t60 + -0.07325 * t37 * t58) * 19.62;
+        let t189 = t96 * 34.335 - t99 * t188;
+        let t190 = t101 * 34.335 - t103 * t188;
+        let t191 = t105 * 34.335;
+        let t192 = t70 * (t74 + -0.07325 * t42 * t70) * 19.62
+            + t71 * (t73 + -0.07325 * t42 * t71) * 19.62;
+        let t193 = t108 * 34.335 - t111 * t192;
+        let t194 = t113 * 34.335 - t115 * t192;
+        let t195 = t117 * 34.335;
+        let t196 = t12 * t187 + t13 * t186 + t16 * t191 + t17 * t190 + t21 * t195
+            + t22 * t194;
+        let t197 = t13 * t185 + t11 * t187 + t17 * t189 + t15 * t191 + t22 * t193
+            + t20 * t195;
+        let t198 = t11 * t186 - t12 * t185 + t15 * t190 - t16 * t189 + t20 * t194
+            - t21 * t193;
+        let t199 = t175 * t182 - t177 * t180;
+        let t200 = t177 * t179 - t174 * t182;
+        let t201 = t174 * t180 - t175 * t179;
+        let t202 = 1.0 / (t169 * t199 + t170 * t200 + t172 * t201);
+        let t203 = t199 * t202;
+        let t204 = t200 * t202;
+        let t205 = -t204;
+        let t206 = t201 * t202;
+        let t207 = -t206;
+        let t208 = t202 * (t172 * t180 - t170 * t182);
+        let t209 = t202 * (t169 * t182 - t172 * t179);
+        let t210 = -t209;
+        let t211 = t202 * (t170 * t179 - t169 * t180);
+        let t212 = -t211;
+        let t213 = t202 * (t170 * t177 - t172 * t175);
+        let t214 = t202 * (t172 * t174 - t169 * t177);
+        let t215 = -t214;
+        let t216 = t202 * (t169 * t175 - t170 * t174);
+        let t217 = -t216;
+        let t218 = t196 * t203 + t197 * t204 - t198 * t206;
+        let t219 = t196 * t208 + t197 * t209 - t198 * t211;
+        let t220 = t196 * t213 + t197 * t214 - t198 * t216;
+        let t221 = (1.0 + t48 * t48 + t47 * t47 + t51 * t51 + t53 * t53 + t55 * t55)
+            * (t84 * t84 + t85 * t85 + t87 * t87 + t89 * t89 + t90 * t90 + t91 * t91
+                + t93 * t93);
+        let t222 = (1.0 + t61 * t61 + t60 * t60 + t64 * t64 + t66 * t66 + t68 * t68)
+            * (t96 * t96 + t97 * t97 + t99 * t99 + t101 * t101 + t102 * t102
+                + t103 * t103 + t105 * t105);
+        let t223 = (1.0 + t74 * t74 + t73 * t73 + t77 * t77 + t79 * t79 + t81 * t81)
+            * (t108 * t108 + t109 * t109 + t111 * t111 + t113 * t113 + t114 * t114
+                + t115 * t115 + t117 * t117);
+        let t224 = (t169 * t169 + t174 * t174 + t179 * t179 + t170 * t170 + t175 * t175
+            + t180 * t180 + t172 * t172 + t177 * t177 + t182 * t182)
+            * (t203 * t203 + t204 * t204 + t206 * t206 + t208 * t208 + t209 * t209
+                + t211 * t211 + t213 * t213 + t214 * t214 + t216 * t216);
+        if ::agebot_model::__private::needs_check(t221) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
                     &[[0.0, t50, t52], [0.0, t47, t54], [1.0, 0.0, t55]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t88, t93, t97], [t90, t94, 0.0], [t92, t96, 0.0]],
+                    &[[t84, t89, t93], [t86, t90, 0.0], [t88, t92, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t226) {
+        if ::agebot_model::__private::needs_check(t222) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t65, t67], [0.0, t62, t69], [1.0, 0.0, t70]],
+                    &[[0.0, t63, t65], [0.0, t60, t67], [1.0, 0.0, t68]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t100, t105, t109], [t102, t106, 0.0], [t104, t108, 0.0]],
+                    &[[t96, t101, t105], [t98, t102, 0.0], [t100, t104, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t227) {
+        if ::agebot_model::__private::needs_check(t223) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t80, t82], [0.0, t77, t84], [1.0, 0.0, t85]],
+                    &[[0.0, t76, t78], [0.0, t73, t80], [1.0, 0.0, t81]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t112, t117, t121], [t114, t118, 0.0], [t116, t120, 0.0]],
+                    &[[t108, t113, t117], [t110, t114, 0.0], [t112, t116, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t228) {
+        if ::agebot_model::__private::needs_check(t224) {
             ::agebot_model::__private::check_platform(
                 &::agebot_model::__private::matrix(
-                    &[[t173, t175, t177], [t178, t180, t182], [t183, t185, t187]],
+                    &[[t169, t171, t173], [t174, t176, t178], [t179, t181, t183]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t207, t212, t217], [t209, t214, t219], [t211, t216, t221]],
+                    &[[t203, t208, t213], [t205, t210, t215], [t207, t212, t217]],
                 ),
             )?;
         }
         Ok(::agebot_model::__private::ParallelTick {
-            q: [t24, t30, t36],
-            qd: [t129, t136, t143],
-            qdd: [t156, t164, t172],
+            q: [t29, t34, t39],
+            qd: [t125, t132, t139],
+            qdd: [t152, t160, t168],
             jacobian_inverse: [
-                [t173, t175, t177],
-                [t178, t180, t182],
-                [t183, t185, t187],
+                [t169, t171, t173],
+                [t174, t176, t178],
+                [t179, t181, t183],
             ],
-            gravity: [t222, t223, t224],
+            gravity: [t218, t219, t220],
         })
     }
     ///The DGM's loop closure (paper §I-B) at `state` for the actuated coordinates `q`: the residual `e_i = FK_i(q_i) - R_i^T (O_e + R_e^b D_i^e - B_i)` on the closure rows, stacked chain by chain (N = K C, m), and its Jacobian (N x N) with respect to the platform's velocity coordinates (spherical: a rotation `exp(S(w)) R` on the left) and the passive joints, chain by chain. The actuated entries of `state.chain_q` are not read.
@@ -2726,110 +2674,92 @@ impl AgebotWrist {
             impl FnOnce() -> f64 + use<>,
         >,
     > {
-        let roots = {
-            let t1 = rotation[1][0] * 0.029179282604843697 + rotation[1][1] * 0.05054;
-            let t2 = rotation[0][0] * 0.029179282604843697 + rotation[0][1] * 0.05054
-                - 0.07494006494081343;
-            let t3 = rotation[0][0] * -0.05835856520968738
-                + rotation[0][1] * 0.000000000000000020816681711721685
-                - -0.0374700324704067;
-            let t4 = rotation[1][0] * -0.05835856520968738
-                + rotation[1][1] * 0.000000000000000020816681711721685
-                - 0.06490000000000001;
-            let t5 = rotation[0][0] * 0.029179282604843655
-                + rotation[0][1] * -0.05054000000000002 - -0.03747003247040675;
-            let t6 = rotation[1][0] * 0.029179282604843655
-                + rotation[1][1] * -0.05054000000000002 - -0.06489999999999999;
-            let t7 = 0.02146225 - t2 * t2 - t1 * t1;
-            let t8 = 0.02146225 - t3 * t3 - t4 * t4;
-            let t9 = 0.02146225 - t5 * t5 - t6 * t6;
-            [
-                ::agebot_model::__private::boundary_root(t7, 0.02146225)?,
-                ::agebot_model::__private::boundary_root(t8, 0.02146225)?,
-                ::agebot_model::__private::boundary_root(t9, 0.02146225)?,
-            ]
-        };
         let t1 = rotation[0][0] * 0.029179282604843697 + rotation[0][1] * 0.05054;
         let t2 = rotation[1][0] * 0.029179282604843697 + rotation[1][1] * 0.05054;
-        let t3 = rotation[2][0] * 0.029179282604843697 + rotation[2][1] * 0.05054;
-        let t4 = 0.278 + t3;
+        let t4 = t1 - 0.07494006494081343;
         let t5 = rotation[0][0] * -0.05835856520968738
             + rotation[0][1] * 0.000000000000000020816681711721685;
         let t6 = rotation[1][0] * -0.05835856520968738
             + rotation[1][1] * 0.000000000000000020816681711721685;
+        let t8 = t5 - -0.0374700324704067;
+        let t9 = t6 - 0.06490000000000001;
+        let t10 = rotation[0][0] * 0.029179282604843655
+            + rotation[0][1] * -0.05054000000000002;
+        let t11 = rotation[1][0] * 0.029179282604843655
+            + rotation[1][1] * -0.05054000000000002;
+        let t13 = t10 - -0.03747003247040675;
+        let t14 = t11 - -0.06489999999999999;
+        let t15 = t2 * t2;
+        let t16 = 0.02146225 - t4 * t4 - t15;
+        let t17 = 0.02146225 - t8 * t8 - t9 * t9;
+        let t18 = 0.02146225 - t13 * t13 - t14 * t14;
+        let roots = [
+            ::agebot_model::__private::boundary_root(t16, 0.02146225)?,
+            ::agebot_model::__private::boundary_root(t17, 0.02146225)?,
+            ::agebot_model::__private::boundary_root(t18, 0.02146225)?,
+        ];
+        let t3 = rotation[2][0] * 0.029179282604843697 + rotation[2][1] * 0.05054;
         let t7 = rotation[2][0] * -0.05835856520968738
             + rotation[2][1] * 0.000000000000000020816681711721685;
-        let t8 = 0.278 + t7;
-        let t9 = rotation[0][0] * 0.029179282604843655
-            + rotation[0][1] * -0.05054000000000002;
-        let t10 = rotation[1][0] * 0.029179282604843655
-            + rotation[1][1] * -0.05054000000000002;
-        let t11 = rotation[2][0] * 0.029179282604843655
+        let t12 = rotation[2][0] * 0.029179282604843655
             + rotation[2][1] * -0.05054000000000002;
-        let t12 = 0.278 + t11;
-        let t13 = roots[0] - t4;
-        let t14 = (t1 - 0.07494006494081343) * 6.825938566552901;
-        let t15 = t2 * 6.825938566552901;
-        let t16 = (t4 + t13) * 6.825938566552901;
-        let t17 = (t14 * t14 + t15 * t15).sqrt();
-        let t18 = roots[1] - t8;
-        let t19 = (t5 - -0.0374700324704067) * 6.825938566552901;
-        let t20 = (t6 - 0.06490000000000001) * 6.825938566552901;
-        let t21 = 6.825938566552901 * (t8 + t18);
-        let t22 = (t19 * t19 + t20 * t20).sqrt();
-        let t23 = roots[2] - t12;
-        let t24 = (t9 - -0.03747003247040675) * 6.825938566552901;
-        let t25 = (t10 - -0.06489999999999999) * 6.825938566552901;
-        let t26 = 6.825938566552901 * (t12 + t23);
-        let t27 = (t24 * t24 + t25 * t25).sqrt();
-        let t28 = q[0] + t13;
-        let t29 = -t28;
-        let t30 = q[1] + t18;
-        let t31 = -t30;
-        let t32 = q[2] + t23;
-        let t33 = -t32;
-        let t34 = 1.0 / t17;
-        let t35 = t15 * t34;
-        let t36 = t14 * t34;
-        let t37 = 1.0 / (t17 * t17 + t16 * t16).sqrt();
-        let t38 = 0.1465 * t17 * t37;
-        let t39 = t36 * t38;
-        let t40 = t35 * t38;
-        let t41 = t13 - (t13 - 0.1465 * t16 * t37);
-        let t42 = t36 * t41;
-        let t43 = t35 * t41;
-        let t44 = t35 * t40 + t36 * t39;
-        let t45 = 1.0 / t22;
-        let t46 = t20 * t45;
-        let t47 = t19 * t45;
-        let t48 = 1.0 / (t22 * t22 + t21 * t21).sqrt();
-        let t49 = 0.1465 * t22 * t48;
-        let t50 = t47 * t49;
-        let t51 = t46 * t49;
-        let t52 = t18 - (t18 - 0.1465 * t21 * t48);
-        let t53 = t47 * t52;
-        let t54 = t46 * t52;
-        let t55 = t46 * t51 + t47 * t50;
-        let t56 = 1.0 / t27;
-        let t57 = t25 * t56;
-        let t58 = t24 * t56;
-        let t59 = 1.0 / (t27 * t27 + t26 * t26).sqrt();
-        let t60 = 0.1465 * t27 * t59;
-        let t61 = t58 * t60;
-        let t62 = t57 * t60;
-        let t63 = t23 - (t23 - 0.1465 * t26 * t59);
-        let t64 = t58 * t63;
-        let t65 = t57 * t63;
-        let t66 = t57 * t62 + t58 * t61;
-        let t67 = t40 * t43 + t39 * t42;
+        let t19 = roots[0] - (0.278 + t3);
+        let t20 = t4 * 6.825938566552901;
+        let t21 = t2 * 6.825938566552901;
+        let t22 = (t20 * t20 + t21 * t21).sqrt();
+        let t23 = roots[1] - (0.278 + t7);
+        let t24 = t8 * 6.825938566552901;
+        let t25 = t9 * 6.825938566552901;
+        let t26 = (t24 * t24 + t25 * t25).sqrt();
+        let t27 = roots[2] - (0.278 + t12);
+        let t28 = t13 * 6.825938566552901;
+        let t29 = t14 * 6.825938566552901;
+        let t30 = (t28 * t28 + t29 * t29).sqrt();
+        let t31 = q[0] + t19;
+        let t32 = -t31;
+        let t33 = q[1] + t23;
+        let t34 = -t33;
+        let t35 = q[2] + t27;
+        let t36 = -t35;
+        let t37 = 1.0 / t22;
+        let t38 = t21 * t37;
+        let t39 = t20 * t37;
+        let t40 = 0.1465 * t22;
+        let t41 = t39 * t40;
+        let t42 = t38 * t40;
+        let t43 = t19 - (t19 - 0.1465 * roots[0] * 6.825938566552901);
+        let t44 = t39 * t43;
+        let t45 = t38 * t43;
+        let t46 = t38 * t42 + t39 * t41;
+        let t47 = 1.0 / t26;
+        let t48 = t25 * t47;
+        let t49 = t24 * t47;
+        let t50 = 0.1465 * t26;
+        let t51 = t49 * t50;
+        let t52 = t48 * t50;
+        let t53 = t23 - (t23 - 0.1465 * roots[1] * 6.825938566552901);
+        let t54 = t49 * t53;
+        let t55 = t48 * t53;
+        let t56 = t48 * t52 + t49 * t51;
+        let t57 = 1.0 / t30;
+        let t58 = t29 * t57;
+        let t59 = t28 * t57;
+        let t60 = 0.1465 * t30;
+        let t61 = t59 * t60;
+        let t62 = t58 * t60;
+        let t63 = t27 - (t27 - 0.1465 * roots[2] * 6.825938566552901);
+        let t64 = t59 * t63;
+        let t65 = t58 * t63;
+        let t66 = t58 * t62 + t59 * t61;
+        let t67 = t42 * t45 + t41 * t44;
         let t68 = 1.0 / t67;
-        let t69 = t39 * t44 * t68;
-        let t72 = t68 * t40 * t44;
+        let t69 = t41 * t46 * t68;
+        let t72 = t68 * t42 * t46;
         let t75 = t67 * t68;
-        let t76 = t51 * t54 + t50 * t53;
+        let t76 = t52 * t55 + t51 * t54;
         let t77 = 1.0 / t76;
-        let t78 = t50 * t55 * t77;
-        let t81 = t77 * t51 * t55;
+        let t78 = t51 * t56 * t77;
+        let t81 = t77 * t52 * t56;
         let t84 = t76 * t77;
         let t85 = t62 * t65 + t61 * t64;
         let t86 = 1.0 / t85;
@@ -2842,9 +2772,9 @@ impl AgebotWrist {
         let t97 = t7 * t81 - t6 * t84;
         let t98 = t7 * t78 - t5 * t84;
         let t99 = t6 * t78 - t5 * t81;
-        let t100 = t11 * t90 - t10 * t93;
-        let t101 = t11 * t87 - t9 * t93;
-        let t102 = t10 * t87 - t9 * t90;
+        let t100 = t12 * t90 - t11 * t93;
+        let t101 = t12 * t87 - t10 * t93;
+        let t102 = t11 * t87 - t10 * t90;
         let t103 = t98 * t102 - t99 * t101;
         let t104 = t99 * t100 - t97 * t102;
         let t105 = t97 * t101 - t98 * t100;
@@ -2858,54 +2788,53 @@ impl AgebotWrist {
         let t113 = t106 * (t95 * t99 - t96 * t98);
         let t114 = t106 * (t96 * t97 - t94 * t99);
         let t115 = t106 * (t94 * t98 - t95 * t97);
-        let t116 = -(t28 * t107 + t30 * t110 + t32 * t113);
-        let t117 = t28 * t108 + t30 * t111 + t32 * t114;
-        let t118 = -(t28 * t109 + t30 * t112 + t32 * t115);
+        let t116 = -(t31 * t107 + t33 * t110 + t35 * t113);
+        let t117 = t31 * t108 + t33 * t111 + t35 * t114;
+        let t118 = -(t31 * t109 + t33 * t112 + t35 * t115);
         Some(::agebot_model::__private::ReducedEquations {
-            residual: [t29, t31, t33],
+            residual: [t32, t34, t36],
             step: [t116, t117, t118],
             condition_bound: move || {
-                let t70 = t43 * t68;
-                let t71 = t39 * t68;
-                let t73 = t42 * t68;
-                let t74 = t40 * t68;
-                let t79 = t54 * t77;
-                let t80 = t50 * t77;
-                let t82 = t53 * t77;
-                let t83 = t51 * t77;
+                let t70 = t45 * t68;
+                let t71 = t41 * t68;
+                let t73 = t44 * t68;
+                let t74 = t42 * t68;
+                let t79 = t55 * t77;
+                let t80 = t51 * t77;
+                let t82 = t54 * t77;
+                let t83 = t52 * t77;
                 let t88 = t65 * t86;
                 let t89 = t61 * t86;
                 let t91 = t64 * t86;
                 let t92 = t62 * t86;
                 let t119 = t3 * t3;
-                let t120 = t2 * t2;
-                let t121 = t1 * t1;
-                let t122 = t121 + t120 + t119 + t119 + t120 + t121;
-                let t123 = t70 * t70 + t71 * t71 + t73 * t73 + t74 * t74;
-                let t124 = t7 * t7;
-                let t125 = t6 * t6;
-                let t126 = t5 * t5;
-                let t127 = t126 + t125 + t124 + t124 + t125 + t126;
-                let t128 = t79 * t79 + t80 * t80 + t82 * t82 + t83 * t83;
+                let t120 = t1 * t1;
+                let t121 = t120 + t15 + t119 + t15 + t119 + t120;
+                let t122 = t70 * t70 + t71 * t71 + t73 * t73 + t74 * t74;
+                let t123 = t7 * t7;
+                let t124 = t6 * t6;
+                let t125 = t5 * t5;
+                let t126 = t125 + t124 + t123 + t123 + t124 + t125;
+                let t127 = t79 * t79 + t80 * t80 + t82 * t82 + t83 * t83;
+                let t128 = t12 * t12;
                 let t129 = t11 * t11;
                 let t130 = t10 * t10;
-                let t131 = t9 * t9;
-                let t132 = t131 + t130 + t129 + t129 + t130 + t131;
-                let t133 = t88 * t88 + t89 * t89 + t91 * t91 + t92 * t92;
-                let t134 = ((t69 * t69 + t72 * t72 + t75 * t75 + t78 * t78 + t81 * t81
+                let t131 = t130 + t129 + t128 + t128 + t129 + t130;
+                let t132 = t88 * t88 + t89 * t89 + t91 * t91 + t92 * t92;
+                let t133 = ((t69 * t69 + t72 * t72 + t75 * t75 + t78 * t78 + t81 * t81
                     + t84 * t84 + t87 * t87 + t90 * t90 + t93 * t93)
                     * (t107 * t107 + t108 * t108 + t109 * t109 + t110 * t110
                         + t111 * t111 + t112 * t112 + t113 * t113 + t114 * t114
                         + t115 * t115))
                     .sqrt();
-                let t135 = (t123 + t128 + t133).sqrt()
-                    + t134 * (t122 * t123 + t127 * t128 + t132 * t133).sqrt();
-                let t136 = (t122 + t40 * t40 + t42 * t42 + t39 * t39 + t43 * t43
-                    + t44 * t44 + t127 + t51 * t51 + t53 * t53 + t50 * t50 + t54 * t54
-                    + t55 * t55 + t132 + t62 * t62 + t64 * t64 + t61 * t61 + t65 * t65
+                let t134 = (t122 + t127 + t132).sqrt()
+                    + t133 * (t121 * t122 + t126 * t127 + t131 * t132).sqrt();
+                let t135 = (t121 + t42 * t42 + t44 * t44 + t41 * t41 + t45 * t45
+                    + t46 * t46 + t126 + t52 * t52 + t54 * t54 + t51 * t51 + t55 * t55
+                    + t56 * t56 + t131 + t62 * t62 + t64 * t64 + t61 * t61 + t65 * t65
                     + t66 * t66)
-                    .sqrt() * (t134 * t134 + t135 * t135).sqrt();
-                t136
+                    .sqrt() * (t133 * t133 + t134 * t134).sqrt();
+                t135
             },
             at: roots,
         })
@@ -2930,43 +2859,39 @@ impl AgebotWrist {
         )?;
         let rotation = solution.state;
         let joints = {
-            let t1 = 0.278 + rotation[2][0] * 0.029179282604843697
-                + rotation[2][1] * 0.05054;
-            let t2 = 0.278 + rotation[2][0] * -0.05835856520968738
-                + rotation[2][1] * 0.000000000000000020816681711721685;
-            let t3 = 0.278 + rotation[2][0] * 0.029179282604843655
-                + rotation[2][1] * -0.05054000000000002;
-            let t4 = roots[0] - t1;
-            let t5 = -t4;
-            let t6 = (rotation[0][0] * 0.029179282604843697 + rotation[0][1] * 0.05054
+            let t1 = -(roots[0]
+                - (0.278 + rotation[2][0] * 0.029179282604843697
+                    + rotation[2][1] * 0.05054));
+            let t2 = (rotation[0][0] * 0.029179282604843697 + rotation[0][1] * 0.05054
                 - 0.07494006494081343) * 6.825938566552901;
-            let t7 = (rotation[1][0] * 0.029179282604843697 + rotation[1][1] * 0.05054)
+            let t3 = (rotation[1][0] * 0.029179282604843697 + rotation[1][1] * 0.05054)
                 * 6.825938566552901;
-            let t8 = ((t1 + t4) * 6.825938566552901).atan2((t6 * t6 + t7 * t7).sqrt());
-            let t9 = t7.atan2(t6);
-            let t10 = roots[1] - t2;
-            let t11 = -t10;
-            let t12 = (rotation[0][0] * -0.05835856520968738
+            let t4 = (roots[0] * 6.825938566552901).atan2((t2 * t2 + t3 * t3).sqrt());
+            let t5 = t3.atan2(t2);
+            let t6 = -(roots[1]
+                - (0.278 + rotation[2][0] * -0.05835856520968738
+                    + rotation[2][1] * 0.000000000000000020816681711721685));
+            let t7 = (rotation[0][0] * -0.05835856520968738
                 + rotation[0][1] * 0.000000000000000020816681711721685
                 - -0.0374700324704067) * 6.825938566552901;
-            let t13 = (rotation[1][0] * -0.05835856520968738
+            let t8 = (rotation[1][0] * -0.05835856520968738
                 + rotation[1][1] * 0.000000000000000020816681711721685
                 - 0.06490000000000001) * 6.825938566552901;
-            let t14 = (6.825938566552901 * (t2 + t10))
-                .atan2((t12 * t12 + t13 * t13).sqrt());
-            let t15 = t13.atan2(t12);
-            let t16 = roots[2] - t3;
-            let t17 = -t16;
-            let t18 = (rotation[0][0] * 0.029179282604843655
+            let t9 = (roots[1] * 6.825938566552901).atan2((t7 * t7 + t8 * t8).sqrt());
+            let t10 = t8.atan2(t7);
+            let t11 = -(roots[2]
+                - (0.278 + rotation[2][0] * 0.029179282604843655
+                    + rotation[2][1] * -0.05054000000000002));
+            let t12 = (rotation[0][0] * 0.029179282604843655
                 + rotation[0][1] * -0.05054000000000002 - -0.03747003247040675)
                 * 6.825938566552901;
-            let t19 = (rotation[1][0] * 0.029179282604843655
+            let t13 = (rotation[1][0] * 0.029179282604843655
                 + rotation[1][1] * -0.05054000000000002 - -0.06489999999999999)
                 * 6.825938566552901;
-            let t20 = (6.825938566552901 * (t3 + t16))
-                .atan2((t18 * t18 + t19 * t19).sqrt());
-            let t21 = t19.atan2(t18);
-            [[t5, t9, t8], [t11, t15, t14], [t17, t21, t20]]
+            let t14 = (roots[2] * 6.825938566552901)
+                .atan2((t12 * t12 + t13 * t13).sqrt());
+            let t15 = t13.atan2(t12);
+            [[t1, t5, t4], [t6, t10, t9], [t11, t15, t14]]
         };
         let mut chain_q = [
             [

@@ -186,7 +186,7 @@ fn expression(
             let a = wrap(e(a), Prec::Atom);
             (quote! { #a.sqrt() }, Prec::Atom)
         }
-        Node::Atan2(a, b) => {
+        Node::Atan2(a, b) | Node::UnitAtan2(a, b) => {
             let (a, b) = (wrap(e(a), Prec::Atom), &e(b).0);
             (quote! { #a.atan2(#b) }, Prec::Atom)
         }

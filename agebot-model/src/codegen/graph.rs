@@ -35,6 +35,9 @@ pub enum Node {
     Sqrt(NodeId),
     /// `atan2(a, b)`.
     Atan2(NodeId, NodeId),
+    /// `atan2(a, b)` of a point `(b, a)` on the unit circle ([`crate::math::Real::atan2_unit`]):
+    /// its sine is `a` and its cosine `b` (see `super::rewrite`).
+    UnitAtan2(NodeId, NodeId),
 }
 
 /// A hash-consed arena of [`Node`]s.
@@ -178,7 +181,7 @@ impl Graph {
                 c(self, a).map(|x| self.constant_node(crate::model::exact_sin_cos(x).1))
             }
             Node::Sqrt(a) => c(self, a).map(|x| self.constant_node(x.sqrt())),
-            Node::Atan2(a, b) => match (c(self, a), c(self, b)) {
+            Node::Atan2(a, b) | Node::UnitAtan2(a, b) => match (c(self, a), c(self, b)) {
                 (Some(y), Some(x)) => Some(self.constant_node(y.atan2(x))),
                 _ => None,
             },
@@ -204,7 +207,7 @@ impl Graph {
                 Node::Sin(a) => v(a).sin(),
                 Node::Cos(a) => v(a).cos(),
                 Node::Sqrt(a) => v(a).sqrt(),
-                Node::Atan2(a, b) => v(a).atan2(v(b)),
+                Node::Atan2(a, b) | Node::UnitAtan2(a, b) => v(a).atan2(v(b)),
             };
         }
         outputs.iter().map(|&o| values[o as usize]).collect()

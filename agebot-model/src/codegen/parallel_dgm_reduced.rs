@@ -69,16 +69,10 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
     let s = Sizes::of(model);
     let (ml, kl, cl, g) = (lit(s.m), lit(s.k), lit(s.c), s.generics());
     let p = private();
-    let Body {
-        statements: stage1,
-        outputs: radicands,
-    } = body(&pt::reduced_radicands(model))?;
-    let roots = model.chains.iter().zip(&radicands).map(|(chain, r)| {
-        let scale = Literal::f64_unsuffixed(chain.serial.joints[2].dh.a.powi(2));
-        quote! { #p::boundary_root(#r, #scale)? }
-    });
-    // The condition bound in a second phase: computed once, at the solution.
-    let mut phases = phased_bodies(&pt::reduced_equations(model), &[2 * s.m, 1])?;
+    // Stage 1 (the radicands), the equations, and the condition bound in a last phase:
+    // computed once, at the solution.
+    let equations = pt::reduced_equations(model);
+    let mut phases = phased_bodies(&equations, &[equations.stage1, 2 * s.m, 1])?;
     let Body {
         statements: check,
         outputs: bound,
@@ -87,6 +81,14 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
         statements: stage2,
         outputs,
     } = phases.pop().ok_or("no phases")?;
+    let Body {
+        statements: stage1,
+        outputs: radicands,
+    } = phases.pop().ok_or("no phases")?;
+    let roots = model.chains.iter().zip(&radicands).map(|(chain, r)| {
+        let scale = Literal::f64_unsuffixed(chain.serial.joints[2].dh.a.powi(2));
+        quote! { #p::boundary_root(#r, #scale)? }
+    });
     let (residual, step) = outputs.split_at(s.m);
     let bound = &bound[0];
     let Body {
@@ -112,7 +114,8 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
         #equations_doc
         #[inline]
         fn dgm_reduced_equations(q: &[f64; #ml], rotation: &[[f64; 3]; 3]) -> Option<#p::ReducedEquations<#ml, [f64; #kl], impl FnOnce() -> f64 + use<>>> {
-            let roots = { #(#stage1)* [#(#roots),*] };
+            #(#stage1)*
+            let roots = [#(#roots),*];
             #(#stage2)*
             Some(#p::ReducedEquations {
                 residual: [#(#residual),*],

@@ -88,6 +88,18 @@ pub(super) fn body(t: &ParallelTraced) -> Result<Body, String> {
     Ok(bodies.remove(0))
 }
 
+/// A staged trace's body ([`ParallelTraced::stage1`]): its radicands' statements and
+/// expressions, then the rest, which may use stage 1's locals and reads `roots`.
+///
+/// # Errors
+/// As [`body`].
+pub(super) fn staged_body(t: &ParallelTraced) -> Result<(Body, Body), String> {
+    let mut bodies = phased_bodies(t, &[t.stage1, t.outputs.len() - t.stage1])?;
+    let stage2 = bodies.pop().ok_or("no stage 2")?;
+    let stage1 = bodies.pop().ok_or("no stage 1")?;
+    Ok((stage1, stage2))
+}
+
 /// [`body`] in phases ([`super::emit::emit_phases`]): phase k computes the next `sizes[k]`
 /// outputs.
 ///

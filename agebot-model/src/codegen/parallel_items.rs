@@ -9,19 +9,20 @@
 use super::emit::Body;
 use super::parallel_emit::{
     CheckOutputs, Sizes, actuated_of, body, chain_checks, docs, lit, platform_check, private,
-    rows_of, wrapped,
+    rows_of, staged_body, wrapped,
 };
 use super::parallel_trace::{self as pt, ParallelTraced};
 use crate::model::{ChainIgm, JointKind, ParallelModel};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 
-/// Stage 1 and the reach checks: `let roots = { ... [root of chain 1, ...] };`.
-fn roots_block(model: &ParallelModel) -> Result<TokenStream, String> {
+/// Stage 1 of a staged trace and the reach checks: its statements, then
+/// `let roots = [root of chain 1, ...];` (each `?` returns the chain's reach error).
+fn roots_block(model: &ParallelModel, stage1: &Body) -> Result<TokenStream, String> {
     let Body {
         statements,
         outputs,
-    } = body(&pt::igm_radicands(model))?;
+    } = stage1;
     let p = private();
     let mut next = 0;
     let mut roots = Vec::new();
@@ -45,7 +46,7 @@ fn roots_block(model: &ParallelModel) -> Result<TokenStream, String> {
             ChainIgm::Numeric { .. } => return Err("no closed-form IGM".into()),
         });
     }
-    Ok(quote! { let roots = { #(#statements)* [#(#roots),*] }; })
+    Ok(quote! { #(#statements)* let roots = [#(#roots),*]; })
 }
 
 fn unsupported_igm() -> TokenStream {
@@ -69,18 +70,20 @@ pub(super) fn igm_fn(model: &ParallelModel) -> Result<TokenStream, String> {
         "`NonFinite` for a NaN/inf `x`; `ChainUnreachable` naming the first chain that cannot reach its attachment point, with the margin in m (the interpreter's message). A part with a numeric chain IGM returns `Unsupported`: generated code has no iterative chain IGM.",
     ]);
     let body = if pt::has_closed_form_igm(model) {
-        let roots = roots_block(model)?;
+        let (stage1, stage2) = staged_body(&pt::igm(model))?;
+        let roots = roots_block(model, &stage1)?;
         let Body {
             statements,
             outputs,
-        } = body(&pt::igm_chains(model))?;
+        } = stage2;
         let joints = rows_of(&outputs, s.c);
         let chain_q = wrapped(model, &quote! { joints });
         let q = actuated_of(model, &quote! { chain_q });
         quote! {
             #p::check_finite("x", x)?;
             #roots
-            let joints = { #(#statements)* #joints };
+            #(#statements)*
+            let joints = #joints;
             let chain_q = #chain_q;
             Ok(#p::ParallelIgm { q: #q, chain_q })
         }
@@ -298,11 +301,12 @@ pub(super) fn tick_fn(model: &ParallelModel) -> Result<TokenStream, String> {
             pub fn tick(x: &[f64; #ml], xd: &[f64; #ml], xdd: &[f64; #ml]) -> Result<#p::ParallelTick<#ml>, #p::KinematicsError> { #body }
         });
     }
-    let roots = roots_block(model)?;
+    let (stage1, stage2) = staged_body(&pt::tick(model))?;
+    let roots = roots_block(model, &stage1)?;
     let Body {
         statements,
         outputs,
-    } = body(&pt::tick(model))?;
+    } = stage2;
     let (q, rest) = outputs.split_at(s.m);
     let (qd, rest) = rest.split_at(s.m);
     let (qdd, rest) = rest.split_at(s.m);

@@ -4,8 +4,8 @@
 //! platform pose, the closed-form chain IGMs, the chain Jacobians and their adjugate inverses,
 //! the IIGM, `(J_e^b)^-1`, the five-step statics, the inverse dynamics, the energy and the
 //! DGM's loop closure. The functions at a configuration take it as inputs `(x, chain_q)`; the
-//! IGM and the tick split at the reach check (stage 1: the radicands; stage 2: from the square
-//! roots on), as the serial closed-form IGM does. Besides its results, a function whose answer
+//! IGM, the tick and the reduced DGM split at the reach check (stage 1: the radicands; stage 2:
+//! from their square roots, an input, on) within one graph, as the serial closed-form IGM does. Besides its results, a function whose answer
 //! needs a regular matrix outputs that matrix and its traced inverse, so generated code can run
 //! the interpreter's singularity check ([`crate::runtime::parallel::check_condition`]) on them.
 
@@ -48,6 +48,10 @@ pub struct ParallelTraced {
     pub outputs: Vec<NodeId>,
     /// The input arrays, in numbering order.
     pub inputs: Vec<InputGroup>,
+    /// How many leading outputs are the reach check's radicands (stage 1, [`radicand_outputs`]
+    /// per chain), which never read the input `roots`: a function that takes their square
+    /// roots computes them in the same graph, so both stages share the platform pose.
+    pub stage1: usize,
 }
 
 /// Allocates the inputs of a trace, group by group.
@@ -109,17 +113,25 @@ impl Inputs {
 }
 
 fn traced(f: impl FnOnce(&mut Inputs) -> Vec<Sym>) -> ParallelTraced {
-    let (graph, (outputs, inputs)) = trace(|| {
+    staged(|inputs| (Vec::new(), f(inputs)))
+}
+
+/// [`traced`] for a function in two stages: `f` returns the radicands (stage 1) and the
+/// outputs computed from their roots (stage 2).
+fn staged(f: impl FnOnce(&mut Inputs) -> (Vec<Sym>, Vec<Sym>)) -> ParallelTraced {
+    let (graph, ((stage1, stage2), inputs)) = trace(|| {
         let mut inputs = Inputs::default();
         let out = f(&mut inputs);
         (out, inputs.groups)
     });
-    let outputs: Vec<NodeId> = outputs.into_iter().map(|s| s.0).collect();
+    let n = stage1.len();
+    let outputs: Vec<NodeId> = stage1.into_iter().chain(stage2).map(|s| s.0).collect();
     let (graph, outputs) = rewritten(&graph, &outputs);
     ParallelTraced {
         graph,
         outputs,
         inputs,
+        stage1: n,
     }
 }
 
@@ -164,17 +176,6 @@ fn radicands(model: &ParallelModel, data: &ParallelData<Sym>) -> Vec<Sym> {
     out
 }
 
-/// Stage 1 of the IGM: inputs `x`; per chain [`radicand_outputs`] outputs.
-#[must_use]
-pub fn igm_radicands(model: &ParallelModel) -> ParallelTraced {
-    traced(|inputs| {
-        let x = inputs.x(model, "x");
-        let mut data = ParallelData::<Sym>::new(model);
-        compute_platform_pose(model, &mut data, &x);
-        radicands(model, &data)
-    })
-}
-
 /// Every chain's joint coordinates from the square roots of its radicand (eqs. 11, 22, with
 /// the branch of the model); angles not wrapped. Needs the pose in `data`.
 fn chain_joints(model: &ParallelModel, data: &ParallelData<Sym>, roots: &[Sym]) -> Vec<Vec<Sym>> {
@@ -206,16 +207,20 @@ fn chain_joints(model: &ParallelModel, data: &ParallelData<Sym>, roots: &[Sym]) 
         .collect()
 }
 
-/// Stage 2 of the IGM: inputs `x`, `roots` (one per chain); outputs every chain's joint
-/// coordinates (K x C, row-major).
+/// The IGM in its two stages: inputs `x`, `roots` (one per chain); outputs the radicands
+/// (stage 1: per chain [`radicand_outputs`]), then every chain's joint coordinates from the
+/// roots (K x C, row-major).
 #[must_use]
-pub fn igm_chains(model: &ParallelModel) -> ParallelTraced {
-    traced(|inputs| {
+pub fn igm(model: &ParallelModel) -> ParallelTraced {
+    staged(|inputs| {
         let x = inputs.x(model, "x");
         let roots = inputs.group("roots", model.chains.len(), None);
         let mut data = ParallelData::<Sym>::new(model);
         compute_platform_pose(model, &mut data, &x);
-        chain_joints(model, &data, &roots).concat()
+        (
+            radicands(model, &data),
+            chain_joints(model, &data, &roots).concat(),
+        )
     })
 }
 
@@ -400,21 +405,22 @@ pub fn energy(model: &ParallelModel) -> ParallelTraced {
     })
 }
 
-/// The controller tick, stage 2 (stage 1 is [`igm_radicands`]): inputs `x`, `roots`, `xd`,
-/// `xdd`; outputs the actuated coordinates `q` (M, angles not wrapped), `qd` (M), `qdd` (M),
+/// The controller tick: inputs `x`, `roots`, `xd`, `xdd`; outputs the radicands (stage 1, as
+/// [`igm`]), then the actuated coordinates `q` (M, angles not wrapped), `qd` (M), `qdd` (M),
 /// `(J_e^b)^-1` (M²), gravity (M), then the chain and platform checks and their bounds
 /// (`check_bounds`). One graph, so the IGM,
 /// IIGM and statics share their subexpressions; the passive angles are not outputs, so only
 /// their sines and cosines are computed (see `super::rewrite`).
 #[must_use]
 pub fn tick(model: &ParallelModel) -> ParallelTraced {
-    traced(|inputs| {
+    staged(|inputs| {
         let x = inputs.x(model, "x");
         let roots = inputs.group("roots", model.chains.len(), None);
         let xd = inputs.group("xd", model.dim(), None);
         let xdd = inputs.group("xdd", model.dim(), None);
         let mut data = ParallelData::<Sym>::new(model);
         compute_platform_pose(model, &mut data, &x);
+        let stage1 = radicands(model, &data);
         let chain_q = chain_joints(model, &data, &roots);
         let mut data = configured(model, &x, chain_q.clone());
         compute_accelerations(model, &mut data, &x, &xd, &xdd);
@@ -428,7 +434,7 @@ pub fn tick(model: &ParallelModel) -> ParallelTraced {
         out.extend(data.qdd().iter().copied());
         out.extend(flat(compute_jacobian_inverse(model, &mut data)));
         out.extend(compute_gravity(model, &mut data).iter().copied());
-        append_checks(out, model, &data, true)
+        (stage1, append_checks(out, model, &data, true))
     })
 }
 
@@ -524,29 +530,19 @@ fn reduced_frame(inputs: &mut Inputs, model: &ParallelModel) -> Frame<Sym> {
     rotation_frame(inputs, &centre, "rotation")
 }
 
-/// Stage 1 of the reduced DGM's equations: inputs `rotation`; per chain the radicand of eq. 11.
-#[must_use]
-pub fn reduced_radicands(model: &ParallelModel) -> ParallelTraced {
-    traced(|inputs| {
-        let platform = reduced_frame(inputs, model);
-        let mut data = ParallelData::<Sym>::new(model);
-        compute_platform_frame(model, &mut data, platform);
-        radicands(model, &data)
-    })
-}
-
-/// The reduced DGM's equations from the square roots of [`reduced_radicands`]: inputs `q`,
-/// `rotation`, `roots`; outputs the residual `q_IGM(R) - q` (M), the Newton step
-/// `-J_e^b (q_IGM(R) - q)` (M) and [`loop_condition_bound`] (1). The passive angles are not
-/// outputs: only their sines and cosines are computed, as in the tick.
+/// The reduced DGM's equations: inputs `q`, `rotation`, `roots`; outputs per chain the
+/// radicand of eq. 11 (stage 1), then from their roots the residual `q_IGM(R) - q` (M), the
+/// Newton step `-J_e^b (q_IGM(R) - q)` (M) and [`loop_condition_bound`] (1). The passive
+/// angles are not outputs: only their sines and cosines are computed, as in the tick.
 #[must_use]
 pub fn reduced_equations(model: &ParallelModel) -> ParallelTraced {
-    traced(|inputs| {
+    staged(|inputs| {
         let q = inputs.group("q", model.dim(), None);
         let platform = reduced_frame(inputs, model);
         let roots = inputs.group("roots", model.chains.len(), None);
         let mut data = ParallelData::<Sym>::new(model);
         compute_platform_frame(model, &mut data, platform);
+        let stage1 = radicands(model, &data);
         let chain_q = chain_joints(model, &data, &roots);
         let residual: Vec<Sym> = model
             .chains
@@ -568,7 +564,7 @@ pub fn reduced_equations(model: &ParallelModel) -> ParallelTraced {
             .collect();
         out.splice(0..0, residual);
         out.push(loop_condition_bound(model, &data));
-        out
+        (stage1, out)
     })
 }
 

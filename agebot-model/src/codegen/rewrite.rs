@@ -9,6 +9,10 @@ use super::graph::{Graph, Node, NodeId};
 ///   cosines, which the closed form has as ratios: one `sin_cos` less per passive joint. (At
 ///   `x = y = 0` the ratio is undefined; the chain is singular there and generated code
 ///   refuses the configuration, as the interpreter does.)
+/// - `sin(atan2_unit(y, x)) = y`, `cos(atan2_unit(y, x)) = x`: the point is on the unit
+///   circle by construction ([`crate::math::Real::atan2_unit`]; the rod direction of eq. 22,
+///   the elbow of a planar R R chain), so its ratios need no normalisation: a `sqrt` and a
+///   division less per such joint.
 /// - `a / d` for a divisor `d` shared by several quotients becomes `a * (1 / d)`: the
 ///   adjugate inverses of eqs. 24–26 divide nine cofactors by one determinant.
 ///
@@ -37,6 +41,13 @@ pub(super) fn rewritten(graph: &Graph, outputs: &[NodeId]) -> (Graph, Vec<NodeId
                     let num = if matches!(node, Node::Sin(_)) { y } else { x };
                     g.insert(Node::Mul(num, inverse))
                 }
+                Node::UnitAtan2(y, x) => {
+                    if matches!(node, Node::Sin(_)) {
+                        m(y)
+                    } else {
+                        m(x)
+                    }
+                }
                 _ => g.insert(relabel(node, &m)),
             },
             Node::Div(a, d) if divisions[d as usize] > 1 && graph.constant(d).is_none() => {
@@ -62,9 +73,42 @@ fn relabel(node: Node, m: &impl Fn(NodeId) -> NodeId) -> Node {
         Node::Mul(a, b) => Node::Mul(m(a), m(b)),
         Node::Div(a, b) => Node::Div(m(a), m(b)),
         Node::Atan2(a, b) => Node::Atan2(m(a), m(b)),
+        Node::UnitAtan2(a, b) => Node::UnitAtan2(m(a), m(b)),
         Node::Neg(a) => Node::Neg(m(a)),
         Node::Sin(a) => Node::Sin(m(a)),
         Node::Cos(a) => Node::Cos(m(a)),
         Node::Sqrt(a) => Node::Sqrt(m(a)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `sin`/`cos` of an `atan2` need the normalisation, of a unit `atan2` they are its
+    /// operands; evaluated, both equal the trigonometric functions of the angle.
+    #[test]
+    fn sines_of_arc_tangents_become_ratios_and_of_unit_ones_their_operands() {
+        let mut g = Graph::default();
+        let (y, x) = (g.insert(Node::Input(0)), g.insert(Node::Input(1)));
+        let angle = g.insert(Node::Atan2(y, x));
+        let unit = g.insert(Node::UnitAtan2(y, x));
+        let outputs: Vec<NodeId> = [angle, unit]
+            .iter()
+            .flat_map(|&a| [g.insert(Node::Sin(a)), g.insert(Node::Cos(a))])
+            .collect();
+        let (mut r, out) = rewritten(&g, &outputs);
+        // Inputs are interned: inserting one again finds its node.
+        let (ry, rx) = (r.insert(Node::Input(0)), r.insert(Node::Input(1)));
+        assert_eq!(&out[2..], &[ry, rx]);
+        assert!(matches!(r.node(out[0]), Node::Mul(..)));
+        let (s, c) = (0.6_f64, 0.8_f64);
+        let v = r.eval(&[3.0 * s, 3.0 * c], &out[..2]);
+        assert!(
+            (v[0] - s).abs() < 1e-15 && (v[1] - c).abs() < 1e-15,
+            "{v:?}"
+        );
+        let v = r.eval(&[s, c], &out[2..]);
+        assert_eq!(v, [s, c]);
     }
 }

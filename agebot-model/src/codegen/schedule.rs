@@ -132,6 +132,7 @@ pub fn children(node: Node) -> Vec<NodeId> {
         | Node::Sub(a, b)
         | Node::Mul(a, b)
         | Node::Div(a, b)
-        | Node::Atan2(a, b) => vec![a, b],
+        | Node::Atan2(a, b)
+        | Node::UnitAtan2(a, b) => vec![a, b],
     }
 }

@@ -144,4 +144,7 @@ impl Real for Sym {
     fn atan2(self, x: Self) -> Self {
         Sym::op(Node::Atan2(self.0, x.0))
     }
+    fn atan2_unit(self, x: Self) -> Self {
+        Sym::op(Node::UnitAtan2(self.0, x.0))
+    }
 }

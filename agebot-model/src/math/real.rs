@@ -28,6 +28,12 @@ pub trait Real:
     fn sqrt(self) -> Self;
     /// Four-quadrant arc tangent of `self / x`, in `(-pi, pi]`.
     fn atan2(self, x: Self) -> Self;
+    /// [`Real::atan2`] of a point `(x, self)` that the caller knows lies on the unit circle
+    /// (to rounding): the same angle, and a promise that `self` and `x` are its sine and
+    /// cosine, so generated code uses them instead of normalising `(x, self)` again.
+    fn atan2_unit(self, x: Self) -> Self {
+        self.atan2(x)
+    }
 }
 
 impl Real for f64 {

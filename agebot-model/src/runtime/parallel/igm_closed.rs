@@ -83,14 +83,20 @@ pub fn prismatic_distance_with_root<T: Real>(
     let (sa, ca) = j1.sin_cos_alpha;
     let w = slider_offset(chain, target);
     let rod = c(j3.dh.a);
-    let slider = if slider_below { w.z - root } else { w.z + root };
+    // `w_z - slider` is `±root`: taken as such, not by the cancelling difference.
+    let (slider, rise) = if slider_below {
+        (w.z - root, root)
+    } else {
+        (w.z + root, -root)
+    };
     // The rotation of F_1 (constant): Rz(theta1) Rx(alpha1).
     let r1 = dh_transform(st, ct, 0.0, 0.0, sa, ca).rot.map(c);
-    let u = r1.transpose() * Vector3::new(w.x, w.y, w.z - slider) * (T::one() / rod);
+    let u = r1.transpose() * Vector3::new(w.x, w.y, rise) * (T::one() / rod);
     let branch = c(if passive_positive { 1.0 } else { -1.0 });
     let sigma = c(j2.sin_cos_alpha.0);
     let c3 = (u.x * u.x + u.y * u.y).sqrt() * branch;
-    let phi3 = (sigma * u.z).atan2(c3);
+    // `|u| = 1` (`root² = l² - w_x² - w_y²`): `(c3, sigma u_z)` is on the unit circle.
+    let phi3 = (sigma * u.z).atan2_unit(c3);
     let phi2 = (u.y * branch).atan2(u.x * branch);
     [slider, phi2 - c(j2.dh.theta), phi3 - c(j3.dh.theta)]
 }
@@ -139,7 +145,8 @@ pub fn planar_rr_with_root<T: Real>(
     let (a1, a2) = (c(j1.dh.a), c(j2.dh.a));
     let c2 = elbow_cosine(chain, target);
     let s2 = root * c(if elbow_positive { 1.0 } else { -1.0 });
-    let phi2 = s2.atan2(c2);
+    // `root² = 1 - c2²`: `(c2, s2)` is on the unit circle.
+    let phi2 = s2.atan2_unit(c2);
     let phi1 = target.y.atan2(target.x) - (a2 * s2).atan2(a1 + a2 * c2);
     [phi1 - c(j1.dh.theta), phi2 - c(j2.dh.theta)]
 }
