@@ -134,6 +134,22 @@ fn evaluate_keeps_its_promise(
 }
 
 /// A documented error of a pose, with finite, meaningful figures.
+/// [`evaluate_keeps_its_promise`] on both backends, which must both answer or both refuse,
+/// with the same error.
+fn same_decision(p: Part, x: &[f64], xd: &[f64]) -> Result<(), TestCaseError> {
+    let (_, mut bs) = backends(p);
+    let mut outcomes = Vec::new();
+    for b in &mut bs {
+        outcomes.push(evaluate_keeps_its_promise(b.as_mut(), x, xd)?);
+    }
+    let kinds: Vec<_> = outcomes
+        .iter()
+        .map(|o| o.as_ref().map(std::mem::discriminant))
+        .collect();
+    prop_assert_eq!(kinds[0], kinds[1], "at x = {:?}: {:?}", x, outcomes);
+    Ok(())
+}
+
 fn error_is_documented(e: &KinematicsError) -> Result<(), TestCaseError> {
     let message = e.to_string();
     prop_assert!(!message.contains("NaN"), "{message}");
@@ -214,7 +230,9 @@ proptest! {
 
     /// Approaching the singular home of the twist-0 wrist (`|x| = 10^-k`), and a five-bar leg
     /// approaching its stretched pose (`0.55 - 10^-k` m from its motor): `Singular` /
-    /// `ChainSingular`, or a finite answer that matches the differences of the IGM.
+    /// `ChainSingular`, or a finite answer that matches the differences of the IGM, and the
+    /// same one on both backends (generated code skips the interpreter's check only where its
+    /// own cheaper bound proves the matrix regular; the sweep crosses the threshold).
     #[test]
     fn nearly_singular_poses_give_singular_or_an_accurate_answer(
         k in 0.5..15.0f64, dir in prop::collection::vec(-1.0..1.0f64, 3), angle in 0.3..1.4f64,
@@ -223,16 +241,10 @@ proptest! {
         let eps = 10f64.powf(-k);
         let norm = dir.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-3);
         let x: Vec<f64> = dir.iter().map(|v| eps * v / norm).collect();
-        let (_, mut bs) = backends(Part::Twist0);
-        for b in &mut bs {
-            evaluate_keeps_its_promise(b.as_mut(), &x, &xd)?;
-        }
+        same_decision(Part::Twist0, &x, &xd)?;
         let r = 0.55 - eps;
         let x = [-0.1 + r * angle.cos(), r * angle.sin()];
-        let (_, mut bs) = backends(Part::FiveBar);
-        for b in &mut bs {
-            evaluate_keeps_its_promise(b.as_mut(), &x, &xd[..2])?;
-        }
+        same_decision(Part::FiveBar, &x, &xd[..2])?;
     }
 
     /// NaN or infinity in any input of the checked entry points (IGM, evaluation, DGM):

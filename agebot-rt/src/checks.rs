@@ -11,8 +11,9 @@ use nalgebra::{DefaultAllocator, DimDiff, DimMin, DimSub, OMatrix, SMatrix, U1};
 /// to 1e8: no actuator follows that, and the numbers would not be a reliable answer.
 pub const SINGULAR_CONDITION: f64 = 1e8;
 
-/// `(SINGULAR_CONDITION / 2)²`: a matrix with `|A|_F² |A^-1|_F²` at most this is regular
-/// without an SVD (generated code compares its traced bound with it).
+/// `(SINGULAR_CONDITION / 2)²`: a matrix with `|A|_F² |A^-1|_F²`, or any other upper bound of
+/// its squared condition number, at most this is regular without an SVD (generated code
+/// compares its traced bound with it).
 pub const REGULAR_BOUND_SQUARED: f64 = (0.5 * SINGULAR_CONDITION) * (0.5 * SINGULAR_CONDITION);
 
 /// `Err(NonFinite { name })` unless every value is finite (the interpreter's input check).
@@ -28,9 +29,9 @@ pub fn check_finite(name: &'static str, values: &[f64]) -> Result<(), Kinematics
     }
 }
 
-/// Whether a traced bound `|A|_F² |A^-1|_F²` leaves the singularity decision to the SVD of
-/// [`check_chain`], [`check_platform`]: above [`REGULAR_BOUND_SQUARED`], or NaN (a singular
-/// matrix's inverse).
+/// Whether a traced upper bound of a matrix's squared condition number (`|A|_F² |A^-1|_F²`, or
+/// up to 3 x 3 `|A|_F^(2n) / det(A)²`) leaves the singularity decision to [`check_chain`],
+/// [`check_platform`]: above [`REGULAR_BOUND_SQUARED`], or NaN (a singular matrix).
 #[must_use]
 #[inline]
 pub fn needs_check(bound_squared: f64) -> bool {

@@ -684,93 +684,81 @@ const _: () = {
             let t43 = 1.0 / -t42;
             let t44 = t19 * t25 * t43;
             let t45 = t24 * t43;
-            let t46 = t19 * t43;
-            let t47 = -t46;
-            let t48 = t43 * t20 * t25;
-            let t49 = t23 * t43;
-            let t50 = -t49;
-            let t51 = t20 * t43;
-            let t52 = -t51;
-            let t53 = t42 * t43;
-            let t54 = -t53;
-            let t55 = t28 * t32 + t27 * t31;
-            let t56 = 1.0 / -t55;
-            let t57 = t27 * t33 * t56;
-            let t58 = t32 * t56;
-            let t59 = t27 * t56;
-            let t60 = -t59;
-            let t61 = t56 * t28 * t33;
-            let t62 = t31 * t56;
-            let t63 = -t62;
-            let t64 = t28 * t56;
-            let t65 = -t64;
-            let t66 = t55 * t56;
-            let t67 = -t66;
-            let t68 = t36 * t40 + t35 * t39;
-            let t69 = 1.0 / -t68;
-            let t70 = t35 * t41 * t69;
-            let t71 = t40 * t69;
-            let t72 = t35 * t69;
-            let t73 = -t72;
-            let t74 = t69 * t36 * t41;
-            let t75 = t39 * t69;
-            let t76 = -t75;
-            let t77 = t36 * t69;
-            let t78 = -t77;
-            let t79 = t68 * t69;
-            let t80 = -t79;
-            let t81 = xd[0] + s_beta * xd[2];
-            let t82 = c_alpha * xd[1] - s_alpha * c_beta * xd[2];
-            let t83 = s_alpha * xd[1] + c_alpha * c_beta * xd[2];
-            let t84 = -(t44 * (t11 * t82 + t10 * t83) - t48 * (t9 * t83 + t11 * t81)
-                + t53 * (t10 * t81 - t9 * t82));
-            let t85 = -(t57 * (t14 * t82 + t13 * t83) - t61 * (t12 * t83 + t14 * t81)
-                + t66 * (t13 * t81 - t12 * t82));
-            let t86 = -(t70 * (t17 * t82 + t16 * t83) - t74 * (t15 * t83 + t17 * t81)
-                + t79 * (t16 * t81 - t15 * t82));
-            let t87 = (1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25)
-                * (t44 * t44 + t45 * t45 + t46 * t46 + t48 * t48 + t49 * t49 + t51 * t51
-                    + t53 * t53);
-            let t88 = (1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33)
-                * (t57 * t57 + t58 * t58 + t59 * t59 + t61 * t61 + t62 * t62 + t64 * t64
-                    + t66 * t66);
-            let t89 = (1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41)
-                * (t70 * t70 + t71 * t71 + t72 * t72 + t74 * t74 + t75 * t75 + t77 * t77
-                    + t79 * t79);
-            if ::agebot_rt::needs_check(t87) {
+            let t46 = -(t19 * t43);
+            let t47 = t43 * t20 * t25;
+            let t48 = -(t23 * t43);
+            let t49 = -(t20 * t43);
+            let t50 = t42 * t43;
+            let t51 = -t50;
+            let t52 = t28 * t32 + t27 * t31;
+            let t53 = 1.0 / -t52;
+            let t54 = t27 * t33 * t53;
+            let t55 = t32 * t53;
+            let t56 = -(t27 * t53);
+            let t57 = t53 * t28 * t33;
+            let t58 = -(t31 * t53);
+            let t59 = -(t28 * t53);
+            let t60 = t52 * t53;
+            let t61 = -t60;
+            let t62 = t36 * t40 + t35 * t39;
+            let t63 = 1.0 / -t62;
+            let t64 = t35 * t41 * t63;
+            let t65 = t40 * t63;
+            let t66 = -(t35 * t63);
+            let t67 = t63 * t36 * t41;
+            let t68 = -(t39 * t63);
+            let t69 = -(t36 * t63);
+            let t70 = t62 * t63;
+            let t71 = -t70;
+            let t72 = xd[0] + s_beta * xd[2];
+            let t73 = c_alpha * xd[1] - s_alpha * c_beta * xd[2];
+            let t74 = s_alpha * xd[1] + c_alpha * c_beta * xd[2];
+            let t75 = -(t44 * (t11 * t73 + t10 * t74) - t47 * (t9 * t74 + t11 * t72)
+                + t50 * (t10 * t72 - t9 * t73));
+            let t76 = -(t54 * (t14 * t73 + t13 * t74) - t57 * (t12 * t74 + t14 * t72)
+                + t60 * (t13 * t72 - t12 * t73));
+            let t77 = -(t64 * (t17 * t73 + t16 * t74) - t67 * (t15 * t74 + t17 * t72)
+                + t70 * (t16 * t72 - t15 * t73));
+            let t78 = 1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25;
+            let t79 = t78 * t78 * t78 / (t42 * t42);
+            let t80 = 1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33;
+            let t81 = t80 * t80 * t80 / (t52 * t52);
+            let t82 = 1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41;
+            let t83 = t82 * t82 * t82 / (t62 * t62);
+            if ::agebot_rt::needs_check(t79) {
                 ::agebot_rt::check_chain(
                     "leg1",
                     &::agebot_rt::matrix(
                         &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t44, t48, t54], [t45, t50, 0.0], [t47, t52, 0.0]],
+                        &[[t44, t47, t51], [t45, t48, 0.0], [t46, t49, 0.0]],
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t88) {
+            if ::agebot_rt::needs_check(t81) {
                 ::agebot_rt::check_chain(
                     "leg2",
                     &::agebot_rt::matrix(
                         &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t57, t61, t67], [t58, t63, 0.0], [t60, t65, 0.0]],
+                        &[[t54, t57, t61], [t55, t58, 0.0], [t56, t59, 0.0]],
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t89) {
+            if ::agebot_rt::needs_check(t83) {
                 ::agebot_rt::check_chain(
                     "leg3",
                     &::agebot_rt::matrix(
                         &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t70, t74, t80], [t71, t76, 0.0], [t73, t78, 0.0]],
+                        &[[t64, t67, t71], [t65, t68, 0.0], [t66, t69, 0.0]],
                     ),
                 )?;
             }
-            Ok([t84, t85, t86])
+            Ok([t75, t76, t77])
         }
         ///IIGM accelerations (paper eqs. 23, 25): the actuated accelerations `qdd` for the platform rates `xd` and accelerations `xdd`, `Θdd_i = J_i^-1 (Ẍ_i - Jd_i Θd_i)` per chain.
         ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -958,16 +946,13 @@ const _: () = {
                         + t103
                             * (t38 * t128 - t37 * t129 + s_leg3_theta1 * t126
                                 - c_leg3_theta1 * t125));
-            let t131 = (1.0 + t22 * t22 + t21 * t21 + t25 * t25 + t26 * t26 + t27 * t27)
-                * (t46 * t46 + t47 * t47 + t48 * t48 + t50 * t50 + t51 * t51 + t53 * t53
-                    + t55 * t55);
-            let t132 = (1.0 + t30 * t30 + t29 * t29 + t33 * t33 + t34 * t34 + t35 * t35)
-                * (t59 * t59 + t60 * t60 + t61 * t61 + t63 * t63 + t64 * t64 + t66 * t66
-                    + t68 * t68);
-            let t133 = (1.0 + t38 * t38 + t37 * t37 + t41 * t41 + t42 * t42 + t43 * t43)
-                * (t72 * t72 + t73 * t73 + t74 * t74 + t76 * t76 + t77 * t77 + t79 * t79
-                    + t81 * t81);
-            if ::agebot_rt::needs_check(t131) {
+            let t131 = 1.0 + t22 * t22 + t21 * t21 + t25 * t25 + t26 * t26 + t27 * t27;
+            let t132 = t131 * t131 * t131 / (t44 * t44);
+            let t133 = 1.0 + t30 * t30 + t29 * t29 + t33 * t33 + t34 * t34 + t35 * t35;
+            let t134 = t133 * t133 * t133 / (t57 * t57);
+            let t135 = 1.0 + t38 * t38 + t37 * t37 + t41 * t41 + t42 * t42 + t43 * t43;
+            let t136 = t135 * t135 * t135 / (t70 * t70);
+            if ::agebot_rt::needs_check(t132) {
                 ::agebot_rt::check_chain(
                     "leg1",
                     &::agebot_rt::matrix(
@@ -978,7 +963,7 @@ const _: () = {
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t132) {
+            if ::agebot_rt::needs_check(t134) {
                 ::agebot_rt::check_chain(
                     "leg2",
                     &::agebot_rt::matrix(
@@ -989,7 +974,7 @@ const _: () = {
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t133) {
+            if ::agebot_rt::needs_check(t136) {
                 ::agebot_rt::check_chain(
                     "leg3",
                     &::agebot_rt::matrix(
@@ -1069,132 +1054,114 @@ const _: () = {
             let t43 = 1.0 / -t42;
             let t44 = t19 * t25 * t43;
             let t45 = t24 * t43;
-            let t46 = t19 * t43;
-            let t47 = -t46;
-            let t48 = t43 * t20 * t25;
-            let t49 = t23 * t43;
-            let t50 = -t49;
-            let t51 = t20 * t43;
-            let t52 = -t51;
-            let t53 = t42 * t43;
-            let t54 = -t53;
-            let t55 = t28 * t32 + t27 * t31;
-            let t56 = 1.0 / -t55;
-            let t57 = t27 * t33 * t56;
-            let t58 = t32 * t56;
-            let t59 = t27 * t56;
-            let t60 = -t59;
-            let t61 = t56 * t28 * t33;
-            let t62 = t31 * t56;
-            let t63 = -t62;
-            let t64 = t28 * t56;
-            let t65 = -t64;
-            let t66 = t55 * t56;
-            let t67 = -t66;
-            let t68 = t36 * t40 + t35 * t39;
-            let t69 = 1.0 / -t68;
-            let t70 = t35 * t41 * t69;
-            let t71 = t40 * t69;
-            let t72 = t35 * t69;
-            let t73 = -t72;
-            let t74 = t69 * t36 * t41;
-            let t75 = t39 * t69;
+            let t46 = -(t19 * t43);
+            let t47 = t43 * t20 * t25;
+            let t48 = -(t23 * t43);
+            let t49 = -(t20 * t43);
+            let t50 = t42 * t43;
+            let t51 = -t50;
+            let t52 = t28 * t32 + t27 * t31;
+            let t53 = 1.0 / -t52;
+            let t54 = t27 * t33 * t53;
+            let t55 = t32 * t53;
+            let t56 = -(t27 * t53);
+            let t57 = t53 * t28 * t33;
+            let t58 = -(t31 * t53);
+            let t59 = -(t28 * t53);
+            let t60 = t52 * t53;
+            let t61 = -t60;
+            let t62 = t36 * t40 + t35 * t39;
+            let t63 = 1.0 / -t62;
+            let t64 = t35 * t41 * t63;
+            let t65 = t40 * t63;
+            let t66 = -(t35 * t63);
+            let t67 = t63 * t36 * t41;
+            let t68 = -(t39 * t63);
+            let t69 = -(t36 * t63);
+            let t70 = t62 * t63;
+            let t71 = -t70;
+            let t72 = t11 * t47 - t10 * t50;
+            let t73 = t11 * t44 - t9 * t50;
+            let t74 = -t73;
+            let t75 = t10 * t44 - t9 * t47;
             let t76 = -t75;
-            let t77 = t36 * t69;
-            let t78 = -t77;
-            let t79 = t68 * t69;
-            let t80 = -t79;
-            let t81 = t11 * t48 - t10 * t53;
-            let t82 = t11 * t44 - t9 * t53;
-            let t83 = -t82;
-            let t84 = t10 * t44 - t9 * t48;
-            let t85 = -t84;
-            let t86 = t14 * t61 - t13 * t66;
-            let t87 = t14 * t57 - t12 * t66;
-            let t88 = -t87;
-            let t89 = t13 * t57 - t12 * t61;
-            let t90 = -t89;
-            let t91 = t17 * t74 - t16 * t79;
-            let t92 = t17 * t70 - t15 * t79;
-            let t93 = -t92;
-            let t94 = t16 * t70 - t15 * t74;
-            let t95 = -t94;
-            let t96 = t87 * t94 - t89 * t92;
-            let t97 = t89 * t91 - t86 * t94;
-            let t98 = t86 * t92 - t87 * t91;
-            let t99 = 1.0 / (t81 * t96 + t82 * t97 + t84 * t98);
-            let t100 = t96 * t99;
-            let t101 = t97 * t99;
-            let t102 = -t101;
-            let t103 = t98 * t99;
-            let t104 = -t103;
-            let t105 = t99 * (t84 * t92 - t82 * t94);
-            let t106 = t99 * (t81 * t94 - t84 * t91);
-            let t107 = -t106;
-            let t108 = t99 * (t82 * t91 - t81 * t92);
-            let t109 = -t108;
-            let t110 = t99 * (t82 * t89 - t84 * t87);
-            let t111 = t99 * (t84 * t86 - t81 * t89);
-            let t112 = -t111;
-            let t113 = t99 * (t81 * t87 - t82 * t86);
-            let t114 = -t113;
-            let t115 = (1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25)
-                * (t44 * t44 + t45 * t45 + t46 * t46 + t48 * t48 + t49 * t49 + t51 * t51
-                    + t53 * t53);
-            let t116 = (1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33)
-                * (t57 * t57 + t58 * t58 + t59 * t59 + t61 * t61 + t62 * t62 + t64 * t64
-                    + t66 * t66);
-            let t117 = (1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41)
-                * (t70 * t70 + t71 * t71 + t72 * t72 + t74 * t74 + t75 * t75 + t77 * t77
-                    + t79 * t79);
-            let t118 = (t81 * t81 + t86 * t86 + t91 * t91 + t82 * t82 + t87 * t87
-                + t92 * t92 + t84 * t84 + t89 * t89 + t94 * t94)
-                * (t100 * t100 + t101 * t101 + t103 * t103 + t105 * t105 + t106 * t106
-                    + t108 * t108 + t110 * t110 + t111 * t111 + t113 * t113);
-            if ::agebot_rt::needs_check(t115) {
+            let t77 = t14 * t57 - t13 * t60;
+            let t78 = t14 * t54 - t12 * t60;
+            let t79 = -t78;
+            let t80 = t13 * t54 - t12 * t57;
+            let t81 = -t80;
+            let t82 = t17 * t67 - t16 * t70;
+            let t83 = t17 * t64 - t15 * t70;
+            let t84 = -t83;
+            let t85 = t16 * t64 - t15 * t67;
+            let t86 = -t85;
+            let t87 = t78 * t85 - t80 * t83;
+            let t88 = t80 * t82 - t77 * t85;
+            let t89 = t77 * t83 - t78 * t82;
+            let t90 = t72 * t87 + t73 * t88 + t75 * t89;
+            let t91 = 1.0 / t90;
+            let t92 = t87 * t91;
+            let t93 = -(t88 * t91);
+            let t94 = -(t89 * t91);
+            let t95 = t91 * (t75 * t83 - t73 * t85);
+            let t96 = -(t91 * (t72 * t85 - t75 * t82));
+            let t97 = -(t91 * (t73 * t82 - t72 * t83));
+            let t98 = t91 * (t73 * t80 - t75 * t78);
+            let t99 = -(t91 * (t75 * t77 - t72 * t80));
+            let t100 = -(t91 * (t72 * t78 - t73 * t77));
+            let t101 = 1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25;
+            let t102 = t101 * t101 * t101 / (t42 * t42);
+            let t103 = 1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33;
+            let t104 = t103 * t103 * t103 / (t52 * t52);
+            let t105 = 1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41;
+            let t106 = t105 * t105 * t105 / (t62 * t62);
+            let t107 = t72 * t72 + t77 * t77 + t82 * t82 + t73 * t73 + t78 * t78
+                + t83 * t83 + t75 * t75 + t80 * t80 + t85 * t85;
+            let t108 = t107 * t107 * t107 / (t90 * t90);
+            if ::agebot_rt::needs_check(t102) {
                 ::agebot_rt::check_chain(
                     "leg1",
                     &::agebot_rt::matrix(
                         &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t44, t48, t54], [t45, t50, 0.0], [t47, t52, 0.0]],
+                        &[[t44, t47, t51], [t45, t48, 0.0], [t46, t49, 0.0]],
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t116) {
+            if ::agebot_rt::needs_check(t104) {
                 ::agebot_rt::check_chain(
                     "leg2",
                     &::agebot_rt::matrix(
                         &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t57, t61, t67], [t58, t63, 0.0], [t60, t65, 0.0]],
+                        &[[t54, t57, t61], [t55, t58, 0.0], [t56, t59, 0.0]],
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t117) {
+            if ::agebot_rt::needs_check(t106) {
                 ::agebot_rt::check_chain(
                     "leg3",
                     &::agebot_rt::matrix(
                         &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t70, t74, t80], [t71, t76, 0.0], [t73, t78, 0.0]],
+                        &[[t64, t67, t71], [t65, t68, 0.0], [t66, t69, 0.0]],
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t118) {
+            if ::agebot_rt::needs_check(t108) {
                 ::agebot_rt::check_platform(
                     &::agebot_rt::matrix(
-                        &[[t81, t83, t85], [t86, t88, t90], [t91, t93, t95]],
+                        &[[t72, t74, t76], [t77, t79, t81], [t82, t84, t86]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t100, t105, t110], [t102, t107, t112], [t104, t109, t114]],
+                        &[[t92, t95, t98], [t93, t96, t99], [t94, t97, t100]],
                     ),
                 )?;
             }
-            Ok([[t81, t83, t85], [t86, t88, t90], [t91, t93, t95]])
+            Ok([[t72, t74, t76], [t77, t79, t81], [t82, t84, t86]])
         }
         ///Gravity compensation (paper eqs. 27–34, five steps): the actuator forces (N) or torques (N m) that hold the part still, `tau = dV/dq`.
         ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1266,123 +1233,117 @@ const _: () = {
             let t46 = t19 * t43;
             let t47 = -t46;
             let t48 = t43 * t20 * t25;
-            let t49 = t23 * t43;
-            let t50 = -t49;
-            let t51 = t20 * t43;
-            let t52 = -t51;
-            let t53 = t42 * t43;
-            let t54 = -t53;
-            let t55 = t28 * t32 + t27 * t31;
-            let t56 = 1.0 / -t55;
-            let t57 = t27 * t33 * t56;
-            let t58 = t32 * t56;
-            let t59 = t27 * t56;
-            let t60 = -t59;
-            let t61 = t56 * t28 * t33;
-            let t62 = t31 * t56;
+            let t49 = -(t23 * t43);
+            let t50 = t20 * t43;
+            let t51 = -t50;
+            let t52 = t42 * t43;
+            let t53 = -t52;
+            let t54 = t28 * t32 + t27 * t31;
+            let t55 = 1.0 / -t54;
+            let t56 = t27 * t33 * t55;
+            let t57 = t32 * t55;
+            let t58 = t27 * t55;
+            let t59 = -t58;
+            let t60 = t55 * t28 * t33;
+            let t61 = -(t31 * t55);
+            let t62 = t28 * t55;
             let t63 = -t62;
-            let t64 = t28 * t56;
+            let t64 = t54 * t55;
             let t65 = -t64;
-            let t66 = t55 * t56;
-            let t67 = -t66;
-            let t68 = t36 * t40 + t35 * t39;
-            let t69 = 1.0 / -t68;
-            let t70 = t35 * t41 * t69;
-            let t71 = t40 * t69;
-            let t72 = t35 * t69;
-            let t73 = -t72;
-            let t74 = t69 * t36 * t41;
-            let t75 = t39 * t69;
-            let t76 = -t75;
-            let t77 = t36 * t69;
-            let t78 = -t77;
-            let t79 = t68 * t69;
+            let t66 = t36 * t40 + t35 * t39;
+            let t67 = 1.0 / -t66;
+            let t68 = t35 * t41 * t67;
+            let t69 = t40 * t67;
+            let t70 = t35 * t67;
+            let t71 = -t70;
+            let t72 = t67 * t36 * t41;
+            let t73 = -(t39 * t67);
+            let t74 = t36 * t67;
+            let t75 = -t74;
+            let t76 = t66 * t67;
+            let t77 = -t76;
+            let t78 = t11 * t48 - t10 * t52;
+            let t79 = t11 * t44 - t9 * t52;
             let t80 = -t79;
-            let t81 = t11 * t48 - t10 * t53;
-            let t82 = t11 * t44 - t9 * t53;
-            let t83 = -t82;
-            let t84 = t10 * t44 - t9 * t48;
+            let t81 = t10 * t44 - t9 * t48;
+            let t82 = -t81;
+            let t83 = t14 * t60 - t13 * t64;
+            let t84 = t14 * t56 - t12 * t64;
             let t85 = -t84;
-            let t86 = t14 * t61 - t13 * t66;
-            let t87 = t14 * t57 - t12 * t66;
-            let t88 = -t87;
-            let t89 = t13 * t57 - t12 * t61;
+            let t86 = t13 * t56 - t12 * t60;
+            let t87 = -t86;
+            let t88 = t17 * t72 - t16 * t76;
+            let t89 = t17 * t68 - t15 * t76;
             let t90 = -t89;
-            let t91 = t17 * t74 - t16 * t79;
-            let t92 = t17 * t70 - t15 * t79;
-            let t93 = -t92;
-            let t94 = t16 * t70 - t15 * t74;
-            let t95 = -t94;
-            let t96 = s_leg1_theta1 * (t20 + s_leg1_theta1 * c_leg1_theta2 * -0.07325)
+            let t91 = t16 * t68 - t15 * t72;
+            let t92 = -t91;
+            let t93 = s_leg1_theta1 * (t20 + s_leg1_theta1 * c_leg1_theta2 * -0.07325)
                 * 19.62
                 + c_leg1_theta1 * (t19 + c_leg1_theta1 * c_leg1_theta2 * -0.07325)
                     * 19.62;
-            let t97 = t44 * 34.335 - t46 * t96;
-            let t98 = t48 * 34.335 - t51 * t96;
-            let t99 = t53 * 34.335;
-            let t100 = s_leg2_theta1 * (t28 + -0.07325 * s_leg2_theta1 * c_leg2_theta2)
+            let t94 = t44 * 34.335 - t46 * t93;
+            let t95 = t48 * 34.335 - t50 * t93;
+            let t96 = t52 * 34.335;
+            let t97 = s_leg2_theta1 * (t28 + -0.07325 * s_leg2_theta1 * c_leg2_theta2)
                 * 19.62
                 + c_leg2_theta1 * (t27 + -0.07325 * c_leg2_theta1 * c_leg2_theta2)
                     * 19.62;
-            let t101 = t57 * 34.335 - t59 * t100;
-            let t102 = t61 * 34.335 - t64 * t100;
-            let t103 = t66 * 34.335;
-            let t104 = s_leg3_theta1 * (t36 + -0.07325 * s_leg3_theta1 * c_leg3_theta2)
+            let t98 = t56 * 34.335 - t58 * t97;
+            let t99 = t60 * 34.335 - t62 * t97;
+            let t100 = t64 * 34.335;
+            let t101 = s_leg3_theta1 * (t36 + -0.07325 * s_leg3_theta1 * c_leg3_theta2)
                 * 19.62
                 + c_leg3_theta1 * (t35 + -0.07325 * c_leg3_theta1 * c_leg3_theta2)
                     * 19.62;
-            let t105 = t70 * 34.335 - t72 * t104;
-            let t106 = t74 * 34.335 - t77 * t104;
-            let t107 = t79 * 34.335;
-            let t108 = t10 * t99 - t11 * t98 + t13 * t103 - t14 * t102 + t16 * t107
-                - t17 * t106;
-            let t109 = t11 * t97 - t9 * t99 + t14 * t101 - t12 * t103 + t17 * t105
-                - t15 * t107;
-            let t110 = t9 * t98 - t10 * t97 + t12 * t102 - t13 * t101 + t15 * t106
-                - t16 * t105;
-            let t111 = t87 * t94 - t89 * t92;
-            let t112 = t89 * t91 - t86 * t94;
-            let t113 = t86 * t92 - t87 * t91;
-            let t114 = 1.0 / (t81 * t111 + t82 * t112 + t84 * t113);
-            let t115 = t111 * t114;
-            let t116 = t112 * t114;
+            let t102 = t68 * 34.335 - t70 * t101;
+            let t103 = t72 * 34.335 - t74 * t101;
+            let t104 = t76 * 34.335;
+            let t105 = t10 * t96 - t11 * t95 + t13 * t100 - t14 * t99 + t16 * t104
+                - t17 * t103;
+            let t106 = t11 * t94 - t9 * t96 + t14 * t98 - t12 * t100 + t17 * t102
+                - t15 * t104;
+            let t107 = t9 * t95 - t10 * t94 + t12 * t99 - t13 * t98 + t15 * t103
+                - t16 * t102;
+            let t108 = t84 * t91 - t86 * t89;
+            let t109 = t86 * t88 - t83 * t91;
+            let t110 = t83 * t89 - t84 * t88;
+            let t111 = t78 * t108 + t79 * t109 + t81 * t110;
+            let t112 = 1.0 / t111;
+            let t113 = t108 * t112;
+            let t114 = t109 * t112;
+            let t115 = -t114;
+            let t116 = t110 * t112;
             let t117 = -t116;
-            let t118 = t113 * t114;
-            let t119 = -t118;
-            let t120 = t114 * (t84 * t92 - t82 * t94);
-            let t121 = t114 * (t81 * t94 - t84 * t91);
+            let t118 = t112 * (t81 * t89 - t79 * t91);
+            let t119 = t112 * (t78 * t91 - t81 * t88);
+            let t120 = -t119;
+            let t121 = t112 * (t79 * t88 - t78 * t89);
             let t122 = -t121;
-            let t123 = t114 * (t82 * t91 - t81 * t92);
-            let t124 = -t123;
-            let t125 = t114 * (t82 * t89 - t84 * t87);
-            let t126 = t114 * (t84 * t86 - t81 * t89);
+            let t123 = t112 * (t79 * t86 - t81 * t84);
+            let t124 = t112 * (t81 * t83 - t78 * t86);
+            let t125 = -t124;
+            let t126 = t112 * (t78 * t84 - t79 * t83);
             let t127 = -t126;
-            let t128 = t114 * (t81 * t87 - t82 * t86);
-            let t129 = -t128;
-            let t130 = -(t108 * t115 - t109 * t116 + t110 * t118);
-            let t131 = -(t108 * t120 - t109 * t121 + t110 * t123);
-            let t132 = -(t108 * t125 - t109 * t126 + t110 * t128);
-            let t133 = (1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25)
-                * (t44 * t44 + t45 * t45 + t46 * t46 + t48 * t48 + t49 * t49 + t51 * t51
-                    + t53 * t53);
-            let t134 = (1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33)
-                * (t57 * t57 + t58 * t58 + t59 * t59 + t61 * t61 + t62 * t62 + t64 * t64
-                    + t66 * t66);
-            let t135 = (1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41)
-                * (t70 * t70 + t71 * t71 + t72 * t72 + t74 * t74 + t75 * t75 + t77 * t77
-                    + t79 * t79);
-            let t136 = (t81 * t81 + t86 * t86 + t91 * t91 + t82 * t82 + t87 * t87
-                + t92 * t92 + t84 * t84 + t89 * t89 + t94 * t94)
-                * (t115 * t115 + t116 * t116 + t118 * t118 + t120 * t120 + t121 * t121
-                    + t123 * t123 + t125 * t125 + t126 * t126 + t128 * t128);
-            if ::agebot_rt::needs_check(t133) {
+            let t128 = -(t105 * t113 - t106 * t114 + t107 * t116);
+            let t129 = -(t105 * t118 - t106 * t119 + t107 * t121);
+            let t130 = -(t105 * t123 - t106 * t124 + t107 * t126);
+            let t131 = 1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25;
+            let t132 = t131 * t131 * t131 / (t42 * t42);
+            let t133 = 1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33;
+            let t134 = t133 * t133 * t133 / (t54 * t54);
+            let t135 = 1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41;
+            let t136 = t135 * t135 * t135 / (t66 * t66);
+            let t137 = t78 * t78 + t83 * t83 + t88 * t88 + t79 * t79 + t84 * t84
+                + t89 * t89 + t81 * t81 + t86 * t86 + t91 * t91;
+            let t138 = t137 * t137 * t137 / (t111 * t111);
+            if ::agebot_rt::needs_check(t132) {
                 ::agebot_rt::check_chain(
                     "leg1",
                     &::agebot_rt::matrix(
                         &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t44, t48, t54], [t45, t50, 0.0], [t47, t52, 0.0]],
+                        &[[t44, t48, t53], [t45, t49, 0.0], [t47, t51, 0.0]],
                     ),
                 )?;
             }
@@ -1393,32 +1354,32 @@ const _: () = {
                         &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t57, t61, t67], [t58, t63, 0.0], [t60, t65, 0.0]],
+                        &[[t56, t60, t65], [t57, t61, 0.0], [t59, t63, 0.0]],
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t135) {
+            if ::agebot_rt::needs_check(t136) {
                 ::agebot_rt::check_chain(
                     "leg3",
                     &::agebot_rt::matrix(
                         &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t70, t74, t80], [t71, t76, 0.0], [t73, t78, 0.0]],
+                        &[[t68, t72, t77], [t69, t73, 0.0], [t71, t75, 0.0]],
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t136) {
+            if ::agebot_rt::needs_check(t138) {
                 ::agebot_rt::check_platform(
                     &::agebot_rt::matrix(
-                        &[[t81, t83, t85], [t86, t88, t90], [t91, t93, t95]],
+                        &[[t78, t80, t82], [t83, t85, t87], [t88, t90, t92]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t115, t120, t125], [t117, t122, t127], [t119, t124, t129]],
+                        &[[t113, t118, t123], [t115, t120, t125], [t117, t122, t127]],
                     ),
                 )?;
             }
-            Ok([t130, t131, t132])
+            Ok([t128, t129, t130])
         }
         ///The potential energy `V = -sum m g . p_cg` of every chain link and the platform, in J, positions in F_b.
         ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1856,39 +1817,36 @@ const _: () = {
             let t326 = t113 * t120 - t115 * t118;
             let t327 = t115 * t117 - t112 * t120;
             let t328 = t112 * t118 - t113 * t117;
-            let t329 = 1.0 / (t107 * t326 + t108 * t327 + t110 * t328);
-            let t330 = t326 * t329;
-            let t331 = t327 * t329;
-            let t332 = -t331;
-            let t333 = t328 * t329;
-            let t334 = -t333;
-            let t335 = t329 * (t110 * t118 - t108 * t120);
-            let t336 = t329 * (t107 * t120 - t110 * t117);
-            let t337 = -t336;
-            let t338 = t329 * (t108 * t117 - t107 * t118);
-            let t339 = -t338;
-            let t340 = t329 * (t108 * t115 - t110 * t113);
-            let t341 = t329 * (t110 * t112 - t107 * t115);
-            let t342 = -t341;
-            let t343 = t329 * (t107 * t113 - t108 * t112);
-            let t344 = -t343;
-            let t345 = -(t323 * t330 - t324 * t331 + t325 * t333);
-            let t346 = -(t323 * t335 - t324 * t336 + t325 * t338);
-            let t347 = -(t323 * t340 - t324 * t341 + t325 * t343);
-            let t348 = (1.0 + t26 * t26 + t25 * t25 + t33 * t33 + t34 * t34 + t35 * t35)
-                * (t70 * t70 + t71 * t71 + t72 * t72 + t74 * t74 + t75 * t75 + t77 * t77
-                    + t79 * t79);
-            let t349 = (1.0 + t42 * t42 + t41 * t41 + t49 * t49 + t50 * t50 + t51 * t51)
-                * (t83 * t83 + t84 * t84 + t85 * t85 + t87 * t87 + t88 * t88 + t90 * t90
-                    + t92 * t92);
-            let t350 = (1.0 + t58 * t58 + t57 * t57 + t65 * t65 + t66 * t66 + t67 * t67)
-                * (t96 * t96 + t97 * t97 + t98 * t98 + t100 * t100 + t101 * t101
-                    + t103 * t103 + t105 * t105);
-            let t351 = (t107 * t107 + t112 * t112 + t117 * t117 + t108 * t108
-                + t113 * t113 + t118 * t118 + t110 * t110 + t115 * t115 + t120 * t120)
-                * (t330 * t330 + t331 * t331 + t333 * t333 + t335 * t335 + t336 * t336
-                    + t338 * t338 + t340 * t340 + t341 * t341 + t343 * t343);
-            if ::agebot_rt::needs_check(t348) {
+            let t329 = t107 * t326 + t108 * t327 + t110 * t328;
+            let t330 = 1.0 / t329;
+            let t331 = t326 * t330;
+            let t332 = t327 * t330;
+            let t333 = -t332;
+            let t334 = t328 * t330;
+            let t335 = -t334;
+            let t336 = t330 * (t110 * t118 - t108 * t120);
+            let t337 = t330 * (t107 * t120 - t110 * t117);
+            let t338 = -t337;
+            let t339 = t330 * (t108 * t117 - t107 * t118);
+            let t340 = -t339;
+            let t341 = t330 * (t108 * t115 - t110 * t113);
+            let t342 = t330 * (t110 * t112 - t107 * t115);
+            let t343 = -t342;
+            let t344 = t330 * (t107 * t113 - t108 * t112);
+            let t345 = -t344;
+            let t346 = -(t323 * t331 - t324 * t332 + t325 * t334);
+            let t347 = -(t323 * t336 - t324 * t337 + t325 * t339);
+            let t348 = -(t323 * t341 - t324 * t342 + t325 * t344);
+            let t349 = 1.0 + t26 * t26 + t25 * t25 + t33 * t33 + t34 * t34 + t35 * t35;
+            let t350 = t349 * t349 * t349 / (t68 * t68);
+            let t351 = 1.0 + t42 * t42 + t41 * t41 + t49 * t49 + t50 * t50 + t51 * t51;
+            let t352 = t351 * t351 * t351 / (t81 * t81);
+            let t353 = 1.0 + t58 * t58 + t57 * t57 + t65 * t65 + t66 * t66 + t67 * t67;
+            let t354 = t353 * t353 * t353 / (t94 * t94);
+            let t355 = t107 * t107 + t112 * t112 + t117 * t117 + t108 * t108
+                + t113 * t113 + t118 * t118 + t110 * t110 + t115 * t115 + t120 * t120;
+            let t356 = t355 * t355 * t355 / (t329 * t329);
+            if ::agebot_rt::needs_check(t350) {
                 ::agebot_rt::check_chain(
                     "leg1",
                     &::agebot_rt::matrix(
@@ -1899,7 +1857,7 @@ const _: () = {
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t349) {
+            if ::agebot_rt::needs_check(t352) {
                 ::agebot_rt::check_chain(
                     "leg2",
                     &::agebot_rt::matrix(
@@ -1910,7 +1868,7 @@ const _: () = {
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t350) {
+            if ::agebot_rt::needs_check(t354) {
                 ::agebot_rt::check_chain(
                     "leg3",
                     &::agebot_rt::matrix(
@@ -1921,17 +1879,17 @@ const _: () = {
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t351) {
+            if ::agebot_rt::needs_check(t356) {
                 ::agebot_rt::check_platform(
                     &::agebot_rt::matrix(
                         &[[t107, t109, t111], [t112, t114, t116], [t117, t119, t121]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t330, t335, t340], [t332, t337, t342], [t334, t339, t344]],
+                        &[[t331, t336, t341], [t333, t338, t343], [t335, t340, t345]],
                     ),
                 )?;
             }
-            Ok([t345, t346, t347])
+            Ok([t346, t347, t348])
         }
         ///One controller tick at the platform pose `x` moving with rates `xd` and accelerations `xdd`: the actuated coordinates of the IGM (eq. 11), the IIGM velocities and accelerations (eqs. 23–25), `(J_e^b)^-1` (eq. 26) and gravity compensation (eqs. 27–34), computed together so they share their subexpressions. The passive joint angles are not computed (only their sines and cosines): `igm` gives them.
         ///
@@ -2190,39 +2148,36 @@ const _: () = {
             let t199 = t175 * t182 - t177 * t180;
             let t200 = t177 * t179 - t174 * t182;
             let t201 = t174 * t180 - t175 * t179;
-            let t202 = 1.0 / (t169 * t199 + t170 * t200 + t172 * t201);
-            let t203 = t199 * t202;
-            let t204 = t200 * t202;
-            let t205 = -t204;
-            let t206 = t201 * t202;
-            let t207 = -t206;
-            let t208 = t202 * (t172 * t180 - t170 * t182);
-            let t209 = t202 * (t169 * t182 - t172 * t179);
-            let t210 = -t209;
-            let t211 = t202 * (t170 * t179 - t169 * t180);
-            let t212 = -t211;
-            let t213 = t202 * (t170 * t177 - t172 * t175);
-            let t214 = t202 * (t172 * t174 - t169 * t177);
-            let t215 = -t214;
-            let t216 = t202 * (t169 * t175 - t170 * t174);
-            let t217 = -t216;
-            let t218 = t196 * t203 + t197 * t204 - t198 * t206;
-            let t219 = t196 * t208 + t197 * t209 - t198 * t211;
-            let t220 = t196 * t213 + t197 * t214 - t198 * t216;
-            let t221 = (1.0 + t48 * t48 + t47 * t47 + t51 * t51 + t53 * t53 + t55 * t55)
-                * (t84 * t84 + t85 * t85 + t87 * t87 + t89 * t89 + t90 * t90 + t91 * t91
-                    + t93 * t93);
-            let t222 = (1.0 + t61 * t61 + t60 * t60 + t64 * t64 + t66 * t66 + t68 * t68)
-                * (t96 * t96 + t97 * t97 + t99 * t99 + t101 * t101 + t102 * t102
-                    + t103 * t103 + t105 * t105);
-            let t223 = (1.0 + t74 * t74 + t73 * t73 + t77 * t77 + t79 * t79 + t81 * t81)
-                * (t108 * t108 + t109 * t109 + t111 * t111 + t113 * t113 + t114 * t114
-                    + t115 * t115 + t117 * t117);
-            let t224 = (t169 * t169 + t174 * t174 + t179 * t179 + t170 * t170
-                + t175 * t175 + t180 * t180 + t172 * t172 + t177 * t177 + t182 * t182)
-                * (t203 * t203 + t204 * t204 + t206 * t206 + t208 * t208 + t209 * t209
-                    + t211 * t211 + t213 * t213 + t214 * t214 + t216 * t216);
-            if ::agebot_rt::needs_check(t221) {
+            let t202 = t169 * t199 + t170 * t200 + t172 * t201;
+            let t203 = 1.0 / t202;
+            let t204 = t199 * t203;
+            let t205 = t200 * t203;
+            let t206 = -t205;
+            let t207 = t201 * t203;
+            let t208 = -t207;
+            let t209 = t203 * (t172 * t180 - t170 * t182);
+            let t210 = t203 * (t169 * t182 - t172 * t179);
+            let t211 = -t210;
+            let t212 = t203 * (t170 * t179 - t169 * t180);
+            let t213 = -t212;
+            let t214 = t203 * (t170 * t177 - t172 * t175);
+            let t215 = t203 * (t172 * t174 - t169 * t177);
+            let t216 = -t215;
+            let t217 = t203 * (t169 * t175 - t170 * t174);
+            let t218 = -t217;
+            let t219 = t196 * t204 + t197 * t205 - t198 * t207;
+            let t220 = t196 * t209 + t197 * t210 - t198 * t212;
+            let t221 = t196 * t214 + t197 * t215 - t198 * t217;
+            let t222 = 1.0 + t48 * t48 + t47 * t47 + t51 * t51 + t53 * t53 + t55 * t55;
+            let t223 = t222 * t222 * t222 / (t82 * t82);
+            let t224 = 1.0 + t61 * t61 + t60 * t60 + t64 * t64 + t66 * t66 + t68 * t68;
+            let t225 = t224 * t224 * t224 / (t94 * t94);
+            let t226 = 1.0 + t74 * t74 + t73 * t73 + t77 * t77 + t79 * t79 + t81 * t81;
+            let t227 = t226 * t226 * t226 / (t106 * t106);
+            let t228 = t169 * t169 + t174 * t174 + t179 * t179 + t170 * t170
+                + t175 * t175 + t180 * t180 + t172 * t172 + t177 * t177 + t182 * t182;
+            let t229 = t228 * t228 * t228 / (t202 * t202);
+            if ::agebot_rt::needs_check(t223) {
                 ::agebot_rt::check_chain(
                     "leg1",
                     &::agebot_rt::matrix(
@@ -2233,7 +2188,7 @@ const _: () = {
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t222) {
+            if ::agebot_rt::needs_check(t225) {
                 ::agebot_rt::check_chain(
                     "leg2",
                     &::agebot_rt::matrix(
@@ -2244,7 +2199,7 @@ const _: () = {
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t223) {
+            if ::agebot_rt::needs_check(t227) {
                 ::agebot_rt::check_chain(
                     "leg3",
                     &::agebot_rt::matrix(
@@ -2255,13 +2210,13 @@ const _: () = {
                     ),
                 )?;
             }
-            if ::agebot_rt::needs_check(t224) {
+            if ::agebot_rt::needs_check(t229) {
                 ::agebot_rt::check_platform(
                     &::agebot_rt::matrix(
                         &[[t169, t171, t173], [t174, t176, t178], [t179, t181, t183]],
                     ),
                     &::agebot_rt::matrix(
-                        &[[t203, t208, t213], [t205, t210, t215], [t207, t212, t217]],
+                        &[[t204, t209, t214], [t206, t211, t216], [t208, t213, t218]],
                     ),
                 )?;
             }
@@ -2274,7 +2229,7 @@ const _: () = {
                     [t174, t176, t178],
                     [t179, t181, t183],
                 ],
-                gravity: [t218, t219, t220],
+                gravity: [t219, t220, t221],
             })
         }
         ///The DGM's loop closure (paper §I-B) at `state` for the actuated coordinates `q`: the residual `e_i = FK_i(q_i) - R_i^T (O_e + R_e^b D_i^e - B_i)` on the closure rows, stacked chain by chain (N = K C, m), and its Jacobian (N x N) with respect to the platform's velocity coordinates (spherical: a rotation `exp(S(w)) R` on the left) and the passive joints, chain by chain. The actuated entries of `state.chain_q` are not read.

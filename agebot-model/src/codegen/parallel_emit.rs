@@ -166,9 +166,11 @@ impl<'a> CheckOutputs<'a> {
 }
 
 /// The chain singularity checks: per chain, the interpreter's check (`check_chain`) runs only
-/// when the traced bound `|J|_F² |J^-1|_F²` does not already prove the matrix regular; the
-/// interpreter's check starts with the same bound, so every decision is the interpreter's, and
-/// a regular configuration pays a comparison, not a call on matrices written to memory.
+/// when the traced upper bound of `cond(J)²` (`super::parallel_trace`'s
+/// `condition_bound_squared`) does not already prove the matrix regular, that is at most half
+/// the threshold, where the interpreter's check passes too. So every decision is the
+/// interpreter's, and a regular configuration pays a comparison, not a call on matrices
+/// written to memory.
 pub(super) fn chain_checks(model: &ParallelModel, checks: &CheckOutputs<'_>) -> TokenStream {
     let c = model.motion.closure_dim();
     let p = private();

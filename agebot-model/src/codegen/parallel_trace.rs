@@ -18,9 +18,10 @@ use crate::model::{ChainIgm, ParallelModel, PlatformMotion};
 use crate::runtime::parallel::{
     ParallelData, closure_jacobian, compute_accelerations, compute_chain_jacobians,
     compute_closure_inverses, compute_gravity, compute_inverse_dynamics, compute_jacobian_inverse,
-    compute_platform_frame, compute_platform_pose, compute_velocities, inverse_small,
-    loop_condition_bound, loop_jacobian, loop_residual, planar_rr_radicand, planar_rr_with_root,
-    platform_pose, potential_energy, prismatic_distance_radicand, prismatic_distance_with_root,
+    compute_platform_frame, compute_platform_pose, compute_velocities, determinant_small,
+    inverse_small, loop_condition_bound, loop_jacobian, loop_residual, planar_rr_radicand,
+    planar_rr_with_root, platform_pose, potential_energy, prismatic_distance_radicand,
+    prismatic_distance_with_root,
 };
 use nalgebra::{Matrix3, Vector3};
 
@@ -277,11 +278,26 @@ fn platform_check(data: &ParallelData<Sym>) -> Vec<Sym> {
     out
 }
 
-/// `|A|_F² |A^-1|_F²`, the cheap bound of [`crate::runtime::parallel::check_condition`], on
-/// the traced entries (zeros and ones of the structure fold away).
+/// An upper bound of `cond_2(A)²` on the traced entries of `a` (n x n) and of its traced
+/// inverse, as cheap as the trace allows (zeros and ones of the structure fold away):
+/// - up to 3 x 3, `|A|_F^(2n) / det(A)²`, from the determinant that the adjugate inverse
+///   already computed ([`determinant_small`]; hash-consing shares it): with the singular values
+///   `s_1 >= ... >= s_n`, `cond_2 = s_1 / s_n = s_1 (s_1 ... s_(n-1)) / |det| <= s_1^n / |det|`
+///   and `s_1 <= |A|_F`;
+/// - beyond, `|A|_F² |A^-1|_F²`, the first bound of
+///   [`crate::runtime::parallel::check_condition`].
+///
+/// Either way a bound at most [`crate::runtime::parallel::REGULAR_BOUND_SQUARED`] puts the
+/// condition number at most half the threshold, where the interpreter's check passes (by its
+/// own bound or by its SVD), so generated code calls that check only past the bound; a singular
+/// matrix gives an infinite or NaN bound, which always calls it.
 fn condition_bound_squared(a: &nalgebra::DMatrix<Sym>, inverse: &nalgebra::DMatrix<Sym>) -> Sym {
     let norm2 = |m: &nalgebra::DMatrix<Sym>| m.iter().fold(Sym::from_f64(0.0), |s, v| s + *v * *v);
-    norm2(a) * norm2(inverse)
+    let a2 = norm2(a);
+    match determinant_small(a) {
+        Some(det) => (1..a.nrows()).fold(a2, |p, _| p * a2) / (det * det),
+        None => a2 * norm2(inverse),
+    }
 }
 
 /// The cheap bounds of the singularity checks, traced so that generated code runs the

@@ -36,25 +36,39 @@ pub fn inverse_small<T: Real>(a: &DMatrix<T>) -> DMatrix<T> {
         a.ncols()
     );
     let m = |r: usize, c: usize| a[(r, c)];
-    match a.nrows() {
-        1 => DMatrix::from_element(1, 1, T::one() / m(0, 0)),
-        2 => {
-            let det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    match (a.nrows(), determinant_small(a)) {
+        (1, Some(det)) => DMatrix::from_element(1, 1, T::one() / det),
+        (2, Some(det)) => {
             let adj = [[m(1, 1), -m(0, 1)], [-m(1, 0), m(0, 0)]];
             DMatrix::from_fn(2, 2, |r, c| adj[r][c] / det)
         }
-        3 => {
-            // cof(r, c): the cofactor of entry (r, c); the inverse is the transposed cofactor
-            // matrix over the determinant.
-            let cof = |r: usize, c: usize| {
-                let (r1, r2) = ((r + 1) % 3, (r + 2) % 3);
-                let (c1, c2) = ((c + 1) % 3, (c + 2) % 3);
-                m(r1, c1) * m(r2, c2) - m(r1, c2) * m(r2, c1)
-            };
-            let det = m(0, 0) * cof(0, 0) + m(0, 1) * cof(0, 1) + m(0, 2) * cof(0, 2);
-            DMatrix::from_fn(3, 3, |r, c| cof(c, r) / det)
-        }
+        // The inverse is the transposed cofactor matrix over the determinant.
+        (3, Some(det)) => DMatrix::from_fn(3, 3, |r, c| cofactor3(a, c, r) / det),
         _ => inverse_qr(a),
+    }
+}
+
+/// The cofactor of entry `(r, c)` of a 3 x 3 matrix.
+fn cofactor3<T: Real>(a: &DMatrix<T>, r: usize, c: usize) -> T {
+    let (r1, r2) = ((r + 1) % 3, (r + 2) % 3);
+    let (c1, c2) = ((c + 1) % 3, (c + 2) % 3);
+    a[(r1, c1)] * a[(r2, c2)] - a[(r1, c2)] * a[(r2, c1)]
+}
+
+/// The determinant of a square matrix up to 3 x 3, by the expansion [`inverse_small`] divides
+/// by (so a trace of both shares it); `None` beyond.
+#[must_use]
+pub fn determinant_small<T: Real>(a: &DMatrix<T>) -> Option<T> {
+    let m = |r: usize, c: usize| a[(r, c)];
+    match (a.nrows(), a.ncols()) {
+        (1, 1) => Some(m(0, 0)),
+        (2, 2) => Some(m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0)),
+        (3, 3) => Some(
+            m(0, 0) * cofactor3(a, 0, 0)
+                + m(0, 1) * cofactor3(a, 0, 1)
+                + m(0, 2) * cofactor3(a, 0, 2),
+        ),
+        _ => None,
     }
 }
 

@@ -89,7 +89,7 @@ pub use inverse_dynamics::{compute_inverse_dynamics, inverse_dynamics};
 pub use jacobian_inverse::compute_jacobian_inverse;
 pub use linalg::{
     REGULAR_BOUND_SQUARED, SINGULAR_CONDITION, check_condition, check_condition_lu,
-    condition_number, condition_of, inverse_qr, inverse_small, wrap_angle,
+    condition_number, condition_of, determinant_small, inverse_qr, inverse_small, wrap_angle,
 };
 pub use newton_fixed::{
     FixedSolution, SmallLu, check_condition_fixed, newton_direction, solve_fixed,
