@@ -148,22 +148,24 @@ fn flat<const R: usize, const C: usize>(rows: &[[f64; C]; R]) -> Vec<f64> {
 }
 
 /// Both backends' results for one request: equal when both answer, the same error if not.
-fn both<A, B>(
+fn both<A, B, E: Clone + Into<KinematicsError>>(
     what: &str,
     interpreted: &Result<A, KinematicsError>,
-    generated: &Result<B, KinematicsError>,
+    generated: &Result<B, E>,
     compare: impl FnOnce(&A, &B) -> Result<(), TestCaseError>,
 ) -> Result<(), TestCaseError> {
-    match (interpreted, generated) {
-        (Ok(a), Ok(b)) => compare(a, b),
-        (Err(a), Err(b)) => {
+    // Generated functions return `agebot_rt`'s `Copy` error; compared as the interpreter's.
+    let generated_error = generated.as_ref().err().map(|e| e.clone().into());
+    match (interpreted, generated, &generated_error) {
+        (Ok(a), Ok(b), _) => compare(a, b),
+        (Err(a), Err(_), Some(b)) => {
             prop_assert!(same_error(a, b), "{what}: {a} vs {b}");
             Ok(())
         }
-        (a, b) => Err(TestCaseError::fail(format!(
+        (a, _, b) => Err(TestCaseError::fail(format!(
             "{what}: one backend answers, the other not: {:?} vs {:?}",
             a.as_ref().err(),
-            b.as_ref().err()
+            b
         ))),
     }
 }
@@ -564,7 +566,10 @@ fn generated_code_refuses_where_the_interpreter_does() {
         "Singular"
     );
     let err = AgebotWrist::tick(&[f64::NAN, 0.0, 0.0], &[0.0; 3], &[0.0; 3]).unwrap_err();
-    assert_eq!(err, KinematicsError::NonFinite { name: "x".into() });
+    assert_eq!(
+        KinematicsError::from(err),
+        KinematicsError::NonFinite { name: "x".into() }
+    );
 }
 
 /// Where the reduced DGM cannot answer for the loop-closure DGM it declines, and `dgm_from`
@@ -582,7 +587,7 @@ fn reduced_dgm_declines_and_dgm_from_falls_back() {
     // Sliders at 0.05 m: no assembly exists (agebot-model/tests/parallel_dgm.rs).
     let none = [0.05; 3];
     assert_eq!(AgebotWrist::dgm_from_reduced(&none, &home.state, 50), None);
-    let err = AgebotWrist::dgm_from(&none, &home.state, 50).unwrap_err();
+    let err = KinematicsError::from(AgebotWrist::dgm_from(&none, &home.state, 50).unwrap_err());
     assert!(
         matches!(err, KinematicsError::NoConvergence { .. }),
         "{err}"
@@ -647,6 +652,6 @@ fn reduced_dgm_declines_and_dgm_from_falls_back() {
         "{reference:?} vs {generated:?}"
     );
     if let (Err(a), Err(b)) = (&reference, &generated) {
-        assert!(same_error(a, b), "{a} vs {b}");
+        assert!(same_error(a, &(*b).into()), "{a} vs {b}");
     }
 }

@@ -1,8 +1,15 @@
 //! Support for generated code. Not a public API: it may change with the generator.
 
 pub use crate::backend::{SerialBackend, SerialTick};
-pub use crate::runtime::KinematicsError;
 pub use nalgebra;
+
+/// The error of generated functions: `agebot_rt`'s, `Copy`, with static text, so that a
+/// refused request allocates nothing (a controller's loop may not allocate) and the result of
+/// a hot function stays small. It converts into [`RuntimeError`] with `?` or `From`.
+pub use agebot_rt::KinematicsError;
+
+/// The interpreter's error, with owned text: what the backend adapters return.
+pub use crate::runtime::KinematicsError as RuntimeError;
 
 // Slice/array/matrix conversions and the traced-bound test: one definition for generated code
 // of both kinds (`no_std` code calls `agebot_rt` directly).
@@ -24,7 +31,7 @@ pub fn matrix4(rows: &[[f64; 4]; 4]) -> nalgebra::Matrix4<f64> {
 
 pub use crate::runtime::wrap as wrap_angle;
 
-pub use crate::runtime::igm_closed_form::check_reach as planar_prrr_check_reach;
+pub use agebot_rt::{check_chain, check_finite, check_platform, planar_prrr_check_reach};
 
 // Parallel parts.
 
@@ -32,56 +39,10 @@ pub use crate::backend::{DgmState, ParallelBackend, ParallelDgm, ParallelIgm, Pa
 pub use crate::runtime::parallel::{
     DGM_MAX_ITERATIONS, DgmSolution, FixedSolution, ParallelEvaluation, PrismaticDistanceBranch,
     REGULAR_BOUND_SQUARED, ReducedEquations, boundary_root, cayley_retraction, condition_of,
-    newton_direction, planar_rr_root, prismatic_distance_root, solve_fixed, solve_reduced,
-    wrap_angle as wrap_chain_angle,
+    newton_direction, solve_reduced, wrap_angle as wrap_chain_angle,
 };
-
-use nalgebra::allocator::Allocator;
-use nalgebra::{DefaultAllocator, DimDiff, DimMin, DimSub, OMatrix, U1};
-
-/// The chain singularity check on a traced closure Jacobian and its traced inverse
-/// ([`agebot_rt::check_chain`], the interpreter's decision), with this crate's error.
-///
-/// # Errors
-/// [`KinematicsError::ChainSingular`] naming the chain.
-#[inline]
-pub fn check_chain<D>(
-    chain: &'static str,
-    jacobian: &OMatrix<f64, D, D>,
-    inverse: &OMatrix<f64, D, D>,
-) -> Result<(), KinematicsError>
-where
-    D: DimMin<D, Output = D> + DimSub<U1>,
-    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
-{
-    agebot_rt::check_chain(chain, jacobian, inverse).map_err(KinematicsError::from)
-}
-
-/// The platform singularity check on `(J_e^b)^-1` and its inverse
-/// ([`agebot_rt::check_platform`]), with this crate's error.
-///
-/// # Errors
-/// [`KinematicsError::Singular`].
-#[inline]
-pub fn check_platform<D>(
-    jacobian_inverse: &OMatrix<f64, D, D>,
-    inverse: &OMatrix<f64, D, D>,
-) -> Result<(), KinematicsError>
-where
-    D: DimMin<D, Output = D> + DimSub<U1>,
-    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
-{
-    agebot_rt::check_platform(jacobian_inverse, inverse).map_err(KinematicsError::from)
-}
-
-/// `Err(NonFinite { name })` unless every value is finite ([`agebot_rt::check_finite`]).
-///
-/// # Errors
-/// [`KinematicsError::NonFinite`].
-#[inline]
-pub fn check_finite(name: &'static str, values: &[f64]) -> Result<(), KinematicsError> {
-    agebot_rt::check_finite(name, values).map_err(KinematicsError::from)
-}
+// The fallible solvers and reach checks with the generated functions' error.
+pub use agebot_rt::{planar_rr_root, prismatic_distance_root, solve_fixed};
 
 /// The DGM's orientation update `R <- exp(S(w)) R` on rows
 /// ([`crate::runtime::parallel::retract_rotation`]).

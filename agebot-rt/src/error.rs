@@ -14,6 +14,14 @@ pub enum KinematicsError {
         /// How far beyond the reachable set the target is, in m (> 0).
         margin: f64,
     },
+    /// [`Self::Unreachable`] with the figures of the failed constraint kept as numbers, so the
+    /// message states them without formatting text here.
+    UnreachableBy {
+        /// The failed constraint and its figures.
+        figures: Reach,
+        /// How far beyond the reachable set the target is, in m (> 0).
+        margin: f64,
+    },
     /// The (task or platform) Jacobian is singular or nearly: condition number above 1e8.
     Singular {
         /// sigma_max / sigma_min (infinite when it loses rank).
@@ -42,6 +50,15 @@ pub enum KinematicsError {
         /// How far beyond the chain's reach the attachment point is, in m (> 0).
         margin: f64,
     },
+    /// [`Self::ChainUnreachable`] with the figures kept as numbers.
+    ChainUnreachableBy {
+        /// The chain's name.
+        chain: &'static str,
+        /// The failed constraint and its figures.
+        figures: Reach,
+        /// How far beyond the chain's reach the attachment point is, in m (> 0).
+        margin: f64,
+    },
     /// A chain of a parallel part is singular (its closure Jacobian loses rank).
     ChainSingular {
         /// The chain's name.
@@ -62,6 +79,10 @@ impl fmt::Display for KinematicsError {
             Self::Unreachable { reason, margin } => write!(
                 f,
                 "the target is out of reach: {reason} ({margin:.6} m beyond the reachable boundary)"
+            ),
+            Self::UnreachableBy { figures, margin } => write!(
+                f,
+                "the target is out of reach: {figures} ({margin:.6} m beyond the reachable boundary)"
             ),
             Self::Singular { condition } => write!(
                 f,
@@ -84,6 +105,14 @@ impl fmt::Display for KinematicsError {
                 f,
                 "chain `{chain}` cannot reach its attachment point: {reason} ({margin:.6} m beyond its reach)"
             ),
+            Self::ChainUnreachableBy {
+                chain,
+                figures,
+                margin,
+            } => write!(
+                f,
+                "chain `{chain}` cannot reach its attachment point: {figures} ({margin:.6} m beyond its reach)"
+            ),
             Self::ChainSingular { chain, condition } => write!(
                 f,
                 "chain `{chain}` is singular at this configuration (condition number {condition:.3e})"
@@ -94,3 +123,65 @@ impl fmt::Display for KinematicsError {
 }
 
 impl core::error::Error for KinematicsError {}
+
+/// Why a target is out of reach, with its figures (m): the reason of
+/// [`KinematicsError::UnreachableBy`] and [`KinematicsError::ChainUnreachableBy`], formatted
+/// only when displayed. One text for the interpreter and generated code.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Reach {
+    /// The wrist point of a planar P R R R arm (joint 4 axis) at `reach` from joint 2, whose
+    /// links 2–3 reach the annulus `[near, far]` (paper eqs. 6–8).
+    Wrist {
+        /// Distance from joint 2.
+        reach: f64,
+        /// `|l2 - l3|`.
+        near: f64,
+        /// `l2 + l3`.
+        far: f64,
+    },
+    /// A planar R R chain's attachment point at `reach` from joint 1, whose links reach the
+    /// annulus `[near, far]`.
+    Links {
+        /// Distance from joint 1.
+        reach: f64,
+        /// `|a1 - a2|`.
+        near: f64,
+        /// `a1 + a2`.
+        far: f64,
+    },
+    /// A P U S chain's attachment point at `distance` from the slider axis, farther than its
+    /// rod is long (eq. 11); an infinite `distance` is beyond `sqrt(f64::MAX)`.
+    Rod {
+        /// Distance from the slider axis.
+        distance: f64,
+        /// The rod length.
+        rod: f64,
+    },
+}
+
+/// `sqrt(f64::MAX)`, the least distance of an overflowing [`Reach::Rod`] (a constant: `core`
+/// has no `sqrt` in every configuration).
+const SQRT_MAX: f64 = 1.340_780_792_994_259_6e154;
+
+impl fmt::Display for Reach {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::Wrist { reach, near, far } => write!(
+                f,
+                "the wrist point (joint 4 axis) is {reach:.6} m from joint 2, joints 2-3 reach {near:.6} to {far:.6} m"
+            ),
+            Self::Links { reach, near, far } => write!(
+                f,
+                "the point is {reach:.6} m from joint 1, the links reach {near:.6} to {far:.6} m"
+            ),
+            Self::Rod { distance, rod } if distance.is_finite() => write!(
+                f,
+                "the point is {distance:.6} m from the slider axis, the rod {rod:.6} m long"
+            ),
+            Self::Rod { rod, .. } => write!(
+                f,
+                "the point is more than {SQRT_MAX:.3e} m from the slider axis, the rod {rod:.6} m long"
+            ),
+        }
+    }
+}

@@ -1,7 +1,7 @@
 //! The reach checks between the straight-line stages of generated closed-form IGMs, and the
 //! IGM branch of a P U S chain.
 
-use crate::KinematicsError;
+use crate::{KinematicsError, Reach};
 // Unused where `std` is in the build: its inherent `f64` methods then win over the trait's.
 #[allow(unused_imports)]
 use crate::math::Float as _;
@@ -34,10 +34,13 @@ pub fn prismatic_distance_root(
     rod: f64,
     radicand: f64,
 ) -> Result<f64, KinematicsError> {
-    boundary_root(radicand, rod * rod).ok_or_else(|| KinematicsError::ChainUnreachable {
-        chain,
-        reason: "the attachment point is farther from the slider axis than the rod is long",
-        margin: (rod * rod - radicand).sqrt() - rod,
+    boundary_root(radicand, rod * rod).ok_or_else(|| {
+        let (figures, margin) = rod_reach(rod, radicand);
+        KinematicsError::ChainUnreachableBy {
+            chain,
+            figures,
+            margin,
+        }
     })
 }
 
@@ -55,13 +58,43 @@ pub fn planar_rr_root(
     target: [f64; 2],
 ) -> Result<f64, KinematicsError> {
     boundary_root(radicand, 1.0).ok_or_else(|| {
-        let (a1, a2) = (a1.abs(), a2.abs());
-        KinematicsError::ChainUnreachable {
+        let (figures, margin) = links_reach(a1, a2, target);
+        KinematicsError::ChainUnreachableBy {
             chain,
-            reason: "the point is out of the links' annulus",
-            margin: annulus_margin(target[0].hypot(target[1]), (a1 - a2).abs(), a1 + a2),
+            figures,
+            margin,
         }
     })
+}
+
+/// The figures and the margin (m) of a planar R R chain's target out of reach.
+#[must_use]
+pub fn links_reach(a1: f64, a2: f64, target: [f64; 2]) -> (Reach, f64) {
+    let (a1, a2) = (a1.abs(), a2.abs());
+    let (reach, near, far) = (target[0].hypot(target[1]), (a1 - a2).abs(), a1 + a2);
+    (
+        Reach::Links { reach, near, far },
+        annulus_margin(reach, near, far),
+    )
+}
+
+/// The figures and the margin (m) of a P U S chain's attachment point out of reach of its rod
+/// `rod` (m), from the radicand `rod² - w_x² - w_y²` of eq. 11 (m²). When `w_x² + w_y²`
+/// overflows (a platform 1e300 m away) the point is at least `sqrt(f64::MAX)` from the axis:
+/// the margin is that bound, not infinite.
+#[must_use]
+pub fn rod_reach(rod: f64, radicand: f64) -> (Reach, f64) {
+    let distance_squared = rod * rod - radicand;
+    if distance_squared.is_finite() {
+        let distance = distance_squared.sqrt();
+        (Reach::Rod { distance, rod }, distance - rod)
+    } else {
+        let figures = Reach::Rod {
+            distance: f64::INFINITY,
+            rod,
+        };
+        (figures, f64::MAX.sqrt() - rod)
+    }
 }
 
 /// The reach check of the planar P R R R IGM: `cos theta2` in [-1, 1] (snapped onto the
@@ -86,9 +119,10 @@ pub fn planar_prrr_check_reach(
             c2
         });
     }
-    let margin = annulus_margin(wx.hypot(wy), (l2 - l3).abs(), l2 + l3);
-    Err(KinematicsError::Unreachable {
-        reason: "the wrist point is out of the reach of joints 2-3",
+    let (reach, near, far) = (wx.hypot(wy), (l2 - l3).abs(), l2 + l3);
+    let margin = annulus_margin(reach, near, far);
+    Err(KinematicsError::UnreachableBy {
+        figures: Reach::Wrist { reach, near, far },
         margin: if margin.is_finite() { margin } else { f64::MAX },
     })
 }

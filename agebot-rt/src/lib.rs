@@ -36,10 +36,10 @@ pub use dgm::{
     SLOW_WINDOW, SmallLu, cayley_retraction, check_condition_fixed, euler_coordinates,
     newton_direction, residual_norm, retract_rotation, solve_fixed, solve_reduced,
 };
-pub use error::KinematicsError;
+pub use error::{KinematicsError, Reach};
 pub use igm::{
-    PrismaticDistanceBranch, boundary_root, planar_prrr_check_reach, planar_rr_root,
-    prismatic_distance_root,
+    PrismaticDistanceBranch, boundary_root, links_reach, planar_prrr_check_reach, planar_rr_root,
+    prismatic_distance_root, rod_reach,
 };
 pub use nalgebra;
 pub use types::{DgmState, ParallelDgm, ParallelIgm, ParallelTick, SerialTick};

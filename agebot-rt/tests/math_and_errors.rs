@@ -48,11 +48,17 @@ fn wrap_angle_is_the_rem_euclid_wrap() {
 fn an_unreachable_target_is_an_error_with_its_margin() {
     // Links 0.67 and 0.44 reach 0.23 to 1.11 m; a wrist point 2 m away is 0.89 m out.
     let err = planar_prrr_check_reach(0.67, 0.44, 2.0, 0.0, 5.0).unwrap_err();
-    let KinematicsError::Unreachable { margin, .. } = err else {
+    let KinematicsError::UnreachableBy { margin, .. } = err else {
         panic!("{err:?}")
     };
     assert!((margin - 0.89).abs() < 1e-12, "{margin}");
     assert!(err.to_string().contains("0.890000 m beyond"), "{err}");
+    // The figures, formatted only when displayed, as the interpreter states them.
+    assert!(
+        err.to_string()
+            .contains("is 2.000000 m from joint 2, joints 2-3 reach 0.230000 to 1.110000 m"),
+        "{err}"
+    );
     assert_eq!(
         planar_prrr_check_reach(0.67, 0.44, 1.11, 0.0, 1.0 + 1e-13),
         Ok(1.0)

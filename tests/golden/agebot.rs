@@ -567,12 +567,13 @@ impl ::agebot_model::__private::SerialBackend for AgebotArm {
         x: &[f64],
         elbow_positive: Option<bool>,
         _seed: Option<&[f64]>,
-    ) -> Result<Vec<f64>, ::agebot_model::__private::KinematicsError> {
+    ) -> Result<Vec<f64>, ::agebot_model::__private::RuntimeError> {
         Self::igm(
                 &::agebot_model::__private::array::<4>(x),
                 elbow_positive.unwrap_or(true),
             )
             .map(|q| q.to_vec())
+            .map_err(Into::into)
     }
     fn task_velocities(
         &mut self,
@@ -580,13 +581,14 @@ impl ::agebot_model::__private::SerialBackend for AgebotArm {
         xd: &[f64],
     ) -> Result<
         ::agebot_model::__private::nalgebra::DVector<f64>,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         Self::task_velocities(
                 &::agebot_model::__private::array::<4>(q),
                 &::agebot_model::__private::array::<4>(xd),
             )
             .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
+            .map_err(Into::into)
     }
     fn task_accelerations(
         &mut self,
@@ -595,7 +597,7 @@ impl ::agebot_model::__private::SerialBackend for AgebotArm {
         xdd: &[f64],
     ) -> Result<
         ::agebot_model::__private::nalgebra::DVector<f64>,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         Self::task_accelerations(
                 &::agebot_model::__private::array::<4>(q),
@@ -603,6 +605,7 @@ impl ::agebot_model::__private::SerialBackend for AgebotArm {
                 &::agebot_model::__private::array::<4>(xdd),
             )
             .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
+            .map_err(Into::into)
     }
 }
 
@@ -2891,9 +2894,10 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
     fn igm(
         &mut self,
         x: &[f64],
-    ) -> Result<Vec<f64>, ::agebot_model::__private::KinematicsError> {
+    ) -> Result<Vec<f64>, ::agebot_model::__private::RuntimeError> {
         Self::igm(&::agebot_model::__private::array::<3>(x))
             .map(|ik| ik.chain_q.iter().flatten().copied().collect())
+            .map_err(Into::into)
     }
     fn velocities(
         &mut self,
@@ -2902,7 +2906,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
         xd: &[f64],
     ) -> Result<
         ::agebot_model::__private::nalgebra::DVector<f64>,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         Self::velocities(
                 &::agebot_model::__private::array::<3>(x),
@@ -2910,6 +2914,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
                 &::agebot_model::__private::array::<3>(xd),
             )
             .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
+            .map_err(Into::into)
     }
     fn accelerations(
         &mut self,
@@ -2919,7 +2924,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
         xdd: &[f64],
     ) -> Result<
         ::agebot_model::__private::nalgebra::DVector<f64>,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         Self::accelerations(
                 &::agebot_model::__private::array::<3>(x),
@@ -2928,6 +2933,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
                 &::agebot_model::__private::array::<3>(xdd),
             )
             .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
+            .map_err(Into::into)
     }
     fn jacobian_inverse(
         &mut self,
@@ -2935,7 +2941,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
         chain_q: &[f64],
     ) -> Result<
         ::agebot_model::__private::nalgebra::DMatrix<f64>,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         Self::jacobian_inverse(
                 &::agebot_model::__private::array::<3>(x),
@@ -2946,6 +2952,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
                 3,
                 |r, c| j[r][c],
             ))
+            .map_err(Into::into)
     }
     fn gravity(
         &mut self,
@@ -2953,13 +2960,14 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
         chain_q: &[f64],
     ) -> Result<
         ::agebot_model::__private::nalgebra::DVector<f64>,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         Self::gravity(
                 &::agebot_model::__private::array::<3>(x),
                 &::agebot_model::__private::chains::<3, 3>(chain_q),
             )
             .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
+            .map_err(Into::into)
     }
     fn inverse_dynamics(
         &mut self,
@@ -2969,7 +2977,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
         xdd: &[f64],
     ) -> Result<
         ::agebot_model::__private::nalgebra::DVector<f64>,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         Self::inverse_dynamics(
                 &::agebot_model::__private::array::<3>(x),
@@ -2978,6 +2986,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
                 &::agebot_model::__private::array::<3>(xdd),
             )
             .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
+            .map_err(Into::into)
     }
     fn potential_energy(&mut self, x: &[f64], chain_q: &[f64]) -> f64 {
         Self::potential_energy(
@@ -2992,7 +3001,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
         xdd: &[f64],
     ) -> Result<
         ::agebot_model::__private::ParallelEvaluation,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         let (x, xd, xdd) = (
             &::agebot_model::__private::array::<3>(x),
@@ -3018,7 +3027,7 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
         seed: Option<&[f64]>,
     ) -> Result<
         ::agebot_model::__private::DgmSolution,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         let mut residuals = Vec::new();
         let seed = seed.map_or(Self::HOME, ::agebot_model::__private::array::<3>);

@@ -1154,8 +1154,8 @@ impl ::agebot_model::__private::SerialBackend for Puma560Arm {
         _x: &[f64],
         _elbow_positive: Option<bool>,
         _seed: Option<&[f64]>,
-    ) -> Result<Vec<f64>, ::agebot_model::__private::KinematicsError> {
-        Err(::agebot_model::__private::KinematicsError::Unsupported {
+    ) -> Result<Vec<f64>, ::agebot_model::__private::RuntimeError> {
+        Err(::agebot_model::__private::RuntimeError::Unsupported {
             reason: "generated code has no numeric IGM; use the interpreted backend"
                 .into(),
         })
@@ -1166,13 +1166,14 @@ impl ::agebot_model::__private::SerialBackend for Puma560Arm {
         xd: &[f64],
     ) -> Result<
         ::agebot_model::__private::nalgebra::DVector<f64>,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         Self::task_velocities(
                 &::agebot_model::__private::array::<6>(q),
                 &::agebot_model::__private::array::<6>(xd),
             )
             .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
+            .map_err(Into::into)
     }
     fn task_accelerations(
         &mut self,
@@ -1181,7 +1182,7 @@ impl ::agebot_model::__private::SerialBackend for Puma560Arm {
         xdd: &[f64],
     ) -> Result<
         ::agebot_model::__private::nalgebra::DVector<f64>,
-        ::agebot_model::__private::KinematicsError,
+        ::agebot_model::__private::RuntimeError,
     > {
         Self::task_accelerations(
                 &::agebot_model::__private::array::<6>(q),
@@ -1189,6 +1190,7 @@ impl ::agebot_model::__private::SerialBackend for Puma560Arm {
                 &::agebot_model::__private::array::<6>(xdd),
             )
             .map(|v| ::agebot_model::__private::nalgebra::DVector::from_column_slice(&v))
+            .map_err(Into::into)
     }
 }
 

@@ -483,32 +483,32 @@ fn backend_impl(model: &SerialModel, ident: &Ident) -> TokenStream {
     let p = quote! { ::agebot_model::__private };
     let iigm = if m == n && m > 0 {
         quote! {
-            fn task_velocities(&mut self, q: &[f64], xd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
-                Self::task_velocities(&#p::array::<#nl>(q), &#p::array::<#nl>(xd)).map(|v| #p::nalgebra::DVector::from_column_slice(&v))
+            fn task_velocities(&mut self, q: &[f64], xd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::RuntimeError> {
+                Self::task_velocities(&#p::array::<#nl>(q), &#p::array::<#nl>(xd)).map(|v| #p::nalgebra::DVector::from_column_slice(&v)).map_err(Into::into)
             }
-            fn task_accelerations(&mut self, q: &[f64], qd: &[f64], xdd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
-                Self::task_accelerations(&#p::array::<#nl>(q), &#p::array::<#nl>(qd), &#p::array::<#nl>(xdd)).map(|v| #p::nalgebra::DVector::from_column_slice(&v))
+            fn task_accelerations(&mut self, q: &[f64], qd: &[f64], xdd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::RuntimeError> {
+                Self::task_accelerations(&#p::array::<#nl>(q), &#p::array::<#nl>(qd), &#p::array::<#nl>(xdd)).map(|v| #p::nalgebra::DVector::from_column_slice(&v)).map_err(Into::into)
             }
         }
     } else {
         quote! {
-            fn task_velocities(&mut self, _q: &[f64], _xd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
-                Err(#p::KinematicsError::Unsupported { reason: "the IIGM needs as many task coordinates as joints".into() })
+            fn task_velocities(&mut self, _q: &[f64], _xd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::RuntimeError> {
+                Err(#p::RuntimeError::Unsupported { reason: "the IIGM needs as many task coordinates as joints".into() })
             }
-            fn task_accelerations(&mut self, _q: &[f64], _qd: &[f64], _xdd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
-                Err(#p::KinematicsError::Unsupported { reason: "the IIGM needs as many task coordinates as joints".into() })
+            fn task_accelerations(&mut self, _q: &[f64], _qd: &[f64], _xdd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::RuntimeError> {
+                Err(#p::RuntimeError::Unsupported { reason: "the IIGM needs as many task coordinates as joints".into() })
             }
         }
     };
     let igm = match model.igm {
         IgmMethod::PlanarPrrr { elbow_positive } => quote! {
-            fn igm(&mut self, x: &[f64], elbow_positive: Option<bool>, _seed: Option<&[f64]>) -> Result<Vec<f64>, #p::KinematicsError> {
-                Self::igm(&#p::array::<#ml>(x), elbow_positive.unwrap_or(#elbow_positive)).map(|q| q.to_vec())
+            fn igm(&mut self, x: &[f64], elbow_positive: Option<bool>, _seed: Option<&[f64]>) -> Result<Vec<f64>, #p::RuntimeError> {
+                Self::igm(&#p::array::<#ml>(x), elbow_positive.unwrap_or(#elbow_positive)).map(|q| q.to_vec()).map_err(Into::into)
             }
         },
         IgmMethod::Numeric => quote! {
-            fn igm(&mut self, _x: &[f64], _elbow_positive: Option<bool>, _seed: Option<&[f64]>) -> Result<Vec<f64>, #p::KinematicsError> {
-                Err(#p::KinematicsError::Unsupported { reason: "generated code has no numeric IGM; use the interpreted backend".into() })
+            fn igm(&mut self, _x: &[f64], _elbow_positive: Option<bool>, _seed: Option<&[f64]>) -> Result<Vec<f64>, #p::RuntimeError> {
+                Err(#p::RuntimeError::Unsupported { reason: "generated code has no numeric IGM; use the interpreted backend".into() })
             }
         },
     };

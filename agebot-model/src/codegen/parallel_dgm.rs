@@ -300,28 +300,28 @@ pub(super) fn backend_impl(model: &ParallelModel, ident: &Ident) -> TokenStream 
         impl #p::ParallelBackend for #ident {
             fn backend_name(&self) -> &'static str { "generated" }
             fn dim(&self) -> usize { #ml }
-            fn igm(&mut self, x: &[f64]) -> Result<Vec<f64>, #p::KinematicsError> {
-                Self::igm(#x).map(|ik| ik.chain_q.iter().flatten().copied().collect())
+            fn igm(&mut self, x: &[f64]) -> Result<Vec<f64>, #p::RuntimeError> {
+                Self::igm(#x).map(|ik| ik.chain_q.iter().flatten().copied().collect()).map_err(Into::into)
             }
-            fn velocities(&mut self, x: &[f64], chain_q: &[f64], xd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
-                Self::velocities(#x, #chains, #xd).map(#vector)
+            fn velocities(&mut self, x: &[f64], chain_q: &[f64], xd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::RuntimeError> {
+                Self::velocities(#x, #chains, #xd).map(#vector).map_err(Into::into)
             }
-            fn accelerations(&mut self, x: &[f64], chain_q: &[f64], xd: &[f64], xdd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
-                Self::accelerations(#x, #chains, #xd, #xdd).map(#vector)
+            fn accelerations(&mut self, x: &[f64], chain_q: &[f64], xd: &[f64], xdd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::RuntimeError> {
+                Self::accelerations(#x, #chains, #xd, #xdd).map(#vector).map_err(Into::into)
             }
-            fn jacobian_inverse(&mut self, x: &[f64], chain_q: &[f64]) -> Result<#p::nalgebra::DMatrix<f64>, #p::KinematicsError> {
-                Self::jacobian_inverse(#x, #chains).map(|j| #p::nalgebra::DMatrix::from_fn(#ml, #ml, |r, c| j[r][c]))
+            fn jacobian_inverse(&mut self, x: &[f64], chain_q: &[f64]) -> Result<#p::nalgebra::DMatrix<f64>, #p::RuntimeError> {
+                Self::jacobian_inverse(#x, #chains).map(|j| #p::nalgebra::DMatrix::from_fn(#ml, #ml, |r, c| j[r][c])).map_err(Into::into)
             }
-            fn gravity(&mut self, x: &[f64], chain_q: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
-                Self::gravity(#x, #chains).map(#vector)
+            fn gravity(&mut self, x: &[f64], chain_q: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::RuntimeError> {
+                Self::gravity(#x, #chains).map(#vector).map_err(Into::into)
             }
-            fn inverse_dynamics(&mut self, x: &[f64], chain_q: &[f64], xd: &[f64], xdd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::KinematicsError> {
-                Self::inverse_dynamics(#x, #chains, #xd, #xdd).map(#vector)
+            fn inverse_dynamics(&mut self, x: &[f64], chain_q: &[f64], xd: &[f64], xdd: &[f64]) -> Result<#p::nalgebra::DVector<f64>, #p::RuntimeError> {
+                Self::inverse_dynamics(#x, #chains, #xd, #xdd).map(#vector).map_err(Into::into)
             }
             fn potential_energy(&mut self, x: &[f64], chain_q: &[f64]) -> f64 {
                 Self::potential_energy(#x, #chains)
             }
-            fn evaluate(&mut self, x: &[f64], xd: &[f64], xdd: &[f64]) -> Result<#p::ParallelEvaluation, #p::KinematicsError> {
+            fn evaluate(&mut self, x: &[f64], xd: &[f64], xdd: &[f64]) -> Result<#p::ParallelEvaluation, #p::RuntimeError> {
                 let (x, xd, xdd) = (#x, #xd, #xdd);
                 let tick = Self::tick(x, xd, xdd)?;
                 // The passive angles and the energy from the IGM (the tick has no passive angles).
@@ -329,7 +329,7 @@ pub(super) fn backend_impl(model: &ParallelModel, ident: &Ident) -> TokenStream 
                 let inverse_dynamics = Self::inverse_dynamics(x, &igm.chain_q, xd, xdd)?;
                 Ok(#p::parallel_evaluation(&igm, &tick, &inverse_dynamics, &Self::ACTUATED, Self::potential_energy(x, &igm.chain_q)))
             }
-            fn dgm(&mut self, q: &[f64], seed: Option<&[f64]>) -> Result<#p::DgmSolution, #p::KinematicsError> {
+            fn dgm(&mut self, q: &[f64], seed: Option<&[f64]>) -> Result<#p::DgmSolution, #p::RuntimeError> {
                 let mut residuals = Vec::new();
                 let seed = seed.map_or(Self::HOME, #p::array::<#ml>);
                 let solution = Self::dgm_observed(&#p::array::<#ml>(q), &seed, |r| residuals.push(r))?;

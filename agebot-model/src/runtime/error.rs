@@ -85,6 +85,19 @@ impl From<agebot_rt::KinematicsError> for KinematicsError {
                 reason: reason.into(),
                 margin,
             },
+            Rt::UnreachableBy { figures, margin } => Self::Unreachable {
+                reason: figures.to_string(),
+                margin,
+            },
+            Rt::ChainUnreachableBy {
+                chain,
+                figures,
+                margin,
+            } => Self::ChainUnreachable {
+                chain: chain.into(),
+                reason: figures.to_string(),
+                margin,
+            },
             Rt::Singular { condition } => Self::Singular { condition },
             Rt::NoConvergence {
                 reason,

@@ -108,28 +108,8 @@ pub fn planar_prrr_check_reach(
 /// # Errors
 /// As [`planar_prrr_check_reach`].
 pub fn check_reach(l2: f64, l3: f64, wx: f64, wy: f64, c2: f64) -> Result<f64, KinematicsError> {
-    if c2.abs() <= 1.0 + 1e-12 {
-        // Within 1e-12 of the boundary the rounding of |w| would otherwise turn theta2 = 0
-        // into sqrt(eps) = 1e-8 rad and hide the singularity from the IIGM.
-        return Ok(if c2.abs() > 1.0 - 1e-12 {
-            c2.signum()
-        } else {
-            c2
-        });
-    }
-    let reach = wx.hypot(wy);
-    let (near, far) = ((l2 - l3).abs(), l2 + l3);
-    let margin = if reach > far {
-        reach - far
-    } else {
-        near - reach
-    };
-    Err(KinematicsError::Unreachable {
-        reason: format!(
-            "the wrist point (joint 4 axis) is {reach:.6} m from joint 2, joints 2-3 reach {near:.6} to {far:.6} m"
-        ),
-        margin: if margin.is_finite() { margin } else { f64::MAX },
-    })
+    // One definition, shared with generated code; its error converts into this crate's.
+    agebot_rt::planar_prrr_check_reach(l2, l3, wx, wy, c2).map_err(KinematicsError::from)
 }
 
 /// Stage 2 of the closed-form IGM: the joint coordinates from the wrist point and the

@@ -125,22 +125,8 @@ pub fn prismatic_distance_root(
 
 #[cold]
 fn prismatic_distance_unreachable(chain: &str, rod: f64, radicand: f64) -> KinematicsError {
-    let distance_squared = rod * rod - radicand;
-    if !distance_squared.is_finite() {
-        // `w_x² + w_y²` overflowed (a platform 1e300 m away): the point is at least
-        // sqrt(f64::MAX) from the axis; report that bound rather than an infinite margin.
-        let bound = f64::MAX.sqrt();
-        let reason = format!(
-            "the point is more than {bound:.3e} m from the slider axis, the rod {rod:.6} m long"
-        );
-        return unreachable(chain, reason, bound - rod);
-    }
-    let margin = distance_squared.sqrt() - rod;
-    let reason = format!(
-        "the point is {:.6} m from the slider axis, the rod {rod:.6} m long",
-        rod + margin
-    );
-    unreachable(chain, reason, margin)
+    let (figures, margin) = agebot_rt::rod_reach(rod, radicand);
+    unreachable(chain, figures.to_string(), margin)
 }
 
 /// The planar two-link solution with the reach check.
@@ -175,17 +161,8 @@ pub fn planar_rr_root(
 
 #[cold]
 fn planar_rr_unreachable(chain: &str, a1: f64, a2: f64, target: [f64; 2]) -> KinematicsError {
-    let (a1, a2) = (a1.abs(), a2.abs());
-    let reach = target[0].hypot(target[1]);
-    let (near, far) = ((a1 - a2).abs(), a1 + a2);
-    let margin = if reach > far {
-        reach - far
-    } else {
-        near - reach
-    };
-    let reason =
-        format!("the point is {reach:.6} m from joint 1, the links reach {near:.6} to {far:.6} m");
-    unreachable(chain, reason, margin)
+    let (figures, margin) = agebot_rt::links_reach(a1, a2, target);
+    unreachable(chain, figures.to_string(), margin)
 }
 
 // The reach rule at the boundary is shared with generated code (`agebot-rt`).
