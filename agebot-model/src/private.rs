@@ -3,9 +3,10 @@
 pub use crate::backend::{SerialBackend, SerialTick};
 pub use nalgebra;
 
-/// The error of generated functions: `agebot_rt`'s, `Copy`, with static text, so that a
-/// refused request allocates nothing (a controller's loop may not allocate) and the result of
-/// a hot function stays small. It converts into [`RuntimeError`] with `?` or `From`.
+/// The error of generated functions: `agebot_rt`'s, `Copy`, with static text and figures as
+/// numbers, so that a refused request allocates nothing (a controller's loop may not allocate)
+/// and the result of a hot function stays small. It converts into [`RuntimeError`], with the
+/// interpreter's message, by `?` or `From`.
 pub use agebot_rt::KinematicsError;
 
 /// The interpreter's error, with owned text: what the backend adapters return.

@@ -3,8 +3,9 @@
 use core::fmt;
 
 /// A request that generated code cannot answer at this configuration: never NaN, an error
-/// instead. The `no_std` counterpart of `agebot_model::runtime::KinematicsError` (which it
-/// converts into): the same variants, with static text instead of formatted messages.
+/// instead. The `no_std`, allocation-free counterpart of `agebot_model::runtime::KinematicsError`
+/// (which it converts into): the same variants, with static text or, in `UnreachableBy` and
+/// `ChainUnreachableBy`, the figures as numbers, instead of formatted messages.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum KinematicsError {
     /// The target is out of the part's reach.

@@ -75,8 +75,8 @@ fn format_condition(c: f64) -> String {
     }
 }
 
-/// The errors of `no_std` generated code (and of the solvers shared with it) carry static text;
-/// this is the same error with owned text.
+/// The errors of generated code (and of the solvers shared with it) carry static text and
+/// figures as numbers; this is the same error with owned text, the figures formatted.
 impl From<agebot_rt::KinematicsError> for KinematicsError {
     fn from(e: agebot_rt::KinematicsError) -> Self {
         use agebot_rt::KinematicsError as Rt;
