@@ -2,12 +2,14 @@
 //! 2,000 random configurations of each bundled composition (the standard AGEBOT and the
 //! 2SCARA), the wrist tilted and turned. Both run the same algorithm
 //! (`runtime::whole::hybrid_gravity`); the generated expressions are folded and shared, so they
-//! differ by a few ulps of the largest intermediate: 1e-12 relative to the largest force.
+//! differ by a few ulps of the largest intermediate: 1e-12 relative to the largest force, where
+//! the parallel parts are well conditioned (condition number of `(J_e^b)^-1` at most 1e3).
 
 mod common;
 
 use agebot::generated::{AgebotWhole, ScaraWhole};
 use agebot_model::model::{PartId, Robot};
+use agebot_model::runtime::parallel::condition_number;
 use agebot_model::runtime::whole::{Workspace, gravity, igm};
 use common::repo_path;
 use proptest::prelude::*;
@@ -38,6 +40,14 @@ fn check(
 ) -> Result<(), TestCaseError> {
     let mut ws = Workspace::new(robot);
     prop_assume!(igm(robot, &mut ws, x, None).is_ok(), "unreachable task");
+    // Near a singularity the conditioning amplifies those few ulps (forward error ~ condition
+    // x rounding: at 3e6 N m of cancelling torques, 2e-12 of them): the bound holds where the
+    // parallel parts are well conditioned, and tests/edge_cases_parallel.rs covers the
+    // approach to their singularities.
+    let condition = (0..robot.parallel.len())
+        .map(|i| condition_number(ws.jacobian_inverse(i)))
+        .fold(1.0f64, f64::max);
+    prop_assume!(condition <= 1e3, "near a singularity");
     let interpreted = gravity(robot, &mut ws);
     let g =
         generated(&config(robot, &ws)).ok_or_else(|| TestCaseError::fail("generated refused"))?;
