@@ -44,6 +44,9 @@ fn bounded_fuzz_run_finds_nothing() {
 /// inputs that reach a new signature are written to `AGEBOT_FUZZ_SAVE`, if set, as candidates
 /// for `tests/hostile/`.
 #[test]
+// Ignored because it runs ten minutes by default (thirty in the documented command), beyond
+// CI's budget on two cores; `bounded_fuzz_run_finds_nothing` above is its share of every
+// `cargo test`.
 #[ignore = "long: run by hand, see the file's docs"]
 fn long_fuzz_run_finds_nothing() {
     let env = |k: &str| std::env::var(k).ok();

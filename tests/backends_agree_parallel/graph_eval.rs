@@ -153,16 +153,23 @@ fn check(
     close("graph seed pose", &eval(&t.seed_pose, &[("x", x)]), &pose)
 }
 
-/// A staged trace's stage-2 outputs at `values`: stage 1 (which reads no root) evaluated with
-/// the roots at zero, then the whole graph with the interpreter's square roots of its radicands
-/// (clamped at the reach boundary).
+/// A staged trace's stage-2 outputs at `values`, with the roots of [`staged_roots`].
 fn eval_staged(model: &ParallelModel, t: &ParallelTraced, values: &[(&str, &[f64])]) -> Vec<f64> {
+    let roots = staged_roots(model, t, values);
+    let mut at = values.to_vec();
+    at.push(("roots", &roots));
+    eval(t, &at)[t.stage1..].to_vec()
+}
+
+/// The interpreter's square roots of a staged trace's radicands at `values` (clamped at the
+/// reach boundary), from stage 1 evaluated with the roots at zero (it reads none).
+fn staged_roots(model: &ParallelModel, t: &ParallelTraced, values: &[(&str, &[f64])]) -> Vec<f64> {
     let zeros = vec![0.0; model.chains.len()];
     let mut at = values.to_vec();
     at.push(("roots", &zeros));
     let radicands = eval(t, &at)[..t.stage1].to_vec();
     let mut next = 0;
-    let roots: Vec<f64> = model
+    model
         .chains
         .iter()
         .map(|c| {
@@ -170,10 +177,7 @@ fn eval_staged(model: &ParallelModel, t: &ParallelTraced, values: &[(&str, &[f64
             next += pt::radicand_outputs(&c.igm);
             r
         })
-        .collect();
-    at.pop();
-    at.push(("roots", &roots));
-    eval(t, &at)[t.stage1..].to_vec()
+        .collect()
 }
 
 /// The closed-form IGM, with the interpreter's square roots between its stages, and the tick
@@ -231,12 +235,7 @@ fn check_reduced(
         .flat_map(|r| (0..3).map(move |c| rot[(r, c)]))
         .collect();
     let equations = pt::reduced_equations(model);
-    let zeros = vec![0.0; model.chains.len()];
-    let at_rotation = [("q", q), ("rotation", &rotation[..]), ("roots", &zeros[..])];
-    let roots: Vec<f64> = eval(&equations, &at_rotation)[..equations.stage1]
-        .iter()
-        .map(|r| r.max(0.0).sqrt())
-        .collect();
+    let roots = staged_roots(model, &equations, &[("q", q), ("rotation", &rotation[..])]);
     let delta = [1e-4, -2e-4, 3e-4];
     let moved: Vec<f64> = q.iter().zip(delta).map(|(q, d)| q + d).collect();
     let out = eval_staged(

@@ -53,7 +53,7 @@ fn unsupported_igm() -> TokenStream {
     let p = private();
     quote! {
         Err(#p::KinematicsError::Unsupported {
-            reason: "generated code has no numeric chain IGM; use the interpreted backend, or the DGM".into(),
+            reason: "generated code has no numeric chain IGM; use the interpreted backend, or the DGM",
         })
     }
 }

@@ -5,9 +5,11 @@
 //! the IIGM, `(J_e^b)^-1`, the five-step statics, the inverse dynamics, the energy and the
 //! DGM's loop closure. The functions at a configuration take it as inputs `(x, chain_q)`; the
 //! IGM, the tick and the reduced DGM split at the reach check (stage 1: the radicands; stage 2:
-//! from their square roots, an input, on) within one graph, as the serial closed-form IGM does. Besides its results, a function whose answer
-//! needs a regular matrix outputs that matrix and its traced inverse, so generated code can run
-//! the interpreter's singularity check ([`crate::runtime::parallel::check_condition`]) on them.
+//! from their square roots, an input, on) within one graph, as the serial closed-form IGM
+//! does. Besides its results, a function whose answer needs a regular matrix outputs that
+//! matrix and its traced inverse, and a cheap bound of its condition number, so generated code
+//! runs the interpreter's singularity check ([`crate::runtime::parallel::check_condition`])
+//! only where the bound does not already prove it regular.
 
 use super::graph::{Graph, NodeId};
 use super::items::ident_hint;

@@ -99,17 +99,9 @@ pub fn planar_prrr_check_reach(
     wrist: &PrrrWrist<f64>,
 ) -> Result<f64, KinematicsError> {
     let (l2, l3) = (model.joints[1].dh.a, model.joints[2].dh.a);
-    check_reach(l2, l3, wrist.wx, wrist.wy, wrist.c2)
-}
-
-/// The reach check on its numbers, for generated code: `l2`, `l3` the link lengths of
-/// joints 2 and 3, `(wx, wy)` the wrist point, `c2` the law-of-cosines `cos theta2`.
-///
-/// # Errors
-/// As [`planar_prrr_check_reach`].
-pub fn check_reach(l2: f64, l3: f64, wx: f64, wy: f64, c2: f64) -> Result<f64, KinematicsError> {
-    // One definition, shared with generated code; its error converts into this crate's.
-    agebot_rt::planar_prrr_check_reach(l2, l3, wx, wy, c2).map_err(KinematicsError::from)
+    // One definition with generated code (`agebot-rt`); its error converts into this crate's.
+    agebot_rt::planar_prrr_check_reach(l2, l3, wrist.wx, wrist.wy, wrist.c2)
+        .map_err(KinematicsError::from)
 }
 
 /// Stage 2 of the closed-form IGM: the joint coordinates from the wrist point and the
