@@ -7,7 +7,7 @@ use agebot_model::model::ChainIgm;
 use agebot_model::model::{ParallelModel, PlatformMotion};
 use agebot_model::runtime::parallel::{
     DgmSolution, ParallelData, assembly_modes, chain_igm, compute_configuration, compute_igm,
-    condition_number, dgm, loop_condition_bound, loop_jacobian, prismatic_distance_branch,
+    condition_number, dgm, loop_condition_bound_squared, loop_jacobian, prismatic_distance_branch,
 };
 use agebot_model::runtime::{KinematicsError, SerialData};
 use nalgebra::{Vector2, Vector3};
@@ -298,7 +298,7 @@ fn five_bar_assembly_modes_are_the_two_circle_intersections() {
     }
 }
 
-/// The reduced DGM's singularity decision rests on `loop_condition_bound`: at random
+/// The reduced DGM's singularity decision rests on `loop_condition_bound_squared`: at random
 /// configurations it bounds the loop-closure Jacobian's condition number (exact, by SVD) from
 /// above, and loosely only by a modest factor, so away from singularities the reduced solve
 /// answers.
@@ -323,7 +323,7 @@ fn loop_condition_bound_bounds_the_loop_closure_condition_number() {
                 data.platform(),
                 &chains,
             ));
-            let bound = loop_condition_bound(&model, &data);
+            let bound = loop_condition_bound_squared(&model, &data).sqrt();
             assert!(
                 bound >= exact * (1.0 - 1e-12),
                 "{}: bound {bound} below the condition number {exact} at {x:?}",

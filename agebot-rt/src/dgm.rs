@@ -345,10 +345,11 @@ pub struct ReducedEquations<const M: usize, P, B> {
     pub residual: [f64; M],
     /// The Newton step `w = -J_e^b f` (rad, in F_b).
     pub step: [f64; M],
-    /// Gives an upper bound of the loop-closure Jacobian's condition number at the configuration (infinite or NaN when
-    /// singular): called once, at the solution only, so the iterates before it do not pay for
-    /// it (generated code: the rest of the same straight-line body).
-    pub condition_bound: B,
+    /// Gives the square of an upper bound of the loop-closure Jacobian's condition number at
+    /// the configuration (infinite or NaN when singular): called once, at the solution only,
+    /// so the iterates before it do not pay for it (generated code: the rest of the same
+    /// straight-line body). Squared, so that it needs no square root.
+    pub condition_bound_squared: B,
     /// What the caller needs again at the solution (generated code: the IGM's square roots).
     pub at: P,
 }
@@ -363,32 +364,45 @@ pub fn solve_reduced<S, P, B: FnOnce() -> f64, const M: usize>(
     retract: impl Fn(&S, &[f64; M]) -> S,
     max_iterations: usize,
 ) -> Option<(FixedSolution<S>, P)> {
+    // Squared norms: the tests need no square root (the residual halves when its square falls
+    // to a quarter); the solution's residual is the norm of its last evaluation.
     let mut state = start;
     let mut e = equations(&state)?;
-    let mut norm = finite_norm(&e.residual);
+    let mut squared = squared_norm(&e.residual);
     let mut iterations = 0;
-    while norm >= DGM_TOLERANCE {
+    while squared >= DGM_TOLERANCE * DGM_TOLERANCE {
         if iterations == max_iterations {
             return None;
         }
         let next = retract(&state, &e.step);
         let next_e = equations(&next)?;
-        let next_norm = finite_norm(&next_e.residual);
-        // A non-finite residual is `f64::MAX` here (`finite_norm`), never NaN.
-        if next_norm >= 0.5 * norm {
+        let next_squared = squared_norm(&next_e.residual);
+        // A non-finite residual is `f64::MAX` here (`squared_norm`), never NaN.
+        if next_squared >= 0.25 * squared {
             return None;
         }
-        (state, e, norm) = (next, next_e, next_norm);
+        (state, e, squared) = (next, next_e, next_squared);
         iterations += 1;
     }
-    ((e.condition_bound)() <= 0.5 * SINGULAR_CONDITION).then_some((
+    ((e.condition_bound_squared)() <= 0.25 * SINGULAR_CONDITION * SINGULAR_CONDITION).then_some((
         FixedSolution {
             state,
             iterations,
-            residual: norm,
+            residual: residual_norm(&e.residual),
         },
         e.at,
     ))
+}
+
+/// The squared Euclidean norm of `r`, `f64::MAX` when it is not finite (then it never counts
+/// as a decrease). A square that underflows to zero is of a residual far below the tolerance.
+fn squared_norm<const N: usize>(r: &[f64; N]) -> f64 {
+    let squares: f64 = r.iter().map(|v| v * v).sum();
+    if squares.is_finite() {
+        squares
+    } else {
+        f64::MAX
+    }
 }
 
 /// The reduced DGM's update of the platform orientation, `R <- cay(w) R` with the Cayley

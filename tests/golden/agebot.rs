@@ -2620,7 +2620,7 @@ impl AgebotWrist {
             passive_positive: true,
         },
     ];
-    ///The reduced DGM's equations at the platform orientation `rotation` (rows of `R_e^b`) for the actuated coordinates `q`: the residual `q_IGM(R) - q` (eq. 11, m), the Newton step `w = -J_e^b (q_IGM(R) - q)` (eq. 26; `R <- cay(w) R`, rad in F_b), and (computed when called, at the solution) an upper bound of the loop-closure Jacobian's condition number. `None` when a chain cannot reach its attachment point.
+    ///The reduced DGM's equations at the platform orientation `rotation` (rows of `R_e^b`) for the actuated coordinates `q`: the residual `q_IGM(R) - q` (eq. 11, m), the Newton step `w = -J_e^b (q_IGM(R) - q)` (eq. 26; `R <- cay(w) R`, rad in F_b), and (computed when called, at the solution) the square of an upper bound of the loop-closure Jacobian's condition number. `None` when a chain cannot reach its attachment point.
     #[inline]
     fn dgm_reduced_equations(
         q: &[f64; 3],
@@ -2647,152 +2647,89 @@ impl AgebotWrist {
             + rotation[1][1] * -0.05054000000000002;
         let t13 = t10 - -0.03747003247040675;
         let t14 = t11 - -0.06489999999999999;
-        let t15 = t2 * t2;
-        let t16 = 0.02146225 - t4 * t4 - t15;
-        let t17 = 0.02146225 - t8 * t8 - t9 * t9;
-        let t18 = 0.02146225 - t13 * t13 - t14 * t14;
+        let t15 = t4 * t4;
+        let t16 = t2 * t2;
+        let t17 = 0.02146225 - t15 - t16;
+        let t18 = t8 * t8;
+        let t19 = t9 * t9;
+        let t20 = 0.02146225 - t18 - t19;
+        let t21 = t13 * t13;
+        let t22 = t14 * t14;
+        let t23 = 0.02146225 - t21 - t22;
         let roots = [
-            ::agebot_model::__private::boundary_root(t16, 0.02146225)?,
             ::agebot_model::__private::boundary_root(t17, 0.02146225)?,
-            ::agebot_model::__private::boundary_root(t18, 0.02146225)?,
+            ::agebot_model::__private::boundary_root(t20, 0.02146225)?,
+            ::agebot_model::__private::boundary_root(t23, 0.02146225)?,
         ];
         let t3 = rotation[2][0] * 0.029179282604843697 + rotation[2][1] * 0.05054;
         let t7 = rotation[2][0] * -0.05835856520968738
             + rotation[2][1] * 0.000000000000000020816681711721685;
         let t12 = rotation[2][0] * 0.029179282604843655
             + rotation[2][1] * -0.05054000000000002;
-        let t19 = roots[0] - (0.278 + t3);
-        let t20 = t4 * 6.825938566552901;
-        let t21 = t2 * 6.825938566552901;
-        let t22 = (t20 * t20 + t21 * t21).sqrt();
-        let t23 = roots[1] - (0.278 + t7);
-        let t24 = t8 * 6.825938566552901;
-        let t25 = t9 * 6.825938566552901;
-        let t26 = (t24 * t24 + t25 * t25).sqrt();
-        let t27 = roots[2] - (0.278 + t12);
-        let t28 = t13 * 6.825938566552901;
-        let t29 = t14 * 6.825938566552901;
-        let t30 = (t28 * t28 + t29 * t29).sqrt();
-        let t31 = q[0] + t19;
-        let t32 = -t31;
-        let t33 = q[1] + t23;
-        let t34 = -t33;
-        let t35 = q[2] + t27;
-        let t36 = -t35;
-        let t37 = 1.0 / t22;
-        let t38 = t21 * t37;
-        let t39 = t20 * t37;
-        let t40 = 0.1465 * t22;
-        let t41 = t39 * t40;
-        let t42 = t38 * t40;
-        let t43 = t19 - (t19 - 0.1465 * roots[0] * 6.825938566552901);
-        let t44 = t39 * t43;
-        let t45 = t38 * t43;
-        let t46 = t38 * t42 + t39 * t41;
-        let t47 = 1.0 / t26;
-        let t48 = t25 * t47;
-        let t49 = t24 * t47;
-        let t50 = 0.1465 * t26;
-        let t51 = t49 * t50;
-        let t52 = t48 * t50;
-        let t53 = t23 - (t23 - 0.1465 * roots[1] * 6.825938566552901);
-        let t54 = t49 * t53;
-        let t55 = t48 * t53;
-        let t56 = t48 * t52 + t49 * t51;
-        let t57 = 1.0 / t30;
-        let t58 = t29 * t57;
-        let t59 = t28 * t57;
-        let t60 = 0.1465 * t30;
-        let t61 = t59 * t60;
-        let t62 = t58 * t60;
-        let t63 = t27 - (t27 - 0.1465 * roots[2] * 6.825938566552901);
-        let t64 = t59 * t63;
-        let t65 = t58 * t63;
-        let t66 = t58 * t62 + t59 * t61;
-        let t67 = t42 * t45 + t41 * t44;
-        let t68 = 1.0 / t67;
-        let t69 = t41 * t46 * t68;
-        let t72 = t68 * t42 * t46;
-        let t75 = t67 * t68;
-        let t76 = t52 * t55 + t51 * t54;
-        let t77 = 1.0 / t76;
-        let t78 = t51 * t56 * t77;
-        let t81 = t77 * t52 * t56;
-        let t84 = t76 * t77;
-        let t85 = t62 * t65 + t61 * t64;
-        let t86 = 1.0 / t85;
-        let t87 = t61 * t66 * t86;
-        let t90 = t86 * t62 * t66;
-        let t93 = t85 * t86;
-        let t94 = t3 * t72 - t2 * t75;
-        let t95 = t3 * t69 - t1 * t75;
-        let t96 = t2 * t69 - t1 * t72;
-        let t97 = t7 * t81 - t6 * t84;
-        let t98 = t7 * t78 - t5 * t84;
-        let t99 = t6 * t78 - t5 * t81;
-        let t100 = t12 * t90 - t11 * t93;
-        let t101 = t12 * t87 - t10 * t93;
-        let t102 = t11 * t87 - t10 * t90;
-        let t103 = t98 * t102 - t99 * t101;
-        let t104 = t99 * t100 - t97 * t102;
-        let t105 = t97 * t101 - t98 * t100;
-        let t106 = 1.0 / (t94 * t103 + t95 * t104 + t96 * t105);
-        let t107 = t103 * t106;
-        let t108 = t104 * t106;
-        let t109 = t105 * t106;
-        let t110 = t106 * (t96 * t101 - t95 * t102);
-        let t111 = t106 * (t94 * t102 - t96 * t100);
-        let t112 = t106 * (t95 * t100 - t94 * t101);
-        let t113 = t106 * (t95 * t99 - t96 * t98);
-        let t114 = t106 * (t96 * t97 - t94 * t99);
-        let t115 = t106 * (t94 * t98 - t95 * t97);
-        let t116 = -(t31 * t107 + t33 * t110 + t35 * t113);
-        let t117 = t31 * t108 + t33 * t111 + t35 * t114;
-        let t118 = -(t31 * t109 + t33 * t112 + t35 * t115);
+        let t24 = q[0] + roots[0] - (0.278 + t3);
+        let t25 = -t24;
+        let t26 = q[1] + roots[1] - (0.278 + t7);
+        let t27 = -t26;
+        let t28 = q[2] + roots[2] - (0.278 + t12);
+        let t29 = -t28;
+        let t30 = roots[0] * t2 - t2 * t3;
+        let t31 = t3 * t4 - roots[0] * t1;
+        let t32 = t1 * t2 - t2 * t4;
+        let t33 = roots[1] * t6 - t7 * t9;
+        let t34 = t7 * t8 - roots[1] * t5;
+        let t35 = t5 * t9 - t6 * t8;
+        let t36 = roots[2] * t11 - t12 * t14;
+        let t37 = t12 * t13 - roots[2] * t10;
+        let t38 = t10 * t14 - t11 * t13;
+        let t39 = t34 * t38 - t35 * t37;
+        let t40 = t35 * t36 - t33 * t38;
+        let t41 = t33 * t37 - t34 * t36;
+        let t42 = t32 * t37 - t31 * t38;
+        let t43 = t30 * t38 - t32 * t36;
+        let t44 = t31 * t36 - t30 * t37;
+        let t45 = t31 * t35 - t32 * t34;
+        let t46 = t32 * t33 - t30 * t35;
+        let t47 = t30 * t34 - t31 * t33;
+        let t48 = roots[0] * t24;
+        let t49 = roots[1] * t26;
+        let t50 = roots[2] * t28;
+        let t51 = 1.0 / (t32 * t41 + t30 * t39 + t31 * t40);
+        let t52 = t51 * (t39 * t48 + t42 * t49 + t45 * t50);
+        let t53 = t51 * (t40 * t48 + t43 * t49 + t46 * t50);
+        let t54 = t51 * (t41 * t48 + t44 * t49 + t47 * t50);
         Some(::agebot_model::__private::ReducedEquations {
-            residual: [t32, t34, t36],
-            step: [t116, t117, t118],
-            condition_bound: move || {
-                let t70 = t45 * t68;
-                let t71 = t41 * t68;
-                let t73 = t44 * t68;
-                let t74 = t42 * t68;
-                let t79 = t55 * t77;
-                let t80 = t51 * t77;
-                let t82 = t54 * t77;
-                let t83 = t52 * t77;
-                let t88 = t65 * t86;
-                let t89 = t61 * t86;
-                let t91 = t64 * t86;
-                let t92 = t62 * t86;
-                let t119 = t3 * t3;
-                let t120 = t1 * t1;
-                let t121 = t120 + t15 + t119 + t15 + t119 + t120;
-                let t122 = t70 * t70 + t71 * t71 + t73 * t73 + t74 * t74;
-                let t123 = t7 * t7;
-                let t124 = t6 * t6;
-                let t125 = t5 * t5;
-                let t126 = t125 + t124 + t123 + t123 + t124 + t125;
-                let t127 = t79 * t79 + t80 * t80 + t82 * t82 + t83 * t83;
-                let t128 = t12 * t12;
-                let t129 = t11 * t11;
-                let t130 = t10 * t10;
-                let t131 = t130 + t129 + t128 + t128 + t129 + t130;
-                let t132 = t88 * t88 + t89 * t89 + t91 * t91 + t92 * t92;
-                let t133 = ((t69 * t69 + t72 * t72 + t75 * t75 + t78 * t78 + t81 * t81
-                    + t84 * t84 + t87 * t87 + t90 * t90 + t93 * t93)
-                    * (t107 * t107 + t108 * t108 + t109 * t109 + t110 * t110
-                        + t111 * t111 + t112 * t112 + t113 * t113 + t114 * t114
-                        + t115 * t115))
-                    .sqrt();
-                let t134 = (t122 + t127 + t132).sqrt()
-                    + t133 * (t121 * t122 + t126 * t127 + t131 * t132).sqrt();
-                let t135 = (t121 + t42 * t42 + t44 * t44 + t41 * t41 + t45 * t45
-                    + t46 * t46 + t126 + t52 * t52 + t54 * t54 + t51 * t51 + t55 * t55
-                    + t56 * t56 + t131 + t62 * t62 + t64 * t64 + t61 * t61 + t65 * t65
-                    + t66 * t66)
-                    .sqrt() * (t133 * t133 + t134 * t134).sqrt();
-                t135
+            residual: [t25, t27, t29],
+            step: [t52, t53, t54],
+            condition_bound_squared: move || {
+                let t55 = t15 + t16;
+                let t56 = roots[0] * roots[0];
+                let t57 = 2.0 * (t3 * t3 + t16 + t1 * t1);
+                let t58 = 0.02146225 + t55;
+                let t59 = 0.02146225 - t56;
+                let t60 = (t55 * t58 - t59 * t59) / (t55 * t55 * t56);
+                let t61 = t18 + t19;
+                let t62 = roots[1] * roots[1];
+                let t63 = 2.0 * (t7 * t7 + t5 * t5 + t6 * t6);
+                let t64 = 0.02146225 + t61;
+                let t65 = 0.02146225 - t62;
+                let t66 = (t61 * t64 - t65 * t65) / (t61 * t61 * t62);
+                let t67 = t21 + t22;
+                let t68 = roots[2] * roots[2];
+                let t69 = 2.0 * (t12 * t12 + t10 * t10 + t11 * t11);
+                let t70 = 0.02146225 + t67;
+                let t71 = 0.02146225 - t68;
+                let t72 = (t67 * t70 - t71 * t71) / (t67 * t67 * t68);
+                let t73 = (0.02146225 / t56 + 0.02146225 / t62 + 0.02146225 / t68) * t51
+                    * t51
+                    * (t56 * (t41 * t41 + t39 * t39 + t40 * t40)
+                        + t62 * (t44 * t44 + t42 * t42 + t43 * t43)
+                        + t68 * (t47 * t47 + t45 * t45 + t46 * t46));
+                let t74 = (t57 + t58 + t63 + t64 + t69 + t70)
+                    * (t73
+                        + 2.0
+                            * (t60 + t66 + t72
+                                + (t57 * t60 + t63 * t66 + t69 * t72) * t73));
+                t74
             },
             at: roots,
         })

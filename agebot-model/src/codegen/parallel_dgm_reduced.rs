@@ -100,7 +100,7 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
     let set = super::parallel_dgm::set_actuated(model, &quote! { chain_q });
     let branches = branches(model);
     let equations_doc = docs(&[
-        "The reduced DGM's equations at the platform orientation `rotation` (rows of `R_e^b`) for the actuated coordinates `q`: the residual `q_IGM(R) - q` (eq. 11, m), the Newton step `w = -J_e^b (q_IGM(R) - q)` (eq. 26; `R <- cay(w) R`, rad in F_b), and (computed when called, at the solution) an upper bound of the loop-closure Jacobian's condition number. `None` when a chain cannot reach its attachment point.",
+        "The reduced DGM's equations at the platform orientation `rotation` (rows of `R_e^b`) for the actuated coordinates `q`: the residual `q_IGM(R) - q` (eq. 11, m), the Newton step `w = -J_e^b (q_IGM(R) - q)` (eq. 26; `R <- cay(w) R`, rad in F_b), and (computed when called, at the solution) the square of an upper bound of the loop-closure Jacobian's condition number. `None` when a chain cannot reach its attachment point.",
     ]);
     let solve_doc = docs(&[
         "The DGM from a previous solution's `state` by the reduced solve (paper eqs. 11 and 26): Newton on `q_IGM(R) = q` alone, an M x M step from the IGM and `(J_e^b)^-1`, instead of the loop closure with the passive joints. It returns what `dgm_from` does, or `None` when it cannot tell: a start off the description's IGM branch, a step that does not halve the residual (no longer near the solution), a chain out of reach, the iteration limit, or a solution whose loop-closure Jacobian may be near singular. `dgm_from` then runs the loop-closure DGM from the same start.",
@@ -120,7 +120,7 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
             Some(#p::ReducedEquations {
                 residual: [#(#residual),*],
                 step: [#(#step),*],
-                condition_bound: move || { #(#check)* #bound },
+                condition_bound_squared: move || { #(#check)* #bound },
                 at: roots,
             })
         }

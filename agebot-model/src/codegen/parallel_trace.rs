@@ -21,9 +21,9 @@ use crate::runtime::parallel::{
     ParallelData, closure_jacobian, compute_accelerations, compute_chain_jacobians,
     compute_closure_inverses, compute_gravity, compute_inverse_dynamics, compute_jacobian_inverse,
     compute_platform_frame, compute_platform_pose, compute_velocities, determinant_small,
-    inverse_small, loop_condition_bound, loop_jacobian, loop_residual, planar_rr_radicand,
-    planar_rr_with_root, platform_pose, potential_energy, prismatic_distance_radicand,
-    prismatic_distance_with_root,
+    inverse_small, loop_jacobian, loop_residual, planar_rr_radicand, planar_rr_with_root,
+    platform_pose, potential_energy, prismatic_distance_radicand, prismatic_distance_with_root,
+    reduced_condition_bound_squared, reduced_newton_step,
 };
 use nalgebra::{Matrix3, Vector3};
 
@@ -550,8 +550,9 @@ fn reduced_frame(inputs: &mut Inputs, model: &ParallelModel) -> Frame<Sym> {
 
 /// The reduced DGM's equations: inputs `q`, `rotation`, `roots`; outputs per chain the
 /// radicand of eq. 11 (stage 1), then from their roots the residual `q_IGM(R) - q` (M), the
-/// Newton step `-J_e^b (q_IGM(R) - q)` (M) and [`loop_condition_bound`] (1). The passive
-/// angles are not outputs: only their sines and cosines are computed, as in the tick.
+/// Newton step `-J_e^b (q_IGM(R) - q)` (M) and the squared condition bound (1), both from the
+/// chains' rods ([`reduced_newton_step`], [`reduced_condition_bound_squared`]): no passive
+/// angle, no chain Jacobian.
 #[must_use]
 pub fn reduced_equations(model: &ParallelModel) -> ParallelTraced {
     staged(|inputs| {
@@ -570,18 +571,10 @@ pub fn reduced_equations(model: &ParallelModel) -> ParallelTraced {
             .zip(&q)
             .map(|(a, b)| a - *b)
             .collect();
-        let mut data = configured_at(model, platform, chain_q);
-        compute_jacobian_inverse(model, &mut data);
-        let je = inverse_small(&data.jacobian_inverse);
-        let mut out: Vec<Sym> = (0..model.dim())
-            .map(|r| {
-                let s =
-                    (0..model.dim()).fold(Sym::from_f64(0.0), |s, c| s + je[(r, c)] * residual[c]);
-                -s
-            })
-            .collect();
-        out.splice(0..0, residual);
-        out.push(loop_condition_bound(model, &data));
+        let step = reduced_newton_step(model, &data, &roots, &residual);
+        let mut out = residual;
+        out.extend(step);
+        out.push(reduced_condition_bound_squared(model, &data, &roots));
         (stage1, out)
     })
 }

@@ -73,9 +73,9 @@ pub fn loop_jacobian<T: Real>(
     jac
 }
 
-/// An upper bound of the 2-norm condition number of [`loop_jacobian`] `M` at the
-/// configuration in `data`, from blocks the IIGM has already computed: no `N x N` matrix is
-/// formed or factored.
+/// The square of an upper bound of the 2-norm condition number of [`loop_jacobian`] `M` at
+/// the configuration in `data`, from blocks the IIGM has already computed: no `N x N` matrix
+/// is formed or factored, and no square root taken.
 ///
 /// Eliminating each chain's passive joints gives `M^-1` in closed form. With the closure
 /// inverse `J_i^-1 = [G_i; H_i]` (actuated rows, then passive rows; eqs. 24–26), chain i's
@@ -83,15 +83,19 @@ pub fn loop_jacobian<T: Real>(
 /// platform block; `Jp_i` the passive columns), so `(J_e^b)^-1 u = -G e` (eq. 26) and
 /// `p_i = H_i e_i + H_i P_i u`:
 /// `M^-1 = [[-J_e^b G], [H - (H_i P_i)_i J_e^b G]]` with `G`, `H` block diagonal. Then
-/// `|M^-1|_2 <= sqrt(t² + b²)`, `t = |J_e^b|_F |G|_F`, `b = |H|_F + |HP|_F t`,
-/// `|HP|_F² <= sum_i |H_i|_F² |P_i|_F²`, and the bound is `|M|_F` times that. It exceeds the
-/// condition number by a modest factor away from singularities and is infinite (or NaN) when
-/// a chain or the platform is singular.
+/// `|M^-1|_2² <= t² + b²`, `t = |J_e^b|_F |G|_F`, `b = |H|_F + |HP|_F t`,
+/// `|HP|_F² <= sum_i |H_i|_F² |P_i|_F²`, and `b² <= 2 |H|_F² + 2 |HP|_F² t²` (which costs the
+/// bound at most a factor `sqrt 2` and saves its square roots); the bound is `|M|_F²` times
+/// that. It exceeds the condition number by a modest factor away from singularities and is
+/// infinite (or NaN) when a chain or the platform is singular.
+///
+/// For P U S chains the reduced DGM computes the same number from the rods
+/// ([`super::reduced_condition_bound_squared`], checked against this one).
 ///
 /// Preconditions: chain Jacobians, closure inverses and [`super::compute_jacobian_inverse`]
 /// at the configuration ([`super::compute_configuration`]).
 #[must_use]
-pub fn loop_condition_bound<T: Real>(model: &ParallelModel, data: &ParallelData<T>) -> T {
+pub fn loop_condition_bound_squared<T: Real>(model: &ParallelModel, data: &ParallelData<T>) -> T {
     let (c, m) = (model.motion.closure_dim(), model.dim());
     let square = |v: T| v * v;
     let zero = T::zero;
@@ -129,7 +133,7 @@ pub fn loop_condition_bound<T: Real>(model: &ParallelModel, data: &ParallelData<
     }
     let je = inverse_small(&data.jacobian_inverse);
     let a2 = je.iter().fold(zero(), |s, v| s + square(*v));
-    let t = (a2 * g2).sqrt();
-    let b = h2.sqrt() + hp2.sqrt() * t;
-    m2.sqrt() * (t * t + b * b).sqrt()
+    let t2 = a2 * g2;
+    let two = T::from_f64(2.0);
+    m2 * (t2 + two * (h2 + hp2 * t2))
 }

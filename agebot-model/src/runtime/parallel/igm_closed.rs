@@ -81,17 +81,11 @@ pub fn prismatic_distance_with_root<T: Real>(
     let [j1, j2, j3] = [&chain.joints[0], &chain.joints[1], &chain.joints[2]];
     let (st, ct) = j1.sin_cos_theta;
     let (sa, ca) = j1.sin_cos_alpha;
-    let w = slider_offset(chain, target);
     let rod = c(j3.dh.a);
-    // `w_z - slider` is `±root`: taken as such, not by the cancelling difference.
-    let (slider, rise) = if slider_below {
-        (w.z - root, root)
-    } else {
-        (w.z + root, -root)
-    };
+    let (slider, rod_vector) = prismatic_distance_rod(chain, target, root, slider_below);
     // The rotation of F_1 (constant): Rz(theta1) Rx(alpha1).
     let r1 = dh_transform(st, ct, 0.0, 0.0, sa, ca).rot.map(c);
-    let u = r1.transpose() * Vector3::new(w.x, w.y, rise) * (T::one() / rod);
+    let u = r1.transpose() * rod_vector * (T::one() / rod);
     let branch = c(if passive_positive { 1.0 } else { -1.0 });
     let sigma = c(j2.sin_cos_alpha.0);
     let c3 = (u.x * u.x + u.y * u.y).sqrt() * branch;
@@ -99,6 +93,29 @@ pub fn prismatic_distance_with_root<T: Real>(
     let phi3 = (sigma * u.z).atan2_unit(c3);
     let phi2 = (u.y * branch).atan2(u.x * branch);
     [slider, phi2 - c(j2.dh.theta), phi3 - c(j3.dh.theta)]
+}
+
+/// The slider coordinate of eq. 11 and the rod `D_i - C` (F_i0, m) of a P U S chain from the
+/// square root of its radicand: `C` is at the slider, so the rod is `(w_x, w_y, w_z - l_i1)`,
+/// and `w_z - l_i1` is `±root`, taken as such, not by the cancelling difference.
+///
+/// The rod is also the slider's derivative: moving `D_i` by `dD` (F_i0) moves the slider by
+/// `rod . dD / rod_z` (differentiate `l_i1 = w_z ∓ sqrt(l² - w_x² - w_y²)`), which gives the
+/// reduced DGM its Newton step ([`super::reduced_newton_step`]).
+#[must_use]
+pub fn prismatic_distance_rod<T: Real>(
+    chain: &SerialModel,
+    target: &Vector3<T>,
+    root: T,
+    slider_below: bool,
+) -> (T, Vector3<T>) {
+    let w = slider_offset(chain, target);
+    let (slider, rise) = if slider_below {
+        (w.z - root, root)
+    } else {
+        (w.z + root, -root)
+    };
+    (slider, Vector3::new(w.x, w.y, rise))
 }
 
 /// The IGM of a planar R R chain: two revolute joints with axes along z_i0 (`alpha1 = alpha2

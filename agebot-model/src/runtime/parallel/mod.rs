@@ -61,12 +61,15 @@ mod pose;
 mod statics;
 
 pub use assembly::{MODE_CLOSURE_TOLERANCE, assembly_modes, same_pose};
-pub use closure::{loop_condition_bound, loop_jacobian, loop_residual, loop_size};
+pub use closure::{loop_condition_bound_squared, loop_jacobian, loop_residual, loop_size};
 pub use dgm::{
     DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, euler_coordinates, platform_coordinates,
     retract_rotation, spatial_coordinates,
 };
-pub use dgm_reduced::{ReducedEquations, cayley_retraction, solve_reduced};
+pub use dgm_reduced::{
+    ReducedEquations, cayley_retraction, reduced_condition_bound_squared, reduced_newton_step,
+    solve_reduced,
+};
 pub use energy::potential_energy;
 pub use evaluate::{
     ParallelEvaluation, compute_configuration, evaluate, platform_forces, prepare_chains,
@@ -79,7 +82,7 @@ pub use igm::{
 pub use igm_closed::{
     ClosedForm, PrismaticDistanceBranch, planar_rr, planar_rr_radicand, planar_rr_with_root,
     prismatic_distance, prismatic_distance_branch, prismatic_distance_radicand,
-    prismatic_distance_with_root,
+    prismatic_distance_rod, prismatic_distance_with_root,
 };
 pub use iigm::{
     closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,
