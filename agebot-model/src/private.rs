@@ -14,7 +14,7 @@ pub use crate::runtime::KinematicsError as RuntimeError;
 
 // Slice/array/matrix conversions and the traced-bound test: one definition for generated code
 // of both kinds (`no_std` code calls `agebot_rt` directly).
-pub use agebot_rt::{array, chains, matrix, needs_check, rows};
+pub use agebot_rt::{array, atan2, chains, matrix, needs_check, rows};
 
 pub use crate::runtime::SINGULAR_CONDITION;
 
@@ -54,13 +54,9 @@ pub fn retract_rotation(rotation: &[[f64; 3]; 3], w: [f64; 3]) -> [[f64; 3]; 3] 
     rows(&r)
 }
 
-/// The XYZ Euler angles of a rotation given by rows
-/// ([`crate::runtime::parallel::euler_coordinates`]).
-#[must_use]
-#[inline]
-pub fn euler_coordinates(rotation: &[[f64; 3]; 3]) -> [f64; 3] {
-    crate::runtime::parallel::euler_coordinates(&matrix(rotation))
-}
+// The XYZ Euler angles of a rotation given by rows: the interpreter's definition
+// (`crate::runtime::parallel::euler_coordinates` calls it).
+pub use agebot_rt::euler_coordinates;
 
 /// A spatial platform's coordinates from its origin and rotation (rows)
 /// ([`crate::runtime::parallel::spatial_coordinates`]).

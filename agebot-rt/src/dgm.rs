@@ -14,7 +14,7 @@
 // Unused where `std` is in the build: its inherent `f64` methods then win over the trait's.
 #[allow(unused_imports)]
 use crate::math::Float as _;
-use crate::{KinematicsError, SINGULAR_CONDITION};
+use crate::{KinematicsError, SINGULAR_CONDITION, atan2};
 
 /// The DGM stops when every loop closes within this distance (Euclidean norm over all
 /// closure rows, m).
@@ -444,6 +444,7 @@ pub fn retract_rotation(rotation: &[[f64; 3]; 3], w: [f64; 3]) -> [[f64; 3]; 3] 
 #[must_use]
 #[inline]
 pub fn euler_coordinates(r: &[[f64; 3]; 3]) -> [f64; 3] {
-    let beta = r[0][2].clamp(-1.0, 1.0).asin();
-    [(-r[1][2]).atan2(r[2][2]), beta, (-r[0][1]).atan2(r[0][0])]
+    // `libm` in every build, as generated code's `atan2` (`crate::atan2`).
+    let beta = libm::asin(r[0][2].clamp(-1.0, 1.0));
+    [atan2(-r[1][2], r[2][2]), beta, atan2(-r[0][1], r[0][0])]
 }

@@ -41,6 +41,7 @@ pub use igm::{
     PrismaticDistanceBranch, boundary_root, links_reach, planar_prrr_check_reach, planar_rr_root,
     prismatic_distance_root, rod_reach,
 };
+pub use math::atan2;
 pub use nalgebra;
 pub use types::{DgmState, ParallelDgm, ParallelIgm, ParallelTick, SerialTick};
 

@@ -59,3 +59,14 @@ impl Float for f64 {
         libm::hypot(self, y)
     }
 }
+
+/// The four-quadrant arctangent of `y / x` (rad, in `[-pi, pi]`) that generated code calls, in
+/// std and `no_std` builds alike: `libm`'s (musl's algorithm, below 1 ulp). One implementation
+/// on every target, so both builds give the same angles; and in the DGM from the previous
+/// tick it is faster than glibc's, the inherent `f64::atan2` of a std build on Linux
+/// (docs/benchmarks.md).
+#[must_use]
+#[inline]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    libm::atan2(y, x)
+}

@@ -73,8 +73,10 @@ impl AgebotArm {
         let t7 = -(s_theta1 * 0.67 + s_theta1 * t1 + c_theta1 * t2 + t3 * t5 + t4 * t6);
         let t8 = 0.26 + c_theta1 * 0.67 + c_theta1 * t1 - s_theta1 * t2 + t4 * t5
             - t3 * t6;
-        let t9 = (t4 * c_theta3 - t3 * s_theta3).atan2(-(t3 * c_theta3 + t4 * s_theta3))
-            - 1.5707963267948966;
+        let t9 = ::agebot_model::__private::atan2(
+            t4 * c_theta3 - t3 * s_theta3,
+            -(t3 * c_theta3 + t4 * s_theta3),
+        ) - 1.5707963267948966;
         [t7, t8, q[0], t9]
     }
     ///The 6 x NQ geometric Jacobian in F_0 (paper eq. 16), rows `[v_x, v_y, v_z, w_x, w_y, w_z]`: velocity of the flange origin and angular velocity.
@@ -480,8 +482,9 @@ impl AgebotArm {
         )?;
         let s2 = if elbow_positive { 1.0 } else { -1.0 } * (1.0 - c2 * c2).sqrt();
         let q = {
-            let t1 = s2.atan2(c2);
-            let t2 = wy.atan2(wx) - (s2 * 0.44).atan2(0.67 + c2 * 0.44);
+            let t1 = ::agebot_model::__private::atan2(s2, c2);
+            let t2 = ::agebot_model::__private::atan2(wy, wx)
+                - ::agebot_model::__private::atan2(s2 * 0.44, 0.67 + c2 * 0.44);
             let t3 = -(t1 - (psi - t2));
             [x[2], t2, t1, t3]
         };
@@ -690,22 +693,31 @@ impl AgebotWrist {
         let t18 = -(roots[0] - (0.278 - (t5 * 0.029179282604843697 - t8 * 0.05054)));
         let t19 = t10 * 6.825938566552901;
         let t20 = t9 * 6.825938566552901;
-        let t21 = (roots[0] * 6.825938566552901).atan2((t19 * t19 + t20 * t20).sqrt());
-        let t22 = t20.atan2(t19);
+        let t21 = ::agebot_model::__private::atan2(
+            roots[0] * 6.825938566552901,
+            (t19 * t19 + t20 * t20).sqrt(),
+        );
+        let t22 = ::agebot_model::__private::atan2(t20, t19);
         let t23 = -(roots[1]
             - (0.278
                 - (t5 * -0.05835856520968738
                     - t8 * 0.000000000000000020816681711721685)));
         let t24 = t11 * 6.825938566552901;
         let t25 = t12 * 6.825938566552901;
-        let t26 = (roots[1] * 6.825938566552901).atan2((t24 * t24 + t25 * t25).sqrt());
-        let t27 = t25.atan2(t24);
+        let t26 = ::agebot_model::__private::atan2(
+            roots[1] * 6.825938566552901,
+            (t24 * t24 + t25 * t25).sqrt(),
+        );
+        let t27 = ::agebot_model::__private::atan2(t25, t24);
         let t28 = -(roots[2]
             - (0.278 - (t5 * 0.029179282604843655 - t8 * -0.05054000000000002)));
         let t29 = t13 * 6.825938566552901;
         let t30 = t14 * 6.825938566552901;
-        let t31 = (roots[2] * 6.825938566552901).atan2((t29 * t29 + t30 * t30).sqrt());
-        let t32 = t30.atan2(t29);
+        let t31 = ::agebot_model::__private::atan2(
+            roots[2] * 6.825938566552901,
+            (t29 * t29 + t30 * t30).sqrt(),
+        );
+        let t32 = ::agebot_model::__private::atan2(t30, t29);
         let joints = [[t18, t22, t21], [t23, t27, t26], [t28, t32, t31]];
         let chain_q = [
             [
@@ -2761,8 +2773,11 @@ impl AgebotWrist {
                 - 0.07494006494081343) * 6.825938566552901;
             let t3 = (rotation[1][0] * 0.029179282604843697 + rotation[1][1] * 0.05054)
                 * 6.825938566552901;
-            let t4 = (roots[0] * 6.825938566552901).atan2((t2 * t2 + t3 * t3).sqrt());
-            let t5 = t3.atan2(t2);
+            let t4 = ::agebot_model::__private::atan2(
+                roots[0] * 6.825938566552901,
+                (t2 * t2 + t3 * t3).sqrt(),
+            );
+            let t5 = ::agebot_model::__private::atan2(t3, t2);
             let t6 = -(roots[1]
                 - (0.278 + rotation[2][0] * -0.05835856520968738
                     + rotation[2][1] * 0.000000000000000020816681711721685));
@@ -2772,8 +2787,11 @@ impl AgebotWrist {
             let t8 = (rotation[1][0] * -0.05835856520968738
                 + rotation[1][1] * 0.000000000000000020816681711721685
                 - 0.06490000000000001) * 6.825938566552901;
-            let t9 = (roots[1] * 6.825938566552901).atan2((t7 * t7 + t8 * t8).sqrt());
-            let t10 = t8.atan2(t7);
+            let t9 = ::agebot_model::__private::atan2(
+                roots[1] * 6.825938566552901,
+                (t7 * t7 + t8 * t8).sqrt(),
+            );
+            let t10 = ::agebot_model::__private::atan2(t8, t7);
             let t11 = -(roots[2]
                 - (0.278 + rotation[2][0] * 0.029179282604843655
                     + rotation[2][1] * -0.05054000000000002));
@@ -2783,9 +2801,11 @@ impl AgebotWrist {
             let t13 = (rotation[1][0] * 0.029179282604843655
                 + rotation[1][1] * -0.05054000000000002 - -0.06489999999999999)
                 * 6.825938566552901;
-            let t14 = (roots[2] * 6.825938566552901)
-                .atan2((t12 * t12 + t13 * t13).sqrt());
-            let t15 = t13.atan2(t12);
+            let t14 = ::agebot_model::__private::atan2(
+                roots[2] * 6.825938566552901,
+                (t12 * t12 + t13 * t13).sqrt(),
+            );
+            let t15 = ::agebot_model::__private::atan2(t13, t12);
             [[t1, t5, t4], [t6, t10, t9], [t11, t15, t14]]
         };
         let mut chain_q = [

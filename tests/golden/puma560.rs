@@ -112,11 +112,18 @@ impl Puma560Arm {
         let (s_q5, c_q5) = q[4].sin_cos();
         let t20 = (t9 * c_q4 + c_q1 * s_q4) * c_q5 - t12 * s_q5;
         let (s_q6, c_q6) = q[5].sin_cos();
-        let t21 = (-((t14 * c_q5 - t13 * s_q5) * s_q6 + t10 * s_q4 * c_q6))
-            .atan2(-(t20 * s_q6 + t16 * c_q6));
-        let t22 = (-(t15 * s_q5 + t11 * c_q5)).atan2(-(t14 * s_q5 + t13 * c_q5));
-        let t23 = (t20 * c_q6 - t16 * s_q6)
-            .atan2((t15 * c_q5 - t11 * s_q5) * c_q6 - (t8 * s_q4 + s_q1 * c_q4) * s_q6);
+        let t21 = ::agebot_model::__private::atan2(
+            -((t14 * c_q5 - t13 * s_q5) * s_q6 + t10 * s_q4 * c_q6),
+            -(t20 * s_q6 + t16 * c_q6),
+        );
+        let t22 = ::agebot_model::__private::atan2(
+            -(t15 * s_q5 + t11 * c_q5),
+            -(t14 * s_q5 + t13 * c_q5),
+        );
+        let t23 = ::agebot_model::__private::atan2(
+            t20 * c_q6 - t16 * s_q6,
+            (t15 * c_q5 - t11 * s_q5) * c_q6 - (t8 * s_q4 + s_q1 * c_q4) * s_q6,
+        );
         [t17, t18, t19, t21, t22, t23]
     }
     ///The 6 x NQ geometric Jacobian in F_0 (paper eq. 16), rows `[v_x, v_y, v_z, w_x, w_y, w_z]`: velocity of the flange origin and angular velocity.

@@ -186,9 +186,13 @@ fn expression(
             let a = wrap(e(a), Prec::Atom);
             (quote! { #a.sqrt() }, Prec::Atom)
         }
+        // `agebot_rt`'s, not the inherent method: the same function in std and `no_std` code.
         Node::Atan2(a, b) | Node::UnitAtan2(a, b) => {
-            let (a, b) = (wrap(e(a), Prec::Atom), &e(b).0);
-            (quote! { #a.atan2(#b) }, Prec::Atom)
+            let (a, b) = (&e(a).0, &e(b).0);
+            (
+                quote! { ::agebot_model::__private::atan2(#a, #b) },
+                Prec::Atom,
+            )
         }
     }
 }

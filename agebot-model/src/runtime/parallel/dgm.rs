@@ -170,16 +170,12 @@ pub fn spatial_coordinates(position: &Vector3<f64>, r: &Matrix3<f64>) -> [f64; 6
     [position.x, position.y, position.z, a, b, g]
 }
 
-/// The XYZ Euler angles of a rotation as [`platform_coordinates`] extracts them (shared with
-/// the generated DGM).
+/// The XYZ Euler angles of a rotation as [`platform_coordinates`] extracts them: one
+/// definition with the generated DGM's ([`agebot_rt::euler_coordinates`], `libm`'s `asin` and
+/// `atan2`).
 #[must_use]
 pub fn euler_coordinates(r: &Matrix3<f64>) -> [f64; 3] {
-    let beta = r[(0, 2)].clamp(-1.0, 1.0).asin();
-    [
-        (-r[(1, 2)]).atan2(r[(2, 2)]),
-        beta,
-        (-r[(0, 1)]).atan2(r[(0, 0)]),
-    ]
+    agebot_rt::euler_coordinates(&agebot_rt::rows(r))
 }
 
 /// The DGM's update of the platform orientation, `R <- exp(S(w)) R` (w in F_b, rad): on the
