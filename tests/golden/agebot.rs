@@ -84,29 +84,28 @@ impl AgebotArm {
     #[must_use]
     pub fn jacobian(q: &[f64; 4]) -> [[f64; 4]; 6] {
         let (s_theta1, c_theta1) = q[1].sin_cos();
-        let t1 = s_theta1 * 0.67;
-        let t2 = 0.26 + c_theta1 * 0.67;
+        let t1 = 0.26 + c_theta1 * 0.67;
         let (s_theta2, c_theta2) = q[2].sin_cos();
-        let t3 = c_theta2 * 0.44;
-        let t4 = s_theta2 * 0.44;
-        let t5 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
-        let t6 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
-        let t7 = t1 + s_theta1 * t3 + c_theta1 * t4;
-        let t8 = t2 + c_theta1 * t3 - s_theta1 * t4;
+        let t2 = c_theta2 * 0.44;
+        let t3 = s_theta2 * 0.44;
+        let t4 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
+        let t5 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
+        let t6 = s_theta1 * t2 + c_theta1 * t3;
         let (s_theta3, c_theta3) = q[3].sin_cos();
-        let t9 = c_theta3 * 0.84;
-        let t10 = s_theta3 * 0.84;
-        let t11 = t7 + t5 * t9 + t6 * t10;
-        let t12 = -t11;
-        let t13 = t8 + t6 * t9 - t5 * t10;
+        let t7 = c_theta3 * 0.84;
+        let t8 = s_theta3 * 0.84;
+        let t9 = t4 * t7 + t5 * t8;
+        let t10 = -t9;
+        let t11 = t5 * t7 - t4 * t8;
+        let t12 = -(s_theta1 * 0.67 + t6 + t9);
+        let t13 = t1 + c_theta1 * t2 - s_theta1 * t3 + t11;
         let t14 = 0.26 - t13;
-        let t15 = t1 - t11;
-        let t16 = t2 - t13;
-        let t17 = t7 - t11;
-        let t18 = t8 - t13;
+        let t15 = -(t6 + t9);
+        let t16 = t1 - t13;
+        let t17 = -t11;
         [
-            [0.0, t14, t16, t18],
-            [0.0, t12, t15, t17],
+            [0.0, t14, t16, t17],
+            [0.0, t12, t15, t10],
             [1.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, 0.0, 0.0],
@@ -118,33 +117,28 @@ impl AgebotArm {
     #[must_use]
     pub fn jacobian_dot(q: &[f64; 4], qd: &[f64; 4]) -> [[f64; 4]; 6] {
         let (s_theta1, c_theta1) = q[1].sin_cos();
-        let t1 = s_theta1 * 0.67;
-        let t2 = 0.26 + c_theta1 * 0.67;
         let (s_theta2, c_theta2) = q[2].sin_cos();
-        let t3 = c_theta2 * 0.44;
-        let t4 = s_theta2 * 0.44;
-        let t5 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
-        let t6 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
-        let t7 = t1 + s_theta1 * t3 + c_theta1 * t4;
-        let t8 = t2 + c_theta1 * t3 - s_theta1 * t4;
+        let t1 = c_theta2 * 0.44;
+        let t2 = s_theta2 * 0.44;
+        let t3 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
+        let t4 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
         let (s_theta3, c_theta3) = q[3].sin_cos();
-        let t9 = c_theta3 * 0.84;
-        let t10 = s_theta3 * 0.84;
-        let t11 = qd[1] * (0.26 - t2);
-        let t12 = qd[1] * t1;
-        let t13 = qd[1] + qd[2];
-        let t14 = t11 + t13 * (t2 - t8);
-        let t15 = t12 - t13 * (t1 - t7);
-        let t16 = qd[3] + t13;
-        let t17 = t14 + t16 * (t8 - (t8 + t6 * t9 - t5 * t10));
-        let t18 = t15 - t16 * (t7 - (t7 + t5 * t9 + t6 * t10));
-        let t19 = -(t11 - t17);
-        let t20 = -(t12 - t18);
-        let t21 = -(t14 - t17);
-        let t22 = -(t15 - t18);
+        let t5 = c_theta3 * 0.84;
+        let t6 = s_theta3 * 0.84;
+        let t7 = qd[1] + qd[2];
+        let t8 = (c_theta1 * t1 - s_theta1 * t2) * t7;
+        let t9 = (s_theta1 * t1 + c_theta1 * t2) * t7;
+        let t10 = qd[3] + t7;
+        let t11 = (t4 * t5 - t3 * t6) * t10;
+        let t12 = -t11;
+        let t13 = (t3 * t5 + t4 * t6) * t10;
+        let t14 = -(qd[1] * c_theta1 * 0.67 + t8 + t11);
+        let t15 = qd[1] * s_theta1 * 0.67 + t9 + t13;
+        let t16 = -(t8 + t11);
+        let t17 = t9 + t13;
         [
-            [0.0, t18, t20, t22],
-            [0.0, t17, t19, t21],
+            [0.0, t15, t17, t13],
+            [0.0, t14, t16, t12],
             [0.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, 0.0, 0.0],
@@ -168,7 +162,7 @@ impl AgebotArm {
                 + (t3 * c_theta3 - t2 * s_theta3) * 0.003837) * 824.0400000000001;
         let t7 = -(t6 - t4 * 971.19);
         let t8 = t6 + (t4 + t2 * -0.13227 + t3 * 0.00001) * 510.12;
-        let t9 = -(t8 - t1 * 1481.31);
+        let t9 = -(t8 - s_theta1 * 992.4777);
         let t10 = -(t8
             + (t1 + s_theta1 * -0.19414 + c_theta1 * 0.000097) * 1039.8600000000001);
         [0.0, t10, t9, t7]
@@ -186,12 +180,11 @@ impl AgebotArm {
         let (s_theta3, c_theta3) = q[3].sin_cos();
         let t5 = t4 + t3 * c_theta3 * 0.84 - t2 * s_theta3 * 0.84;
         let t6 = 359.63460000000003
-            - 106.0 * (t1 + c_theta1 * -0.19414 - s_theta1 * 0.000097) * -9.81
-            - 52.0 * (t4 + t3 * -0.13227 - t2 * 0.00001) * -9.81
-            - 84.0
-                * (t5 + (t3 * c_theta3 - t2 * s_theta3) * -0.51987
-                    - (t2 * c_theta3 + t3 * s_theta3) * 0.003837) * -9.81
-            - 15.0 * t5 * -9.81;
+            - (t1 + c_theta1 * -0.19414 - s_theta1 * 0.000097) * -1039.8600000000001
+            - (t4 + t3 * -0.13227 - t2 * 0.00001) * -510.12
+            - (t5 + (t3 * c_theta3 - t2 * s_theta3) * -0.51987
+                - (t2 * c_theta3 + t3 * s_theta3) * 0.003837) * -824.0400000000001
+            - t5 * -147.15;
         t6
     }
     ///The joint forces `J^T F` (paper eq. 18) for a wrench `F = [f, m]` (N, N m) exerted by the flange at its origin, in F_0.
@@ -199,94 +192,88 @@ impl AgebotArm {
     #[must_use]
     pub fn joint_forces(q: &[f64; 4], wrench: &[f64; 6]) -> [f64; 4] {
         let (s_theta1, c_theta1) = q[1].sin_cos();
-        let t1 = s_theta1 * 0.67;
-        let t2 = 0.26 + c_theta1 * 0.67;
+        let t1 = 0.26 + c_theta1 * 0.67;
         let (s_theta2, c_theta2) = q[2].sin_cos();
-        let t3 = c_theta2 * 0.44;
-        let t4 = s_theta2 * 0.44;
-        let t5 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
-        let t6 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
-        let t7 = t1 + s_theta1 * t3 + c_theta1 * t4;
-        let t8 = t2 + c_theta1 * t3 - s_theta1 * t4;
+        let t2 = c_theta2 * 0.44;
+        let t3 = s_theta2 * 0.44;
+        let t4 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
+        let t5 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
+        let t6 = s_theta1 * t2 + c_theta1 * t3;
         let (s_theta3, c_theta3) = q[3].sin_cos();
-        let t9 = c_theta3 * 0.84;
-        let t10 = s_theta3 * 0.84;
-        let t11 = t7 + t5 * t9 + t6 * t10;
-        let t12 = t8 + t6 * t9 - t5 * t10;
-        let t13 = wrench[5] + wrench[0] * (0.26 - t12) - wrench[1] * t11;
-        let t14 = wrench[5] + wrench[0] * (t2 - t12) + wrench[1] * (t1 - t11);
-        let t15 = wrench[5] + wrench[0] * (t8 - t12) + wrench[1] * (t7 - t11);
-        [wrench[2], t13, t14, t15]
+        let t7 = c_theta3 * 0.84;
+        let t8 = s_theta3 * 0.84;
+        let t9 = t4 * t7 + t5 * t8;
+        let t10 = t5 * t7 - t4 * t8;
+        let t11 = t1 + c_theta1 * t2 - s_theta1 * t3 + t10;
+        let t12 = wrench[5] + wrench[0] * (0.26 - t11)
+            - wrench[1] * (s_theta1 * 0.67 + t6 + t9);
+        let t13 = wrench[5] + wrench[0] * (t1 - t11) - wrench[1] * (t6 + t9);
+        let t14 = wrench[5] - (wrench[0] * t10 + wrench[1] * t9);
+        [wrench[2], t12, t13, t14]
     }
     ///Inverse dynamics `tau = M(q) qdd + C(q, qd) qd + g(q)` (recursive Newton–Euler, links' masses, centres of gravity and inertias and the payload from the description): N or N m.
     #[inline]
     #[must_use]
     pub fn inverse_dynamics(q: &[f64; 4], qd: &[f64; 4], qdd: &[f64; 4]) -> [f64; 4] {
         let (s_theta1, c_theta1) = q[1].sin_cos();
-        let t1 = s_theta1 * 0.67;
-        let t2 = 0.26 + c_theta1 * 0.67;
-        let t3 = t1 + s_theta1 * -0.19414 + c_theta1 * 0.000097;
-        let t4 = t2 + c_theta1 * -0.19414 - s_theta1 * 0.000097;
+        let t1 = c_theta1 * 0.67;
+        let t2 = s_theta1 * 0.67;
+        let t3 = 0.26 + t1;
+        let t4 = s_theta1 * -0.19414 + c_theta1 * 0.000097;
+        let t5 = c_theta1 * -0.19414 - s_theta1 * 0.000097;
         let (s_theta2, c_theta2) = q[2].sin_cos();
-        let t5 = c_theta2 * 0.44;
-        let t6 = s_theta2 * 0.44;
-        let t7 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
-        let t8 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
-        let t9 = t1 + s_theta1 * t5 + c_theta1 * t6;
-        let t10 = t2 + c_theta1 * t5 - s_theta1 * t6;
-        let t11 = t9 + t7 * -0.13227 + t8 * 0.00001;
-        let t12 = t10 + t8 * -0.13227 - t7 * 0.00001;
+        let t6 = c_theta2 * 0.44;
+        let t7 = s_theta2 * 0.44;
+        let t8 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
+        let t9 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
+        let t10 = s_theta1 * t6 + c_theta1 * t7;
+        let t11 = c_theta1 * t6 - s_theta1 * t7;
+        let t12 = t2 + t10;
+        let t13 = t3 + t11;
+        let t14 = t8 * -0.13227 + t9 * 0.00001;
+        let t15 = t9 * -0.13227 - t8 * 0.00001;
         let (s_theta3, c_theta3) = q[3].sin_cos();
-        let t13 = c_theta3 * 0.84;
-        let t14 = s_theta3 * 0.84;
-        let t15 = t7 * c_theta3 + t8 * s_theta3;
-        let t16 = t8 * c_theta3 - t7 * s_theta3;
-        let t17 = t9 + t7 * t13 + t8 * t14;
-        let t18 = t10 + t8 * t13 - t7 * t14;
-        let t19 = t17 + t15 * -0.51987 + t16 * 0.003837;
-        let t20 = t18 + t16 * -0.51987 - t15 * 0.003837;
-        let t21 = 0.26 - t2;
-        let t22 = qdd[1] * t21 + qd[1] * qd[1] * t1;
-        let t23 = 9.81 - (qdd[1] * t1 - qd[1] * qd[1] * t21);
-        let t24 = t1 - t9;
-        let t25 = t2 - t10;
-        let t26 = qdd[1] + qdd[2];
-        let t27 = qd[1] + qd[2];
-        let t28 = t22 + t25 * t26 - t27 * t24 * t27;
-        let t29 = t23 + t24 * t26 + t27 * t25 * t27;
-        let t30 = t9 - t17;
-        let t31 = t10 - t18;
-        let t32 = qdd[3] + t26;
-        let t33 = qd[3] + t27;
-        let t34 = t28 + t31 * t32 - t33 * t30 * t33;
-        let t35 = t29 + t30 * t32 + t33 * t31 * t33;
+        let t16 = c_theta3 * 0.84;
+        let t17 = s_theta3 * 0.84;
+        let t18 = t8 * c_theta3 + t9 * s_theta3;
+        let t19 = t9 * c_theta3 - t8 * s_theta3;
+        let t20 = t8 * t16 + t9 * t17;
+        let t21 = t9 * t16 - t8 * t17;
+        let t22 = t12 + t20;
+        let t23 = t13 + t21;
+        let t24 = t18 * -0.51987 + t19 * 0.003837;
+        let t25 = t19 * -0.51987 - t18 * 0.003837;
+        let t26 = qdd[1] * t1 - qd[1] * qd[1] * t2;
+        let t27 = 9.81 - (qdd[1] * t2 + qd[1] * qd[1] * t1);
+        let t28 = qdd[1] + qdd[2];
+        let t29 = qd[1] + qd[2];
+        let t30 = t26 + t11 * t28 - t29 * t10 * t29;
+        let t31 = t27 - (t10 * t28 + t29 * t11 * t29);
+        let t32 = qdd[3] + t28;
+        let t33 = qd[3] + t29;
+        let t34 = t30 + t21 * t32 - t33 * t20 * t33;
+        let t35 = t31 - (t20 * t32 + t33 * t21 * t33);
         let t36 = t34 * 15.0;
         let t37 = t35 * 15.0;
-        let t38 = t17 - t19;
-        let t39 = t18 - t20;
-        let t40 = (t34 + t32 * t39 - t33 * t33 * t38) * 84.0;
-        let t41 = (t35 + t32 * t38 + t33 * t33 * t39) * 84.0;
-        let t42 = t36 + t40;
-        let t43 = t37 + t41;
-        let t44 = t17 * t37 + t18 * t36 - (t32 * 10.4 - (t19 * t41 + t20 * t40));
-        let t45 = -(t44 - (t9 * t43 + t10 * t42));
-        let t46 = t9 - t11;
-        let t47 = t10 - t12;
-        let t48 = (t28 + t26 * t47 - t27 * t27 * t46) * 52.0;
-        let t49 = (t29 + t26 * t46 + t27 * t27 * t47) * 52.0;
-        let t50 = t42 + t48;
-        let t51 = t44 - (t26 * 1.77 - (t11 * t49 + t12 * t48));
-        let t52 = -(t51 - (t1 * (t43 + t49) + t2 * t50));
-        let t53 = t1 - t3;
-        let t54 = t2 - t4;
-        let t55 = (t22 + qdd[1] * t54 - qd[1] * qd[1] * t53) * 106.0;
-        let t56 = -(t51
+        let t38 = (t34 + t25 * t32 - t33 * t24 * t33) * 84.0;
+        let t39 = (t35 - t24 * t32 - t33 * t25 * t33) * 84.0;
+        let t40 = t36 + t38;
+        let t41 = t37 + t39;
+        let t42 = t22 * t37 - t23 * t36
+            - (t32 * 10.4 - ((t22 + t24) * t39 - (t23 + t25) * t38));
+        let t43 = -(t42 - (t12 * t41 - t13 * t40));
+        let t44 = (t30 + t15 * t28 - t29 * t14 * t29) * 52.0;
+        let t45 = (t31 - t14 * t28 - t29 * t15 * t29) * 52.0;
+        let t46 = t40 + t44;
+        let t47 = t42 - (t28 * 1.77 - ((t12 + t14) * t45 - (t13 + t15) * t44));
+        let t48 = -(t47 - (t2 * (t41 + t45) - t3 * t46));
+        let t49 = (t26 + qdd[1] * t5 - qd[1] * qd[1] * t4) * 106.0;
+        let t50 = -(t47
             - (qdd[1] * 8.06
-                - (t3 * (t23 + qdd[1] * t53 + qd[1] * qd[1] * t54) * 106.0 + t4 * t55))
-            - 0.26 * (t50 + t55));
-        let t57 = qdd[0] * 15.0 + qdd[0] * 84.0 + qdd[0] * 52.0 + qdd[0] * 106.0
-            + qdd[0] * 282.0;
-        [t57, t56, t52, t45]
+                - ((t2 + t4) * (t27 - qdd[1] * t4 - qd[1] * qd[1] * t5) * 106.0
+                    - (t3 + t5) * t49)) + 0.26 * (t46 + t49));
+        let t51 = qdd[0] * 539.0;
+        [t51, t50, t48, t43]
     }
     ///One controller tick: pose, Jacobian, its derivative and gravity, computed together so they share their subexpressions.
     #[inline]
@@ -296,73 +283,76 @@ impl AgebotArm {
         qd: &[f64; 4],
     ) -> ::agebot_model::__private::SerialTick<4> {
         let (s_theta1, c_theta1) = q[1].sin_cos();
-        let t1 = s_theta1 * 0.67;
-        let t2 = 0.26 + c_theta1 * 0.67;
+        let t1 = c_theta1 * 0.67;
+        let t2 = s_theta1 * 0.67;
+        let t3 = 0.26 + t1;
         let (s_theta2, c_theta2) = q[2].sin_cos();
-        let t3 = c_theta2 * 0.44;
-        let t4 = s_theta2 * 0.44;
-        let t5 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
-        let t6 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
-        let t7 = t1 + s_theta1 * t3 + c_theta1 * t4;
-        let t8 = t2 + c_theta1 * t3 - s_theta1 * t4;
+        let t4 = c_theta2 * 0.44;
+        let t5 = s_theta2 * 0.44;
+        let t6 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
+        let t7 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
+        let t8 = s_theta1 * t4 + c_theta1 * t5;
+        let t9 = c_theta1 * t4 - s_theta1 * t5;
+        let t10 = t2 + t8;
         let (s_theta3, c_theta3) = q[3].sin_cos();
-        let t9 = c_theta3 * 0.84;
-        let t10 = s_theta3 * 0.84;
-        let t11 = t5 * c_theta3 + t6 * s_theta3;
-        let t12 = -t11;
-        let t13 = t6 * c_theta3 - t5 * s_theta3;
+        let t11 = c_theta3 * 0.84;
+        let t12 = s_theta3 * 0.84;
+        let t13 = t6 * c_theta3 + t7 * s_theta3;
         let t14 = -t13;
-        let t15 = t7 + t5 * t9 + t6 * t10;
+        let t15 = t7 * c_theta3 - t6 * s_theta3;
         let t16 = -t15;
-        let t17 = t8 + t6 * t9 - t5 * t10;
-        let t18 = 0.26 - t17;
-        let t19 = t1 - t15;
-        let t20 = t2 - t17;
-        let t21 = t7 - t15;
-        let t22 = t8 - t17;
-        let t23 = qd[1] * (0.26 - t2);
-        let t24 = qd[1] * t1;
-        let t25 = qd[1] + qd[2];
-        let t26 = t23 + t25 * (t2 - t8);
-        let t27 = t24 - t25 * (t1 - t7);
-        let t28 = qd[3] + t25;
-        let t29 = t26 + t22 * t28;
-        let t30 = t27 - t21 * t28;
-        let t31 = -(t23 - t29);
-        let t32 = -(t24 - t30);
-        let t33 = -(t26 - t29);
-        let t34 = -(t27 - t30);
-        let t35 = t15 * 147.15
-            + (t15 + t11 * -0.51987 + t13 * 0.003837) * 824.0400000000001;
-        let t36 = -(t35 - t7 * 971.19);
-        let t37 = t35 + (t7 + t5 * -0.13227 + t6 * 0.00001) * 510.12;
-        let t38 = -(t37 - t1 * 1481.31);
-        let t39 = -(t37
-            + (t1 + s_theta1 * -0.19414 + c_theta1 * 0.000097) * 1039.8600000000001);
+        let t17 = t6 * t11 + t7 * t12;
+        let t18 = -t17;
+        let t19 = t7 * t11 - t6 * t12;
+        let t20 = t10 + t17;
+        let t21 = -t20;
+        let t22 = t3 + t9 + t19;
+        let t23 = 0.26 - t22;
+        let t24 = -(t8 + t17);
+        let t25 = t3 - t22;
+        let t26 = -t19;
+        let t27 = qd[1] + qd[2];
+        let t28 = t9 * t27;
+        let t29 = t8 * t27;
+        let t30 = qd[3] + t27;
+        let t31 = t19 * t30;
+        let t32 = -t31;
+        let t33 = t17 * t30;
+        let t34 = -(qd[1] * t1 + t28 + t31);
+        let t35 = qd[1] * t2 + t29 + t33;
+        let t36 = -(t28 + t31);
+        let t37 = t29 + t33;
+        let t38 = t20 * 147.15
+            + (t20 + t13 * -0.51987 + t15 * 0.003837) * 824.0400000000001;
+        let t39 = -(t38 - t10 * 971.19);
+        let t40 = t38 + (t10 + t6 * -0.13227 + t7 * 0.00001) * 510.12;
+        let t41 = -(t40 - s_theta1 * 992.4777);
+        let t42 = -(t40
+            + (t2 + s_theta1 * -0.19414 + c_theta1 * 0.000097) * 1039.8600000000001);
         ::agebot_model::__private::SerialTick {
             pose: [
-                [t12, t14, 0.0, t16],
-                [t13, t12, 0.0, t17],
+                [t14, t16, 0.0, t21],
+                [t15, t14, 0.0, t22],
                 [0.0, 0.0, 1.0, q[0]],
                 [0.0, 0.0, 0.0, 1.0],
             ],
             jacobian: [
-                [0.0, t18, t20, t22],
-                [0.0, t16, t19, t21],
+                [0.0, t23, t25, t26],
+                [0.0, t21, t24, t18],
                 [1.0, 0.0, 0.0, 0.0],
                 [0.0, 0.0, 0.0, 0.0],
                 [0.0, 0.0, 0.0, 0.0],
                 [0.0, 1.0, 1.0, 1.0],
             ],
             jacobian_dot: [
-                [0.0, t30, t32, t34],
-                [0.0, t29, t31, t33],
+                [0.0, t35, t37, t33],
+                [0.0, t34, t36, t32],
                 [0.0, 0.0, 0.0, 0.0],
                 [0.0, 0.0, 0.0, 0.0],
                 [0.0, 0.0, 0.0, 0.0],
                 [0.0, 0.0, 0.0, 0.0],
             ],
-            gravity: [0.0, t39, t38, t36],
+            gravity: [0.0, t42, t41, t39],
         }
     }
     ///The square task Jacobian: the rows of the Jacobian selected by the task coordinates (paper footnote 3).
@@ -407,29 +397,25 @@ impl AgebotArm {
     #[must_use]
     pub fn task_bias(q: &[f64; 4], qd: &[f64; 4]) -> [f64; 4] {
         let (s_theta1, c_theta1) = q[1].sin_cos();
-        let t1 = s_theta1 * 0.67;
-        let t2 = 0.26 + c_theta1 * 0.67;
         let (s_theta2, c_theta2) = q[2].sin_cos();
-        let t3 = c_theta2 * 0.44;
-        let t4 = s_theta2 * 0.44;
-        let t5 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
-        let t6 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
-        let t7 = t1 + s_theta1 * t3 + c_theta1 * t4;
-        let t8 = t2 + c_theta1 * t3 - s_theta1 * t4;
+        let t1 = c_theta2 * 0.44;
+        let t2 = s_theta2 * 0.44;
+        let t3 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
+        let t4 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
         let (s_theta3, c_theta3) = q[3].sin_cos();
-        let t9 = c_theta3 * 0.84;
-        let t10 = s_theta3 * 0.84;
-        let t11 = qd[1] * (0.26 - t2);
-        let t12 = qd[1] * t1;
-        let t13 = qd[1] + qd[2];
-        let t14 = t11 + t13 * (t2 - t8);
-        let t15 = t12 - t13 * (t1 - t7);
-        let t16 = qd[3] + t13;
-        let t17 = t14 + t16 * (t8 - (t8 + t6 * t9 - t5 * t10));
-        let t18 = t15 - t16 * (t7 - (t7 + t5 * t9 + t6 * t10));
-        let t19 = qd[1] * t18 - qd[2] * (t12 - t18) - qd[3] * (t15 - t18);
-        let t20 = qd[1] * t17 - qd[2] * (t11 - t17) - qd[3] * (t14 - t17);
-        [t19, t20, 0.0, 0.0]
+        let t5 = c_theta3 * 0.84;
+        let t6 = s_theta3 * 0.84;
+        let t7 = qd[1] + qd[2];
+        let t8 = (c_theta1 * t1 - s_theta1 * t2) * t7;
+        let t9 = (s_theta1 * t1 + c_theta1 * t2) * t7;
+        let t10 = qd[3] + t7;
+        let t11 = (t4 * t5 - t3 * t6) * t10;
+        let t12 = (t3 * t5 + t4 * t6) * t10;
+        let t13 = qd[1] * (qd[1] * s_theta1 * 0.67 + t9 + t12) + qd[2] * (t9 + t12)
+            + qd[3] * t12;
+        let t14 = -(qd[1] * (qd[1] * c_theta1 * 0.67 + t8 + t11) + qd[2] * (t8 + t11)
+            + qd[3] * t11);
+        [t13, t14, 0.0, 0.0]
     }
     fn solve_task(
         j: &[[f64; 4]; 4],
@@ -775,86 +761,86 @@ impl AgebotWrist {
         let (s_leg1_theta1, c_leg1_theta1) = chain_q[0][1].sin_cos();
         let (s_leg1_theta2, c_leg1_theta2) = chain_q[0][2].sin_cos();
         let t18 = c_leg1_theta2 * 0.1465;
-        let t19 = c_leg1_theta1 * t18;
-        let t20 = s_leg1_theta1 * t18;
-        let t21 = chain_q[0][0] - (chain_q[0][0] + s_leg1_theta2 * 0.1465);
-        let t22 = -t20;
-        let t23 = c_leg1_theta1 * t21;
-        let t24 = s_leg1_theta1 * t21;
-        let t25 = s_leg1_theta1 * t20 + c_leg1_theta1 * t19;
+        let t19 = s_leg1_theta2 * 0.1465;
+        let t20 = c_leg1_theta1 * t18;
+        let t21 = s_leg1_theta1 * t18;
+        let t22 = -t21;
+        let t23 = c_leg1_theta1 * t19;
+        let t24 = -t23;
+        let t25 = s_leg1_theta1 * t19;
+        let t26 = -t25;
+        let t27 = s_leg1_theta1 * t21 + c_leg1_theta1 * t20;
         let (s_leg2_theta1, c_leg2_theta1) = chain_q[1][1].sin_cos();
         let (s_leg2_theta2, c_leg2_theta2) = chain_q[1][2].sin_cos();
-        let t26 = 0.1465 * c_leg2_theta2;
-        let t27 = c_leg2_theta1 * t26;
-        let t28 = s_leg2_theta1 * t26;
-        let t29 = chain_q[1][0] - (chain_q[1][0] + 0.1465 * s_leg2_theta2);
-        let t30 = -t28;
-        let t31 = c_leg2_theta1 * t29;
-        let t32 = s_leg2_theta1 * t29;
-        let t33 = s_leg2_theta1 * t28 + c_leg2_theta1 * t27;
+        let t28 = 0.1465 * c_leg2_theta2;
+        let t29 = 0.1465 * s_leg2_theta2;
+        let t30 = c_leg2_theta1 * t28;
+        let t31 = s_leg2_theta1 * t28;
+        let t32 = -t31;
+        let t33 = c_leg2_theta1 * t29;
+        let t34 = -t33;
+        let t35 = s_leg2_theta1 * t29;
+        let t36 = -t35;
+        let t37 = s_leg2_theta1 * t31 + c_leg2_theta1 * t30;
         let (s_leg3_theta1, c_leg3_theta1) = chain_q[2][1].sin_cos();
         let (s_leg3_theta2, c_leg3_theta2) = chain_q[2][2].sin_cos();
-        let t34 = 0.1465 * c_leg3_theta2;
-        let t35 = c_leg3_theta1 * t34;
-        let t36 = s_leg3_theta1 * t34;
-        let t37 = chain_q[2][0] - (chain_q[2][0] + 0.1465 * s_leg3_theta2);
-        let t38 = -t36;
-        let t39 = c_leg3_theta1 * t37;
-        let t40 = s_leg3_theta1 * t37;
-        let t41 = s_leg3_theta1 * t36 + c_leg3_theta1 * t35;
-        let t42 = t20 * t24 + t19 * t23;
-        let t43 = 1.0 / -t42;
-        let t44 = t19 * t25 * t43;
-        let t45 = t24 * t43;
-        let t46 = -(t19 * t43);
-        let t47 = t43 * t20 * t25;
-        let t48 = -(t23 * t43);
-        let t49 = -(t20 * t43);
-        let t50 = t42 * t43;
-        let t51 = -t50;
-        let t52 = t28 * t32 + t27 * t31;
-        let t53 = 1.0 / -t52;
-        let t54 = t27 * t33 * t53;
-        let t55 = t32 * t53;
-        let t56 = -(t27 * t53);
-        let t57 = t53 * t28 * t33;
-        let t58 = -(t31 * t53);
-        let t59 = -(t28 * t53);
-        let t60 = t52 * t53;
-        let t61 = -t60;
-        let t62 = t36 * t40 + t35 * t39;
-        let t63 = 1.0 / -t62;
-        let t64 = t35 * t41 * t63;
-        let t65 = t40 * t63;
-        let t66 = -(t35 * t63);
-        let t67 = t63 * t36 * t41;
-        let t68 = -(t39 * t63);
-        let t69 = -(t36 * t63);
-        let t70 = t62 * t63;
-        let t71 = -t70;
+        let t38 = 0.1465 * c_leg3_theta2;
+        let t39 = 0.1465 * s_leg3_theta2;
+        let t40 = c_leg3_theta1 * t38;
+        let t41 = s_leg3_theta1 * t38;
+        let t42 = -t41;
+        let t43 = c_leg3_theta1 * t39;
+        let t44 = -t43;
+        let t45 = s_leg3_theta1 * t39;
+        let t46 = -t45;
+        let t47 = s_leg3_theta1 * t41 + c_leg3_theta1 * t40;
+        let t48 = t21 * t25 + t20 * t23;
+        let t49 = 1.0 / t48;
+        let t50 = t20 * t27 * t49;
+        let t51 = -(t25 * t49);
+        let t52 = -(t20 * t49);
+        let t53 = t49 * t21 * t27;
+        let t54 = t23 * t49;
+        let t55 = -(t21 * t49);
+        let t56 = t31 * t35 + t30 * t33;
+        let t57 = 1.0 / t56;
+        let t58 = t30 * t37 * t57;
+        let t59 = -(t35 * t57);
+        let t60 = -(t30 * t57);
+        let t61 = t57 * t31 * t37;
+        let t62 = t33 * t57;
+        let t63 = -(t31 * t57);
+        let t64 = t41 * t45 + t40 * t43;
+        let t65 = 1.0 / t64;
+        let t66 = t40 * t47 * t65;
+        let t67 = -(t45 * t65);
+        let t68 = -(t40 * t65);
+        let t69 = t65 * t41 * t47;
+        let t70 = t43 * t65;
+        let t71 = -(t41 * t65);
         let t72 = xd[0] + s_beta * xd[2];
         let t73 = c_alpha * xd[1] - s_alpha * c_beta * xd[2];
         let t74 = s_alpha * xd[1] + c_alpha * c_beta * xd[2];
-        let t75 = -(t44 * (t11 * t73 + t10 * t74) - t47 * (t9 * t74 + t11 * t72)
-            + t50 * (t10 * t72 - t9 * t73));
-        let t76 = -(t54 * (t14 * t73 + t13 * t74) - t57 * (t12 * t74 + t14 * t72)
-            + t60 * (t13 * t72 - t12 * t73));
-        let t77 = -(t64 * (t17 * t73 + t16 * t74) - t67 * (t15 * t74 + t17 * t72)
-            + t70 * (t16 * t72 - t15 * t73));
-        let t78 = 1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25;
-        let t79 = t78 * t78 * t78 / (t42 * t42);
-        let t80 = 1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33;
-        let t81 = t80 * t80 * t80 / (t52 * t52);
-        let t82 = 1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41;
-        let t83 = t82 * t82 * t82 / (t62 * t62);
+        let t75 = t10 * t72 - t9 * t73
+            - (t50 * (t11 * t73 + t10 * t74) - t53 * (t9 * t74 + t11 * t72));
+        let t76 = t13 * t72 - t12 * t73
+            - (t58 * (t14 * t73 + t13 * t74) - t61 * (t12 * t74 + t14 * t72));
+        let t77 = t16 * t72 - t15 * t73
+            - (t66 * (t17 * t73 + t16 * t74) - t69 * (t15 * t74 + t17 * t72));
+        let t78 = 1.0 + t21 * t21 + t20 * t20 + t23 * t23 + t25 * t25 + t27 * t27;
+        let t79 = t78 * t78 * t78 / (t48 * t48);
+        let t80 = 1.0 + t31 * t31 + t30 * t30 + t33 * t33 + t35 * t35 + t37 * t37;
+        let t81 = t80 * t80 * t80 / (t56 * t56);
+        let t82 = 1.0 + t41 * t41 + t40 * t40 + t43 * t43 + t45 * t45 + t47 * t47;
+        let t83 = t82 * t82 * t82 / (t64 * t64);
         if ::agebot_model::__private::needs_check(t79) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
+                    &[[0.0, t22, t24], [0.0, t20, t26], [1.0, 0.0, t27]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t44, t47, t51], [t45, t48, 0.0], [t46, t49, 0.0]],
+                    &[[t50, t53, 1.0], [t51, t54, 0.0], [t52, t55, 0.0]],
                 ),
             )?;
         }
@@ -862,10 +848,10 @@ impl AgebotWrist {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
+                    &[[0.0, t32, t34], [0.0, t30, t36], [1.0, 0.0, t37]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t54, t57, t61], [t55, t58, 0.0], [t56, t59, 0.0]],
+                    &[[t58, t61, 1.0], [t59, t62, 0.0], [t60, t63, 0.0]],
                 ),
             )?;
         }
@@ -873,10 +859,10 @@ impl AgebotWrist {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
+                    &[[0.0, t42, t44], [0.0, t40, t46], [1.0, 0.0, t47]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t64, t67, t71], [t65, t68, 0.0], [t66, t69, 0.0]],
+                    &[[t66, t69, 1.0], [t67, t70, 0.0], [t68, t71, 0.0]],
                 ),
             )?;
         }
@@ -919,71 +905,71 @@ impl AgebotWrist {
         let (s_leg1_theta1, c_leg1_theta1) = chain_q[0][1].sin_cos();
         let (s_leg1_theta2, c_leg1_theta2) = chain_q[0][2].sin_cos();
         let t20 = c_leg1_theta2 * 0.1465;
-        let t21 = c_leg1_theta1 * t20;
-        let t22 = s_leg1_theta1 * t20;
-        let t23 = chain_q[0][0] - (chain_q[0][0] + s_leg1_theta2 * 0.1465);
-        let t24 = -t22;
-        let t25 = c_leg1_theta1 * t23;
-        let t26 = s_leg1_theta1 * t23;
-        let t27 = s_leg1_theta1 * t22 + c_leg1_theta1 * t21;
+        let t21 = s_leg1_theta2 * 0.1465;
+        let t22 = c_leg1_theta1 * t20;
+        let t23 = s_leg1_theta1 * t20;
+        let t24 = -t23;
+        let t25 = c_leg1_theta1 * t21;
+        let t26 = -t25;
+        let t27 = s_leg1_theta1 * t21;
+        let t28 = -t27;
+        let t29 = s_leg1_theta1 * t23 + c_leg1_theta1 * t22;
         let (s_leg2_theta1, c_leg2_theta1) = chain_q[1][1].sin_cos();
         let (s_leg2_theta2, c_leg2_theta2) = chain_q[1][2].sin_cos();
-        let t28 = 0.1465 * c_leg2_theta2;
-        let t29 = c_leg2_theta1 * t28;
-        let t30 = s_leg2_theta1 * t28;
-        let t31 = chain_q[1][0] - (chain_q[1][0] + 0.1465 * s_leg2_theta2);
-        let t32 = -t30;
-        let t33 = c_leg2_theta1 * t31;
-        let t34 = s_leg2_theta1 * t31;
-        let t35 = s_leg2_theta1 * t30 + c_leg2_theta1 * t29;
+        let t30 = 0.1465 * c_leg2_theta2;
+        let t31 = 0.1465 * s_leg2_theta2;
+        let t32 = c_leg2_theta1 * t30;
+        let t33 = s_leg2_theta1 * t30;
+        let t34 = -t33;
+        let t35 = c_leg2_theta1 * t31;
+        let t36 = -t35;
+        let t37 = s_leg2_theta1 * t31;
+        let t38 = -t37;
+        let t39 = s_leg2_theta1 * t33 + c_leg2_theta1 * t32;
         let (s_leg3_theta1, c_leg3_theta1) = chain_q[2][1].sin_cos();
         let (s_leg3_theta2, c_leg3_theta2) = chain_q[2][2].sin_cos();
-        let t36 = 0.1465 * c_leg3_theta2;
-        let t37 = c_leg3_theta1 * t36;
-        let t38 = s_leg3_theta1 * t36;
-        let t39 = chain_q[2][0] - (chain_q[2][0] + 0.1465 * s_leg3_theta2);
-        let t40 = -t38;
-        let t41 = c_leg3_theta1 * t39;
-        let t42 = s_leg3_theta1 * t39;
-        let t43 = s_leg3_theta1 * t38 + c_leg3_theta1 * t37;
-        let t44 = t22 * t26 + t21 * t25;
-        let t45 = 1.0 / -t44;
-        let t46 = t21 * t27 * t45;
-        let t47 = t26 * t45;
-        let t48 = t21 * t45;
-        let t49 = -t48;
-        let t50 = t45 * t22 * t27;
-        let t51 = t25 * t45;
-        let t52 = -t51;
-        let t53 = t22 * t45;
+        let t40 = 0.1465 * c_leg3_theta2;
+        let t41 = 0.1465 * s_leg3_theta2;
+        let t42 = c_leg3_theta1 * t40;
+        let t43 = s_leg3_theta1 * t40;
+        let t44 = -t43;
+        let t45 = c_leg3_theta1 * t41;
+        let t46 = -t45;
+        let t47 = s_leg3_theta1 * t41;
+        let t48 = -t47;
+        let t49 = s_leg3_theta1 * t43 + c_leg3_theta1 * t42;
+        let t50 = t23 * t27 + t22 * t25;
+        let t51 = 1.0 / t50;
+        let t52 = t22 * t29 * t51;
+        let t53 = t27 * t51;
         let t54 = -t53;
-        let t55 = t44 * t45;
+        let t55 = t22 * t51;
         let t56 = -t55;
-        let t57 = t30 * t34 + t29 * t33;
-        let t58 = 1.0 / -t57;
-        let t59 = t29 * t35 * t58;
-        let t60 = t34 * t58;
-        let t61 = t29 * t58;
-        let t62 = -t61;
-        let t63 = t58 * t30 * t35;
-        let t64 = t33 * t58;
+        let t57 = t51 * t23 * t29;
+        let t58 = t25 * t51;
+        let t59 = t23 * t51;
+        let t60 = -t59;
+        let t61 = t33 * t37 + t32 * t35;
+        let t62 = 1.0 / t61;
+        let t63 = t32 * t39 * t62;
+        let t64 = t37 * t62;
         let t65 = -t64;
-        let t66 = t30 * t58;
+        let t66 = t32 * t62;
         let t67 = -t66;
-        let t68 = t57 * t58;
-        let t69 = -t68;
-        let t70 = t38 * t42 + t37 * t41;
-        let t71 = 1.0 / -t70;
-        let t72 = t37 * t43 * t71;
-        let t73 = t42 * t71;
-        let t74 = t37 * t71;
-        let t75 = -t74;
-        let t76 = t71 * t38 * t43;
-        let t77 = t41 * t71;
+        let t68 = t62 * t33 * t39;
+        let t69 = t35 * t62;
+        let t70 = t33 * t62;
+        let t71 = -t70;
+        let t72 = t43 * t47 + t42 * t45;
+        let t73 = 1.0 / t72;
+        let t74 = t42 * t49 * t73;
+        let t75 = t47 * t73;
+        let t76 = -t75;
+        let t77 = t42 * t73;
         let t78 = -t77;
-        let t79 = t38 * t71;
-        let t80 = -t79;
-        let t81 = t70 * t71;
+        let t79 = t73 * t43 * t49;
+        let t80 = t45 * t73;
+        let t81 = t43 * t73;
         let t82 = -t81;
         let t83 = xd[0] + s_beta * xd[2];
         let t84 = c_alpha * xd[1] - t3 * xd[2];
@@ -991,120 +977,111 @@ impl AgebotWrist {
         let t86 = t13 * t84 + t12 * t85;
         let t87 = t11 * t85 + t13 * t83;
         let t88 = t12 * t83 - t11 * t84;
-        let t89 = t46 * t86 - t50 * t87 + t55 * t88;
-        let t90 = t47 * t86 + t51 * t87;
-        let t91 = t48 * t86 - t53 * t87;
-        let t92 = t16 * t84 + t15 * t85;
-        let t93 = t14 * t85 + t16 * t83;
-        let t94 = t15 * t83 - t14 * t84;
-        let t95 = t59 * t92 - t63 * t93 + t68 * t94;
-        let t96 = t60 * t92 + t64 * t93;
-        let t97 = t61 * t92 - t66 * t93;
-        let t98 = t19 * t84 + t18 * t85;
-        let t99 = t17 * t85 + t19 * t83;
-        let t100 = t18 * t83 - t17 * t84;
-        let t101 = t72 * t98 - t76 * t99 + t81 * t100;
-        let t102 = t73 * t98 + t77 * t99;
-        let t103 = t74 * t98 - t79 * t99;
-        let t104 = xd[2] * c_beta * xd[1] + xdd[0] + s_beta * xdd[2];
-        let t105 = xd[1] * s_alpha * xd[0] + xd[2] * (t4 * xd[0] - t1 * xd[1])
+        let t89 = t53 * t86 + t58 * t87;
+        let t90 = t55 * t86 - t59 * t87;
+        let t91 = t16 * t84 + t15 * t85;
+        let t92 = t14 * t85 + t16 * t83;
+        let t93 = t15 * t83 - t14 * t84;
+        let t94 = t64 * t91 + t69 * t92;
+        let t95 = t66 * t91 - t70 * t92;
+        let t96 = t19 * t84 + t18 * t85;
+        let t97 = t17 * t85 + t19 * t83;
+        let t98 = t18 * t83 - t17 * t84;
+        let t99 = t75 * t96 + t80 * t97;
+        let t100 = t77 * t96 - t81 * t97;
+        let t101 = xd[2] * c_beta * xd[1] + xdd[0] + s_beta * xdd[2];
+        let t102 = xd[1] * s_alpha * xd[0] + xd[2] * (t4 * xd[0] - t1 * xd[1])
             - (c_alpha * xdd[1] - t3 * xdd[2]);
-        let t106 = xd[1] * c_alpha * xd[0] - xd[2] * (t3 * xd[0] + t2 * xd[1])
+        let t103 = xd[1] * c_alpha * xd[0] - xd[2] * (t3 * xd[0] + t2 * xd[1])
             + s_alpha * xdd[1] + t4 * xdd[2];
-        let t107 = s_leg1_theta1 * t91;
-        let t108 = c_leg1_theta1 * t91;
-        let t109 = t23 * t108 + t22 * t90;
-        let t110 = t21 * t90 - t23 * t107;
-        let t111 = t89 - (t89 - (t22 * t107 + t21 * t108));
-        let t112 = c_leg1_theta1 * t90;
-        let t113 = s_leg1_theta1 * t90;
-        let t114 = t46
-            * (t13 * t105 - t12 * t106 + t84 * t88 - t85 * t87 + t90 * t110
-                - t91 * (t23 * t113 - c_leg1_theta1 * t111))
-            + t50
-                * (t11 * t106 + t13 * t104 - (t85 * t86 + t83 * t88) + t90 * t109
-                    + t91 * (t23 * t112 + s_leg1_theta1 * t111))
-            - t55
-                * (t12 * t104 + t11 * t105 + t83 * t87 + t84 * t86
-                    + t91
-                        * (t22 * t112 - t21 * t113 + s_leg1_theta1 * t110
-                            - c_leg1_theta1 * t109));
-        let t115 = s_leg2_theta1 * t97;
-        let t116 = c_leg2_theta1 * t97;
-        let t117 = t31 * t116 + t30 * t96;
-        let t118 = t29 * t96 - t31 * t115;
-        let t119 = t95 - (t95 - (t30 * t115 + t29 * t116));
-        let t120 = c_leg2_theta1 * t96;
-        let t121 = s_leg2_theta1 * t96;
-        let t122 = t59
-            * (t16 * t105 - t15 * t106 + t84 * t94 - t85 * t93 + t96 * t118
-                - t97 * (t31 * t121 - c_leg2_theta1 * t119))
+        let t104 = s_leg1_theta1 * t90;
+        let t105 = c_leg1_theta1 * t90;
+        let t106 = t21 * t105 + t23 * t89;
+        let t107 = t22 * t89 - t21 * t104;
+        let t108 = t23 * t104 + t22 * t105;
+        let t109 = c_leg1_theta1 * t89;
+        let t110 = s_leg1_theta1 * t89;
+        let t111 = t12 * t101 + t11 * t102 + t83 * t87 + t84 * t86
+            - t90
+                * (t23 * t109 - t22 * t110 + s_leg1_theta1 * t107 - c_leg1_theta1 * t106)
+            + t52
+                * (t13 * t102 - t12 * t103 + t84 * t88 - t85 * t87 + t89 * t107
+                    - t90 * (t21 * t110 - c_leg1_theta1 * t108))
+            + t57
+                * (t11 * t103 + t13 * t101 - (t85 * t86 + t83 * t88) + t89 * t106
+                    + t90 * (t21 * t109 + s_leg1_theta1 * t108));
+        let t112 = s_leg2_theta1 * t95;
+        let t113 = c_leg2_theta1 * t95;
+        let t114 = t31 * t113 + t33 * t94;
+        let t115 = t32 * t94 - t31 * t112;
+        let t116 = t33 * t112 + t32 * t113;
+        let t117 = c_leg2_theta1 * t94;
+        let t118 = s_leg2_theta1 * t94;
+        let t119 = t15 * t101 + t14 * t102 + t83 * t92 + t84 * t91
+            - t95
+                * (t33 * t117 - t32 * t118 + s_leg2_theta1 * t115 - c_leg2_theta1 * t114)
             + t63
-                * (t14 * t106 + t16 * t104 - (t85 * t92 + t83 * t94) + t96 * t117
-                    + t97 * (t31 * t120 + s_leg2_theta1 * t119))
-            - t68
-                * (t15 * t104 + t14 * t105 + t83 * t93 + t84 * t92
-                    + t97
-                        * (t30 * t120 - t29 * t121 + s_leg2_theta1 * t118
-                            - c_leg2_theta1 * t117));
-        let t123 = s_leg3_theta1 * t103;
-        let t124 = c_leg3_theta1 * t103;
-        let t125 = t39 * t124 + t38 * t102;
-        let t126 = t37 * t102 - t39 * t123;
-        let t127 = t101 - (t101 - (t38 * t123 + t37 * t124));
-        let t128 = c_leg3_theta1 * t102;
-        let t129 = s_leg3_theta1 * t102;
-        let t130 = t72
-            * (t19 * t105 - t18 * t106 + t84 * t100 - t85 * t99 + t102 * t126
-                - t103 * (t39 * t129 - c_leg3_theta1 * t127))
-            + t76
-                * (t17 * t106 + t19 * t104 - (t85 * t98 + t83 * t100) + t102 * t125
-                    + t103 * (t39 * t128 + s_leg3_theta1 * t127))
-            - t81
-                * (t18 * t104 + t17 * t105 + t83 * t99 + t84 * t98
-                    + t103
-                        * (t38 * t128 - t37 * t129 + s_leg3_theta1 * t126
-                            - c_leg3_theta1 * t125));
-        let t131 = 1.0 + t22 * t22 + t21 * t21 + t25 * t25 + t26 * t26 + t27 * t27;
-        let t132 = t131 * t131 * t131 / (t44 * t44);
-        let t133 = 1.0 + t30 * t30 + t29 * t29 + t33 * t33 + t34 * t34 + t35 * t35;
-        let t134 = t133 * t133 * t133 / (t57 * t57);
-        let t135 = 1.0 + t38 * t38 + t37 * t37 + t41 * t41 + t42 * t42 + t43 * t43;
-        let t136 = t135 * t135 * t135 / (t70 * t70);
-        if ::agebot_model::__private::needs_check(t132) {
+                * (t16 * t102 - t15 * t103 + t84 * t93 - t85 * t92 + t94 * t115
+                    - t95 * (t31 * t118 - c_leg2_theta1 * t116))
+            + t68
+                * (t14 * t103 + t16 * t101 - (t85 * t91 + t83 * t93) + t94 * t114
+                    + t95 * (t31 * t117 + s_leg2_theta1 * t116));
+        let t120 = s_leg3_theta1 * t100;
+        let t121 = c_leg3_theta1 * t100;
+        let t122 = t41 * t121 + t43 * t99;
+        let t123 = t42 * t99 - t41 * t120;
+        let t124 = t43 * t120 + t42 * t121;
+        let t125 = c_leg3_theta1 * t99;
+        let t126 = s_leg3_theta1 * t99;
+        let t127 = t18 * t101 + t17 * t102 + t83 * t97 + t84 * t96
+            - t100
+                * (t43 * t125 - t42 * t126 + s_leg3_theta1 * t123 - c_leg3_theta1 * t122)
+            + t74
+                * (t19 * t102 - t18 * t103 + t84 * t98 - t85 * t97 + t99 * t123
+                    - t100 * (t41 * t126 - c_leg3_theta1 * t124))
+            + t79
+                * (t17 * t103 + t19 * t101 - (t85 * t96 + t83 * t98) + t99 * t122
+                    + t100 * (t41 * t125 + s_leg3_theta1 * t124));
+        let t128 = 1.0 + t23 * t23 + t22 * t22 + t25 * t25 + t27 * t27 + t29 * t29;
+        let t129 = t128 * t128 * t128 / (t50 * t50);
+        let t130 = 1.0 + t33 * t33 + t32 * t32 + t35 * t35 + t37 * t37 + t39 * t39;
+        let t131 = t130 * t130 * t130 / (t61 * t61);
+        let t132 = 1.0 + t43 * t43 + t42 * t42 + t45 * t45 + t47 * t47 + t49 * t49;
+        let t133 = t132 * t132 * t132 / (t72 * t72);
+        if ::agebot_model::__private::needs_check(t129) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t24, t25], [0.0, t21, t26], [1.0, 0.0, t27]],
+                    &[[0.0, t24, t26], [0.0, t22, t28], [1.0, 0.0, t29]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t46, t50, t56], [t47, t52, 0.0], [t49, t54, 0.0]],
+                    &[[t52, t57, 1.0], [t54, t58, 0.0], [t56, t60, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t134) {
+        if ::agebot_model::__private::needs_check(t131) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t32, t33], [0.0, t29, t34], [1.0, 0.0, t35]],
+                    &[[0.0, t34, t36], [0.0, t32, t38], [1.0, 0.0, t39]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t59, t63, t69], [t60, t65, 0.0], [t62, t67, 0.0]],
+                    &[[t63, t68, 1.0], [t65, t69, 0.0], [t67, t71, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t136) {
+        if ::agebot_model::__private::needs_check(t133) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t40, t41], [0.0, t37, t42], [1.0, 0.0, t43]],
+                    &[[0.0, t44, t46], [0.0, t42, t48], [1.0, 0.0, t49]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t72, t76, t82], [t73, t78, 0.0], [t75, t80, 0.0]],
+                    &[[t74, t79, 1.0], [t76, t80, 0.0], [t78, t82, 0.0]],
                 ),
             )?;
         }
-        Ok([t114, t122, t130])
+        Ok([t111, t119, t127])
     }
     ///The inverse platform Jacobian `(J_e^b)^-1` (paper eq. 26), M x M: row k gives actuated velocity k per unit of the platform's velocity coordinates (spherical: `omega_e^b` in F_b, rad/s; planar: the point's velocity, m/s).
     ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1139,77 +1116,77 @@ impl AgebotWrist {
         let (s_leg1_theta1, c_leg1_theta1) = chain_q[0][1].sin_cos();
         let (s_leg1_theta2, c_leg1_theta2) = chain_q[0][2].sin_cos();
         let t18 = c_leg1_theta2 * 0.1465;
-        let t19 = c_leg1_theta1 * t18;
-        let t20 = s_leg1_theta1 * t18;
-        let t21 = chain_q[0][0] - (chain_q[0][0] + s_leg1_theta2 * 0.1465);
-        let t22 = -t20;
-        let t23 = c_leg1_theta1 * t21;
-        let t24 = s_leg1_theta1 * t21;
-        let t25 = s_leg1_theta1 * t20 + c_leg1_theta1 * t19;
+        let t19 = s_leg1_theta2 * 0.1465;
+        let t20 = c_leg1_theta1 * t18;
+        let t21 = s_leg1_theta1 * t18;
+        let t22 = -t21;
+        let t23 = c_leg1_theta1 * t19;
+        let t24 = -t23;
+        let t25 = s_leg1_theta1 * t19;
+        let t26 = -t25;
+        let t27 = s_leg1_theta1 * t21 + c_leg1_theta1 * t20;
         let (s_leg2_theta1, c_leg2_theta1) = chain_q[1][1].sin_cos();
         let (s_leg2_theta2, c_leg2_theta2) = chain_q[1][2].sin_cos();
-        let t26 = 0.1465 * c_leg2_theta2;
-        let t27 = c_leg2_theta1 * t26;
-        let t28 = s_leg2_theta1 * t26;
-        let t29 = chain_q[1][0] - (chain_q[1][0] + 0.1465 * s_leg2_theta2);
-        let t30 = -t28;
-        let t31 = c_leg2_theta1 * t29;
-        let t32 = s_leg2_theta1 * t29;
-        let t33 = s_leg2_theta1 * t28 + c_leg2_theta1 * t27;
+        let t28 = 0.1465 * c_leg2_theta2;
+        let t29 = 0.1465 * s_leg2_theta2;
+        let t30 = c_leg2_theta1 * t28;
+        let t31 = s_leg2_theta1 * t28;
+        let t32 = -t31;
+        let t33 = c_leg2_theta1 * t29;
+        let t34 = -t33;
+        let t35 = s_leg2_theta1 * t29;
+        let t36 = -t35;
+        let t37 = s_leg2_theta1 * t31 + c_leg2_theta1 * t30;
         let (s_leg3_theta1, c_leg3_theta1) = chain_q[2][1].sin_cos();
         let (s_leg3_theta2, c_leg3_theta2) = chain_q[2][2].sin_cos();
-        let t34 = 0.1465 * c_leg3_theta2;
-        let t35 = c_leg3_theta1 * t34;
-        let t36 = s_leg3_theta1 * t34;
-        let t37 = chain_q[2][0] - (chain_q[2][0] + 0.1465 * s_leg3_theta2);
-        let t38 = -t36;
-        let t39 = c_leg3_theta1 * t37;
-        let t40 = s_leg3_theta1 * t37;
-        let t41 = s_leg3_theta1 * t36 + c_leg3_theta1 * t35;
-        let t42 = t20 * t24 + t19 * t23;
-        let t43 = 1.0 / -t42;
-        let t44 = t19 * t25 * t43;
-        let t45 = t24 * t43;
-        let t46 = -(t19 * t43);
-        let t47 = t43 * t20 * t25;
-        let t48 = -(t23 * t43);
-        let t49 = -(t20 * t43);
-        let t50 = t42 * t43;
-        let t51 = -t50;
-        let t52 = t28 * t32 + t27 * t31;
-        let t53 = 1.0 / -t52;
-        let t54 = t27 * t33 * t53;
-        let t55 = t32 * t53;
-        let t56 = -(t27 * t53);
-        let t57 = t53 * t28 * t33;
-        let t58 = -(t31 * t53);
-        let t59 = -(t28 * t53);
-        let t60 = t52 * t53;
-        let t61 = -t60;
-        let t62 = t36 * t40 + t35 * t39;
-        let t63 = 1.0 / -t62;
-        let t64 = t35 * t41 * t63;
-        let t65 = t40 * t63;
-        let t66 = -(t35 * t63);
-        let t67 = t63 * t36 * t41;
-        let t68 = -(t39 * t63);
-        let t69 = -(t36 * t63);
-        let t70 = t62 * t63;
-        let t71 = -t70;
-        let t72 = t11 * t47 - t10 * t50;
-        let t73 = t11 * t44 - t9 * t50;
+        let t38 = 0.1465 * c_leg3_theta2;
+        let t39 = 0.1465 * s_leg3_theta2;
+        let t40 = c_leg3_theta1 * t38;
+        let t41 = s_leg3_theta1 * t38;
+        let t42 = -t41;
+        let t43 = c_leg3_theta1 * t39;
+        let t44 = -t43;
+        let t45 = s_leg3_theta1 * t39;
+        let t46 = -t45;
+        let t47 = s_leg3_theta1 * t41 + c_leg3_theta1 * t40;
+        let t48 = t21 * t25 + t20 * t23;
+        let t49 = 1.0 / t48;
+        let t50 = t20 * t27 * t49;
+        let t51 = -(t25 * t49);
+        let t52 = -(t20 * t49);
+        let t53 = t49 * t21 * t27;
+        let t54 = t23 * t49;
+        let t55 = -(t21 * t49);
+        let t56 = t31 * t35 + t30 * t33;
+        let t57 = 1.0 / t56;
+        let t58 = t30 * t37 * t57;
+        let t59 = -(t35 * t57);
+        let t60 = -(t30 * t57);
+        let t61 = t57 * t31 * t37;
+        let t62 = t33 * t57;
+        let t63 = -(t31 * t57);
+        let t64 = t41 * t45 + t40 * t43;
+        let t65 = 1.0 / t64;
+        let t66 = t40 * t47 * t65;
+        let t67 = -(t45 * t65);
+        let t68 = -(t40 * t65);
+        let t69 = t65 * t41 * t47;
+        let t70 = t43 * t65;
+        let t71 = -(t41 * t65);
+        let t72 = t10 + t11 * t53;
+        let t73 = t9 + t11 * t50;
         let t74 = -t73;
-        let t75 = t10 * t44 - t9 * t47;
+        let t75 = t10 * t50 - t9 * t53;
         let t76 = -t75;
-        let t77 = t14 * t57 - t13 * t60;
-        let t78 = t14 * t54 - t12 * t60;
+        let t77 = t13 + t14 * t61;
+        let t78 = t12 + t14 * t58;
         let t79 = -t78;
-        let t80 = t13 * t54 - t12 * t57;
+        let t80 = t13 * t58 - t12 * t61;
         let t81 = -t80;
-        let t82 = t17 * t67 - t16 * t70;
-        let t83 = t17 * t64 - t15 * t70;
+        let t82 = t16 + t17 * t69;
+        let t83 = t15 + t17 * t66;
         let t84 = -t83;
-        let t85 = t16 * t64 - t15 * t67;
+        let t85 = t16 * t66 - t15 * t69;
         let t86 = -t85;
         let t87 = t78 * t85 - t80 * t83;
         let t88 = t80 * t82 - t77 * t85;
@@ -1225,12 +1202,12 @@ impl AgebotWrist {
         let t98 = t91 * (t73 * t80 - t75 * t78);
         let t99 = -(t91 * (t75 * t77 - t72 * t80));
         let t100 = -(t91 * (t72 * t78 - t73 * t77));
-        let t101 = 1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25;
-        let t102 = t101 * t101 * t101 / (t42 * t42);
-        let t103 = 1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33;
-        let t104 = t103 * t103 * t103 / (t52 * t52);
-        let t105 = 1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41;
-        let t106 = t105 * t105 * t105 / (t62 * t62);
+        let t101 = 1.0 + t21 * t21 + t20 * t20 + t23 * t23 + t25 * t25 + t27 * t27;
+        let t102 = t101 * t101 * t101 / (t48 * t48);
+        let t103 = 1.0 + t31 * t31 + t30 * t30 + t33 * t33 + t35 * t35 + t37 * t37;
+        let t104 = t103 * t103 * t103 / (t56 * t56);
+        let t105 = 1.0 + t41 * t41 + t40 * t40 + t43 * t43 + t45 * t45 + t47 * t47;
+        let t106 = t105 * t105 * t105 / (t64 * t64);
         let t107 = t72 * t72 + t77 * t77 + t82 * t82 + t73 * t73 + t78 * t78 + t83 * t83
             + t75 * t75 + t80 * t80 + t85 * t85;
         let t108 = t107 * t107 * t107 / (t90 * t90);
@@ -1238,10 +1215,10 @@ impl AgebotWrist {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
+                    &[[0.0, t22, t24], [0.0, t20, t26], [1.0, 0.0, t27]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t44, t47, t51], [t45, t48, 0.0], [t46, t49, 0.0]],
+                    &[[t50, t53, 1.0], [t51, t54, 0.0], [t52, t55, 0.0]],
                 ),
             )?;
         }
@@ -1249,10 +1226,10 @@ impl AgebotWrist {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
+                    &[[0.0, t32, t34], [0.0, t30, t36], [1.0, 0.0, t37]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t54, t57, t61], [t55, t58, 0.0], [t56, t59, 0.0]],
+                    &[[t58, t61, 1.0], [t59, t62, 0.0], [t60, t63, 0.0]],
                 ),
             )?;
         }
@@ -1260,10 +1237,10 @@ impl AgebotWrist {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
+                    &[[0.0, t42, t44], [0.0, t40, t46], [1.0, 0.0, t47]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t64, t67, t71], [t65, t68, 0.0], [t66, t69, 0.0]],
+                    &[[t66, t69, 1.0], [t67, t70, 0.0], [t68, t71, 0.0]],
                 ),
             )?;
         }
@@ -1312,184 +1289,181 @@ impl AgebotWrist {
         let (s_leg1_theta1, c_leg1_theta1) = chain_q[0][1].sin_cos();
         let (s_leg1_theta2, c_leg1_theta2) = chain_q[0][2].sin_cos();
         let t18 = c_leg1_theta2 * 0.1465;
-        let t19 = c_leg1_theta1 * t18;
-        let t20 = s_leg1_theta1 * t18;
-        let t21 = chain_q[0][0] - (chain_q[0][0] + s_leg1_theta2 * 0.1465);
-        let t22 = -t20;
-        let t23 = c_leg1_theta1 * t21;
-        let t24 = s_leg1_theta1 * t21;
-        let t25 = s_leg1_theta1 * t20 + c_leg1_theta1 * t19;
+        let t19 = s_leg1_theta2 * 0.1465;
+        let t20 = c_leg1_theta1 * t18;
+        let t21 = s_leg1_theta1 * t18;
+        let t22 = -t21;
+        let t23 = c_leg1_theta1 * t19;
+        let t24 = -t23;
+        let t25 = s_leg1_theta1 * t19;
+        let t26 = -t25;
+        let t27 = s_leg1_theta1 * t21 + c_leg1_theta1 * t20;
         let (s_leg2_theta1, c_leg2_theta1) = chain_q[1][1].sin_cos();
         let (s_leg2_theta2, c_leg2_theta2) = chain_q[1][2].sin_cos();
-        let t26 = 0.1465 * c_leg2_theta2;
-        let t27 = c_leg2_theta1 * t26;
-        let t28 = s_leg2_theta1 * t26;
-        let t29 = chain_q[1][0] - (chain_q[1][0] + 0.1465 * s_leg2_theta2);
-        let t30 = -t28;
-        let t31 = c_leg2_theta1 * t29;
-        let t32 = s_leg2_theta1 * t29;
-        let t33 = s_leg2_theta1 * t28 + c_leg2_theta1 * t27;
+        let t28 = 0.1465 * c_leg2_theta2;
+        let t29 = 0.1465 * s_leg2_theta2;
+        let t30 = c_leg2_theta1 * t28;
+        let t31 = s_leg2_theta1 * t28;
+        let t32 = -t31;
+        let t33 = c_leg2_theta1 * t29;
+        let t34 = -t33;
+        let t35 = s_leg2_theta1 * t29;
+        let t36 = -t35;
+        let t37 = s_leg2_theta1 * t31 + c_leg2_theta1 * t30;
         let (s_leg3_theta1, c_leg3_theta1) = chain_q[2][1].sin_cos();
         let (s_leg3_theta2, c_leg3_theta2) = chain_q[2][2].sin_cos();
-        let t34 = 0.1465 * c_leg3_theta2;
-        let t35 = c_leg3_theta1 * t34;
-        let t36 = s_leg3_theta1 * t34;
-        let t37 = chain_q[2][0] - (chain_q[2][0] + 0.1465 * s_leg3_theta2);
-        let t38 = -t36;
-        let t39 = c_leg3_theta1 * t37;
-        let t40 = s_leg3_theta1 * t37;
-        let t41 = s_leg3_theta1 * t36 + c_leg3_theta1 * t35;
-        let t42 = t20 * t24 + t19 * t23;
-        let t43 = 1.0 / -t42;
-        let t44 = t19 * t25 * t43;
-        let t45 = t24 * t43;
-        let t46 = t19 * t43;
-        let t47 = -t46;
-        let t48 = t43 * t20 * t25;
-        let t49 = -(t23 * t43);
-        let t50 = t20 * t43;
-        let t51 = -t50;
-        let t52 = t42 * t43;
+        let t38 = 0.1465 * c_leg3_theta2;
+        let t39 = 0.1465 * s_leg3_theta2;
+        let t40 = c_leg3_theta1 * t38;
+        let t41 = s_leg3_theta1 * t38;
+        let t42 = -t41;
+        let t43 = c_leg3_theta1 * t39;
+        let t44 = -t43;
+        let t45 = s_leg3_theta1 * t39;
+        let t46 = -t45;
+        let t47 = s_leg3_theta1 * t41 + c_leg3_theta1 * t40;
+        let t48 = t21 * t25 + t20 * t23;
+        let t49 = 1.0 / t48;
+        let t50 = t20 * t27 * t49;
+        let t51 = -(t25 * t49);
+        let t52 = t20 * t49;
         let t53 = -t52;
-        let t54 = t28 * t32 + t27 * t31;
-        let t55 = 1.0 / -t54;
-        let t56 = t27 * t33 * t55;
-        let t57 = t32 * t55;
-        let t58 = t27 * t55;
-        let t59 = -t58;
-        let t60 = t55 * t28 * t33;
-        let t61 = -(t31 * t55);
-        let t62 = t28 * t55;
+        let t54 = t49 * t21 * t27;
+        let t55 = t23 * t49;
+        let t56 = t21 * t49;
+        let t57 = -t56;
+        let t58 = t31 * t35 + t30 * t33;
+        let t59 = 1.0 / t58;
+        let t60 = t30 * t37 * t59;
+        let t61 = -(t35 * t59);
+        let t62 = t30 * t59;
         let t63 = -t62;
-        let t64 = t54 * t55;
-        let t65 = -t64;
-        let t66 = t36 * t40 + t35 * t39;
-        let t67 = 1.0 / -t66;
-        let t68 = t35 * t41 * t67;
-        let t69 = t40 * t67;
-        let t70 = t35 * t67;
-        let t71 = -t70;
-        let t72 = t67 * t36 * t41;
-        let t73 = -(t39 * t67);
-        let t74 = t36 * t67;
-        let t75 = -t74;
-        let t76 = t66 * t67;
+        let t64 = t59 * t31 * t37;
+        let t65 = t33 * t59;
+        let t66 = t31 * t59;
+        let t67 = -t66;
+        let t68 = t41 * t45 + t40 * t43;
+        let t69 = 1.0 / t68;
+        let t70 = t40 * t47 * t69;
+        let t71 = -(t45 * t69);
+        let t72 = t40 * t69;
+        let t73 = -t72;
+        let t74 = t69 * t41 * t47;
+        let t75 = t43 * t69;
+        let t76 = t41 * t69;
         let t77 = -t76;
-        let t78 = t11 * t48 - t10 * t52;
-        let t79 = t11 * t44 - t9 * t52;
+        let t78 = t10 + t11 * t54;
+        let t79 = t9 + t11 * t50;
         let t80 = -t79;
-        let t81 = t10 * t44 - t9 * t48;
+        let t81 = t10 * t50 - t9 * t54;
         let t82 = -t81;
-        let t83 = t14 * t60 - t13 * t64;
-        let t84 = t14 * t56 - t12 * t64;
+        let t83 = t13 + t14 * t64;
+        let t84 = t12 + t14 * t60;
         let t85 = -t84;
-        let t86 = t13 * t56 - t12 * t60;
+        let t86 = t13 * t60 - t12 * t64;
         let t87 = -t86;
-        let t88 = t17 * t72 - t16 * t76;
-        let t89 = t17 * t68 - t15 * t76;
+        let t88 = t16 + t17 * t74;
+        let t89 = t15 + t17 * t70;
         let t90 = -t89;
-        let t91 = t16 * t68 - t15 * t72;
+        let t91 = t16 * t70 - t15 * t74;
         let t92 = -t91;
-        let t93 = s_leg1_theta1 * (t20 + s_leg1_theta1 * c_leg1_theta2 * -0.07325)
+        let t93 = s_leg1_theta1 * (t21 + s_leg1_theta1 * c_leg1_theta2 * -0.07325)
             * 19.62
-            + c_leg1_theta1 * (t19 + c_leg1_theta1 * c_leg1_theta2 * -0.07325) * 19.62;
-        let t94 = t44 * 34.335 - t46 * t93;
-        let t95 = t48 * 34.335 - t50 * t93;
-        let t96 = t52 * 34.335;
-        let t97 = s_leg2_theta1 * (t28 + -0.07325 * s_leg2_theta1 * c_leg2_theta2)
+            + c_leg1_theta1 * (t20 + c_leg1_theta1 * c_leg1_theta2 * -0.07325) * 19.62;
+        let t94 = t50 * 34.335 - t52 * t93;
+        let t95 = t54 * 34.335 - t56 * t93;
+        let t96 = s_leg2_theta1 * (t31 + -0.07325 * s_leg2_theta1 * c_leg2_theta2)
             * 19.62
-            + c_leg2_theta1 * (t27 + -0.07325 * c_leg2_theta1 * c_leg2_theta2) * 19.62;
-        let t98 = t56 * 34.335 - t58 * t97;
-        let t99 = t60 * 34.335 - t62 * t97;
-        let t100 = t64 * 34.335;
-        let t101 = s_leg3_theta1 * (t36 + -0.07325 * s_leg3_theta1 * c_leg3_theta2)
+            + c_leg2_theta1 * (t30 + -0.07325 * c_leg2_theta1 * c_leg2_theta2) * 19.62;
+        let t97 = t60 * 34.335 - t62 * t96;
+        let t98 = t64 * 34.335 - t66 * t96;
+        let t99 = s_leg3_theta1 * (t41 + -0.07325 * s_leg3_theta1 * c_leg3_theta2)
             * 19.62
-            + c_leg3_theta1 * (t35 + -0.07325 * c_leg3_theta1 * c_leg3_theta2) * 19.62;
-        let t102 = t68 * 34.335 - t70 * t101;
-        let t103 = t72 * 34.335 - t74 * t101;
-        let t104 = t76 * 34.335;
-        let t105 = t10 * t96 - t11 * t95 + t13 * t100 - t14 * t99 + t16 * t104
-            - t17 * t103;
-        let t106 = t11 * t94 - t9 * t96 + t14 * t98 - t12 * t100 + t17 * t102
-            - t15 * t104;
-        let t107 = t9 * t95 - t10 * t94 + t12 * t99 - t13 * t98 + t15 * t103
-            - t16 * t102;
-        let t108 = t84 * t91 - t86 * t89;
-        let t109 = t86 * t88 - t83 * t91;
-        let t110 = t83 * t89 - t84 * t88;
-        let t111 = t78 * t108 + t79 * t109 + t81 * t110;
-        let t112 = 1.0 / t111;
-        let t113 = t108 * t112;
-        let t114 = t109 * t112;
-        let t115 = -t114;
-        let t116 = t110 * t112;
+            + c_leg3_theta1 * (t40 + -0.07325 * c_leg3_theta1 * c_leg3_theta2) * 19.62;
+        let t100 = t70 * 34.335 - t72 * t99;
+        let t101 = t74 * 34.335 - t76 * t99;
+        let t102 = t10 * 34.335 + t11 * t95 + t13 * 34.335 + t14 * t98 + t16 * 34.335
+            + t17 * t101;
+        let t103 = t11 * t94 + t9 * 34.335 + t14 * t97 + t12 * 34.335 + t17 * t100
+            + t15 * 34.335;
+        let t104 = t9 * t95 - t10 * t94 + t12 * t98 - t13 * t97 + t15 * t101
+            - t16 * t100;
+        let t105 = t84 * t91 - t86 * t89;
+        let t106 = t86 * t88 - t83 * t91;
+        let t107 = t83 * t89 - t84 * t88;
+        let t108 = t78 * t105 + t79 * t106 + t81 * t107;
+        let t109 = 1.0 / t108;
+        let t110 = t105 * t109;
+        let t111 = t106 * t109;
+        let t112 = -t111;
+        let t113 = t107 * t109;
+        let t114 = -t113;
+        let t115 = t109 * (t81 * t89 - t79 * t91);
+        let t116 = t109 * (t78 * t91 - t81 * t88);
         let t117 = -t116;
-        let t118 = t112 * (t81 * t89 - t79 * t91);
-        let t119 = t112 * (t78 * t91 - t81 * t88);
-        let t120 = -t119;
-        let t121 = t112 * (t79 * t88 - t78 * t89);
+        let t118 = t109 * (t79 * t88 - t78 * t89);
+        let t119 = -t118;
+        let t120 = t109 * (t79 * t86 - t81 * t84);
+        let t121 = t109 * (t81 * t83 - t78 * t86);
         let t122 = -t121;
-        let t123 = t112 * (t79 * t86 - t81 * t84);
-        let t124 = t112 * (t81 * t83 - t78 * t86);
-        let t125 = -t124;
-        let t126 = t112 * (t78 * t84 - t79 * t83);
-        let t127 = -t126;
-        let t128 = -(t105 * t113 - t106 * t114 + t107 * t116);
-        let t129 = -(t105 * t118 - t106 * t119 + t107 * t121);
-        let t130 = -(t105 * t123 - t106 * t124 + t107 * t126);
-        let t131 = 1.0 + t20 * t20 + t19 * t19 + t23 * t23 + t24 * t24 + t25 * t25;
-        let t132 = t131 * t131 * t131 / (t42 * t42);
-        let t133 = 1.0 + t28 * t28 + t27 * t27 + t31 * t31 + t32 * t32 + t33 * t33;
-        let t134 = t133 * t133 * t133 / (t54 * t54);
-        let t135 = 1.0 + t36 * t36 + t35 * t35 + t39 * t39 + t40 * t40 + t41 * t41;
-        let t136 = t135 * t135 * t135 / (t66 * t66);
-        let t137 = t78 * t78 + t83 * t83 + t88 * t88 + t79 * t79 + t84 * t84 + t89 * t89
+        let t123 = t109 * (t78 * t84 - t79 * t83);
+        let t124 = -t123;
+        let t125 = t102 * t110 + t103 * t111 - t104 * t113;
+        let t126 = t102 * t115 + t103 * t116 - t104 * t118;
+        let t127 = t102 * t120 + t103 * t121 - t104 * t123;
+        let t128 = 1.0 + t21 * t21 + t20 * t20 + t23 * t23 + t25 * t25 + t27 * t27;
+        let t129 = t128 * t128 * t128 / (t48 * t48);
+        let t130 = 1.0 + t31 * t31 + t30 * t30 + t33 * t33 + t35 * t35 + t37 * t37;
+        let t131 = t130 * t130 * t130 / (t58 * t58);
+        let t132 = 1.0 + t41 * t41 + t40 * t40 + t43 * t43 + t45 * t45 + t47 * t47;
+        let t133 = t132 * t132 * t132 / (t68 * t68);
+        let t134 = t78 * t78 + t83 * t83 + t88 * t88 + t79 * t79 + t84 * t84 + t89 * t89
             + t81 * t81 + t86 * t86 + t91 * t91;
-        let t138 = t137 * t137 * t137 / (t111 * t111);
-        if ::agebot_model::__private::needs_check(t132) {
+        let t135 = t134 * t134 * t134 / (t108 * t108);
+        if ::agebot_model::__private::needs_check(t129) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t22, t23], [0.0, t19, t24], [1.0, 0.0, t25]],
+                    &[[0.0, t22, t24], [0.0, t20, t26], [1.0, 0.0, t27]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t44, t48, t53], [t45, t49, 0.0], [t47, t51, 0.0]],
+                    &[[t50, t54, 1.0], [t51, t55, 0.0], [t53, t57, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t134) {
+        if ::agebot_model::__private::needs_check(t131) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t30, t31], [0.0, t27, t32], [1.0, 0.0, t33]],
+                    &[[0.0, t32, t34], [0.0, t30, t36], [1.0, 0.0, t37]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t56, t60, t65], [t57, t61, 0.0], [t59, t63, 0.0]],
+                    &[[t60, t64, 1.0], [t61, t65, 0.0], [t63, t67, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t136) {
+        if ::agebot_model::__private::needs_check(t133) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t38, t39], [0.0, t35, t40], [1.0, 0.0, t41]],
+                    &[[0.0, t42, t44], [0.0, t40, t46], [1.0, 0.0, t47]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t68, t72, t77], [t69, t73, 0.0], [t71, t75, 0.0]],
+                    &[[t70, t74, 1.0], [t71, t75, 0.0], [t73, t77, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t138) {
+        if ::agebot_model::__private::needs_check(t135) {
             ::agebot_model::__private::check_platform(
                 &::agebot_model::__private::matrix(
                     &[[t78, t80, t82], [t83, t85, t87], [t88, t90, t92]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t113, t118, t123], [t115, t120, t125], [t117, t122, t127]],
+                    &[[t110, t115, t120], [t112, t117, t122], [t114, t119, t124]],
                 ),
             )?;
         }
-        Ok([t128, t129, t130])
+        Ok([t125, t126, t127])
     }
     ///The potential energy `V = -sum m g . p_cg` of every chain link and the platform, in J, positions in F_b.
     ///At the configuration `(x, chain_q)` from `igm` or the DGM (`chain_q[i]`: chain i's joint coordinates, actuated first).
@@ -1499,12 +1473,12 @@ impl AgebotWrist {
         let t1 = chain_q[0][2].sin();
         let t2 = chain_q[1][2].sin();
         let t3 = chain_q[2][2].sin();
-        let t4 = -(1.5 * -9.81 * (chain_q[0][0] + 0.08)
-            + 2.0 * -9.81 * (chain_q[0][0] + t1 * 0.1465 + t1 * -0.07325)
-            + 1.5 * -9.81 * (chain_q[1][0] + 0.08)
-            + 2.0 * -9.81 * (chain_q[1][0] + 0.1465 * t2 + -0.07325 * t2)
-            + 1.5 * -9.81 * (chain_q[2][0] + 0.08)
-            + 2.0 * -9.81 * (chain_q[2][0] + 0.1465 * t3 + -0.07325 * t3)
+        let t4 = -((chain_q[0][0] + 0.08) * -14.715
+            + (chain_q[0][0] + t1 * 0.1465 + t1 * -0.07325) * -19.62
+            + -14.715 * (chain_q[1][0] + 0.08)
+            + -19.62 * (chain_q[1][0] + 0.1465 * t2 + -0.07325 * t2)
+            + -14.715 * (chain_q[2][0] + 0.08)
+            + -19.62 * (chain_q[2][0] + 0.1465 * t3 + -0.07325 * t3)
             + -13.635900000000003);
         t4
     }
@@ -1545,456 +1519,438 @@ impl AgebotWrist {
         let (s_leg1_theta1, c_leg1_theta1) = chain_q[0][1].sin_cos();
         let (s_leg1_theta2, c_leg1_theta2) = chain_q[0][2].sin_cos();
         let t20 = c_leg1_theta2 * 0.1465;
-        let t21 = c_leg1_theta1 * c_leg1_theta2;
-        let t22 = s_leg1_theta1 * c_leg1_theta2;
-        let t23 = c_leg1_theta1 * s_leg1_theta2;
-        let t24 = s_leg1_theta1 * s_leg1_theta2;
-        let t25 = c_leg1_theta1 * t20;
-        let t26 = s_leg1_theta1 * t20;
-        let t27 = chain_q[0][0] + s_leg1_theta2 * 0.1465;
-        let t28 = t25 + t21 * -0.07325;
-        let t29 = t26 + t22 * -0.07325;
-        let t30 = t27 + s_leg1_theta2 * -0.07325;
-        let t31 = chain_q[0][0] - t27;
-        let t32 = -t26;
-        let t33 = c_leg1_theta1 * t31;
-        let t34 = s_leg1_theta1 * t31;
-        let t35 = s_leg1_theta1 * t26 + c_leg1_theta1 * t25;
+        let t21 = s_leg1_theta2 * 0.1465;
+        let t22 = c_leg1_theta1 * c_leg1_theta2;
+        let t23 = s_leg1_theta1 * c_leg1_theta2;
+        let t24 = c_leg1_theta1 * s_leg1_theta2;
+        let t25 = s_leg1_theta1 * s_leg1_theta2;
+        let t26 = c_leg1_theta1 * t20;
+        let t27 = s_leg1_theta1 * t20;
+        let t28 = t22 * -0.07325;
+        let t29 = t23 * -0.07325;
+        let t30 = s_leg1_theta2 * -0.07325;
+        let t31 = t26 + t28;
+        let t32 = t27 + t29;
+        let t33 = chain_q[0][0] + t21 + t30;
+        let t34 = -t27;
+        let t35 = c_leg1_theta1 * t21;
+        let t36 = -t35;
+        let t37 = s_leg1_theta1 * t21;
+        let t38 = -t37;
+        let t39 = s_leg1_theta1 * t27 + c_leg1_theta1 * t26;
         let (s_leg2_theta1, c_leg2_theta1) = chain_q[1][1].sin_cos();
         let (s_leg2_theta2, c_leg2_theta2) = chain_q[1][2].sin_cos();
-        let t36 = 0.1465 * c_leg2_theta2;
-        let t37 = c_leg2_theta1 * c_leg2_theta2;
-        let t38 = s_leg2_theta1 * c_leg2_theta2;
-        let t39 = c_leg2_theta1 * s_leg2_theta2;
-        let t40 = s_leg2_theta1 * s_leg2_theta2;
-        let t41 = c_leg2_theta1 * t36;
-        let t42 = s_leg2_theta1 * t36;
-        let t43 = chain_q[1][0] + 0.1465 * s_leg2_theta2;
-        let t44 = t41 + -0.07325 * t37;
-        let t45 = t42 + -0.07325 * t38;
-        let t46 = t43 + -0.07325 * s_leg2_theta2;
-        let t47 = chain_q[1][0] - t43;
-        let t48 = -t42;
-        let t49 = c_leg2_theta1 * t47;
-        let t50 = s_leg2_theta1 * t47;
-        let t51 = s_leg2_theta1 * t42 + c_leg2_theta1 * t41;
+        let t40 = 0.1465 * c_leg2_theta2;
+        let t41 = 0.1465 * s_leg2_theta2;
+        let t42 = c_leg2_theta1 * c_leg2_theta2;
+        let t43 = s_leg2_theta1 * c_leg2_theta2;
+        let t44 = c_leg2_theta1 * s_leg2_theta2;
+        let t45 = s_leg2_theta1 * s_leg2_theta2;
+        let t46 = c_leg2_theta1 * t40;
+        let t47 = s_leg2_theta1 * t40;
+        let t48 = -0.07325 * t42;
+        let t49 = -0.07325 * t43;
+        let t50 = -0.07325 * s_leg2_theta2;
+        let t51 = t46 + t48;
+        let t52 = t47 + t49;
+        let t53 = chain_q[1][0] + t41 + t50;
+        let t54 = -t47;
+        let t55 = c_leg2_theta1 * t41;
+        let t56 = -t55;
+        let t57 = s_leg2_theta1 * t41;
+        let t58 = -t57;
+        let t59 = s_leg2_theta1 * t47 + c_leg2_theta1 * t46;
         let (s_leg3_theta1, c_leg3_theta1) = chain_q[2][1].sin_cos();
         let (s_leg3_theta2, c_leg3_theta2) = chain_q[2][2].sin_cos();
-        let t52 = 0.1465 * c_leg3_theta2;
-        let t53 = c_leg3_theta1 * c_leg3_theta2;
-        let t54 = s_leg3_theta1 * c_leg3_theta2;
-        let t55 = c_leg3_theta1 * s_leg3_theta2;
-        let t56 = s_leg3_theta1 * s_leg3_theta2;
-        let t57 = c_leg3_theta1 * t52;
-        let t58 = s_leg3_theta1 * t52;
-        let t59 = chain_q[2][0] + 0.1465 * s_leg3_theta2;
-        let t60 = t57 + -0.07325 * t53;
-        let t61 = t58 + -0.07325 * t54;
-        let t62 = t59 + -0.07325 * s_leg3_theta2;
-        let t63 = chain_q[2][0] - t59;
-        let t64 = -t58;
-        let t65 = c_leg3_theta1 * t63;
-        let t66 = s_leg3_theta1 * t63;
-        let t67 = s_leg3_theta1 * t58 + c_leg3_theta1 * t57;
-        let t68 = t26 * t34 + t25 * t33;
-        let t69 = 1.0 / -t68;
-        let t70 = t25 * t35 * t69;
-        let t71 = t34 * t69;
-        let t72 = t25 * t69;
-        let t73 = -t72;
-        let t74 = t69 * t26 * t35;
-        let t75 = t33 * t69;
+        let t60 = 0.1465 * c_leg3_theta2;
+        let t61 = 0.1465 * s_leg3_theta2;
+        let t62 = c_leg3_theta1 * c_leg3_theta2;
+        let t63 = s_leg3_theta1 * c_leg3_theta2;
+        let t64 = c_leg3_theta1 * s_leg3_theta2;
+        let t65 = s_leg3_theta1 * s_leg3_theta2;
+        let t66 = c_leg3_theta1 * t60;
+        let t67 = s_leg3_theta1 * t60;
+        let t68 = -0.07325 * t62;
+        let t69 = -0.07325 * t63;
+        let t70 = -0.07325 * s_leg3_theta2;
+        let t71 = t66 + t68;
+        let t72 = t67 + t69;
+        let t73 = chain_q[2][0] + t61 + t70;
+        let t74 = -t67;
+        let t75 = c_leg3_theta1 * t61;
         let t76 = -t75;
-        let t77 = t26 * t69;
+        let t77 = s_leg3_theta1 * t61;
         let t78 = -t77;
-        let t79 = t68 * t69;
-        let t80 = -t79;
-        let t81 = t42 * t50 + t41 * t49;
-        let t82 = 1.0 / -t81;
-        let t83 = t41 * t51 * t82;
-        let t84 = t50 * t82;
-        let t85 = t41 * t82;
+        let t79 = s_leg3_theta1 * t67 + c_leg3_theta1 * t66;
+        let t80 = t27 * t37 + t26 * t35;
+        let t81 = 1.0 / t80;
+        let t82 = t26 * t39 * t81;
+        let t83 = t37 * t81;
+        let t84 = -t83;
+        let t85 = t26 * t81;
         let t86 = -t85;
-        let t87 = t82 * t42 * t51;
-        let t88 = t49 * t82;
-        let t89 = -t88;
-        let t90 = t42 * t82;
-        let t91 = -t90;
-        let t92 = t81 * t82;
-        let t93 = -t92;
-        let t94 = t58 * t66 + t57 * t65;
-        let t95 = 1.0 / -t94;
-        let t96 = t57 * t67 * t95;
-        let t97 = t66 * t95;
-        let t98 = t57 * t95;
-        let t99 = -t98;
-        let t100 = t95 * t58 * t67;
-        let t101 = t65 * t95;
-        let t102 = -t101;
-        let t103 = t58 * t95;
-        let t104 = -t103;
-        let t105 = t94 * t95;
+        let t87 = t81 * t27 * t39;
+        let t88 = t35 * t81;
+        let t89 = t27 * t81;
+        let t90 = -t89;
+        let t91 = t47 * t57 + t46 * t55;
+        let t92 = 1.0 / t91;
+        let t93 = t46 * t59 * t92;
+        let t94 = t57 * t92;
+        let t95 = -t94;
+        let t96 = t46 * t92;
+        let t97 = -t96;
+        let t98 = t92 * t47 * t59;
+        let t99 = t55 * t92;
+        let t100 = t47 * t92;
+        let t101 = -t100;
+        let t102 = t67 * t77 + t66 * t75;
+        let t103 = 1.0 / t102;
+        let t104 = t66 * t79 * t103;
+        let t105 = t77 * t103;
         let t106 = -t105;
-        let t107 = t13 * t74 - t12 * t79;
-        let t108 = t13 * t70 - t11 * t79;
-        let t109 = -t108;
-        let t110 = t12 * t70 - t11 * t74;
-        let t111 = -t110;
-        let t112 = t16 * t87 - t15 * t92;
-        let t113 = t16 * t83 - t14 * t92;
-        let t114 = -t113;
-        let t115 = t15 * t83 - t14 * t87;
-        let t116 = -t115;
-        let t117 = t19 * t100 - t18 * t105;
-        let t118 = t19 * t96 - t17 * t105;
-        let t119 = -t118;
-        let t120 = t18 * t96 - t17 * t100;
-        let t121 = -t120;
-        let t122 = xd[0] + s_beta * xd[2];
-        let t123 = c_alpha * xd[1] - t3 * xd[2];
-        let t124 = s_alpha * xd[1] + t4 * xd[2];
-        let t125 = t13 * t123 + t12 * t124;
-        let t126 = t11 * t124 + t13 * t122;
-        let t127 = t12 * t122 - t11 * t123;
-        let t128 = t70 * t125 - t74 * t126 + t79 * t127;
-        let t129 = t71 * t125 + t75 * t126;
-        let t130 = t72 * t125 - t77 * t126;
-        let t131 = t16 * t123 + t15 * t124;
-        let t132 = t14 * t124 + t16 * t122;
-        let t133 = t15 * t122 - t14 * t123;
-        let t134 = t83 * t131 - t87 * t132 + t92 * t133;
-        let t135 = t84 * t131 + t88 * t132;
-        let t136 = t85 * t131 - t90 * t132;
-        let t137 = t19 * t123 + t18 * t124;
-        let t138 = t17 * t124 + t19 * t122;
-        let t139 = t18 * t122 - t17 * t123;
-        let t140 = t96 * t137 - t100 * t138 + t105 * t139;
-        let t141 = t97 * t137 + t101 * t138;
-        let t142 = t98 * t137 - t103 * t138;
-        let t143 = xd[2] * c_beta * xd[1] + xdd[0] + s_beta * xdd[2];
-        let t144 = xd[1] * s_alpha * xd[0] + xd[2] * (t4 * xd[0] - t1 * xd[1])
+        let t107 = t66 * t103;
+        let t108 = -t107;
+        let t109 = t103 * t67 * t79;
+        let t110 = t75 * t103;
+        let t111 = t67 * t103;
+        let t112 = -t111;
+        let t113 = t12 + t13 * t87;
+        let t114 = t11 + t13 * t82;
+        let t115 = -t114;
+        let t116 = t12 * t82 - t11 * t87;
+        let t117 = -t116;
+        let t118 = t15 + t16 * t98;
+        let t119 = t14 + t16 * t93;
+        let t120 = -t119;
+        let t121 = t15 * t93 - t14 * t98;
+        let t122 = -t121;
+        let t123 = t18 + t19 * t109;
+        let t124 = t17 + t19 * t104;
+        let t125 = -t124;
+        let t126 = t18 * t104 - t17 * t109;
+        let t127 = -t126;
+        let t128 = xd[0] + s_beta * xd[2];
+        let t129 = c_alpha * xd[1] - t3 * xd[2];
+        let t130 = s_alpha * xd[1] + t4 * xd[2];
+        let t131 = t13 * t129 + t12 * t130;
+        let t132 = t11 * t130 + t13 * t128;
+        let t133 = t12 * t128 - t11 * t129;
+        let t134 = t83 * t131 + t88 * t132;
+        let t135 = t85 * t131 - t89 * t132;
+        let t136 = t16 * t129 + t15 * t130;
+        let t137 = t14 * t130 + t16 * t128;
+        let t138 = t15 * t128 - t14 * t129;
+        let t139 = t94 * t136 + t99 * t137;
+        let t140 = t96 * t136 - t100 * t137;
+        let t141 = t19 * t129 + t18 * t130;
+        let t142 = t17 * t130 + t19 * t128;
+        let t143 = t18 * t128 - t17 * t129;
+        let t144 = t105 * t141 + t110 * t142;
+        let t145 = t107 * t141 - t111 * t142;
+        let t146 = xd[2] * c_beta * xd[1] + xdd[0] + s_beta * xdd[2];
+        let t147 = xd[1] * s_alpha * xd[0] + xd[2] * (t4 * xd[0] - t1 * xd[1])
             - (c_alpha * xdd[1] - t3 * xdd[2]);
-        let t145 = xd[1] * c_alpha * xd[0] - xd[2] * (t3 * xd[0] + t2 * xd[1])
+        let t148 = xd[1] * c_alpha * xd[0] - xd[2] * (t3 * xd[0] + t2 * xd[1])
             + s_alpha * xdd[1] + t4 * xdd[2];
-        let t146 = s_leg1_theta1 * t130;
-        let t147 = c_leg1_theta1 * t130;
-        let t148 = t31 * t147 + t26 * t129;
-        let t149 = t25 * t129 - t31 * t146;
-        let t150 = t26 * t146 + t25 * t147;
-        let t151 = t128 - (t128 - t150);
-        let t152 = c_leg1_theta1 * t129;
-        let t153 = s_leg1_theta1 * t129;
-        let t154 = t129 * t149;
-        let t155 = t13 * t144 - t12 * t145 + t123 * t127 - t124 * t126 + t154
-            - t130 * (t31 * t153 - c_leg1_theta1 * t151);
-        let t156 = t129 * t148;
-        let t157 = t11 * t145 + t13 * t143 - (t124 * t125 + t122 * t127) + t156
-            + t130 * (t31 * t152 + s_leg1_theta1 * t151);
-        let t158 = t71 * t155 - t75 * t157;
-        let t159 = t72 * t155 + t77 * t157;
-        let t160 = s_leg2_theta1 * t136;
-        let t161 = c_leg2_theta1 * t136;
-        let t162 = t47 * t161 + t42 * t135;
-        let t163 = t41 * t135 - t47 * t160;
-        let t164 = t42 * t160 + t41 * t161;
-        let t165 = t134 - (t134 - t164);
-        let t166 = c_leg2_theta1 * t135;
-        let t167 = s_leg2_theta1 * t135;
-        let t168 = t135 * t163;
-        let t169 = t16 * t144 - t15 * t145 + t123 * t133 - t124 * t132 + t168
-            - t136 * (t47 * t167 - c_leg2_theta1 * t165);
-        let t170 = t135 * t162;
-        let t171 = t14 * t145 + t16 * t143 - (t124 * t131 + t122 * t133) + t170
-            + t136 * (t47 * t166 + s_leg2_theta1 * t165);
-        let t172 = t84 * t169 - t88 * t171;
-        let t173 = t85 * t169 + t90 * t171;
-        let t174 = s_leg3_theta1 * t142;
-        let t175 = c_leg3_theta1 * t142;
-        let t176 = t63 * t175 + t58 * t141;
-        let t177 = t57 * t141 - t63 * t174;
-        let t178 = t58 * t174 + t57 * t175;
-        let t179 = t140 - (t140 - t178);
-        let t180 = c_leg3_theta1 * t141;
-        let t181 = s_leg3_theta1 * t141;
-        let t182 = t141 * t177;
-        let t183 = t19 * t144 - t18 * t145 + t123 * t139 - t124 * t138 + t182
-            - t142 * (t63 * t181 - c_leg3_theta1 * t179);
-        let t184 = t141 * t176;
-        let t185 = t17 * t145 + t19 * t143 - (t124 * t137 + t122 * t139) + t184
-            + t142 * (t63 * t180 + s_leg3_theta1 * t179);
-        let t186 = t97 * t183 - t101 * t185;
-        let t187 = t98 * t183 + t103 * t185;
-        let t188 = t70 * t155 + t74 * t157
-            - t79
-                * (t12 * t143 + t11 * t144 + t122 * t126 + t123 * t125
-                    + t130
-                        * (t26 * t152 - t25 * t153 + s_leg1_theta1 * t149
-                            - c_leg1_theta1 * t148)) + 9.81;
-        let t189 = s_leg1_theta1 * t159 + t129 * t147;
-        let t190 = c_leg1_theta1 * t159 - t129 * t146;
-        let t191 = t25 - t28;
-        let t192 = t26 - t29;
-        let t193 = t27 - t30;
-        let t194 = t147 * t193 - t129 * t192;
-        let t195 = t129 * t191 + t146 * t193;
-        let t196 = t146 * t192 + t147 * t191;
-        let t197 = 2.0
-            * (t31 * t190 + t26 * t158 + t154 + t147 * t150 + t190 * t193 - t158 * t192
-                - (t147 * t196 + t129 * t195));
-        let t198 = 2.0
-            * (t25 * t158 - t31 * t189 - (t156 + t146 * t150)
-                - (t158 * t191 + t189 * t193) - (t129 * t194 - t146 * t196));
-        let t199 = 2.0
-            * (t188 - (t26 * t189 + t25 * t190 + t146 * t149 - t147 * t148) + t189 * t192
-                + t190 * t191 + t146 * t195 + t147 * t194);
-        let t200 = t21 * 0.0001;
-        let t201 = t22 * 0.0001;
-        let t202 = s_leg1_theta2 * 0.0001;
-        let t203 = t23 * 0.003577;
-        let t204 = t24 * 0.003577;
-        let t205 = c_leg1_theta2 * 0.003577;
-        let t206 = s_leg1_theta1 * 0.003577;
-        let t207 = c_leg1_theta1 * 0.003577;
-        let t208 = t21 * t202 - t23 * t205;
-        let t209 = t21 * t200 + t23 * t203 + s_leg1_theta1 * t206;
-        let t210 = t21 * t201 + t23 * t204 - s_leg1_theta1 * t207;
-        let t211 = t22 * t202 - t24 * t205;
-        let t212 = t22 * t200 + t24 * t203 - c_leg1_theta1 * t206;
-        let t213 = t22 * t201 + t24 * t204 + c_leg1_theta1 * t207;
-        let t214 = s_leg1_theta2 * t200 - c_leg1_theta2 * t203;
-        let t215 = s_leg1_theta2 * t201 - c_leg1_theta2 * t204;
-        let t216 = s_leg1_theta2 * t202 + c_leg1_theta2 * t205;
-        let t217 = t146 * t209 - t147 * t212 - t129 * t214;
-        let t218 = t146 * t210 - t147 * t213 - t129 * t215;
-        let t219 = t146 * t208 - t147 * t211 - t129 * t216;
-        let t220 = t189 * t208 - t190 * t211 - t158 * t216 - (t146 * t218 + t147 * t217)
-            - (t28 * t198 + t29 * t197);
-        let t221 = s_leg1_theta1
-            * (t189 * t209 - t190 * t212 - t158 * t214 + t147 * t219 - t129 * t218
-                - (t29 * t199 - t30 * t198) - chain_q[0][0] * t198)
+        let t149 = s_leg1_theta1 * t135;
+        let t150 = c_leg1_theta1 * t135;
+        let t151 = t21 * t150 + t27 * t134;
+        let t152 = t26 * t134 - t21 * t149;
+        let t153 = t27 * t149 + t26 * t150;
+        let t154 = c_leg1_theta1 * t134;
+        let t155 = s_leg1_theta1 * t134;
+        let t156 = t134 * t152;
+        let t157 = t13 * t147 - t12 * t148 + t129 * t133 - t130 * t132 + t156
+            - t135 * (t21 * t155 - c_leg1_theta1 * t153);
+        let t158 = t134 * t151;
+        let t159 = t11 * t148 + t13 * t146 - (t130 * t131 + t128 * t133) + t158
+            + t135 * (t21 * t154 + s_leg1_theta1 * t153);
+        let t160 = t83 * t157 - t88 * t159;
+        let t161 = t85 * t157 + t89 * t159;
+        let t162 = s_leg2_theta1 * t140;
+        let t163 = c_leg2_theta1 * t140;
+        let t164 = t41 * t163 + t47 * t139;
+        let t165 = t46 * t139 - t41 * t162;
+        let t166 = t47 * t162 + t46 * t163;
+        let t167 = c_leg2_theta1 * t139;
+        let t168 = s_leg2_theta1 * t139;
+        let t169 = t139 * t165;
+        let t170 = t16 * t147 - t15 * t148 + t129 * t138 - t130 * t137 + t169
+            - t140 * (t41 * t168 - c_leg2_theta1 * t166);
+        let t171 = t139 * t164;
+        let t172 = t14 * t148 + t16 * t146 - (t130 * t136 + t128 * t138) + t171
+            + t140 * (t41 * t167 + s_leg2_theta1 * t166);
+        let t173 = t94 * t170 - t99 * t172;
+        let t174 = t96 * t170 + t100 * t172;
+        let t175 = s_leg3_theta1 * t145;
+        let t176 = c_leg3_theta1 * t145;
+        let t177 = t61 * t176 + t67 * t144;
+        let t178 = t66 * t144 - t61 * t175;
+        let t179 = t67 * t175 + t66 * t176;
+        let t180 = c_leg3_theta1 * t144;
+        let t181 = s_leg3_theta1 * t144;
+        let t182 = t144 * t178;
+        let t183 = t19 * t147 - t18 * t148 + t129 * t143 - t130 * t142 + t182
+            - t145 * (t61 * t181 - c_leg3_theta1 * t179);
+        let t184 = t144 * t177;
+        let t185 = t17 * t148 + t19 * t146 - (t130 * t141 + t128 * t143) + t184
+            + t145 * (t61 * t180 + s_leg3_theta1 * t179);
+        let t186 = t105 * t183 - t110 * t185;
+        let t187 = t107 * t183 + t111 * t185;
+        let t188 = t12 * t146 + t11 * t147 + t128 * t132 + t129 * t131
+            - t135
+                * (t27 * t154 - t26 * t155 + s_leg1_theta1 * t152 - c_leg1_theta1 * t151)
+            + t82 * t157 + t87 * t159 + 9.81;
+        let t189 = s_leg1_theta1 * t161 - t134 * t150;
+        let t190 = c_leg1_theta1 * t161 + t134 * t149;
+        let t191 = t30 * t150 + t29 * t134;
+        let t192 = t28 * t134 - t30 * t149;
+        let t193 = t29 * t149 + t28 * t150;
+        let t194 = 2.0
+            * (t21 * t190 + t27 * t160 - (t156 + t150 * t153) + t30 * t190 + t29 * t160
+                - (t150 * t193 + t134 * t192));
+        let t195 = 2.0
+            * (t26 * t160 - t21 * t189 + t158 + t149 * t153 + t28 * t160 - t30 * t189
+                + t134 * t191 + t149 * t193);
+        let t196 = 2.0
+            * (t188 - (t27 * t189 + t26 * t190 - (t149 * t152 - t150 * t151))
+                - (t29 * t189 + t28 * t190) + t149 * t192 - t150 * t191);
+        let t197 = t22 * 0.0001;
+        let t198 = t23 * 0.0001;
+        let t199 = s_leg1_theta2 * 0.0001;
+        let t200 = t24 * 0.003577;
+        let t201 = t25 * 0.003577;
+        let t202 = c_leg1_theta2 * 0.003577;
+        let t203 = s_leg1_theta1 * 0.003577;
+        let t204 = c_leg1_theta1 * 0.003577;
+        let t205 = t22 * t199 - t24 * t202;
+        let t206 = t22 * t197 + t24 * t200 + s_leg1_theta1 * t203;
+        let t207 = t22 * t198 + t24 * t201 - s_leg1_theta1 * t204;
+        let t208 = t23 * t199 - t25 * t202;
+        let t209 = t23 * t197 + t25 * t200 - c_leg1_theta1 * t203;
+        let t210 = t23 * t198 + t25 * t201 + c_leg1_theta1 * t204;
+        let t211 = s_leg1_theta2 * t197 - c_leg1_theta2 * t200;
+        let t212 = s_leg1_theta2 * t198 - c_leg1_theta2 * t201;
+        let t213 = s_leg1_theta2 * t199 + c_leg1_theta2 * t202;
+        let t214 = t149 * t206 - t150 * t209 + t134 * t211;
+        let t215 = t149 * t207 - t150 * t210 + t134 * t212;
+        let t216 = t149 * t205 - t150 * t208 + t134 * t213;
+        let t217 = t189 * t205 - t190 * t208 + t160 * t213 - (t149 * t215 + t150 * t214)
+            + t31 * t195 + t32 * t194;
+        let t218 = s_leg1_theta1
+            * (t189 * t206 - t190 * t209 + t160 * t211 + t150 * t216 + t134 * t215
+                - (t32 * t196 + t33 * t195) + chain_q[0][0] * t195)
             - c_leg1_theta1
-                * (t189 * t210 - t190 * t213 - t158 * t215 + t129 * t217 + t146 * t219
-                    + t30 * t197 + t28 * t199 - chain_q[0][0] * t197);
-        let t222 = t199 + t188 * 1.5;
-        let t223 = t70 * t222 - t71 * t220 + t72 * t221;
-        let t224 = t74 * t222 + t75 * t220 + t77 * t221;
-        let t225 = t79 * t222;
-        let t226 = t83 * t169 + t87 * t171
-            - t92
-                * (t15 * t143 + t14 * t144 + t122 * t132 + t123 * t131
-                    + t136
-                        * (t42 * t166 - t41 * t167 + s_leg2_theta1 * t163
-                            - c_leg2_theta1 * t162)) + 9.81;
-        let t227 = s_leg2_theta1 * t173 + t135 * t161;
-        let t228 = c_leg2_theta1 * t173 - t135 * t160;
-        let t229 = t41 - t44;
-        let t230 = t42 - t45;
-        let t231 = t43 - t46;
-        let t232 = t161 * t231 - t135 * t230;
-        let t233 = t135 * t229 + t160 * t231;
-        let t234 = t160 * t230 + t161 * t229;
-        let t235 = 2.0
-            * (t47 * t228 + t42 * t172 + t168 + t161 * t164 + t228 * t231 - t172 * t230
-                - (t161 * t234 + t135 * t233));
-        let t236 = 2.0
-            * (t41 * t172 - t47 * t227 - (t170 + t160 * t164)
-                - (t172 * t229 + t227 * t231) - (t135 * t232 - t160 * t234));
-        let t237 = 2.0
-            * (t226 - (t42 * t227 + t41 * t228 + t160 * t163 - t161 * t162) + t227 * t230
-                + t228 * t229 + t160 * t233 + t161 * t232);
-        let t238 = t37 * 0.0001;
-        let t239 = t38 * 0.0001;
-        let t240 = s_leg2_theta2 * 0.0001;
-        let t241 = t39 * 0.003577;
-        let t242 = t40 * 0.003577;
-        let t243 = c_leg2_theta2 * 0.003577;
-        let t244 = s_leg2_theta1 * 0.003577;
-        let t245 = c_leg2_theta1 * 0.003577;
-        let t246 = t37 * t240 - t39 * t243;
-        let t247 = t37 * t238 + t39 * t241 + s_leg2_theta1 * t244;
-        let t248 = t37 * t239 + t39 * t242 - s_leg2_theta1 * t245;
-        let t249 = t38 * t240 - t40 * t243;
-        let t250 = t38 * t238 + t40 * t241 - c_leg2_theta1 * t244;
-        let t251 = t38 * t239 + t40 * t242 + c_leg2_theta1 * t245;
-        let t252 = s_leg2_theta2 * t238 - c_leg2_theta2 * t241;
-        let t253 = s_leg2_theta2 * t239 - c_leg2_theta2 * t242;
-        let t254 = s_leg2_theta2 * t240 + c_leg2_theta2 * t243;
-        let t255 = t160 * t247 - t161 * t250 - t135 * t252;
-        let t256 = t160 * t248 - t161 * t251 - t135 * t253;
-        let t257 = t160 * t246 - t161 * t249 - t135 * t254;
-        let t258 = t227 * t246 - t228 * t249 - t172 * t254 - (t160 * t256 + t161 * t255)
-            - (t44 * t236 + t45 * t235);
-        let t259 = s_leg2_theta1
-            * (t227 * t247 - t228 * t250 - t172 * t252 + t161 * t257 - t135 * t256
-                - (t45 * t237 - t46 * t236) - chain_q[1][0] * t236)
+                * (t189 * t207 - t190 * t210 + t160 * t212 - (t134 * t214 - t149 * t216)
+                    - (t33 * t194 - t31 * t196) + chain_q[0][0] * t194);
+        let t219 = t196 + t188 * 1.5;
+        let t220 = t82 * t219 + t83 * t217 + t85 * t218;
+        let t221 = t87 * t219 - t88 * t217 + t89 * t218;
+        let t222 = t15 * t146 + t14 * t147 + t128 * t137 + t129 * t136
+            - t140
+                * (t47 * t167 - t46 * t168 + s_leg2_theta1 * t165 - c_leg2_theta1 * t164)
+            + t93 * t170 + t98 * t172 + 9.81;
+        let t223 = s_leg2_theta1 * t174 - t139 * t163;
+        let t224 = c_leg2_theta1 * t174 + t139 * t162;
+        let t225 = t50 * t163 + t49 * t139;
+        let t226 = t48 * t139 - t50 * t162;
+        let t227 = t49 * t162 + t48 * t163;
+        let t228 = 2.0
+            * (t41 * t224 + t47 * t173 - (t169 + t163 * t166) + t50 * t224 + t49 * t173
+                - (t163 * t227 + t139 * t226));
+        let t229 = 2.0
+            * (t46 * t173 - t41 * t223 + t171 + t162 * t166 + t48 * t173 - t50 * t223
+                + t139 * t225 + t162 * t227);
+        let t230 = 2.0
+            * (t222 - (t47 * t223 + t46 * t224 - (t162 * t165 - t163 * t164))
+                - (t49 * t223 + t48 * t224) + t162 * t226 - t163 * t225);
+        let t231 = t42 * 0.0001;
+        let t232 = t43 * 0.0001;
+        let t233 = s_leg2_theta2 * 0.0001;
+        let t234 = t44 * 0.003577;
+        let t235 = t45 * 0.003577;
+        let t236 = c_leg2_theta2 * 0.003577;
+        let t237 = s_leg2_theta1 * 0.003577;
+        let t238 = c_leg2_theta1 * 0.003577;
+        let t239 = t42 * t233 - t44 * t236;
+        let t240 = t42 * t231 + t44 * t234 + s_leg2_theta1 * t237;
+        let t241 = t42 * t232 + t44 * t235 - s_leg2_theta1 * t238;
+        let t242 = t43 * t233 - t45 * t236;
+        let t243 = t43 * t231 + t45 * t234 - c_leg2_theta1 * t237;
+        let t244 = t43 * t232 + t45 * t235 + c_leg2_theta1 * t238;
+        let t245 = s_leg2_theta2 * t231 - c_leg2_theta2 * t234;
+        let t246 = s_leg2_theta2 * t232 - c_leg2_theta2 * t235;
+        let t247 = s_leg2_theta2 * t233 + c_leg2_theta2 * t236;
+        let t248 = t162 * t240 - t163 * t243 + t139 * t245;
+        let t249 = t162 * t241 - t163 * t244 + t139 * t246;
+        let t250 = t162 * t239 - t163 * t242 + t139 * t247;
+        let t251 = t223 * t239 - t224 * t242 + t173 * t247 - (t162 * t249 + t163 * t248)
+            + t51 * t229 + t52 * t228;
+        let t252 = s_leg2_theta1
+            * (t223 * t240 - t224 * t243 + t173 * t245 + t163 * t250 + t139 * t249
+                - (t52 * t230 + t53 * t229) + chain_q[1][0] * t229)
             - c_leg2_theta1
-                * (t227 * t248 - t228 * t251 - t172 * t253 + t135 * t255 + t160 * t257
-                    + t46 * t235 + t44 * t237 - chain_q[1][0] * t235);
-        let t260 = t237 + 1.5 * t226;
-        let t261 = t83 * t260 - t84 * t258 + t85 * t259;
-        let t262 = t87 * t260 + t88 * t258 + t90 * t259;
-        let t263 = t92 * t260;
-        let t264 = t96 * t183 + t100 * t185
-            - t105
-                * (t18 * t143 + t17 * t144 + t122 * t138 + t123 * t137
-                    + t142
-                        * (t58 * t180 - t57 * t181 + s_leg3_theta1 * t177
-                            - c_leg3_theta1 * t176)) + 9.81;
-        let t265 = s_leg3_theta1 * t187 + t141 * t175;
-        let t266 = c_leg3_theta1 * t187 - t141 * t174;
-        let t267 = t57 - t60;
-        let t268 = t58 - t61;
-        let t269 = t59 - t62;
-        let t270 = t175 * t269 - t141 * t268;
-        let t271 = t141 * t267 + t174 * t269;
-        let t272 = t174 * t268 + t175 * t267;
-        let t273 = 2.0
-            * (t63 * t266 + t58 * t186 + t182 + t175 * t178 + t266 * t269 - t186 * t268
-                - (t175 * t272 + t141 * t271));
-        let t274 = 2.0
-            * (t57 * t186 - t63 * t265 - (t184 + t174 * t178)
-                - (t186 * t267 + t265 * t269) - (t141 * t270 - t174 * t272));
-        let t275 = 2.0
-            * (t264 - (t58 * t265 + t57 * t266 + t174 * t177 - t175 * t176) + t265 * t268
-                + t266 * t267 + t174 * t271 + t175 * t270);
-        let t276 = t53 * 0.0001;
-        let t277 = t54 * 0.0001;
-        let t278 = s_leg3_theta2 * 0.0001;
-        let t279 = t55 * 0.003577;
-        let t280 = t56 * 0.003577;
-        let t281 = c_leg3_theta2 * 0.003577;
-        let t282 = s_leg3_theta1 * 0.003577;
-        let t283 = c_leg3_theta1 * 0.003577;
-        let t284 = t53 * t278 - t55 * t281;
-        let t285 = t53 * t276 + t55 * t279 + s_leg3_theta1 * t282;
-        let t286 = t53 * t277 + t55 * t280 - s_leg3_theta1 * t283;
-        let t287 = t54 * t278 - t56 * t281;
-        let t288 = t54 * t276 + t56 * t279 - c_leg3_theta1 * t282;
-        let t289 = t54 * t277 + t56 * t280 + c_leg3_theta1 * t283;
-        let t290 = s_leg3_theta2 * t276 - c_leg3_theta2 * t279;
-        let t291 = s_leg3_theta2 * t277 - c_leg3_theta2 * t280;
-        let t292 = s_leg3_theta2 * t278 + c_leg3_theta2 * t281;
-        let t293 = t174 * t285 - t175 * t288 - t141 * t290;
-        let t294 = t174 * t286 - t175 * t289 - t141 * t291;
-        let t295 = t174 * t284 - t175 * t287 - t141 * t292;
-        let t296 = t265 * t284 - t266 * t287 - t186 * t292 - (t174 * t294 + t175 * t293)
-            - (t60 * t274 + t61 * t273);
-        let t297 = s_leg3_theta1
-            * (t265 * t285 - t266 * t288 - t186 * t290 + t175 * t295 - t141 * t294
-                - (t61 * t275 - t62 * t274) - chain_q[2][0] * t274)
+                * (t223 * t241 - t224 * t244 + t173 * t246 - (t139 * t248 - t162 * t250)
+                    - (t53 * t228 - t51 * t230) + chain_q[1][0] * t228);
+        let t253 = t230 + 1.5 * t222;
+        let t254 = t93 * t253 + t94 * t251 + t96 * t252;
+        let t255 = t98 * t253 - t99 * t251 + t100 * t252;
+        let t256 = t18 * t146 + t17 * t147 + t128 * t142 + t129 * t141
+            - t145
+                * (t67 * t180 - t66 * t181 + s_leg3_theta1 * t178 - c_leg3_theta1 * t177)
+            + t104 * t183 + t109 * t185 + 9.81;
+        let t257 = s_leg3_theta1 * t187 - t144 * t176;
+        let t258 = c_leg3_theta1 * t187 + t144 * t175;
+        let t259 = t70 * t176 + t69 * t144;
+        let t260 = t68 * t144 - t70 * t175;
+        let t261 = t69 * t175 + t68 * t176;
+        let t262 = 2.0
+            * (t61 * t258 + t67 * t186 - (t182 + t176 * t179) + t70 * t258 + t69 * t186
+                - (t176 * t261 + t144 * t260));
+        let t263 = 2.0
+            * (t66 * t186 - t61 * t257 + t184 + t175 * t179 + t68 * t186 - t70 * t257
+                + t144 * t259 + t175 * t261);
+        let t264 = 2.0
+            * (t256 - (t67 * t257 + t66 * t258 - (t175 * t178 - t176 * t177))
+                - (t69 * t257 + t68 * t258) + t175 * t260 - t176 * t259);
+        let t265 = t62 * 0.0001;
+        let t266 = t63 * 0.0001;
+        let t267 = s_leg3_theta2 * 0.0001;
+        let t268 = t64 * 0.003577;
+        let t269 = t65 * 0.003577;
+        let t270 = c_leg3_theta2 * 0.003577;
+        let t271 = s_leg3_theta1 * 0.003577;
+        let t272 = c_leg3_theta1 * 0.003577;
+        let t273 = t62 * t267 - t64 * t270;
+        let t274 = t62 * t265 + t64 * t268 + s_leg3_theta1 * t271;
+        let t275 = t62 * t266 + t64 * t269 - s_leg3_theta1 * t272;
+        let t276 = t63 * t267 - t65 * t270;
+        let t277 = t63 * t265 + t65 * t268 - c_leg3_theta1 * t271;
+        let t278 = t63 * t266 + t65 * t269 + c_leg3_theta1 * t272;
+        let t279 = s_leg3_theta2 * t265 - c_leg3_theta2 * t268;
+        let t280 = s_leg3_theta2 * t266 - c_leg3_theta2 * t269;
+        let t281 = s_leg3_theta2 * t267 + c_leg3_theta2 * t270;
+        let t282 = t175 * t274 - t176 * t277 + t144 * t279;
+        let t283 = t175 * t275 - t176 * t278 + t144 * t280;
+        let t284 = t175 * t273 - t176 * t276 + t144 * t281;
+        let t285 = t257 * t273 - t258 * t276 + t186 * t281 - (t175 * t283 + t176 * t282)
+            + t71 * t263 + t72 * t262;
+        let t286 = s_leg3_theta1
+            * (t257 * t274 - t258 * t277 + t186 * t279 + t176 * t284 + t144 * t283
+                - (t72 * t264 + t73 * t263) + chain_q[2][0] * t263)
             - c_leg3_theta1
-                * (t265 * t286 - t266 * t289 - t186 * t291 + t141 * t293 + t174 * t295
-                    + t62 * t273 + t60 * t275 - chain_q[2][0] * t273);
-        let t298 = t275 + 1.5 * t264;
-        let t299 = t96 * t298 - t97 * t296 + t98 * t297;
-        let t300 = t100 * t298 + t101 * t296 + t103 * t297;
-        let t301 = t105 * t298;
-        let t302 = t5 * 0.006125;
-        let t303 = t6 * 0.006125;
-        let t304 = t7 * 0.006125;
-        let t305 = t8 * 0.006125;
-        let t306 = t9 * 0.006125;
-        let t307 = t10 * 0.006125;
-        let t308 = s_beta * 0.01225;
-        let t309 = t3 * 0.01225;
-        let t310 = t4 * 0.01225;
-        let t311 = t5 * t302 + t8 * t305 + s_beta * t308;
-        let t312 = t5 * t303 + t8 * t306 - s_beta * t309;
-        let t313 = t5 * t304 + t8 * t307 - s_beta * t310;
-        let t314 = t6 * t302 + t9 * t305 - t3 * t308;
-        let t315 = t6 * t303 + t9 * t306 + t3 * t309;
-        let t316 = t6 * t304 + t9 * t307 + t3 * t310;
-        let t317 = t7 * t302 + t10 * t305 - t4 * t308;
-        let t318 = t7 * t303 + t10 * t306 + t4 * t309;
-        let t319 = t7 * t304 + t10 * t307 + t4 * t310;
-        let t320 = t122 * t311 + t123 * t314 - t124 * t317;
-        let t321 = t122 * t312 + t123 * t315 - t124 * t318;
-        let t322 = t122 * t313 + t123 * t316 - t124 * t319;
-        let t323 = t12 * t225 - t13 * t224 + t15 * t263 - t16 * t262 + t18 * t301
-            - t19 * t300
-            - (t143 * t311 - t144 * t314 - t145 * t317 - (t123 * t322 + t124 * t321));
-        let t324 = t13 * t223 - t11 * t225 + t16 * t261 - t14 * t263 + t19 * t299
-            - t17 * t301
-            - (t143 * t312 - t144 * t315 - t145 * t318 + t124 * t320 + t122 * t322);
-        let t325 = t11 * t224 - t12 * t223 + t14 * t262 - t15 * t261 + t17 * t300
-            - t18 * t299
-            - (t143 * t313 - t144 * t316 - t145 * t319 - (t122 * t321 - t123 * t320));
-        let t326 = t113 * t120 - t115 * t118;
-        let t327 = t115 * t117 - t112 * t120;
-        let t328 = t112 * t118 - t113 * t117;
-        let t329 = t107 * t326 + t108 * t327 + t110 * t328;
-        let t330 = 1.0 / t329;
-        let t331 = t326 * t330;
-        let t332 = t327 * t330;
+                * (t257 * t275 - t258 * t278 + t186 * t280 - (t144 * t282 - t175 * t284)
+                    - (t73 * t262 - t71 * t264) + chain_q[2][0] * t262);
+        let t287 = t264 + 1.5 * t256;
+        let t288 = t104 * t287 + t105 * t285 + t107 * t286;
+        let t289 = t109 * t287 - t110 * t285 + t111 * t286;
+        let t290 = t5 * 0.006125;
+        let t291 = t6 * 0.006125;
+        let t292 = t7 * 0.006125;
+        let t293 = t8 * 0.006125;
+        let t294 = t9 * 0.006125;
+        let t295 = t10 * 0.006125;
+        let t296 = s_beta * 0.01225;
+        let t297 = t3 * 0.01225;
+        let t298 = t4 * 0.01225;
+        let t299 = t5 * t290 + t8 * t293 + s_beta * t296;
+        let t300 = t5 * t291 + t8 * t294 - s_beta * t297;
+        let t301 = t5 * t292 + t8 * t295 - s_beta * t298;
+        let t302 = t6 * t290 + t9 * t293 - t3 * t296;
+        let t303 = t6 * t291 + t9 * t294 + t3 * t297;
+        let t304 = t6 * t292 + t9 * t295 + t3 * t298;
+        let t305 = t7 * t290 + t10 * t293 - t4 * t296;
+        let t306 = t7 * t291 + t10 * t294 + t4 * t297;
+        let t307 = t7 * t292 + t10 * t295 + t4 * t298;
+        let t308 = t128 * t299 + t129 * t302 - t130 * t305;
+        let t309 = t128 * t300 + t129 * t303 - t130 * t306;
+        let t310 = t128 * t301 + t129 * t304 - t130 * t307;
+        let t311 = t12 * t219 + t13 * t221 + t15 * t253 + t16 * t255 + t18 * t287
+            + t19 * t289 + t146 * t299 - t147 * t302 - t148 * t305
+            - (t129 * t310 + t130 * t309);
+        let t312 = t13 * t220 + t11 * t219 + t16 * t254 + t14 * t253 + t19 * t288
+            + t17 * t287
+            - (t146 * t300 - t147 * t303 - t148 * t306 + t130 * t308 + t128 * t310);
+        let t313 = t11 * t221 - t12 * t220 + t14 * t255 - t15 * t254 + t17 * t289
+            - t18 * t288
+            - (t146 * t301 - t147 * t304 - t148 * t307 - (t128 * t309 - t129 * t308));
+        let t314 = t119 * t126 - t121 * t124;
+        let t315 = t121 * t123 - t118 * t126;
+        let t316 = t118 * t124 - t119 * t123;
+        let t317 = t113 * t314 + t114 * t315 + t116 * t316;
+        let t318 = 1.0 / t317;
+        let t319 = t314 * t318;
+        let t320 = t315 * t318;
+        let t321 = -t320;
+        let t322 = t316 * t318;
+        let t323 = -t322;
+        let t324 = t318 * (t116 * t124 - t114 * t126);
+        let t325 = t318 * (t113 * t126 - t116 * t123);
+        let t326 = -t325;
+        let t327 = t318 * (t114 * t123 - t113 * t124);
+        let t328 = -t327;
+        let t329 = t318 * (t114 * t121 - t116 * t119);
+        let t330 = t318 * (t116 * t118 - t113 * t121);
+        let t331 = -t330;
+        let t332 = t318 * (t113 * t119 - t114 * t118);
         let t333 = -t332;
-        let t334 = t328 * t330;
-        let t335 = -t334;
-        let t336 = t330 * (t110 * t118 - t108 * t120);
-        let t337 = t330 * (t107 * t120 - t110 * t117);
-        let t338 = -t337;
-        let t339 = t330 * (t108 * t117 - t107 * t118);
-        let t340 = -t339;
-        let t341 = t330 * (t108 * t115 - t110 * t113);
-        let t342 = t330 * (t110 * t112 - t107 * t115);
-        let t343 = -t342;
-        let t344 = t330 * (t107 * t113 - t108 * t112);
-        let t345 = -t344;
-        let t346 = -(t323 * t331 - t324 * t332 + t325 * t334);
-        let t347 = -(t323 * t336 - t324 * t337 + t325 * t339);
-        let t348 = -(t323 * t341 - t324 * t342 + t325 * t344);
-        let t349 = 1.0 + t26 * t26 + t25 * t25 + t33 * t33 + t34 * t34 + t35 * t35;
-        let t350 = t349 * t349 * t349 / (t68 * t68);
-        let t351 = 1.0 + t42 * t42 + t41 * t41 + t49 * t49 + t50 * t50 + t51 * t51;
-        let t352 = t351 * t351 * t351 / (t81 * t81);
-        let t353 = 1.0 + t58 * t58 + t57 * t57 + t65 * t65 + t66 * t66 + t67 * t67;
-        let t354 = t353 * t353 * t353 / (t94 * t94);
-        let t355 = t107 * t107 + t112 * t112 + t117 * t117 + t108 * t108 + t113 * t113
-            + t118 * t118 + t110 * t110 + t115 * t115 + t120 * t120;
-        let t356 = t355 * t355 * t355 / (t329 * t329);
-        if ::agebot_model::__private::needs_check(t350) {
+        let t334 = t311 * t319 + t312 * t320 - t313 * t322;
+        let t335 = t311 * t324 + t312 * t325 - t313 * t327;
+        let t336 = t311 * t329 + t312 * t330 - t313 * t332;
+        let t337 = 1.0 + t27 * t27 + t26 * t26 + t35 * t35 + t37 * t37 + t39 * t39;
+        let t338 = t337 * t337 * t337 / (t80 * t80);
+        let t339 = 1.0 + t47 * t47 + t46 * t46 + t55 * t55 + t57 * t57 + t59 * t59;
+        let t340 = t339 * t339 * t339 / (t91 * t91);
+        let t341 = 1.0 + t67 * t67 + t66 * t66 + t75 * t75 + t77 * t77 + t79 * t79;
+        let t342 = t341 * t341 * t341 / (t102 * t102);
+        let t343 = t113 * t113 + t118 * t118 + t123 * t123 + t114 * t114 + t119 * t119
+            + t124 * t124 + t116 * t116 + t121 * t121 + t126 * t126;
+        let t344 = t343 * t343 * t343 / (t317 * t317);
+        if ::agebot_model::__private::needs_check(t338) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t32, t33], [0.0, t25, t34], [1.0, 0.0, t35]],
+                    &[[0.0, t34, t36], [0.0, t26, t38], [1.0, 0.0, t39]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t70, t74, t80], [t71, t76, 0.0], [t73, t78, 0.0]],
+                    &[[t82, t87, 1.0], [t84, t88, 0.0], [t86, t90, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t352) {
+        if ::agebot_model::__private::needs_check(t340) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t48, t49], [0.0, t41, t50], [1.0, 0.0, t51]],
+                    &[[0.0, t54, t56], [0.0, t46, t58], [1.0, 0.0, t59]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t83, t87, t93], [t84, t89, 0.0], [t86, t91, 0.0]],
+                    &[[t93, t98, 1.0], [t95, t99, 0.0], [t97, t101, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t354) {
+        if ::agebot_model::__private::needs_check(t342) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t64, t65], [0.0, t57, t66], [1.0, 0.0, t67]],
+                    &[[0.0, t74, t76], [0.0, t66, t78], [1.0, 0.0, t79]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t96, t100, t106], [t97, t102, 0.0], [t99, t104, 0.0]],
+                    &[[t104, t109, 1.0], [t106, t110, 0.0], [t108, t112, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t356) {
+        if ::agebot_model::__private::needs_check(t344) {
             ::agebot_model::__private::check_platform(
                 &::agebot_model::__private::matrix(
-                    &[[t107, t109, t111], [t112, t114, t116], [t117, t119, t121]],
+                    &[[t113, t115, t117], [t118, t120, t122], [t123, t125, t127]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t331, t336, t341], [t333, t338, t343], [t335, t340, t345]],
+                    &[[t319, t324, t329], [t321, t326, t331], [t323, t328, t333]],
                 ),
             )?;
         }
-        Ok([t346, t347, t348])
+        Ok([t334, t335, t336])
     }
     ///One controller tick at the platform pose `x` moving with rates `xd` and accelerations `xdd`: the actuated coordinates of the IGM (eq. 11), the IIGM velocities and accelerations (eqs. 23–25), `(J_e^b)^-1` (eq. 26) and gravity compensation (eqs. 27–34), computed together so they share their subexpressions. The passive joint angles are not computed (only their sines and cosines): `igm` gives them.
     ///
@@ -2031,13 +1987,19 @@ impl AgebotWrist {
         let t21 = t6 * 0.029179282604843655 - t9 * -0.05054000000000002;
         let t23 = t20 - -0.03747003247040675;
         let t24 = t21 - -0.06489999999999999;
-        let t25 = 0.02146225 - t14 * t14 - t12 * t12;
-        let t26 = 0.02146225 - t18 * t18 - t19 * t19;
-        let t27 = 0.02146225 - t23 * t23 - t24 * t24;
+        let t25 = t14 * t14;
+        let t26 = t12 * t12;
+        let t27 = 0.02146225 - t25 - t26;
+        let t28 = t18 * t18;
+        let t29 = t19 * t19;
+        let t30 = 0.02146225 - t28 - t29;
+        let t31 = t23 * t23;
+        let t32 = t24 * t24;
+        let t33 = 0.02146225 - t31 - t32;
         let roots = [
-            ::agebot_model::__private::prismatic_distance_root("leg1", 0.1465, t25)?,
-            ::agebot_model::__private::prismatic_distance_root("leg2", 0.1465, t26)?,
-            ::agebot_model::__private::prismatic_distance_root("leg3", 0.1465, t27)?,
+            ::agebot_model::__private::prismatic_distance_root("leg1", 0.1465, t27)?,
+            ::agebot_model::__private::prismatic_distance_root("leg2", 0.1465, t30)?,
+            ::agebot_model::__private::prismatic_distance_root("leg3", 0.1465, t33)?,
         ];
         let t2 = c_alpha * s_beta;
         let t3 = s_alpha * c_beta;
@@ -2047,294 +2009,261 @@ impl AgebotWrist {
         let t13 = t7 * 0.029179282604843697 - t10 * 0.05054;
         let t17 = t7 * -0.05835856520968738 - t10 * 0.000000000000000020816681711721685;
         let t22 = t7 * 0.029179282604843655 - t10 * -0.05054000000000002;
-        let t28 = roots[0] - (0.278 - t13);
-        let t29 = -t28;
-        let t30 = t14 * 6.825938566552901;
-        let t31 = t12 * 6.825938566552901;
-        let t32 = (t30 * t30 + t31 * t31).sqrt();
-        let t33 = roots[1] - (0.278 - t17);
-        let t34 = -t33;
-        let t35 = t18 * 6.825938566552901;
-        let t36 = t19 * 6.825938566552901;
-        let t37 = (t35 * t35 + t36 * t36).sqrt();
-        let t38 = roots[2] - (0.278 - t22);
-        let t39 = -t38;
-        let t40 = t23 * 6.825938566552901;
-        let t41 = t24 * 6.825938566552901;
-        let t42 = (t40 * t40 + t41 * t41).sqrt();
-        let t43 = 1.0 / t32;
-        let t44 = t31 * t43;
-        let t45 = t30 * t43;
-        let t46 = 0.1465 * t32;
-        let t47 = t45 * t46;
-        let t48 = t44 * t46;
-        let t49 = t28 - (t28 - 0.1465 * roots[0] * 6.825938566552901);
-        let t50 = -t48;
-        let t51 = t45 * t49;
-        let t52 = -t51;
-        let t53 = t44 * t49;
-        let t54 = -t53;
-        let t55 = t44 * t48 + t45 * t47;
-        let t56 = 1.0 / t37;
-        let t57 = t36 * t56;
-        let t58 = t35 * t56;
-        let t59 = 0.1465 * t37;
-        let t60 = t58 * t59;
-        let t61 = t57 * t59;
-        let t62 = t33 - (t33 - 0.1465 * roots[1] * 6.825938566552901);
-        let t63 = -t61;
-        let t64 = t58 * t62;
-        let t65 = -t64;
-        let t66 = t57 * t62;
-        let t67 = -t66;
-        let t68 = t57 * t61 + t58 * t60;
-        let t69 = 1.0 / t42;
-        let t70 = t41 * t69;
-        let t71 = t40 * t69;
-        let t72 = 0.1465 * t42;
-        let t73 = t71 * t72;
-        let t74 = t70 * t72;
-        let t75 = t38 - (t38 - 0.1465 * roots[2] * 6.825938566552901);
-        let t76 = -t74;
-        let t77 = t71 * t75;
-        let t78 = -t77;
-        let t79 = t70 * t75;
+        let t34 = -(roots[0] - (0.278 - t13));
+        let t35 = t14 * 6.825938566552901;
+        let t36 = t12 * 6.825938566552901;
+        let t37 = -(roots[1] - (0.278 - t17));
+        let t38 = t18 * 6.825938566552901;
+        let t39 = t19 * 6.825938566552901;
+        let t40 = -(roots[2] - (0.278 - t22));
+        let t41 = t23 * 6.825938566552901;
+        let t42 = t24 * 6.825938566552901;
+        let t43 = 1.0 / (t35 * t35 + t36 * t36).sqrt();
+        let t44 = t36 * t43;
+        let t45 = t35 * t43;
+        let t46 = -t12;
+        let t47 = roots[0] * t45;
+        let t48 = -t47;
+        let t49 = roots[0] * t44;
+        let t50 = -t49;
+        let t51 = t12 * t44 + t14 * t45;
+        let t52 = 1.0 / (t38 * t38 + t39 * t39).sqrt();
+        let t53 = t39 * t52;
+        let t54 = t38 * t52;
+        let t55 = -t19;
+        let t56 = roots[1] * t54;
+        let t57 = -t56;
+        let t58 = roots[1] * t53;
+        let t59 = -t58;
+        let t60 = t19 * t53 + t18 * t54;
+        let t61 = 1.0 / (t41 * t41 + t42 * t42).sqrt();
+        let t62 = t42 * t61;
+        let t63 = t41 * t61;
+        let t64 = -t24;
+        let t65 = roots[2] * t63;
+        let t66 = -t65;
+        let t67 = roots[2] * t62;
+        let t68 = -t67;
+        let t69 = t24 * t62 + t23 * t63;
+        let t70 = t12 * t49 + t14 * t47;
+        let t71 = 1.0 / t70;
+        let t72 = t14 * t51 * t71;
+        let t73 = t49 * t71;
+        let t74 = -t73;
+        let t75 = t14 * t71;
+        let t76 = -t75;
+        let t77 = t71 * t12 * t51;
+        let t78 = t47 * t71;
+        let t79 = t12 * t71;
         let t80 = -t79;
-        let t81 = t70 * t74 + t71 * t73;
-        let t82 = t48 * t53 + t47 * t51;
-        let t83 = 1.0 / t82;
-        let t84 = t47 * t55 * t83;
-        let t85 = t53 * t83;
-        let t86 = -t85;
-        let t87 = t47 * t83;
-        let t88 = -t87;
-        let t89 = t83 * t48 * t55;
-        let t90 = t51 * t83;
-        let t91 = t48 * t83;
-        let t92 = -t91;
-        let t93 = t82 * t83;
-        let t94 = t61 * t66 + t60 * t64;
-        let t95 = 1.0 / t94;
-        let t96 = t60 * t68 * t95;
-        let t97 = t66 * t95;
+        let t81 = t19 * t58 + t18 * t56;
+        let t82 = 1.0 / t81;
+        let t83 = t18 * t60 * t82;
+        let t84 = t58 * t82;
+        let t85 = -t84;
+        let t86 = t18 * t82;
+        let t87 = -t86;
+        let t88 = t82 * t19 * t60;
+        let t89 = t56 * t82;
+        let t90 = t19 * t82;
+        let t91 = -t90;
+        let t92 = t24 * t67 + t23 * t65;
+        let t93 = 1.0 / t92;
+        let t94 = t23 * t69 * t93;
+        let t95 = t67 * t93;
+        let t96 = -t95;
+        let t97 = t23 * t93;
         let t98 = -t97;
-        let t99 = t60 * t95;
-        let t100 = -t99;
-        let t101 = t95 * t61 * t68;
-        let t102 = t64 * t95;
-        let t103 = t61 * t95;
-        let t104 = -t103;
-        let t105 = t94 * t95;
-        let t106 = t74 * t79 + t73 * t77;
-        let t107 = 1.0 / t106;
-        let t108 = t73 * t81 * t107;
-        let t109 = t79 * t107;
-        let t110 = -t109;
-        let t111 = t73 * t107;
-        let t112 = -t111;
-        let t113 = t107 * t74 * t81;
-        let t114 = t77 * t107;
-        let t115 = t74 * t107;
-        let t116 = -t115;
-        let t117 = t106 * t107;
-        let t118 = xd[0] + xd[2] * s_beta;
-        let t119 = xd[1] * c_alpha - xd[2] * t3;
-        let t120 = xd[1] * s_alpha + xd[2] * t4;
-        let t121 = t13 * t119 + t12 * t120;
-        let t122 = t11 * t120 + t13 * t118;
-        let t123 = t12 * t118 - t11 * t119;
-        let t124 = t84 * t121 - t89 * t122 - t93 * t123;
-        let t125 = -t124;
-        let t126 = t85 * t121 + t90 * t122;
-        let t127 = t87 * t121 - t91 * t122;
-        let t128 = t17 * t119 + t16 * t120;
-        let t129 = t15 * t120 + t17 * t118;
-        let t130 = t16 * t118 - t15 * t119;
-        let t131 = t96 * t128 - t101 * t129 - t105 * t130;
-        let t132 = -t131;
-        let t133 = t97 * t128 + t102 * t129;
-        let t134 = t99 * t128 - t103 * t129;
-        let t135 = t22 * t119 + t21 * t120;
-        let t136 = t20 * t120 + t22 * t118;
-        let t137 = t21 * t118 - t20 * t119;
-        let t138 = t108 * t135 - t113 * t136 - t117 * t137;
-        let t139 = -t138;
-        let t140 = t109 * t135 + t114 * t136;
-        let t141 = t111 * t135 - t115 * t136;
-        let t142 = xd[2] * xd[1] * c_beta + xdd[0] + xdd[2] * s_beta;
-        let t143 = xd[1] * xd[0] * s_alpha + xd[2] * (xd[0] * t4 - xd[1] * t1)
+        let t99 = t93 * t24 * t69;
+        let t100 = t65 * t93;
+        let t101 = t24 * t93;
+        let t102 = -t101;
+        let t103 = xd[0] + xd[2] * s_beta;
+        let t104 = xd[1] * c_alpha - xd[2] * t3;
+        let t105 = xd[1] * s_alpha + xd[2] * t4;
+        let t106 = t13 * t104 + t12 * t105;
+        let t107 = t11 * t105 + t13 * t103;
+        let t108 = t12 * t103 - t11 * t104;
+        let t109 = t108 - (t72 * t106 - t77 * t107);
+        let t110 = t73 * t106 + t78 * t107;
+        let t111 = t75 * t106 - t79 * t107;
+        let t112 = t17 * t104 + t16 * t105;
+        let t113 = t15 * t105 + t17 * t103;
+        let t114 = t16 * t103 - t15 * t104;
+        let t115 = t114 - (t83 * t112 - t88 * t113);
+        let t116 = t84 * t112 + t89 * t113;
+        let t117 = t86 * t112 - t90 * t113;
+        let t118 = t22 * t104 + t21 * t105;
+        let t119 = t20 * t105 + t22 * t103;
+        let t120 = t21 * t103 - t20 * t104;
+        let t121 = t120 - (t94 * t118 - t99 * t119);
+        let t122 = t95 * t118 + t100 * t119;
+        let t123 = t97 * t118 - t101 * t119;
+        let t124 = xd[2] * xd[1] * c_beta + xdd[0] + xdd[2] * s_beta;
+        let t125 = xd[1] * xd[0] * s_alpha + xd[2] * (xd[0] * t4 - xd[1] * t1)
             - (xdd[1] * c_alpha - xdd[2] * t3);
-        let t144 = xd[1] * xd[0] * c_alpha - xd[2] * (xd[0] * t3 + xd[1] * t2)
+        let t126 = xd[1] * xd[0] * c_alpha - xd[2] * (xd[0] * t3 + xd[1] * t2)
             + xdd[1] * s_alpha + xdd[2] * t4;
-        let t145 = t44 * t127;
-        let t146 = t45 * t127;
-        let t147 = t49 * t146 + t48 * t126;
-        let t148 = t47 * t126 - t49 * t145;
-        let t149 = t124 - (t124 - (t48 * t145 + t47 * t146));
-        let t150 = t45 * t126;
-        let t151 = t44 * t126;
-        let t152 = t84
-            * (t13 * t143 - t12 * t144 + t119 * t123 - t120 * t122 + t126 * t148
-                - t127 * (t49 * t151 - t45 * t149))
-            + t89
-                * (t11 * t144 + t13 * t142 - (t120 * t121 + t118 * t123) + t126 * t147
-                    + t127 * (t49 * t150 + t44 * t149))
-            + t93
-                * (t12 * t142 + t11 * t143 + t118 * t122 + t119 * t121
-                    - t127 * (t48 * t150 - t47 * t151 + t44 * t148 - t45 * t147));
-        let t153 = t57 * t134;
-        let t154 = t58 * t134;
-        let t155 = t62 * t154 + t61 * t133;
-        let t156 = t60 * t133 - t62 * t153;
-        let t157 = t131 - (t131 - (t61 * t153 + t60 * t154));
-        let t158 = t58 * t133;
-        let t159 = t57 * t133;
-        let t160 = t96
-            * (t17 * t143 - t16 * t144 + t119 * t130 - t120 * t129 + t133 * t156
-                - t134 * (t62 * t159 - t58 * t157))
-            + t101
-                * (t15 * t144 + t17 * t142 - (t120 * t128 + t118 * t130) + t133 * t155
-                    + t134 * (t62 * t158 + t57 * t157))
-            + t105
-                * (t16 * t142 + t15 * t143 + t118 * t129 + t119 * t128
-                    - t134 * (t61 * t158 - t60 * t159 + t57 * t156 - t58 * t155));
-        let t161 = t70 * t141;
-        let t162 = t71 * t141;
-        let t163 = t75 * t162 + t74 * t140;
-        let t164 = t73 * t140 - t75 * t161;
-        let t165 = t138 - (t138 - (t74 * t161 + t73 * t162));
-        let t166 = t71 * t140;
-        let t167 = t70 * t140;
-        let t168 = t108
-            * (t22 * t143 - t21 * t144 + t119 * t137 - t120 * t136 + t140 * t164
-                - t141 * (t75 * t167 - t71 * t165))
-            + t113
-                * (t20 * t144 + t22 * t142 - (t120 * t135 + t118 * t137) + t140 * t163
-                    + t141 * (t75 * t166 + t70 * t165))
-            + t117
-                * (t21 * t142 + t20 * t143 + t118 * t136 + t119 * t135
-                    - t141 * (t74 * t166 - t73 * t167 + t70 * t164 - t71 * t163));
-        let t169 = t13 * t89 + t12 * t93;
-        let t170 = t13 * t84 + t11 * t93;
-        let t171 = -t170;
-        let t172 = t12 * t84 - t11 * t89;
-        let t173 = -t172;
-        let t174 = t17 * t101 + t16 * t105;
-        let t175 = t17 * t96 + t15 * t105;
-        let t176 = -t175;
-        let t177 = t16 * t96 - t15 * t101;
-        let t178 = -t177;
-        let t179 = t22 * t113 + t21 * t117;
-        let t180 = t22 * t108 + t20 * t117;
-        let t181 = -t180;
-        let t182 = t21 * t108 - t20 * t113;
-        let t183 = -t182;
-        let t184 = t44 * (t48 + t32 * t44 * -0.07325) * 19.62
-            + t45 * (t47 + t32 * t45 * -0.07325) * 19.62;
-        let t185 = t84 * 34.335 - t87 * t184;
-        let t186 = t89 * 34.335 - t91 * t184;
-        let t187 = t93 * 34.335;
-        let t188 = t57 * (t61 + -0.07325 * t37 * t57) * 19.62
-            + t58 * (t60 + -0.07325 * t37 * t58) * 19.62;
-        let t189 = t96 * 34.335 - t99 * t188;
-        let t190 = t101 * 34.335 - t103 * t188;
-        let t191 = t105 * 34.335;
-        let t192 = t70 * (t74 + -0.07325 * t42 * t70) * 19.62
-            + t71 * (t73 + -0.07325 * t42 * t71) * 19.62;
-        let t193 = t108 * 34.335 - t111 * t192;
-        let t194 = t113 * 34.335 - t115 * t192;
-        let t195 = t117 * 34.335;
-        let t196 = t12 * t187 + t13 * t186 + t16 * t191 + t17 * t190 + t21 * t195
-            + t22 * t194;
-        let t197 = t13 * t185 + t11 * t187 + t17 * t189 + t15 * t191 + t22 * t193
-            + t20 * t195;
-        let t198 = t11 * t186 - t12 * t185 + t15 * t190 - t16 * t189 + t20 * t194
-            - t21 * t193;
-        let t199 = t175 * t182 - t177 * t180;
-        let t200 = t177 * t179 - t174 * t182;
-        let t201 = t174 * t180 - t175 * t179;
-        let t202 = t169 * t199 + t170 * t200 + t172 * t201;
-        let t203 = 1.0 / t202;
-        let t204 = t199 * t203;
-        let t205 = t200 * t203;
-        let t206 = -t205;
-        let t207 = t201 * t203;
-        let t208 = -t207;
-        let t209 = t203 * (t172 * t180 - t170 * t182);
-        let t210 = t203 * (t169 * t182 - t172 * t179);
-        let t211 = -t210;
-        let t212 = t203 * (t170 * t179 - t169 * t180);
-        let t213 = -t212;
-        let t214 = t203 * (t170 * t177 - t172 * t175);
-        let t215 = t203 * (t172 * t174 - t169 * t177);
-        let t216 = -t215;
-        let t217 = t203 * (t169 * t175 - t170 * t174);
-        let t218 = -t217;
-        let t219 = t196 * t204 + t197 * t205 - t198 * t207;
-        let t220 = t196 * t209 + t197 * t210 - t198 * t212;
-        let t221 = t196 * t214 + t197 * t215 - t198 * t217;
-        let t222 = 1.0 + t48 * t48 + t47 * t47 + t51 * t51 + t53 * t53 + t55 * t55;
-        let t223 = t222 * t222 * t222 / (t82 * t82);
-        let t224 = 1.0 + t61 * t61 + t60 * t60 + t64 * t64 + t66 * t66 + t68 * t68;
-        let t225 = t224 * t224 * t224 / (t94 * t94);
-        let t226 = 1.0 + t74 * t74 + t73 * t73 + t77 * t77 + t79 * t79 + t81 * t81;
-        let t227 = t226 * t226 * t226 / (t106 * t106);
-        let t228 = t169 * t169 + t174 * t174 + t179 * t179 + t170 * t170 + t175 * t175
-            + t180 * t180 + t172 * t172 + t177 * t177 + t182 * t182;
-        let t229 = t228 * t228 * t228 / (t202 * t202);
-        if ::agebot_model::__private::needs_check(t223) {
+        let t127 = t44 * t111;
+        let t128 = t45 * t111;
+        let t129 = roots[0] * t128 + t12 * t110;
+        let t130 = t14 * t110 - roots[0] * t127;
+        let t131 = t12 * t127 + t14 * t128;
+        let t132 = t45 * t110;
+        let t133 = t44 * t110;
+        let t134 = t12 * t124 + t11 * t125 + t103 * t107 + t104 * t106
+            - t111 * (t12 * t132 - t14 * t133 + t44 * t130 - t45 * t129)
+            + t72
+                * (t13 * t125 - t12 * t126 + t104 * t108 - t105 * t107 + t110 * t130
+                    - t111 * (roots[0] * t133 - t45 * t131))
+            + t77
+                * (t11 * t126 + t13 * t124 - (t105 * t106 + t103 * t108) + t110 * t129
+                    + t111 * (roots[0] * t132 + t44 * t131));
+        let t135 = t53 * t117;
+        let t136 = t54 * t117;
+        let t137 = roots[1] * t136 + t19 * t116;
+        let t138 = t18 * t116 - roots[1] * t135;
+        let t139 = t19 * t135 + t18 * t136;
+        let t140 = t54 * t116;
+        let t141 = t53 * t116;
+        let t142 = t16 * t124 + t15 * t125 + t103 * t113 + t104 * t112
+            - t117 * (t19 * t140 - t18 * t141 + t53 * t138 - t54 * t137)
+            + t83
+                * (t17 * t125 - t16 * t126 + t104 * t114 - t105 * t113 + t116 * t138
+                    - t117 * (roots[1] * t141 - t54 * t139))
+            + t88
+                * (t15 * t126 + t17 * t124 - (t105 * t112 + t103 * t114) + t116 * t137
+                    + t117 * (roots[1] * t140 + t53 * t139));
+        let t143 = t62 * t123;
+        let t144 = t63 * t123;
+        let t145 = roots[2] * t144 + t24 * t122;
+        let t146 = t23 * t122 - roots[2] * t143;
+        let t147 = t24 * t143 + t23 * t144;
+        let t148 = t63 * t122;
+        let t149 = t62 * t122;
+        let t150 = t21 * t124 + t20 * t125 + t103 * t119 + t104 * t118
+            - t123 * (t24 * t148 - t23 * t149 + t62 * t146 - t63 * t145)
+            + t94
+                * (t22 * t125 - t21 * t126 + t104 * t120 - t105 * t119 + t122 * t146
+                    - t123 * (roots[2] * t149 - t63 * t147))
+            + t99
+                * (t20 * t126 + t22 * t124 - (t105 * t118 + t103 * t120) + t122 * t145
+                    + t123 * (roots[2] * t148 + t62 * t147));
+        let t151 = t12 + t13 * t77;
+        let t152 = t11 + t13 * t72;
+        let t153 = -t152;
+        let t154 = t12 * t72 - t11 * t77;
+        let t155 = -t154;
+        let t156 = t16 + t17 * t88;
+        let t157 = t15 + t17 * t83;
+        let t158 = -t157;
+        let t159 = t16 * t83 - t15 * t88;
+        let t160 = -t159;
+        let t161 = t21 + t22 * t99;
+        let t162 = t20 + t22 * t94;
+        let t163 = -t162;
+        let t164 = t21 * t94 - t20 * t99;
+        let t165 = -t164;
+        let t166 = t44 * t12 * 9.81 + t45 * t14 * 9.81;
+        let t167 = t72 * 34.335 - t75 * t166;
+        let t168 = t77 * 34.335 - t79 * t166;
+        let t169 = t53 * t19 * 9.81 + t54 * t18 * 9.81;
+        let t170 = t83 * 34.335 - t86 * t169;
+        let t171 = t88 * 34.335 - t90 * t169;
+        let t172 = t62 * t24 * 9.81 + t63 * t23 * 9.81;
+        let t173 = t94 * 34.335 - t97 * t172;
+        let t174 = t99 * 34.335 - t101 * t172;
+        let t175 = t12 * 34.335 + t13 * t168 + t16 * 34.335 + t17 * t171 + t21 * 34.335
+            + t22 * t174;
+        let t176 = t13 * t167 + t11 * 34.335 + t17 * t170 + t15 * 34.335 + t22 * t173
+            + t20 * 34.335;
+        let t177 = t11 * t168 - t12 * t167 + t15 * t171 - t16 * t170 + t20 * t174
+            - t21 * t173;
+        let t178 = t157 * t164 - t159 * t162;
+        let t179 = t159 * t161 - t156 * t164;
+        let t180 = t156 * t162 - t157 * t161;
+        let t181 = t151 * t178 + t152 * t179 + t154 * t180;
+        let t182 = 1.0 / t181;
+        let t183 = t178 * t182;
+        let t184 = t179 * t182;
+        let t185 = -t184;
+        let t186 = t180 * t182;
+        let t187 = -t186;
+        let t188 = t182 * (t154 * t162 - t152 * t164);
+        let t189 = t182 * (t151 * t164 - t154 * t161);
+        let t190 = -t189;
+        let t191 = t182 * (t152 * t161 - t151 * t162);
+        let t192 = -t191;
+        let t193 = t182 * (t152 * t159 - t154 * t157);
+        let t194 = t182 * (t154 * t156 - t151 * t159);
+        let t195 = -t194;
+        let t196 = t182 * (t151 * t157 - t152 * t156);
+        let t197 = -t196;
+        let t198 = t175 * t183 + t176 * t184 - t177 * t186;
+        let t199 = t175 * t188 + t176 * t189 - t177 * t191;
+        let t200 = t175 * t193 + t176 * t194 - t177 * t196;
+        let t201 = t25 + 1.0 + t26 + t47 * t47 + t49 * t49 + t51 * t51;
+        let t202 = t201 * t201 * t201 / (t70 * t70);
+        let t203 = t28 + 1.0 + t29 + t56 * t56 + t58 * t58 + t60 * t60;
+        let t204 = t203 * t203 * t203 / (t81 * t81);
+        let t205 = t31 + 1.0 + t32 + t65 * t65 + t67 * t67 + t69 * t69;
+        let t206 = t205 * t205 * t205 / (t92 * t92);
+        let t207 = t151 * t151 + t156 * t156 + t161 * t161 + t152 * t152 + t157 * t157
+            + t162 * t162 + t154 * t154 + t159 * t159 + t164 * t164;
+        let t208 = t207 * t207 * t207 / (t181 * t181);
+        if ::agebot_model::__private::needs_check(t202) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t50, t52], [0.0, t47, t54], [1.0, 0.0, t55]],
+                    &[[0.0, t46, t48], [0.0, t14, t50], [1.0, 0.0, t51]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t84, t89, t93], [t86, t90, 0.0], [t88, t92, 0.0]],
+                    &[[t72, t77, 1.0], [t74, t78, 0.0], [t76, t80, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t225) {
+        if ::agebot_model::__private::needs_check(t204) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t63, t65], [0.0, t60, t67], [1.0, 0.0, t68]],
+                    &[[0.0, t55, t57], [0.0, t18, t59], [1.0, 0.0, t60]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t96, t101, t105], [t98, t102, 0.0], [t100, t104, 0.0]],
+                    &[[t83, t88, 1.0], [t85, t89, 0.0], [t87, t91, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t227) {
+        if ::agebot_model::__private::needs_check(t206) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
-                    &[[0.0, t76, t78], [0.0, t73, t80], [1.0, 0.0, t81]],
+                    &[[0.0, t64, t66], [0.0, t23, t68], [1.0, 0.0, t69]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t108, t113, t117], [t110, t114, 0.0], [t112, t116, 0.0]],
+                    &[[t94, t99, 1.0], [t96, t100, 0.0], [t98, t102, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t229) {
+        if ::agebot_model::__private::needs_check(t208) {
             ::agebot_model::__private::check_platform(
                 &::agebot_model::__private::matrix(
-                    &[[t169, t171, t173], [t174, t176, t178], [t179, t181, t183]],
+                    &[[t151, t153, t155], [t156, t158, t160], [t161, t163, t165]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t204, t209, t214], [t206, t211, t216], [t208, t213, t218]],
+                    &[[t183, t188, t193], [t185, t190, t195], [t187, t192, t197]],
                 ),
             )?;
         }
         Ok(::agebot_model::__private::ParallelTick {
-            q: [t29, t34, t39],
-            qd: [t125, t132, t139],
-            qdd: [t152, t160, t168],
+            q: [t34, t37, t40],
+            qd: [t109, t115, t121],
+            qdd: [t134, t142, t150],
             jacobian_inverse: [
-                [t169, t171, t173],
-                [t174, t176, t178],
-                [t179, t181, t183],
+                [t151, t153, t155],
+                [t156, t158, t160],
+                [t161, t163, t165],
             ],
-            gravity: [t219, t220, t221],
+            gravity: [t198, t199, t200],
         })
     }
     ///The DGM's loop closure (paper §I-B) at `state` for the actuated coordinates `q`: the residual `e_i = FK_i(q_i) - R_i^T (O_e + R_e^b D_i^e - B_i)` on the closure rows, stacked chain by chain (N = K C, m), and its Jacobian (N x N) with respect to the platform's velocity coordinates (spherical: a rotation `exp(S(w)) R` on the left) and the passive joints, chain by chain. The actuated entries of `state.chain_q` are not read.
@@ -2347,84 +2276,81 @@ impl AgebotWrist {
         let (s_leg1_theta1, c_leg1_theta1) = state.chain_q[0][1].sin_cos();
         let (s_leg1_theta2, c_leg1_theta2) = state.chain_q[0][2].sin_cos();
         let t1 = c_leg1_theta2 * 0.1465;
-        let t2 = c_leg1_theta1 * t1;
-        let t3 = s_leg1_theta1 * t1;
-        let t4 = q[0] + s_leg1_theta2 * 0.1465;
+        let t2 = s_leg1_theta2 * 0.1465;
+        let t3 = c_leg1_theta1 * t1;
+        let t4 = s_leg1_theta1 * t1;
         let t5 = state.rotation[0][0] * 0.029179282604843697
             + state.rotation[0][1] * 0.05054;
         let t6 = state.rotation[1][0] * 0.029179282604843697
             + state.rotation[1][1] * 0.05054;
         let t7 = state.rotation[2][0] * 0.029179282604843697
             + state.rotation[2][1] * 0.05054;
-        let t8 = t2 - (t5 - 0.07494006494081343);
-        let t9 = t3 - t6;
-        let t10 = t4 - (0.278 + t7);
+        let t8 = t3 - (t5 - 0.07494006494081343);
+        let t9 = t4 - t6;
+        let t10 = q[0] + t2 - (0.278 + t7);
         let (s_leg2_theta1, c_leg2_theta1) = state.chain_q[1][1].sin_cos();
         let (s_leg2_theta2, c_leg2_theta2) = state.chain_q[1][2].sin_cos();
         let t11 = 0.1465 * c_leg2_theta2;
-        let t12 = c_leg2_theta1 * t11;
-        let t13 = s_leg2_theta1 * t11;
-        let t14 = q[1] + 0.1465 * s_leg2_theta2;
+        let t12 = 0.1465 * s_leg2_theta2;
+        let t13 = c_leg2_theta1 * t11;
+        let t14 = s_leg2_theta1 * t11;
         let t15 = state.rotation[0][0] * -0.05835856520968738
             + state.rotation[0][1] * 0.000000000000000020816681711721685;
         let t16 = state.rotation[1][0] * -0.05835856520968738
             + state.rotation[1][1] * 0.000000000000000020816681711721685;
         let t17 = state.rotation[2][0] * -0.05835856520968738
             + state.rotation[2][1] * 0.000000000000000020816681711721685;
-        let t18 = t12 - (t15 - -0.0374700324704067);
-        let t19 = t13 - (t16 - 0.06490000000000001);
-        let t20 = t14 - (0.278 + t17);
+        let t18 = t13 - (t15 - -0.0374700324704067);
+        let t19 = t14 - (t16 - 0.06490000000000001);
+        let t20 = q[1] + t12 - (0.278 + t17);
         let (s_leg3_theta1, c_leg3_theta1) = state.chain_q[2][1].sin_cos();
         let (s_leg3_theta2, c_leg3_theta2) = state.chain_q[2][2].sin_cos();
         let t21 = 0.1465 * c_leg3_theta2;
-        let t22 = c_leg3_theta1 * t21;
-        let t23 = s_leg3_theta1 * t21;
-        let t24 = q[2] + 0.1465 * s_leg3_theta2;
+        let t22 = 0.1465 * s_leg3_theta2;
+        let t23 = c_leg3_theta1 * t21;
+        let t24 = s_leg3_theta1 * t21;
         let t25 = state.rotation[0][0] * 0.029179282604843655
             + state.rotation[0][1] * -0.05054000000000002;
         let t26 = state.rotation[1][0] * 0.029179282604843655
             + state.rotation[1][1] * -0.05054000000000002;
         let t27 = state.rotation[2][0] * 0.029179282604843655
             + state.rotation[2][1] * -0.05054000000000002;
-        let t28 = t22 - (t25 - -0.03747003247040675);
-        let t29 = t23 - (t26 - -0.06489999999999999);
-        let t30 = t24 - (0.278 + t27);
+        let t28 = t23 - (t25 - -0.03747003247040675);
+        let t29 = t24 - (t26 - -0.06489999999999999);
+        let t30 = q[2] + t22 - (0.278 + t27);
         let t31 = -t7;
         let t32 = -t5;
         let t33 = -t6;
-        let t34 = q[0] - t4;
-        let t35 = -t3;
-        let t36 = c_leg1_theta1 * t34;
-        let t37 = s_leg1_theta1 * t34;
-        let t38 = s_leg1_theta1 * t3 + c_leg1_theta1 * t2;
-        let t39 = -t17;
-        let t40 = -t15;
-        let t41 = -t16;
-        let t42 = q[1] - t14;
-        let t43 = -t13;
-        let t44 = c_leg2_theta1 * t42;
-        let t45 = s_leg2_theta1 * t42;
-        let t46 = s_leg2_theta1 * t13 + c_leg2_theta1 * t12;
-        let t47 = -t27;
-        let t48 = -t25;
-        let t49 = -t26;
-        let t50 = q[2] - t24;
-        let t51 = -t23;
-        let t52 = c_leg3_theta1 * t50;
-        let t53 = s_leg3_theta1 * t50;
-        let t54 = s_leg3_theta1 * t23 + c_leg3_theta1 * t22;
+        let t34 = -t4;
+        let t35 = -(c_leg1_theta1 * t2);
+        let t36 = -(s_leg1_theta1 * t2);
+        let t37 = s_leg1_theta1 * t4 + c_leg1_theta1 * t3;
+        let t38 = -t17;
+        let t39 = -t15;
+        let t40 = -t16;
+        let t41 = -t14;
+        let t42 = -(c_leg2_theta1 * t12);
+        let t43 = -(s_leg2_theta1 * t12);
+        let t44 = s_leg2_theta1 * t14 + c_leg2_theta1 * t13;
+        let t45 = -t27;
+        let t46 = -t25;
+        let t47 = -t26;
+        let t48 = -t24;
+        let t49 = -(c_leg3_theta1 * t22);
+        let t50 = -(s_leg3_theta1 * t22);
+        let t51 = s_leg3_theta1 * t24 + c_leg3_theta1 * t23;
         (
             [t8, t9, t10, t18, t19, t20, t28, t29, t30],
             [
-                [0.0, t31, t6, t35, t36, 0.0, 0.0, 0.0, 0.0],
-                [t7, 0.0, t32, t2, t37, 0.0, 0.0, 0.0, 0.0],
-                [t33, t5, 0.0, 0.0, t38, 0.0, 0.0, 0.0, 0.0],
-                [0.0, t39, t16, 0.0, 0.0, t43, t44, 0.0, 0.0],
-                [t17, 0.0, t40, 0.0, 0.0, t12, t45, 0.0, 0.0],
-                [t41, t15, 0.0, 0.0, 0.0, 0.0, t46, 0.0, 0.0],
-                [0.0, t47, t26, 0.0, 0.0, 0.0, 0.0, t51, t52],
-                [t27, 0.0, t48, 0.0, 0.0, 0.0, 0.0, t22, t53],
-                [t49, t25, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t54],
+                [0.0, t31, t6, t34, t35, 0.0, 0.0, 0.0, 0.0],
+                [t7, 0.0, t32, t3, t36, 0.0, 0.0, 0.0, 0.0],
+                [t33, t5, 0.0, 0.0, t37, 0.0, 0.0, 0.0, 0.0],
+                [0.0, t38, t16, 0.0, 0.0, t41, t42, 0.0, 0.0],
+                [t17, 0.0, t39, 0.0, 0.0, t13, t43, 0.0, 0.0],
+                [t40, t15, 0.0, 0.0, 0.0, 0.0, t44, 0.0, 0.0],
+                [0.0, t45, t26, 0.0, 0.0, 0.0, 0.0, t48, t49],
+                [t27, 0.0, t46, 0.0, 0.0, 0.0, 0.0, t23, t50],
+                [t47, t25, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t51],
             ],
         )
     }

@@ -213,85 +213,84 @@ impl Puma560Arm {
         let t14 = t3 * s_q3 + t5 * c_q3;
         let t15 = t4 * s_q3 + t6 * c_q3;
         let t16 = s_q2 * s_q3 - c_q2 * c_q3;
-        let t17 = t7 + t3 * t9 - t5 * t10 + s_q1 * 0.15005;
-        let t18 = t8 + t4 * t9 - t6 * t10 - c_q1 * 0.15005;
-        let t19 = t2 + s_q2 * t9 + c_q2 * t10;
+        let t17 = s_q2 * t9 + c_q2 * t10;
+        let t18 = t3 * t9 - t5 * t10 + s_q1 * 0.15005;
+        let t19 = t4 * t9 - t6 * t10 - c_q1 * 0.15005;
+        let t20 = t7 + t18;
+        let t21 = t8 + t19;
+        let t22 = t2 + t17;
         let (s_q4, c_q4) = q[3].sin_cos();
-        let t20 = t13 * s_q4;
-        let t21 = t11 * s_q4 + s_q1 * c_q4;
-        let t22 = t12 * s_q4 - c_q1 * c_q4;
-        let t23 = t17 - 0.4318 * t14;
-        let t24 = t18 - 0.4318 * t15;
-        let t25 = t19 - 0.4318 * t16;
+        let t23 = t13 * s_q4;
+        let t24 = t11 * s_q4 + s_q1 * c_q4;
+        let t25 = t12 * s_q4 - c_q1 * c_q4;
+        let t26 = t20 - 0.4318 * t14;
+        let t27 = t21 - 0.4318 * t15;
+        let t28 = t22 - 0.4318 * t16;
         let (s_q5, c_q5) = q[4].sin_cos();
-        let t26 = (t11 * c_q4 - s_q1 * s_q4) * s_q5 + t14 * c_q5;
-        let t27 = (t12 * c_q4 + c_q1 * s_q4) * s_q5 + t15 * c_q5;
-        let t28 = t13 * c_q4 * s_q5 + t16 * c_q5;
-        let t29 = qd[1] * s_q1;
-        let t30 = qd[1] * c_q1;
-        let t31 = t2 * t30 + qd[0] * t8;
-        let t32 = qd[0] * t7 - t2 * t29;
-        let t33 = t8 * t29 + t7 * t30;
-        let t34 = t29 + qd[2] * s_q1;
-        let t35 = t30 + qd[2] * c_q1;
-        let t36 = t7 - t17;
-        let t37 = t8 - t18;
-        let t38 = t2 - t19;
-        let t39 = t31 - (t35 * t38 + qd[0] * t37);
-        let t40 = t32 - (qd[0] * t36 - t34 * t38);
-        let t41 = t33 - (t34 * t37 + t35 * t36);
-        let t42 = t34 - qd[3] * t14;
-        let t43 = t35 + qd[3] * t15;
-        let t44 = qd[0] - qd[3] * t16;
-        let t45 = t17 - t23;
-        let t46 = t18 - t24;
-        let t47 = t19 - t25;
-        let t48 = t39 - (t43 * t47 + t44 * t46);
+        let t29 = (t11 * c_q4 - s_q1 * s_q4) * s_q5 + t14 * c_q5;
+        let t30 = (t12 * c_q4 + c_q1 * s_q4) * s_q5 + t15 * c_q5;
+        let t31 = t13 * c_q4 * s_q5 + t16 * c_q5;
+        let t32 = qd[1] * s_q1;
+        let t33 = qd[1] * c_q1;
+        let t34 = t2 * t33 + qd[0] * t8;
+        let t35 = qd[0] * t7 - t2 * t32;
+        let t36 = t8 * t32 + t7 * t33;
+        let t37 = t32 + qd[2] * s_q1;
+        let t38 = t33 + qd[2] * c_q1;
+        let t39 = t35 + qd[0] * t18 - t17 * t37;
+        let t40 = t36 + t19 * t37 + t18 * t38;
+        let t41 = t37 - qd[3] * t14;
+        let t42 = t38 + qd[3] * t15;
+        let t43 = qd[0] - qd[3] * t16;
+        let t44 = t20 - t26;
+        let t45 = t21 - t27;
+        let t46 = t22 - t28;
+        let t47 = t42 * t46 + t43 * t45;
+        let t48 = t34 + t17 * t38 + qd[0] * t19 - t47;
         let t49 = -t48;
-        let t50 = t40 - (t44 * t45 - t42 * t47);
-        let t51 = t41 - (t42 * t46 + t43 * t45);
-        let t52 = t42 + qd[4] * t21;
-        let t53 = t43 - qd[4] * t22;
-        let t54 = t44 + qd[4] * t20;
+        let t50 = t39 - (t43 * t44 - t41 * t46);
+        let t51 = t40 - (t41 * t45 + t42 * t44);
+        let t52 = t41 + qd[4] * t24;
+        let t53 = t42 - qd[4] * t25;
+        let t54 = t43 + qd[4] * t23;
         let t55 = -t50;
         let t56 = qd[0] * c_q1;
         let t57 = qd[0] * s_q1;
-        let t58 = t25 * t57 - c_q1 * t51;
-        let t59 = -(t25 * t56 + s_q1 * t51);
-        let t60 = t24 * t56 - t23 * t57 + s_q1 * t50 - c_q1 * t48;
-        let t61 = c_q1 * t29 - s_q1 * t30;
+        let t58 = t28 * t57 - c_q1 * t51;
+        let t59 = -(t28 * t56 + s_q1 * t51);
+        let t60 = t27 * t56 - t26 * t57 + s_q1 * t50 - c_q1 * t48;
+        let t61 = c_q1 * t32 - s_q1 * t33;
         let t62 = -t61;
-        let t63 = t7 - t23;
-        let t64 = t8 - t24;
-        let t65 = t2 - t25;
-        let t66 = t33 - t51;
+        let t63 = t7 - t26;
+        let t64 = t8 - t27;
+        let t65 = t2 - t28;
+        let t66 = t36 - t51;
         let t67 = -(t57 * t65 + t61 * t64 - c_q1 * t66);
         let t68 = t61 * t63 + t56 * t65 + s_q1 * t66;
-        let t69 = -(t56 * t64 - t57 * t63 + s_q1 * (t32 - t50) - c_q1 * (t31 - t48));
-        let t70 = t16 * t35 + qd[0] * t15;
-        let t71 = qd[0] * t14 - t16 * t34;
+        let t69 = -(t56 * t64 - t57 * t63 + s_q1 * (t35 - t50) - c_q1 * (t34 - t48));
+        let t70 = t16 * t38 + qd[0] * t15;
+        let t71 = qd[0] * t14 - t16 * t37;
         let t72 = -t71;
-        let t73 = t15 * t34 + t14 * t35;
+        let t73 = t15 * t37 + t14 * t38;
         let t74 = -t73;
-        let t75 = t39 - t48;
-        let t76 = t40 - t50;
-        let t77 = t41 - t51;
-        let t78 = t47 * t71 - t46 * t73 + t15 * t77 - t16 * t76;
-        let t79 = t45 * t73 + t47 * t70 - (t16 * t75 + t14 * t77);
-        let t80 = -(t46 * t70 + t45 * t71 - (t14 * t76 + t15 * t75));
-        let t81 = -(t20 * t43 + t22 * t44);
-        let t82 = t21 * t44 - t20 * t42;
-        let t83 = t22 * t42 + t21 * t43;
-        let t84 = t28 * t53 + t27 * t54;
-        let t85 = -(t26 * t54 - t28 * t52);
-        let t86 = -(t27 * t52 + t26 * t53);
+        let t75 = t39 - t50;
+        let t76 = t40 - t51;
+        let t77 = t46 * t71 - t45 * t73 + t15 * t76 - t16 * t75;
+        let t78 = t44 * t73 + t46 * t70 - (t16 * t47 + t14 * t76);
+        let t79 = -(t45 * t70 + t44 * t71 - (t14 * t75 + t15 * t47));
+        let t80 = -(t23 * t42 + t25 * t43);
+        let t81 = t24 * t43 - t23 * t41;
+        let t82 = t25 * t41 + t24 * t42;
+        let t83 = t31 * t53 + t30 * t54;
+        let t84 = -(t29 * t54 - t31 * t52);
+        let t85 = -(t30 * t52 + t29 * t53);
         [
-            [t55, t58, t67, t78, 0.0, 0.0],
-            [t49, t59, t68, t79, 0.0, 0.0],
-            [0.0, t60, t69, t80, 0.0, 0.0],
-            [0.0, t56, t56, t70, t81, t84],
-            [0.0, t57, t57, t72, t82, t85],
-            [0.0, 0.0, t62, t74, t83, t86],
+            [t55, t58, t67, t77, 0.0, 0.0],
+            [t49, t59, t68, t78, 0.0, 0.0],
+            [0.0, t60, t69, t79, 0.0, 0.0],
+            [0.0, t56, t56, t70, t80, t83],
+            [0.0, t57, t57, t72, t81, t84],
+            [0.0, 0.0, t62, t74, t82, t85],
         ]
     }
     ///Gravity compensation `tau = dV/dq` (paper eqs. 19–21): the joint forces (N) and torques (N m) that hold the part still.
@@ -354,10 +353,10 @@ impl Puma560Arm {
         let t5 = t4 - 0.4318 * t3;
         let (s_q5, c_q5) = q[4].sin_cos();
         let t6 = t2 * q[3].cos() * s_q5 + t3 * c_q5;
-        let t7 = -(17.4 * (t1 + s_q2 * -0.3638 + c_q2 * 0.006) * -9.81
-            + 4.8 * (t4 + t2 * -0.0203 - t3 * 0.07) * -9.81
-            + 0.82 * (t5 - t3 * 0.019) * -9.81 + 0.34 * t5 * -9.81
-            + 0.09 * (t5 - t6 * 0.032) * -9.81 + (t5 - t6 * 0.1) * -9.81);
+        let t7 = -((t1 + s_q2 * -0.3638 + c_q2 * 0.006) * -170.694
+            + (t4 + t2 * -0.0203 - t3 * 0.07) * -47.088 + (t5 - t3 * 0.019) * -8.0442
+            + t5 * -3.3354000000000004 + (t5 - t6 * 0.032) * -0.8829
+            + (t5 - t6 * 0.1) * -9.81);
         t7
     }
     ///The joint forces `J^T F` (paper eq. 18) for a wrench `F = [f, m]` (N, N m) exerted by the flange at its origin, in F_0.
@@ -427,302 +426,300 @@ impl Puma560Arm {
         let t6 = s_q1 * s_q2;
         let t7 = c_q1 * t1;
         let t8 = s_q1 * t1;
-        let t9 = t7 + t3 * -0.3638 - t5 * 0.006 + s_q1 * 0.2275;
-        let t10 = t8 + t4 * -0.3638 - t6 * 0.006 - c_q1 * 0.2275;
-        let t11 = t2 + s_q2 * -0.3638 + c_q2 * 0.006;
+        let t9 = s_q2 * -0.3638 + c_q2 * 0.006;
+        let t10 = t3 * -0.3638 - t5 * 0.006 + s_q1 * 0.2275;
+        let t11 = t4 * -0.3638 - t6 * 0.006 - c_q1 * 0.2275;
+        let t12 = t7 + t10;
+        let t13 = t8 + t11;
+        let t14 = t2 + t9;
         let (s_q3, c_q3) = q[2].sin_cos();
-        let t12 = c_q3 * 0.0203;
-        let t13 = s_q3 * 0.0203;
-        let t14 = t3 * c_q3 - t5 * s_q3;
-        let t15 = t4 * c_q3 - t6 * s_q3;
-        let t16 = s_q2 * c_q3 + c_q2 * s_q3;
-        let t17 = t3 * s_q3 + t5 * c_q3;
-        let t18 = t4 * s_q3 + t6 * c_q3;
-        let t19 = s_q2 * s_q3 - c_q2 * c_q3;
-        let t20 = t7 + t3 * t12 - t5 * t13 + s_q1 * 0.15005;
-        let t21 = t8 + t4 * t12 - t6 * t13 - c_q1 * 0.15005;
-        let t22 = t2 + s_q2 * t12 + c_q2 * t13;
-        let t23 = t20 + t14 * -0.0203 - s_q1 * -0.0141 - t17 * 0.07;
-        let t24 = t21 + t15 * -0.0203 + c_q1 * -0.0141 - t18 * 0.07;
-        let t25 = t22 + t16 * -0.0203 - t19 * 0.07;
+        let t15 = c_q3 * 0.0203;
+        let t16 = s_q3 * 0.0203;
+        let t17 = t3 * c_q3 - t5 * s_q3;
+        let t18 = t4 * c_q3 - t6 * s_q3;
+        let t19 = s_q2 * c_q3 + c_q2 * s_q3;
+        let t20 = t3 * s_q3 + t5 * c_q3;
+        let t21 = t4 * s_q3 + t6 * c_q3;
+        let t22 = s_q2 * s_q3 - c_q2 * c_q3;
+        let t23 = s_q2 * t15 + c_q2 * t16;
+        let t24 = t3 * t15 - t5 * t16 + s_q1 * 0.15005;
+        let t25 = t4 * t15 - t6 * t16 - c_q1 * 0.15005;
+        let t26 = t7 + t24;
+        let t27 = t8 + t25;
+        let t28 = t2 + t23;
+        let t29 = t17 * -0.0203 - s_q1 * -0.0141 - t20 * 0.07;
+        let t30 = t18 * -0.0203 + c_q1 * -0.0141 - t21 * 0.07;
+        let t31 = t19 * -0.0203 - t22 * 0.07;
+        let t32 = t26 + t29;
+        let t33 = t27 + t30;
+        let t34 = t28 + t31;
         let (s_q4, c_q4) = q[3].sin_cos();
-        let t26 = t16 * c_q4;
-        let t27 = t14 * c_q4 - s_q1 * s_q4;
-        let t28 = t15 * c_q4 + c_q1 * s_q4;
-        let t29 = t16 * s_q4;
-        let t30 = t14 * s_q4 + s_q1 * c_q4;
-        let t31 = t15 * s_q4 - c_q1 * c_q4;
-        let t32 = t20 - 0.4318 * t17;
-        let t33 = t21 - 0.4318 * t18;
-        let t34 = t22 - 0.4318 * t19;
-        let t35 = t32 - t17 * 0.019;
-        let t36 = t33 - t18 * 0.019;
-        let t37 = t34 - t19 * 0.019;
+        let t35 = t19 * c_q4;
+        let t36 = t17 * c_q4 - s_q1 * s_q4;
+        let t37 = t18 * c_q4 + c_q1 * s_q4;
+        let t38 = t19 * s_q4;
+        let t39 = t17 * s_q4 + s_q1 * c_q4;
+        let t40 = t18 * s_q4 - c_q1 * c_q4;
+        let t41 = t26 - 0.4318 * t20;
+        let t42 = t27 - 0.4318 * t21;
+        let t43 = t28 - 0.4318 * t22;
+        let t44 = t41 - t20 * 0.019;
+        let t45 = t42 - t21 * 0.019;
+        let t46 = t43 - t22 * 0.019;
         let (s_q5, c_q5) = q[4].sin_cos();
-        let t38 = t27 * c_q5 - t17 * s_q5;
-        let t39 = t28 * c_q5 - t18 * s_q5;
-        let t40 = t26 * c_q5 - t19 * s_q5;
-        let t41 = t27 * s_q5 + t17 * c_q5;
-        let t42 = t28 * s_q5 + t18 * c_q5;
-        let t43 = t26 * s_q5 + t19 * c_q5;
+        let t47 = t36 * c_q5 - t20 * s_q5;
+        let t48 = t37 * c_q5 - t21 * s_q5;
+        let t49 = t35 * c_q5 - t22 * s_q5;
+        let t50 = t36 * s_q5 + t20 * c_q5;
+        let t51 = t37 * s_q5 + t21 * c_q5;
+        let t52 = t35 * s_q5 + t22 * c_q5;
         let (s_q6, c_q6) = q[5].sin_cos();
-        let t44 = t38 * c_q6 - t30 * s_q6;
-        let t45 = t39 * c_q6 - t31 * s_q6;
-        let t46 = t40 * c_q6 - t29 * s_q6;
-        let t47 = t38 * s_q6 + t30 * c_q6;
-        let t48 = t39 * s_q6 + t31 * c_q6;
-        let t49 = t40 * s_q6 + t29 * c_q6;
-        let t50 = t32 - t41 * 0.032;
-        let t51 = t33 - t42 * 0.032;
-        let t52 = t34 - t43 * 0.032;
-        let t53 = t32 - t41 * 0.1;
-        let t54 = t33 - t42 * 0.1;
-        let t55 = t34 - t43 * 0.1;
-        let t56 = qd[1] * s_q1;
-        let t57 = qd[1] * c_q1;
-        let t58 = qdd[1] * s_q1 + qd[0] * t57;
-        let t59 = qdd[1] * c_q1 - qd[0] * t56;
-        let t60 = t2 * t57 + qd[0] * t8;
-        let t61 = qd[0] * t7 - t2 * t56;
-        let t62 = t8 * t56 + t7 * t57;
-        let t63 = t2 * t59 + qdd[0] * t8 + t57 * t62 + qd[0] * t61;
-        let t64 = qdd[0] * t7 - t2 * t58 - (qd[0] * t60 + t56 * t62);
-        let t65 = 9.81 + t8 * t58 + t7 * t59 + t56 * t61 - t57 * t60;
-        let t66 = t7 - t20;
-        let t67 = t8 - t21;
-        let t68 = t2 - t22;
-        let t69 = qd[2] * s_q1;
-        let t70 = qd[2] * c_q1;
-        let t71 = t58 + qdd[2] * s_q1 + qd[0] * t70;
-        let t72 = t59 + qdd[2] * c_q1 - qd[0] * t69;
-        let t73 = qdd[0] - (t56 * t70 - t57 * t69);
-        let t74 = t56 + t69;
-        let t75 = t57 + t70;
-        let t76 = t68 * t75 + qd[0] * t67;
-        let t77 = qd[0] * t66 - t68 * t74;
-        let t78 = t67 * t74 + t66 * t75;
-        let t79 = t63 - (t68 * t72 + t67 * t73 + t75 * t78 + qd[0] * t77);
-        let t80 = t64 - (t66 * t73 - t68 * t71 - (qd[0] * t76 + t74 * t78));
-        let t81 = t65 - (t67 * t71 + t66 * t72 + t74 * t77 - t75 * t76);
-        let t82 = t20 - t32;
-        let t83 = t21 - t33;
-        let t84 = t22 - t34;
-        let t85 = qd[3] * t17;
-        let t86 = qd[3] * t18;
-        let t87 = qd[3] * t19;
-        let t88 = t71 - (qdd[3] * t17 - (t75 * t87 + qd[0] * t86));
-        let t89 = t72 + qdd[3] * t18 + qd[0] * t85 - t74 * t87;
-        let t90 = t73 - (qdd[3] * t19 + t74 * t86 + t75 * t85);
-        let t91 = t74 - t85;
-        let t92 = t75 + t86;
-        let t93 = qd[0] - t87;
-        let t94 = t84 * t92 + t83 * t93;
-        let t95 = t82 * t93 - t84 * t91;
-        let t96 = t83 * t91 + t82 * t92;
-        let t97 = t79 - (t84 * t89 + t83 * t90 + t92 * t96 + t93 * t95);
-        let t98 = t80 - (t82 * t90 - t84 * t88 - (t93 * t94 + t91 * t96));
-        let t99 = t81 - (t83 * t88 + t82 * t89 + t91 * t95 - t92 * t94);
-        let t100 = qd[4] * t30;
-        let t101 = qd[4] * t31;
-        let t102 = qd[4] * t29;
-        let t103 = t88 + qdd[4] * t30 - (t92 * t102 + t93 * t101);
-        let t104 = t89 - (qdd[4] * t31 + t93 * t100 - t91 * t102);
-        let t105 = t90 + qdd[4] * t29 + t91 * t101 + t92 * t100;
-        let t106 = t91 + t100;
-        let t107 = t92 - t101;
-        let t108 = t93 + t102;
-        let t109 = qd[5] * t41;
-        let t110 = qd[5] * t42;
-        let t111 = qd[5] * t43;
-        let t112 = t103 - (qdd[5] * t41 - (t107 * t111 + t108 * t110));
-        let t113 = t104 + qdd[5] * t42 + t108 * t109 - t106 * t111;
-        let t114 = t105 - (qdd[5] * t43 + t106 * t110 + t107 * t109);
-        let t115 = t106 - t109;
-        let t116 = t107 + t110;
-        let t117 = t108 - t111;
-        let t118 = t32 - t53;
-        let t119 = t33 - t54;
-        let t120 = t34 - t55;
-        let t121 = t116 * t120 + t117 * t119;
-        let t122 = t117 * t118 - t115 * t120;
-        let t123 = t115 * t119 + t116 * t118;
-        let t124 = t97 - (t113 * t120 + t114 * t119) - (t116 * t123 + t117 * t122);
-        let t125 = t98 - (t114 * t118 - t112 * t120) + t117 * t121 + t115 * t123;
-        let t126 = t99 - (t112 * t119 + t113 * t118) - (t115 * t122 - t116 * t121);
-        let t127 = t32 - t50;
-        let t128 = t33 - t51;
-        let t129 = t34 - t52;
-        let t130 = t116 * t129 + t117 * t128;
-        let t131 = t117 * t127 - t115 * t129;
-        let t132 = t115 * t128 + t116 * t127;
-        let t133 = (t97 - (t113 * t129 + t114 * t128) - (t116 * t132 + t117 * t131))
+        let t53 = t47 * c_q6 - t39 * s_q6;
+        let t54 = t48 * c_q6 - t40 * s_q6;
+        let t55 = t49 * c_q6 - t38 * s_q6;
+        let t56 = t47 * s_q6 + t39 * c_q6;
+        let t57 = t48 * s_q6 + t40 * c_q6;
+        let t58 = t49 * s_q6 + t38 * c_q6;
+        let t59 = t41 - t50 * 0.032;
+        let t60 = t42 - t51 * 0.032;
+        let t61 = t43 - t52 * 0.032;
+        let t62 = t41 - t50 * 0.1;
+        let t63 = t42 - t51 * 0.1;
+        let t64 = t43 - t52 * 0.1;
+        let t65 = qd[1] * s_q1;
+        let t66 = qd[1] * c_q1;
+        let t67 = qdd[1] * s_q1 + qd[0] * t66;
+        let t68 = qdd[1] * c_q1 - qd[0] * t65;
+        let t69 = t2 * t66 + qd[0] * t8;
+        let t70 = qd[0] * t7 - t2 * t65;
+        let t71 = t8 * t65 + t7 * t66;
+        let t72 = t2 * t68 + qdd[0] * t8 + t66 * t71 + qd[0] * t70;
+        let t73 = qdd[0] * t7 - t2 * t67 - (qd[0] * t69 + t65 * t71);
+        let t74 = 9.81 + t8 * t67 + t7 * t68 + t65 * t70 - t66 * t69;
+        let t75 = qd[2] * s_q1;
+        let t76 = qd[2] * c_q1;
+        let t77 = t67 + qdd[2] * s_q1 + qd[0] * t76;
+        let t78 = t68 + qdd[2] * c_q1 - qd[0] * t75;
+        let t79 = qdd[0] - (t65 * t76 - t66 * t75);
+        let t80 = t65 + t75;
+        let t81 = t66 + t76;
+        let t82 = t23 * t81 + qd[0] * t25;
+        let t83 = qd[0] * t24 - t23 * t80;
+        let t84 = t25 * t80 + t24 * t81;
+        let t85 = t72 + t23 * t78 + t25 * t79 + t81 * t84 + qd[0] * t83;
+        let t86 = t73 + t24 * t79 - t23 * t77 - (qd[0] * t82 + t80 * t84);
+        let t87 = t74 + t25 * t77 + t24 * t78 + t80 * t83 - t81 * t82;
+        let t88 = t26 - t41;
+        let t89 = t27 - t42;
+        let t90 = t28 - t43;
+        let t91 = qd[3] * t20;
+        let t92 = qd[3] * t21;
+        let t93 = qd[3] * t22;
+        let t94 = t77 - (qdd[3] * t20 - (t81 * t93 + qd[0] * t92));
+        let t95 = t78 + qdd[3] * t21 + qd[0] * t91 - t80 * t93;
+        let t96 = t79 - (qdd[3] * t22 + t80 * t92 + t81 * t91);
+        let t97 = t80 - t91;
+        let t98 = t81 + t92;
+        let t99 = qd[0] - t93;
+        let t100 = t90 * t98 + t89 * t99;
+        let t101 = t88 * t99 - t90 * t97;
+        let t102 = t89 * t97 + t88 * t98;
+        let t103 = t85 - (t90 * t95 + t89 * t96 + t98 * t102 + t99 * t101);
+        let t104 = t86 - (t88 * t96 - t90 * t94 - (t99 * t100 + t97 * t102));
+        let t105 = t87 - (t89 * t94 + t88 * t95 + t97 * t101 - t98 * t100);
+        let t106 = qd[4] * t39;
+        let t107 = qd[4] * t40;
+        let t108 = qd[4] * t38;
+        let t109 = t94 + qdd[4] * t39 - (t98 * t108 + t99 * t107);
+        let t110 = t95 - (qdd[4] * t40 + t99 * t106 - t97 * t108);
+        let t111 = t96 + qdd[4] * t38 + t97 * t107 + t98 * t106;
+        let t112 = t97 + t106;
+        let t113 = t98 - t107;
+        let t114 = t99 + t108;
+        let t115 = qd[5] * t50;
+        let t116 = qd[5] * t51;
+        let t117 = qd[5] * t52;
+        let t118 = t109 - (qdd[5] * t50 - (t113 * t117 + t114 * t116));
+        let t119 = t110 + qdd[5] * t51 + t114 * t115 - t112 * t117;
+        let t120 = t111 - (qdd[5] * t52 + t112 * t116 + t113 * t115);
+        let t121 = t112 - t115;
+        let t122 = t113 + t116;
+        let t123 = t114 - t117;
+        let t124 = t41 - t62;
+        let t125 = t42 - t63;
+        let t126 = t43 - t64;
+        let t127 = t122 * t126 + t123 * t125;
+        let t128 = t123 * t124 - t121 * t126;
+        let t129 = t121 * t125 + t122 * t124;
+        let t130 = t103 - (t119 * t126 + t120 * t125) - (t122 * t129 + t123 * t128);
+        let t131 = t104 - (t120 * t124 - t118 * t126) + t123 * t127 + t121 * t129;
+        let t132 = t105 - (t118 * t125 + t119 * t124) - (t121 * t128 - t122 * t127);
+        let t133 = t41 - t59;
+        let t134 = t42 - t60;
+        let t135 = t43 - t61;
+        let t136 = t122 * t135 + t123 * t134;
+        let t137 = t123 * t133 - t121 * t135;
+        let t138 = t121 * t134 + t122 * t133;
+        let t139 = (t103 - (t119 * t135 + t120 * t134) - (t122 * t138 + t123 * t137))
             * 0.09;
-        let t134 = (t98 - (t114 * t127 - t112 * t129) + t117 * t130 + t115 * t132)
+        let t140 = (t104 - (t120 * t133 - t118 * t135) + t123 * t136 + t121 * t138)
             * 0.09;
-        let t135 = (t99 - (t112 * t128 + t113 * t127) - (t115 * t131 - t116 * t130))
+        let t141 = (t105 - (t118 * t134 + t119 * t133) - (t121 * t137 - t122 * t136))
             * 0.09;
-        let t136 = t44 * 0.00015;
-        let t137 = t45 * 0.00015;
-        let t138 = t46 * 0.00015;
-        let t139 = t47 * 0.00015;
-        let t140 = t48 * 0.00015;
-        let t141 = t49 * 0.00015;
-        let t142 = t41 * 0.00004;
-        let t143 = t42 * 0.00004;
-        let t144 = t43 * 0.00004;
-        let t145 = t44 * t136 + t47 * t139 + t41 * t142;
-        let t146 = t44 * t137 + t47 * t140 + t41 * t143;
-        let t147 = t44 * t138 + t47 * t141 + t41 * t144;
-        let t148 = t45 * t136 + t48 * t139 + t42 * t142;
-        let t149 = t45 * t137 + t48 * t140 + t42 * t143;
-        let t150 = t45 * t138 + t48 * t141 + t42 * t144;
-        let t151 = t46 * t136 + t49 * t139 + t43 * t142;
-        let t152 = t46 * t137 + t49 * t140 + t43 * t143;
-        let t153 = t46 * t138 + t49 * t141 + t43 * t144;
-        let t154 = t115 * t145 - t116 * t148 + t117 * t151;
-        let t155 = t115 * t146 - t116 * t149 + t117 * t152;
-        let t156 = t115 * t147 - t116 * t150 + t117 * t153;
-        let t157 = t124 + t133;
-        let t158 = t125 + t134;
-        let t159 = t126 + t135;
-        let t160 = t54 * t126 - t55 * t125 + t112 * t145 - t113 * t148 + t114 * t151
-            - (t116 * t156 + t117 * t155) + t51 * t135 - t52 * t134;
-        let t161 = t55 * t124 + t53 * t126
-            - (t112 * t146 - t113 * t149 + t114 * t152 + t117 * t154 - t115 * t156
-                - (t52 * t133 + t50 * t135));
-        let t162 = t53 * t125 + t54 * t124 + t112 * t147 - t113 * t150 + t114 * t153
-            + t115 * t155 + t116 * t154 + t50 * t134 + t51 * t133;
-        let t163 = -(t43 * (t162 - (t32 * t158 + t33 * t157))
-            + t41 * (t160 - (t33 * t159 - t34 * t158))
-            - t42 * (t161 - (t34 * t157 + t32 * t159)));
-        let t164 = t97 * 0.34;
-        let t165 = t98 * 0.34;
-        let t166 = t99 * 0.34;
-        let t167 = t38 * 0.0003;
-        let t168 = t39 * 0.0003;
-        let t169 = t40 * 0.0003;
-        let t170 = t30 * 0.0004;
-        let t171 = t31 * 0.0004;
-        let t172 = t29 * 0.0004;
-        let t173 = t41 * 0.0003;
-        let t174 = t42 * 0.0003;
-        let t175 = t43 * 0.0003;
-        let t176 = t38 * t167 + t30 * t170 + t41 * t173;
-        let t177 = t38 * t168 + t30 * t171 + t41 * t174;
-        let t178 = t38 * t169 + t30 * t172 + t41 * t175;
-        let t179 = t39 * t167 + t31 * t170 + t42 * t173;
-        let t180 = t39 * t168 + t31 * t171 + t42 * t174;
-        let t181 = t39 * t169 + t31 * t172 + t42 * t175;
-        let t182 = t40 * t167 + t29 * t170 + t43 * t173;
-        let t183 = t40 * t168 + t29 * t171 + t43 * t174;
-        let t184 = t40 * t169 + t29 * t172 + t43 * t175;
-        let t185 = t106 * t176 - t107 * t179 + t108 * t182;
-        let t186 = t106 * t177 - t107 * t180 + t108 * t183;
-        let t187 = t106 * t178 - t107 * t181 + t108 * t184;
-        let t188 = t157 + t164;
-        let t189 = t158 + t165;
-        let t190 = t159 + t166;
-        let t191 = t160 + t103 * t176 - t104 * t179 + t105 * t182
-            - (t107 * t187 + t108 * t186) + t33 * t166 - t34 * t165;
-        let t192 = t161
-            - (t103 * t177 - t104 * t180 + t105 * t183 + t108 * t185 - t106 * t187
-                - (t34 * t164 + t32 * t166));
-        let t193 = t162 + t103 * t178 - t104 * t181 + t105 * t184 + t106 * t186
-            + t107 * t185 + t32 * t165 + t33 * t164;
-        let t194 = t29 * (t193 - (t32 * t189 + t33 * t188))
-            + t30 * (t191 - (t33 * t190 - t34 * t189))
-            - t31 * (t192 - (t34 * t188 + t32 * t190));
-        let t195 = t32 - t35;
-        let t196 = t33 - t36;
-        let t197 = t34 - t37;
-        let t198 = t92 * t197 + t93 * t196;
-        let t199 = t93 * t195 - t91 * t197;
-        let t200 = t91 * t196 + t92 * t195;
-        let t201 = (t97 - (t89 * t197 + t90 * t196) - (t92 * t200 + t93 * t199)) * 0.82;
-        let t202 = (t98 - (t90 * t195 - t88 * t197) + t93 * t198 + t91 * t200) * 0.82;
-        let t203 = (t99 - (t88 * t196 + t89 * t195) - (t91 * t199 - t92 * t198)) * 0.82;
-        let t204 = t27 * 0.0018;
-        let t205 = t28 * 0.0018;
-        let t206 = t26 * 0.0018;
-        let t207 = t17 * 0.0013;
-        let t208 = t18 * 0.0013;
-        let t209 = t19 * 0.0013;
-        let t210 = t30 * 0.0018;
-        let t211 = t31 * 0.0018;
-        let t212 = t29 * 0.0018;
-        let t213 = t27 * t204 + t17 * t207 + t30 * t210;
-        let t214 = t27 * t205 + t17 * t208 + t30 * t211;
-        let t215 = t27 * t206 + t17 * t209 + t30 * t212;
-        let t216 = t28 * t204 + t18 * t207 + t31 * t210;
-        let t217 = t28 * t205 + t18 * t208 + t31 * t211;
-        let t218 = t28 * t206 + t18 * t209 + t31 * t212;
-        let t219 = t26 * t204 + t19 * t207 + t29 * t210;
-        let t220 = t26 * t205 + t19 * t208 + t29 * t211;
-        let t221 = t26 * t206 + t19 * t209 + t29 * t212;
-        let t222 = t91 * t213 - t92 * t216 + t93 * t219;
-        let t223 = t91 * t214 - t92 * t217 + t93 * t220;
-        let t224 = t91 * t215 - t92 * t218 + t93 * t221;
-        let t225 = t188 + t201;
-        let t226 = t189 + t202;
-        let t227 = t190 + t203;
-        let t228 = t191 + t88 * t213 - t89 * t216 + t90 * t219
-            - (t92 * t224 + t93 * t223) + t36 * t203 - t37 * t202;
-        let t229 = t192
-            - (t88 * t214 - t89 * t217 + t90 * t220 + t93 * t222 - t91 * t224
-                - (t37 * t201 + t35 * t203));
-        let t230 = t193 + t88 * t215 - t89 * t218 + t90 * t221 + t91 * t223 + t92 * t222
-            + t35 * t202 + t36 * t201;
-        let t231 = -(t19 * (t230 - (t20 * t226 + t21 * t225))
-            + t17 * (t228 - (t21 * t227 - t22 * t226))
-            - t18 * (t229 - (t22 * t225 + t20 * t227)));
-        let t232 = t20 - t23;
-        let t233 = t21 - t24;
-        let t234 = t22 - t25;
-        let t235 = t75 * t234 + qd[0] * t233;
-        let t236 = qd[0] * t232 - t74 * t234;
-        let t237 = t74 * t233 + t75 * t232;
-        let t238 = (t79 - (t72 * t234 + t73 * t233) - (t75 * t237 + qd[0] * t236)) * 4.8;
-        let t239 = (t80 - (t73 * t232 - t71 * t234) + qd[0] * t235 + t74 * t237) * 4.8;
-        let t240 = (t81 - (t71 * t233 + t72 * t232) - (t74 * t236 - t75 * t235)) * 4.8;
-        let t241 = t14 * 0.066;
-        let t242 = t15 * 0.066;
-        let t243 = t16 * 0.066;
-        let t244 = s_q1 * 0.086;
-        let t245 = c_q1 * 0.086;
-        let t246 = t17 * 0.0125;
-        let t247 = t18 * 0.0125;
-        let t248 = t19 * 0.0125;
-        let t249 = t14 * t241 + s_q1 * t244 + t17 * t246;
-        let t250 = t14 * t242 - s_q1 * t245 + t17 * t247;
-        let t251 = t14 * t243 + t17 * t248;
-        let t252 = t15 * t241 - c_q1 * t244 + t18 * t246;
-        let t253 = t15 * t242 + c_q1 * t245 + t18 * t247;
-        let t254 = t15 * t243 + t18 * t248;
-        let t255 = t16 * t241 + t19 * t246;
-        let t256 = t16 * t242 + t19 * t247;
-        let t257 = t16 * t243 + t19 * t248;
-        let t258 = t74 * t249 - t75 * t252 + qd[0] * t255;
-        let t259 = t74 * t250 - t75 * t253 + qd[0] * t256;
-        let t260 = t74 * t251 - t75 * t254 + qd[0] * t257;
-        let t261 = t227 + t240;
-        let t262 = t228 + t71 * t249 - t72 * t252 + t73 * t255
-            - (t75 * t260 + qd[0] * t259) + t24 * t240 - t25 * t239;
-        let t263 = t229
-            - (t71 * t250 - t72 * t253 + t73 * t256 + qd[0] * t258 - t74 * t260
-                - (t25 * t238 + t23 * t240));
-        let t264 = s_q1 * (t262 - (t8 * t261 - t2 * (t226 + t239)))
-            + c_q1 * (t263 - (t2 * (t225 + t238) + t7 * t261));
-        let t265 = t7 - t9;
-        let t266 = t8 - t10;
-        let t267 = t2 - t11;
-        let t268 = t57 * t267 + qd[0] * t266;
-        let t269 = qd[0] * t265 - t56 * t267;
-        let t270 = t56 * t266 + t57 * t265;
-        let t271 = (t63 - (t59 * t267 + qdd[0] * t266) - (t57 * t270 + qd[0] * t269))
-            * 17.4;
-        let t272 = (t64 - (qdd[0] * t265 - t58 * t267) + qd[0] * t268 + t56 * t270)
-            * 17.4;
-        let t273 = (t65 - (t58 * t266 + t59 * t265) - (t56 * t269 - t57 * t268)) * 17.4;
+        let t142 = t53 * 0.00015;
+        let t143 = t54 * 0.00015;
+        let t144 = t55 * 0.00015;
+        let t145 = t56 * 0.00015;
+        let t146 = t57 * 0.00015;
+        let t147 = t58 * 0.00015;
+        let t148 = t50 * 0.00004;
+        let t149 = t51 * 0.00004;
+        let t150 = t52 * 0.00004;
+        let t151 = t53 * t142 + t56 * t145 + t50 * t148;
+        let t152 = t53 * t143 + t56 * t146 + t50 * t149;
+        let t153 = t53 * t144 + t56 * t147 + t50 * t150;
+        let t154 = t54 * t142 + t57 * t145 + t51 * t148;
+        let t155 = t54 * t143 + t57 * t146 + t51 * t149;
+        let t156 = t54 * t144 + t57 * t147 + t51 * t150;
+        let t157 = t55 * t142 + t58 * t145 + t52 * t148;
+        let t158 = t55 * t143 + t58 * t146 + t52 * t149;
+        let t159 = t55 * t144 + t58 * t147 + t52 * t150;
+        let t160 = t121 * t151 - t122 * t154 + t123 * t157;
+        let t161 = t121 * t152 - t122 * t155 + t123 * t158;
+        let t162 = t121 * t153 - t122 * t156 + t123 * t159;
+        let t163 = t130 + t139;
+        let t164 = t131 + t140;
+        let t165 = t132 + t141;
+        let t166 = t63 * t132 - t64 * t131 + t118 * t151 - t119 * t154 + t120 * t157
+            - (t122 * t162 + t123 * t161) + t60 * t141 - t61 * t140;
+        let t167 = t64 * t130 + t62 * t132
+            - (t118 * t152 - t119 * t155 + t120 * t158 + t123 * t160 - t121 * t162
+                - (t61 * t139 + t59 * t141));
+        let t168 = t62 * t131 + t63 * t130 + t118 * t153 - t119 * t156 + t120 * t159
+            + t121 * t161 + t122 * t160 + t59 * t140 + t60 * t139;
+        let t169 = -(t52 * (t168 - (t41 * t164 + t42 * t163))
+            + t50 * (t166 - (t42 * t165 - t43 * t164))
+            - t51 * (t167 - (t43 * t163 + t41 * t165)));
+        let t170 = t103 * 0.34;
+        let t171 = t104 * 0.34;
+        let t172 = t105 * 0.34;
+        let t173 = t47 * 0.0003;
+        let t174 = t48 * 0.0003;
+        let t175 = t49 * 0.0003;
+        let t176 = t39 * 0.0004;
+        let t177 = t40 * 0.0004;
+        let t178 = t38 * 0.0004;
+        let t179 = t50 * 0.0003;
+        let t180 = t51 * 0.0003;
+        let t181 = t52 * 0.0003;
+        let t182 = t47 * t173 + t39 * t176 + t50 * t179;
+        let t183 = t47 * t174 + t39 * t177 + t50 * t180;
+        let t184 = t47 * t175 + t39 * t178 + t50 * t181;
+        let t185 = t48 * t173 + t40 * t176 + t51 * t179;
+        let t186 = t48 * t174 + t40 * t177 + t51 * t180;
+        let t187 = t48 * t175 + t40 * t178 + t51 * t181;
+        let t188 = t49 * t173 + t38 * t176 + t52 * t179;
+        let t189 = t49 * t174 + t38 * t177 + t52 * t180;
+        let t190 = t49 * t175 + t38 * t178 + t52 * t181;
+        let t191 = t112 * t182 - t113 * t185 + t114 * t188;
+        let t192 = t112 * t183 - t113 * t186 + t114 * t189;
+        let t193 = t112 * t184 - t113 * t187 + t114 * t190;
+        let t194 = t163 + t170;
+        let t195 = t164 + t171;
+        let t196 = t165 + t172;
+        let t197 = t166 + t109 * t182 - t110 * t185 + t111 * t188
+            - (t113 * t193 + t114 * t192) + t42 * t172 - t43 * t171;
+        let t198 = t167
+            - (t109 * t183 - t110 * t186 + t111 * t189 + t114 * t191 - t112 * t193
+                - (t43 * t170 + t41 * t172));
+        let t199 = t168 + t109 * t184 - t110 * t187 + t111 * t190 + t112 * t192
+            + t113 * t191 + t41 * t171 + t42 * t170;
+        let t200 = t38 * (t199 - (t41 * t195 + t42 * t194))
+            + t39 * (t197 - (t42 * t196 - t43 * t195))
+            - t40 * (t198 - (t43 * t194 + t41 * t196));
+        let t201 = t41 - t44;
+        let t202 = t42 - t45;
+        let t203 = t43 - t46;
+        let t204 = t98 * t203 + t99 * t202;
+        let t205 = t99 * t201 - t97 * t203;
+        let t206 = t97 * t202 + t98 * t201;
+        let t207 = (t103 - (t95 * t203 + t96 * t202) - (t98 * t206 + t99 * t205)) * 0.82;
+        let t208 = (t104 - (t96 * t201 - t94 * t203) + t99 * t204 + t97 * t206) * 0.82;
+        let t209 = (t105 - (t94 * t202 + t95 * t201) - (t97 * t205 - t98 * t204)) * 0.82;
+        let t210 = t36 * 0.0018;
+        let t211 = t37 * 0.0018;
+        let t212 = t35 * 0.0018;
+        let t213 = t20 * 0.0013;
+        let t214 = t21 * 0.0013;
+        let t215 = t22 * 0.0013;
+        let t216 = t39 * 0.0018;
+        let t217 = t40 * 0.0018;
+        let t218 = t38 * 0.0018;
+        let t219 = t36 * t210 + t20 * t213 + t39 * t216;
+        let t220 = t36 * t211 + t20 * t214 + t39 * t217;
+        let t221 = t36 * t212 + t20 * t215 + t39 * t218;
+        let t222 = t37 * t210 + t21 * t213 + t40 * t216;
+        let t223 = t37 * t211 + t21 * t214 + t40 * t217;
+        let t224 = t37 * t212 + t21 * t215 + t40 * t218;
+        let t225 = t35 * t210 + t22 * t213 + t38 * t216;
+        let t226 = t35 * t211 + t22 * t214 + t38 * t217;
+        let t227 = t35 * t212 + t22 * t215 + t38 * t218;
+        let t228 = t97 * t219 - t98 * t222 + t99 * t225;
+        let t229 = t97 * t220 - t98 * t223 + t99 * t226;
+        let t230 = t97 * t221 - t98 * t224 + t99 * t227;
+        let t231 = t194 + t207;
+        let t232 = t195 + t208;
+        let t233 = t196 + t209;
+        let t234 = t197 + t94 * t219 - t95 * t222 + t96 * t225
+            - (t98 * t230 + t99 * t229) + t45 * t209 - t46 * t208;
+        let t235 = t198
+            - (t94 * t220 - t95 * t223 + t96 * t226 + t99 * t228 - t97 * t230
+                - (t46 * t207 + t44 * t209));
+        let t236 = t199 + t94 * t221 - t95 * t224 + t96 * t227 + t97 * t229 + t98 * t228
+            + t44 * t208 + t45 * t207;
+        let t237 = -(t22 * (t236 - (t26 * t232 + t27 * t231))
+            + t20 * (t234 - (t27 * t233 - t28 * t232))
+            - t21 * (t235 - (t28 * t231 + t26 * t233)));
+        let t238 = t31 * t81 + qd[0] * t30;
+        let t239 = qd[0] * t29 - t31 * t80;
+        let t240 = t30 * t80 + t29 * t81;
+        let t241 = (t85 + t31 * t78 + t30 * t79 + t81 * t240 + qd[0] * t239) * 4.8;
+        let t242 = (t86 + t29 * t79 - t31 * t77 - (qd[0] * t238 + t80 * t240)) * 4.8;
+        let t243 = (t87 + t30 * t77 + t29 * t78 + t80 * t239 - t81 * t238) * 4.8;
+        let t244 = t17 * 0.066;
+        let t245 = t18 * 0.066;
+        let t246 = t19 * 0.066;
+        let t247 = s_q1 * 0.086;
+        let t248 = c_q1 * 0.086;
+        let t249 = t20 * 0.0125;
+        let t250 = t21 * 0.0125;
+        let t251 = t22 * 0.0125;
+        let t252 = t17 * t244 + s_q1 * t247 + t20 * t249;
+        let t253 = t17 * t245 - s_q1 * t248 + t20 * t250;
+        let t254 = t17 * t246 + t20 * t251;
+        let t255 = t18 * t244 - c_q1 * t247 + t21 * t249;
+        let t256 = t18 * t245 + c_q1 * t248 + t21 * t250;
+        let t257 = t18 * t246 + t21 * t251;
+        let t258 = t19 * t244 + t22 * t249;
+        let t259 = t19 * t245 + t22 * t250;
+        let t260 = t19 * t246 + t22 * t251;
+        let t261 = t80 * t252 - t81 * t255 + qd[0] * t258;
+        let t262 = t80 * t253 - t81 * t256 + qd[0] * t259;
+        let t263 = t80 * t254 - t81 * t257 + qd[0] * t260;
+        let t264 = t233 + t243;
+        let t265 = t234 + t77 * t252 - t78 * t255 + t79 * t258
+            - (t81 * t263 + qd[0] * t262) + t33 * t243 - t34 * t242;
+        let t266 = t235
+            - (t77 * t253 - t78 * t256 + t79 * t259 + qd[0] * t261 - t80 * t263
+                - (t34 * t241 + t32 * t243));
+        let t267 = s_q1 * (t265 - (t8 * t264 - t2 * (t232 + t242)))
+            + c_q1 * (t266 - (t2 * (t231 + t241) + t7 * t264));
+        let t268 = t9 * t66 + qd[0] * t11;
+        let t269 = qd[0] * t10 - t9 * t65;
+        let t270 = t11 * t65 + t10 * t66;
+        let t271 = (t72 + t9 * t68 + qdd[0] * t11 + t66 * t270 + qd[0] * t269) * 17.4;
+        let t272 = (t73 + qdd[0] * t10 - t9 * t67 - (qd[0] * t268 + t65 * t270)) * 17.4;
+        let t273 = (t74 + t11 * t67 + t10 * t68 + t65 * t269 - t66 * t268) * 17.4;
         let t274 = t3 * 0.13;
         let t275 = t4 * 0.13;
         let t276 = s_q2 * 0.13;
@@ -740,20 +737,20 @@ impl Puma560Arm {
         let t288 = s_q2 * t274 - c_q2 * t277;
         let t289 = s_q2 * t275 - c_q2 * t278;
         let t290 = s_q2 * t276 + c_q2 * t279;
-        let t291 = t56 * t283 - t57 * t286 + qd[0] * t288;
-        let t292 = t56 * t284 - t57 * t287 + qd[0] * t289;
-        let t293 = t56 * t282 - t57 * t285 + qd[0] * t290;
+        let t291 = t65 * t283 - t66 * t286 + qd[0] * t288;
+        let t292 = t65 * t284 - t66 * t287 + qd[0] * t289;
+        let t293 = t65 * t282 - t66 * t285 + qd[0] * t290;
         let t294 = s_q1
-            * (t262 + t58 * t283 - t59 * t286 + qdd[0] * t288
-                - (t57 * t293 + qd[0] * t292) + t10 * t273 - t11 * t272)
+            * (t265 + t67 * t283 - t68 * t286 + qdd[0] * t288
+                - (t66 * t293 + qd[0] * t292) + t13 * t273 - t14 * t272)
             + c_q1
-                * (t263
-                    - (t58 * t284 - t59 * t287 + qdd[0] * t289 + qd[0] * t291
-                        - t56 * t293 - (t11 * t271 + t9 * t273)));
-        let t295 = t230 + t71 * t251 - t72 * t254 + t73 * t257 + t74 * t259 + t75 * t258
-            + t23 * t239 + t24 * t238 + t58 * t282 - t59 * t285 + qdd[0] * t290
-            + t56 * t292 + t57 * t291 + t9 * t272 + t10 * t271 + qdd[0] * 0.35;
-        [t295, t294, t264, t231, t194, t163]
+                * (t266
+                    - (t67 * t284 - t68 * t287 + qdd[0] * t289 + qd[0] * t291
+                        - t65 * t293 - (t14 * t271 + t12 * t273)));
+        let t295 = t236 + t77 * t254 - t78 * t257 + t79 * t260 + t80 * t262 + t81 * t261
+            + t32 * t242 + t33 * t241 + t67 * t282 - t68 * t285 + qdd[0] * t290
+            + t65 * t292 + t66 * t291 + t12 * t272 + t13 * t271 + qdd[0] * 0.35;
+        [t295, t294, t267, t237, t200, t169]
     }
     ///One controller tick: pose, Jacobian, its derivative and gravity, computed together so they share their subexpressions.
     #[inline]
@@ -785,144 +782,143 @@ impl Puma560Arm {
         let t18 = -t17;
         let t19 = s_q2 * s_q3 - c_q2 * c_q3;
         let t20 = -t19;
-        let t21 = t8 + t4 * t10 - t6 * t11 + s_q1 * 0.15005;
-        let t22 = t9 + t5 * t10 - t7 * t11 - c_q1 * 0.15005;
-        let t23 = t3 + s_q2 * t10 + c_q2 * t11;
+        let t21 = s_q2 * t10 + c_q2 * t11;
+        let t22 = t4 * t10 - t6 * t11 + s_q1 * 0.15005;
+        let t23 = t5 * t10 - t7 * t11 - c_q1 * 0.15005;
+        let t24 = t8 + t22;
+        let t25 = t9 + t23;
+        let t26 = t3 + t21;
         let (s_q4, c_q4) = q[3].sin_cos();
-        let t24 = t14 * c_q4;
-        let t25 = t12 * c_q4 - s_q1 * s_q4;
-        let t26 = t13 * c_q4 + c_q1 * s_q4;
-        let t27 = t14 * s_q4;
-        let t28 = t12 * s_q4 + s_q1 * c_q4;
-        let t29 = t13 * s_q4 - c_q1 * c_q4;
-        let t30 = t21 - 0.4318 * t15;
-        let t31 = t22 - 0.4318 * t17;
-        let t32 = t23 - 0.4318 * t19;
+        let t27 = t14 * c_q4;
+        let t28 = t12 * c_q4 - s_q1 * s_q4;
+        let t29 = t13 * c_q4 + c_q1 * s_q4;
+        let t30 = t14 * s_q4;
+        let t31 = t12 * s_q4 + s_q1 * c_q4;
+        let t32 = t13 * s_q4 - c_q1 * c_q4;
+        let t33 = t24 - 0.4318 * t15;
+        let t34 = t25 - 0.4318 * t17;
+        let t35 = t26 - 0.4318 * t19;
         let (s_q5, c_q5) = q[4].sin_cos();
-        let t33 = t25 * c_q5 - t15 * s_q5;
-        let t34 = t26 * c_q5 - t17 * s_q5;
-        let t35 = t24 * c_q5 - t19 * s_q5;
-        let t36 = t25 * s_q5 + t15 * c_q5;
-        let t37 = -t36;
-        let t38 = t26 * s_q5 + t17 * c_q5;
-        let t39 = -t38;
-        let t40 = t24 * s_q5 + t19 * c_q5;
-        let t41 = -t40;
+        let t36 = t28 * c_q5 - t15 * s_q5;
+        let t37 = t29 * c_q5 - t17 * s_q5;
+        let t38 = t27 * c_q5 - t19 * s_q5;
+        let t39 = t28 * s_q5 + t15 * c_q5;
+        let t40 = -t39;
+        let t41 = t29 * s_q5 + t17 * c_q5;
+        let t42 = -t41;
+        let t43 = t27 * s_q5 + t19 * c_q5;
+        let t44 = -t43;
         let (s_q6, c_q6) = q[5].sin_cos();
-        let t42 = t33 * c_q6 - t28 * s_q6;
-        let t43 = t34 * c_q6 - t29 * s_q6;
-        let t44 = t35 * c_q6 - t27 * s_q6;
-        let t45 = -(t33 * s_q6 + t28 * c_q6);
-        let t46 = -(t34 * s_q6 + t29 * c_q6);
-        let t47 = -(t35 * s_q6 + t27 * c_q6);
-        let t48 = -t31;
-        let t49 = -(c_q1 * t32);
-        let t50 = -(s_q1 * t32);
-        let t51 = s_q1 * t31 + c_q1 * t30;
-        let t52 = t8 - t30;
-        let t53 = t9 - t31;
-        let t54 = t3 - t32;
-        let t55 = c_q1 * t54;
-        let t56 = s_q1 * t54;
-        let t57 = -(s_q1 * t53 + c_q1 * t52);
-        let t58 = t21 - t30;
-        let t59 = t22 - t31;
-        let t60 = t23 - t32;
-        let t61 = t17 * t60 - t19 * t59;
-        let t62 = t19 * t58 - t15 * t60;
-        let t63 = t15 * t59 - t17 * t58;
-        let t64 = qd[1] * s_q1;
-        let t65 = qd[1] * c_q1;
-        let t66 = t3 * t65 + qd[0] * t9;
-        let t67 = qd[0] * t8 - t3 * t64;
-        let t68 = t9 * t64 + t8 * t65;
-        let t69 = t64 + qd[2] * s_q1;
-        let t70 = t65 + qd[2] * c_q1;
-        let t71 = t8 - t21;
-        let t72 = t9 - t22;
-        let t73 = t3 - t23;
-        let t74 = t66 - (t70 * t73 + qd[0] * t72);
-        let t75 = t67 - (qd[0] * t71 - t69 * t73);
-        let t76 = t68 - (t69 * t72 + t70 * t71);
-        let t77 = t69 - qd[3] * t15;
-        let t78 = t70 + qd[3] * t17;
-        let t79 = qd[0] - qd[3] * t19;
-        let t80 = t74 - (t60 * t78 + t59 * t79);
+        let t45 = t36 * c_q6 - t31 * s_q6;
+        let t46 = t37 * c_q6 - t32 * s_q6;
+        let t47 = t38 * c_q6 - t30 * s_q6;
+        let t48 = -(t36 * s_q6 + t31 * c_q6);
+        let t49 = -(t37 * s_q6 + t32 * c_q6);
+        let t50 = -(t38 * s_q6 + t30 * c_q6);
+        let t51 = -t34;
+        let t52 = -(c_q1 * t35);
+        let t53 = -(s_q1 * t35);
+        let t54 = s_q1 * t34 + c_q1 * t33;
+        let t55 = t8 - t33;
+        let t56 = t9 - t34;
+        let t57 = t3 - t35;
+        let t58 = c_q1 * t57;
+        let t59 = s_q1 * t57;
+        let t60 = -(s_q1 * t56 + c_q1 * t55);
+        let t61 = t24 - t33;
+        let t62 = t25 - t34;
+        let t63 = t26 - t35;
+        let t64 = t17 * t63 - t19 * t62;
+        let t65 = t19 * t61 - t15 * t63;
+        let t66 = t15 * t62 - t17 * t61;
+        let t67 = qd[1] * s_q1;
+        let t68 = qd[1] * c_q1;
+        let t69 = t3 * t68 + qd[0] * t9;
+        let t70 = qd[0] * t8 - t3 * t67;
+        let t71 = t9 * t67 + t8 * t68;
+        let t72 = t67 + qd[2] * s_q1;
+        let t73 = t68 + qd[2] * c_q1;
+        let t74 = t70 + qd[0] * t22 - t21 * t72;
+        let t75 = t71 + t23 * t72 + t22 * t73;
+        let t76 = t72 - qd[3] * t15;
+        let t77 = t73 + qd[3] * t17;
+        let t78 = qd[0] - qd[3] * t19;
+        let t79 = t63 * t77 + t62 * t78;
+        let t80 = t69 + t21 * t73 + qd[0] * t23 - t79;
         let t81 = -t80;
-        let t82 = t75 - (t58 * t79 - t60 * t77);
-        let t83 = t76 - (t59 * t77 + t58 * t78);
-        let t84 = t77 + qd[4] * t28;
-        let t85 = t78 - qd[4] * t29;
-        let t86 = t79 + qd[4] * t27;
+        let t82 = t74 - (t61 * t78 - t63 * t76);
+        let t83 = t75 - (t62 * t76 + t61 * t77);
+        let t84 = t76 + qd[4] * t31;
+        let t85 = t77 - qd[4] * t32;
+        let t86 = t78 + qd[4] * t30;
         let t87 = -t82;
         let t88 = qd[0] * c_q1;
         let t89 = qd[0] * s_q1;
-        let t90 = t32 * t89 - c_q1 * t83;
-        let t91 = -(t32 * t88 + s_q1 * t83);
-        let t92 = t31 * t88 - t30 * t89 + s_q1 * t82 - c_q1 * t80;
-        let t93 = c_q1 * t64 - s_q1 * t65;
+        let t90 = t35 * t89 - c_q1 * t83;
+        let t91 = -(t35 * t88 + s_q1 * t83);
+        let t92 = t34 * t88 - t33 * t89 + s_q1 * t82 - c_q1 * t80;
+        let t93 = c_q1 * t67 - s_q1 * t68;
         let t94 = -t93;
-        let t95 = t68 - t83;
-        let t96 = -(t54 * t89 + t53 * t93 - c_q1 * t95);
-        let t97 = t52 * t93 + t54 * t88 + s_q1 * t95;
-        let t98 = -(t53 * t88 - t52 * t89 + s_q1 * (t67 - t82) - c_q1 * (t66 - t80));
-        let t99 = t19 * t70 + qd[0] * t17;
-        let t100 = qd[0] * t15 - t19 * t69;
+        let t95 = t71 - t83;
+        let t96 = -(t57 * t89 + t56 * t93 - c_q1 * t95);
+        let t97 = t55 * t93 + t57 * t88 + s_q1 * t95;
+        let t98 = -(t56 * t88 - t55 * t89 + s_q1 * (t70 - t82) - c_q1 * (t69 - t80));
+        let t99 = t19 * t73 + qd[0] * t17;
+        let t100 = qd[0] * t15 - t19 * t72;
         let t101 = -t100;
-        let t102 = t17 * t69 + t15 * t70;
+        let t102 = t17 * t72 + t15 * t73;
         let t103 = -t102;
-        let t104 = t74 - t80;
-        let t105 = t75 - t82;
-        let t106 = t76 - t83;
-        let t107 = t60 * t100 - t59 * t102 + t17 * t106 - t19 * t105;
-        let t108 = t58 * t102 + t60 * t99 - (t19 * t104 + t15 * t106);
-        let t109 = -(t59 * t99 + t58 * t100 - (t15 * t105 + t17 * t104));
-        let t110 = -(t27 * t78 + t29 * t79);
-        let t111 = t28 * t79 - t27 * t77;
-        let t112 = t29 * t77 + t28 * t78;
-        let t113 = t40 * t85 + t38 * t86;
-        let t114 = -(t36 * t86 - t40 * t84);
-        let t115 = -(t38 * t84 + t36 * t85);
-        let t116 = (t31 - t38 * 0.1) * 9.81 + (t31 - t38 * 0.032) * 0.8829;
-        let t117 = (t30 - t36 * 0.1) * 9.81 + (t30 - t36 * 0.032) * 0.8829;
-        let t118 = -(t36 * (t116 - t31 * 10.6929) - t38 * (t117 - t30 * 10.6929));
-        let t119 = t116 + t31 * 3.3354000000000004;
-        let t120 = t117 + t30 * 3.3354000000000004;
-        let t121 = t28 * (t119 - t31 * 14.0283) - t29 * (t120 - t30 * 14.0283);
-        let t122 = t119 + (t31 - t17 * 0.019) * 8.0442;
-        let t123 = t120 + (t30 - t15 * 0.019) * 8.0442;
-        let t124 = -(t15 * (t122 - t22 * 22.072499999999998)
-            - t17 * (t123 - t21 * 22.072499999999998));
-        let t125 = t122 + (t22 + t13 * -0.0203 + c_q1 * -0.0141 - t17 * 0.07) * 47.088;
-        let t126 = t123 + (t21 + t12 * -0.0203 - s_q1 * -0.0141 - t15 * 0.07) * 47.088;
-        let t127 = s_q1 * (t125 - t9 * 69.1605) + c_q1 * (t126 - t8 * 69.1605);
-        let t128 = s_q1
-            * (t125 + (t9 + t5 * -0.3638 - t7 * 0.006 - c_q1 * 0.2275) * 170.694)
-            + c_q1 * (t126 + (t8 + t4 * -0.3638 - t6 * 0.006 + s_q1 * 0.2275) * 170.694);
+        let t104 = t74 - t82;
+        let t105 = t75 - t83;
+        let t106 = t63 * t100 - t62 * t102 + t17 * t105 - t19 * t104;
+        let t107 = t61 * t102 + t63 * t99 - (t19 * t79 + t15 * t105);
+        let t108 = -(t62 * t99 + t61 * t100 - (t15 * t104 + t17 * t79));
+        let t109 = -(t30 * t77 + t32 * t78);
+        let t110 = t31 * t78 - t30 * t76;
+        let t111 = t32 * t76 + t31 * t77;
+        let t112 = t43 * t85 + t41 * t86;
+        let t113 = -(t39 * t86 - t43 * t84);
+        let t114 = -(t41 * t84 + t39 * t85);
+        let t115 = (t34 - t41 * 0.1) * 9.81 + (t34 - t41 * 0.032) * 0.8829;
+        let t116 = (t33 - t39 * 0.1) * 9.81 + (t33 - t39 * 0.032) * 0.8829;
+        let t117 = -(t39 * (t115 - t34 * 10.6929) - t41 * (t116 - t33 * 10.6929));
+        let t118 = t115 + t34 * 3.3354000000000004;
+        let t119 = t116 + t33 * 3.3354000000000004;
+        let t120 = t31 * (t118 - t34 * 14.0283) - t32 * (t119 - t33 * 14.0283);
+        let t121 = t118 + (t34 - t17 * 0.019) * 8.0442;
+        let t122 = t119 + (t33 - t15 * 0.019) * 8.0442;
+        let t123 = -(t15 * (t121 - t25 * 22.072499999999998)
+            - t17 * (t122 - t24 * 22.072499999999998));
+        let t124 = t121 + (t25 + t13 * -0.0203 + c_q1 * -0.0141 - t17 * 0.07) * 47.088;
+        let t125 = t122 + (t24 + t12 * -0.0203 - s_q1 * -0.0141 - t15 * 0.07) * 47.088;
+        let t126 = s_q1 * (t124 - t9 * 69.1605) + c_q1 * (t125 - t8 * 69.1605);
+        let t127 = s_q1
+            * (t124 + (t9 + t5 * -0.3638 - t7 * 0.006 - c_q1 * 0.2275) * 170.694)
+            + c_q1 * (t125 + (t8 + t4 * -0.3638 - t6 * 0.006 + s_q1 * 0.2275) * 170.694);
         ::agebot_model::__private::SerialTick {
             pose: [
-                [t42, t45, t37, t30],
-                [t43, t46, t39, t31],
-                [t44, t47, t41, t32],
+                [t45, t48, t40, t33],
+                [t46, t49, t42, t34],
+                [t47, t50, t44, t35],
                 [0.0, 0.0, 0.0, 1.0],
             ],
             jacobian: [
-                [t48, t49, t55, t61, 0.0, 0.0],
-                [t30, t50, t56, t62, 0.0, 0.0],
-                [0.0, t51, t57, t63, 0.0, 0.0],
-                [0.0, s_q1, s_q1, t16, t28, t37],
-                [0.0, t1, t1, t18, t29, t39],
-                [1.0, 0.0, 0.0, t20, t27, t41],
+                [t51, t52, t58, t64, 0.0, 0.0],
+                [t33, t53, t59, t65, 0.0, 0.0],
+                [0.0, t54, t60, t66, 0.0, 0.0],
+                [0.0, s_q1, s_q1, t16, t31, t40],
+                [0.0, t1, t1, t18, t32, t42],
+                [1.0, 0.0, 0.0, t20, t30, t44],
             ],
             jacobian_dot: [
-                [t87, t90, t96, t107, 0.0, 0.0],
-                [t81, t91, t97, t108, 0.0, 0.0],
-                [0.0, t92, t98, t109, 0.0, 0.0],
-                [0.0, t88, t88, t99, t110, t113],
-                [0.0, t89, t89, t101, t111, t114],
-                [0.0, 0.0, t94, t103, t112, t115],
+                [t87, t90, t96, t106, 0.0, 0.0],
+                [t81, t91, t97, t107, 0.0, 0.0],
+                [0.0, t92, t98, t108, 0.0, 0.0],
+                [0.0, t88, t88, t99, t109, t112],
+                [0.0, t89, t89, t101, t110, t113],
+                [0.0, 0.0, t94, t103, t111, t114],
             ],
-            gravity: [0.0, t128, t127, t124, t121, t118],
+            gravity: [0.0, t127, t126, t123, t120, t117],
         }
     }
     ///The square task Jacobian: the rows of the Jacobian selected by the task coordinates (paper footnote 3).
@@ -992,74 +988,73 @@ impl Puma560Arm {
         let t14 = t3 * s_q3 + t5 * c_q3;
         let t15 = t4 * s_q3 + t6 * c_q3;
         let t16 = s_q2 * s_q3 - c_q2 * c_q3;
-        let t17 = t7 + t3 * t9 - t5 * t10 + s_q1 * 0.15005;
-        let t18 = t8 + t4 * t9 - t6 * t10 - c_q1 * 0.15005;
-        let t19 = t2 + s_q2 * t9 + c_q2 * t10;
+        let t17 = s_q2 * t9 + c_q2 * t10;
+        let t18 = t3 * t9 - t5 * t10 + s_q1 * 0.15005;
+        let t19 = t4 * t9 - t6 * t10 - c_q1 * 0.15005;
+        let t20 = t7 + t18;
+        let t21 = t8 + t19;
+        let t22 = t2 + t17;
         let (s_q4, c_q4) = q[3].sin_cos();
-        let t20 = t13 * s_q4;
-        let t21 = t11 * s_q4 + s_q1 * c_q4;
-        let t22 = t12 * s_q4 - c_q1 * c_q4;
-        let t23 = t17 - 0.4318 * t14;
-        let t24 = t18 - 0.4318 * t15;
-        let t25 = t19 - 0.4318 * t16;
+        let t23 = t13 * s_q4;
+        let t24 = t11 * s_q4 + s_q1 * c_q4;
+        let t25 = t12 * s_q4 - c_q1 * c_q4;
+        let t26 = t20 - 0.4318 * t14;
+        let t27 = t21 - 0.4318 * t15;
+        let t28 = t22 - 0.4318 * t16;
         let (s_q5, c_q5) = q[4].sin_cos();
-        let t26 = (t11 * c_q4 - s_q1 * s_q4) * s_q5 + t14 * c_q5;
-        let t27 = (t12 * c_q4 + c_q1 * s_q4) * s_q5 + t15 * c_q5;
-        let t28 = t13 * c_q4 * s_q5 + t16 * c_q5;
-        let t29 = qd[1] * s_q1;
-        let t30 = qd[1] * c_q1;
-        let t31 = t2 * t30 + qd[0] * t8;
-        let t32 = qd[0] * t7 - t2 * t29;
-        let t33 = t8 * t29 + t7 * t30;
-        let t34 = t29 + qd[2] * s_q1;
-        let t35 = t30 + qd[2] * c_q1;
-        let t36 = t7 - t17;
-        let t37 = t8 - t18;
-        let t38 = t2 - t19;
-        let t39 = t31 - (t35 * t38 + qd[0] * t37);
-        let t40 = t32 - (qd[0] * t36 - t34 * t38);
-        let t41 = t33 - (t34 * t37 + t35 * t36);
-        let t42 = t34 - qd[3] * t14;
-        let t43 = t35 + qd[3] * t15;
-        let t44 = qd[0] - qd[3] * t16;
-        let t45 = t17 - t23;
-        let t46 = t18 - t24;
-        let t47 = t19 - t25;
-        let t48 = t39 - (t43 * t47 + t44 * t46);
-        let t49 = t40 - (t44 * t45 - t42 * t47);
-        let t50 = t41 - (t42 * t46 + t43 * t45);
-        let t51 = t42 + qd[4] * t21;
-        let t52 = t43 - qd[4] * t22;
-        let t53 = t44 + qd[4] * t20;
+        let t29 = (t11 * c_q4 - s_q1 * s_q4) * s_q5 + t14 * c_q5;
+        let t30 = (t12 * c_q4 + c_q1 * s_q4) * s_q5 + t15 * c_q5;
+        let t31 = t13 * c_q4 * s_q5 + t16 * c_q5;
+        let t32 = qd[1] * s_q1;
+        let t33 = qd[1] * c_q1;
+        let t34 = t2 * t33 + qd[0] * t8;
+        let t35 = qd[0] * t7 - t2 * t32;
+        let t36 = t8 * t32 + t7 * t33;
+        let t37 = t32 + qd[2] * s_q1;
+        let t38 = t33 + qd[2] * c_q1;
+        let t39 = t35 + qd[0] * t18 - t17 * t37;
+        let t40 = t36 + t19 * t37 + t18 * t38;
+        let t41 = t37 - qd[3] * t14;
+        let t42 = t38 + qd[3] * t15;
+        let t43 = qd[0] - qd[3] * t16;
+        let t44 = t20 - t26;
+        let t45 = t21 - t27;
+        let t46 = t22 - t28;
+        let t47 = t42 * t46 + t43 * t45;
+        let t48 = t34 + t17 * t38 + qd[0] * t19 - t47;
+        let t49 = t39 - (t43 * t44 - t41 * t46);
+        let t50 = t40 - (t41 * t45 + t42 * t44);
+        let t51 = t41 + qd[4] * t24;
+        let t52 = t42 - qd[4] * t25;
+        let t53 = t43 + qd[4] * t23;
         let t54 = qd[0] * c_q1;
         let t55 = qd[0] * s_q1;
-        let t56 = c_q1 * t29 - s_q1 * t30;
-        let t57 = t7 - t23;
-        let t58 = t8 - t24;
-        let t59 = t2 - t25;
-        let t60 = t33 - t50;
-        let t61 = t16 * t35 + qd[0] * t15;
-        let t62 = qd[0] * t14 - t16 * t34;
-        let t63 = t15 * t34 + t14 * t35;
-        let t64 = t39 - t48;
-        let t65 = t40 - t49;
-        let t66 = t41 - t50;
-        let t67 = -(qd[0] * t49 - qd[1] * (t25 * t55 - c_q1 * t50)
+        let t56 = c_q1 * t32 - s_q1 * t33;
+        let t57 = t7 - t26;
+        let t58 = t8 - t27;
+        let t59 = t2 - t28;
+        let t60 = t36 - t50;
+        let t61 = t16 * t38 + qd[0] * t15;
+        let t62 = qd[0] * t14 - t16 * t37;
+        let t63 = t15 * t37 + t14 * t38;
+        let t64 = t39 - t49;
+        let t65 = t40 - t50;
+        let t66 = -(qd[0] * t49 - qd[1] * (t28 * t55 - c_q1 * t50)
             + qd[2] * (t55 * t59 + t56 * t58 - c_q1 * t60)
-            - qd[3] * (t47 * t62 - t46 * t63 + t15 * t66 - t16 * t65));
-        let t68 = -(qd[0] * t48 + qd[1] * (t25 * t54 + s_q1 * t50)
+            - qd[3] * (t46 * t62 - t45 * t63 + t15 * t65 - t16 * t64));
+        let t67 = -(qd[0] * t48 + qd[1] * (t28 * t54 + s_q1 * t50)
             - qd[2] * (t56 * t57 + t54 * t59 + s_q1 * t60)
-            - qd[3] * (t45 * t63 + t47 * t61 - (t16 * t64 + t14 * t66)));
-        let t69 = qd[1] * (t24 * t54 - t23 * t55 + s_q1 * t49 - c_q1 * t48)
-            - qd[2] * (t54 * t58 - t55 * t57 + s_q1 * (t32 - t49) - c_q1 * (t31 - t48))
-            - qd[3] * (t46 * t61 + t45 * t62 - (t14 * t65 + t15 * t64));
-        let t70 = qd[1] * t54 + qd[2] * t54 + qd[3] * t61
-            - qd[4] * (t20 * t43 + t22 * t44) + qd[5] * (t28 * t52 + t27 * t53);
-        let t71 = qd[1] * t55 + qd[2] * t55 - qd[3] * t62
-            + qd[4] * (t21 * t44 - t20 * t42) - qd[5] * (t26 * t53 - t28 * t51);
-        let t72 = -(qd[2] * t56 + qd[3] * t63 - qd[4] * (t22 * t42 + t21 * t43)
-            + qd[5] * (t27 * t51 + t26 * t52));
-        [t67, t68, t69, t70, t71, t72]
+            - qd[3] * (t44 * t63 + t46 * t61 - (t16 * t47 + t14 * t65)));
+        let t68 = qd[1] * (t27 * t54 - t26 * t55 + s_q1 * t49 - c_q1 * t48)
+            - qd[2] * (t54 * t58 - t55 * t57 + s_q1 * (t35 - t49) - c_q1 * (t34 - t48))
+            - qd[3] * (t45 * t61 + t44 * t62 - (t14 * t64 + t15 * t47));
+        let t69 = qd[1] * t54 + qd[2] * t54 + qd[3] * t61
+            - qd[4] * (t23 * t42 + t25 * t43) + qd[5] * (t31 * t52 + t30 * t53);
+        let t70 = qd[1] * t55 + qd[2] * t55 - qd[3] * t62
+            + qd[4] * (t24 * t43 - t23 * t41) - qd[5] * (t29 * t53 - t31 * t51);
+        let t71 = -(qd[2] * t56 + qd[3] * t63 - qd[4] * (t25 * t41 + t24 * t42)
+            + qd[5] * (t30 * t51 + t29 * t52));
+        [t66, t67, t68, t69, t70, t71]
     }
     fn solve_task(
         j: &[[f64; 6]; 6],

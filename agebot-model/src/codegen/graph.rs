@@ -2,8 +2,16 @@
 //!
 //! Every node is created through [`Graph::insert`], which first folds (`x * 0 -> 0`,
 //! `x * 1 -> x`, `x + 0 -> x`, `-(-x) -> x`, operations on constants, `sin`/`cos` of a
-//! constant) and then looks the node up, so equal subexpressions get one id: common
-//! subexpression elimination comes for free, and a DH `alpha` of pi/2 collapses by itself.
+//! constant, and the cancellations below) and then looks the node up, so equal
+//! subexpressions get one id: common subexpression elimination comes for free, and a DH
+//! `alpha` of pi/2 collapses by itself.
+//!
+//! Cancellations that the traced algorithms produce and a compiler may not remove (they
+//! change the rounding, so they need fast-math): `a - (a - b) -> b` and `a + (b - a) -> b`
+//! (a slider's offset taken from the slider again), `c1 * (c2 * x) -> (c1 c2) * x`, and in a
+//! product of up to four factors `r * (1 / r) -> 1` (a unit vector `x / r` scaled by a length
+//! `l r`). At `r = 0` the product was `0 * inf`; the generated code refuses such a
+//! configuration by its singularity checks, whose determinants vanish there.
 
 use std::collections::HashMap;
 
@@ -119,7 +127,9 @@ impl Graph {
                 _ => match (self.node(a), self.node(b)) {
                     (_, Node::Neg(nb)) => Some(self.insert(Node::Sub(a, nb))),
                     (Node::Neg(na), _) => Some(self.insert(Node::Sub(b, na))),
-                    _ => None,
+                    (Node::Sub(x, y), _) if y == b => Some(x),
+                    (_, Node::Sub(x, y)) if y == a => Some(x),
+                    _ => self.collect_like_terms(a, b, 1.0),
                 },
             },
             Node::Sub(a, b) => match (c(self, a), c(self, b)) {
@@ -128,6 +138,19 @@ impl Graph {
                 (_, Some(y)) if y == 0.0 => Some(a),
                 _ if a == b => Some(self.constant_node(0.0)),
                 _ => match (self.node(a), self.node(b)) {
+                    (_, Node::Sub(x, y)) if x == a => Some(y),
+                    // `a - (a + y) = -y`, `(a + y) - a = y`, and one level deeper.
+                    (_, Node::Add(x, y)) | (_, Node::Add(y, x)) if x == a => {
+                        Some(self.insert(Node::Neg(y)))
+                    }
+                    (Node::Add(x, y), _) | (Node::Add(y, x), _) if x == b => Some(y),
+                    (_, Node::Add(s, z)) | (_, Node::Add(z, s))
+                        if let Some(y) = self.other_term(s, a) =>
+                    {
+                        let rest = self.insert(Node::Add(y, z));
+                        Some(self.insert(Node::Neg(rest)))
+                    }
+                    _ if let Some(like) = self.collect_like_terms(a, b, -1.0) => Some(like),
                     (_, Node::Neg(nb)) => Some(self.insert(Node::Add(a, nb))),
                     // `-a - b = -(a + b)`, so it shares `a + b` with `-b - a`.
                     (Node::Neg(na), _) => {
@@ -150,6 +173,8 @@ impl Graph {
                 (_, Some(y)) if y == 1.0 => Some(a),
                 (Some(x), _) if x == -1.0 => Some(self.insert(Node::Neg(b))),
                 (_, Some(y)) if y == -1.0 => Some(self.insert(Node::Neg(a))),
+                _ if let Some(gathered) = self.gather_constants(a, b) => Some(gathered),
+                _ if let Some(cancelled) = self.cancel_reciprocal(a, b) => Some(cancelled),
                 _ => match (self.node(a), self.node(b)) {
                     // Signs move outwards, so `(-a) * b` and `a * (-b)` share `a * b`.
                     (Node::Neg(na), _) => {
@@ -187,6 +212,85 @@ impl Graph {
             },
             Node::Const(_) | Node::Input(_) => None,
         }
+    }
+
+    /// `y` when `sum` is `x + y` or `y + x`.
+    fn other_term(&self, sum: NodeId, x: NodeId) -> Option<NodeId> {
+        match self.node(sum) {
+            Node::Add(p, q) if p == x => Some(q),
+            Node::Add(p, q) if q == x => Some(p),
+            _ => None,
+        }
+    }
+
+    /// `c1 x ± c2 x` as `(c1 ± c2) x` (`sign` is `±1`), a bare `x` counting as `1 x`; `None`
+    /// unless both terms are multiples of one node.
+    fn collect_like_terms(&mut self, a: NodeId, b: NodeId, sign: f64) -> Option<NodeId> {
+        let scaled = |g: &Self, id: NodeId| match g.node(id) {
+            Node::Mul(p, q) => match (g.constant(p), g.constant(q)) {
+                (Some(k), _) => (k, q),
+                (_, Some(k)) => (k, p),
+                _ => (1.0, id),
+            },
+            _ => (1.0, id),
+        };
+        let ((ka, xa), (kb, xb)) = (scaled(self, a), scaled(self, b));
+        if xa != xb || self.constant(xa).is_some() {
+            return None;
+        }
+        let k = self.constant_node(ka + sign * kb);
+        Some(self.insert(Node::Mul(k, xa)))
+    }
+
+    /// `c1 * (c2 * x)` as `(c1 c2) * x`; `None` unless one operand is a constant and the other
+    /// a product with one.
+    fn gather_constants(&mut self, a: NodeId, b: NodeId) -> Option<NodeId> {
+        let (k, other) = match (self.constant(a), self.constant(b)) {
+            (Some(k), None) => (k, b),
+            (None, Some(k)) => (k, a),
+            _ => return None,
+        };
+        let Node::Mul(p, q) = self.node(other) else {
+            return None;
+        };
+        let (kp, rest) = match (self.constant(p), self.constant(q)) {
+            (Some(kp), _) => (kp, q),
+            (_, Some(kq)) => (kq, p),
+            _ => return None,
+        };
+        let product = self.constant_node(k * kp);
+        Some(self.insert(Node::Mul(product, rest)))
+    }
+
+    /// `a * b` with a factor `r` and a factor `1 / r` among the operands and their own
+    /// factors (one level deep) removed; `None` when there is no such pair.
+    fn cancel_reciprocal(&mut self, a: NodeId, b: NodeId) -> Option<NodeId> {
+        let split = |g: &Self, id: NodeId| match g.node(id) {
+            Node::Mul(p, q) => vec![p, q],
+            _ => vec![id],
+        };
+        let mut factors = split(self, a);
+        factors.extend(split(self, b));
+        let (i, j) = factors
+            .iter()
+            .enumerate()
+            .find_map(|(i, &f)| match self.node(f) {
+                Node::Div(one, r) if self.constant(one) == Some(1.0) => {
+                    factors.iter().position(|&g| g == r).map(|j| (i, j))
+                }
+                _ => None,
+            })?;
+        let rest = factors
+            .iter()
+            .enumerate()
+            .filter(|&(k, _)| k != i && k != j)
+            .map(|(_, &f)| f)
+            .collect::<Vec<_>>();
+        let one = self.constant_node(1.0);
+        Some(
+            rest.into_iter()
+                .fold(one, |product, f| self.insert(Node::Mul(product, f))),
+        )
     }
 
     /// Evaluates the nodes `outputs` for the given inputs (a small numeric interpreter of the
@@ -231,6 +335,57 @@ mod tests {
         assert_eq!(g.insert(Node::Neg(n)), x);
         let half_pi = g.constant_node(std::f64::consts::FRAC_PI_2);
         assert_eq!(g.insert(Node::Cos(half_pi)), zero);
+    }
+
+    /// Each cancellation gives the node it promises, and evaluates as the expression it
+    /// replaces (to rounding) at inputs away from zero.
+    #[test]
+    fn cancellations_leave_the_remaining_terms() {
+        let mut g = Graph::default();
+        let [a, b, z] = [0, 1, 2].map(|k| g.insert(Node::Input(k)));
+        let inputs = [0.7, -1.3, 2.9];
+        let value = |g: &Graph, id: NodeId| g.eval(&inputs, &[id])[0];
+        let (a_minus_b, a_plus_b) = (g.insert(Node::Sub(a, b)), g.insert(Node::Add(a, b)));
+        let b_minus_a = g.insert(Node::Sub(b, a));
+        assert_eq!(g.insert(Node::Sub(a, a_minus_b)), b, "a - (a - b)");
+        assert_eq!(g.insert(Node::Add(a, b_minus_a)), b, "a + (b - a)");
+        assert_eq!(g.insert(Node::Sub(a_plus_b, a)), b, "(a + b) - a");
+        let minus_b = g.insert(Node::Neg(b));
+        assert_eq!(g.insert(Node::Sub(a, a_plus_b)), minus_b, "a - (a + b)");
+        let nested = g.insert(Node::Add(a_plus_b, z));
+        let deeper = g.insert(Node::Sub(a, nested));
+        let b_plus_z = g.insert(Node::Add(b, z));
+        assert_eq!(g.node(deeper), Node::Neg(b_plus_z), "a - ((a + b) + z)");
+
+        let (two, half) = (g.constant_node(2.0), g.constant_node(0.5));
+        let two_a = g.insert(Node::Mul(two, a));
+        let gathered = g.insert(Node::Mul(half, two_a));
+        assert_eq!(gathered, a, "0.5 (2 a)");
+        let half_a = g.insert(Node::Mul(half, a));
+        let like = g.insert(Node::Add(a, half_a));
+        let one_and_half = g.constant_node(1.5);
+        assert_eq!(like, g.insert(Node::Mul(one_and_half, a)), "a + 0.5 a");
+        let unlike = g.insert(Node::Sub(two_a, half_a));
+        assert!(
+            (value(&g, unlike) - 1.5 * inputs[0]).abs() < 1e-15,
+            "2 a - 0.5 a"
+        );
+        assert_eq!(g.insert(Node::Sub(half_a, half_a)), g.constant_node(0.0));
+
+        // A unit vector's component `b / r` times a length `3 r`: `3 b`, without `r`.
+        let r = g.insert(Node::Sqrt(a_plus_b));
+        let one = g.constant_node(1.0);
+        let inverse = g.insert(Node::Div(one, r));
+        let unit = g.insert(Node::Mul(b, inverse));
+        let three = g.constant_node(3.0);
+        let length = g.insert(Node::Mul(three, r));
+        let scaled = g.insert(Node::Mul(unit, length));
+        assert_eq!(scaled, g.insert(Node::Mul(three, b)), "(b / r) (3 r)");
+        let with_z = g.insert(Node::Mul(unit, z));
+        let inputs = [1.7, 0.4, 2.9];
+        let expected = 0.4 / (1.7f64 + 0.4).sqrt() * 2.9;
+        assert!((g.eval(&inputs, &[with_z])[0] - expected).abs() < 1e-15);
+        assert_eq!(g.insert(Node::Mul(inverse, r)), one, "r (1 / r)");
     }
 
     #[test]
