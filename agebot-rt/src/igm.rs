@@ -27,7 +27,7 @@ pub fn boundary_root(radicand: f64, scale: f64) -> Option<f64> {
 /// far (m) the attachment point is beyond the rod `rod` (m).
 ///
 /// # Errors
-/// [`KinematicsError::ChainUnreachable`] naming the chain, with the margin in m.
+/// [`KinematicsError::ChainUnreachableBy`] naming the chain, with the margin in m.
 #[inline]
 pub fn prismatic_distance_root(
     chain: &'static str,
@@ -48,7 +48,7 @@ pub fn prismatic_distance_root(
 /// how far out of reach `target` (m, in the chain's base frame) is for links `a1`, `a2` (m).
 ///
 /// # Errors
-/// [`KinematicsError::ChainUnreachable`] naming the chain, with the margin in m.
+/// [`KinematicsError::ChainUnreachableBy`] naming the chain, with the margin in m.
 #[inline]
 pub fn planar_rr_root(
     chain: &'static str,
@@ -102,7 +102,7 @@ pub fn rod_reach(rod: f64, radicand: f64) -> (Reach, f64) {
 /// `(wx, wy)` is out of the reach of links `l2`, `l3` (m).
 ///
 /// # Errors
-/// [`KinematicsError::Unreachable`] with the margin in m.
+/// [`KinematicsError::UnreachableBy`] with the margin in m.
 pub fn planar_prrr_check_reach(
     l2: f64,
     l3: f64,
