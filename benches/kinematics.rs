@@ -142,9 +142,14 @@ fn bench_wrist(c: &mut Criterion) {
     let qs: Vec<[f64; 3]> = (0..1024)
         .map(|k| AgebotWrist::igm(&pose(k)).expect("reachable").q)
         .collect();
-    let states: Vec<_> = (0..1024)
-        .map(|k| AgebotWrist::dgm(&qs[k], &pose(k)).expect("converges").state)
-        .collect();
+    // Each state is the previous tick's solution, as a controller keeps it (from the second
+    // on, with the reduced DGM's linearisation).
+    let mut states = vec![AgebotWrist::dgm(&qs[0], &pose(0)).expect("converges").state];
+    for k in 1..1024 {
+        let previous = states[k - 1];
+        let next = AgebotWrist::dgm_from(&qs[k], &previous, 10).expect("converges");
+        states.push(next.state);
+    }
 
     let mut group = c.benchmark_group("wrist");
     group.bench_function("sin_cos_x3", |b| {

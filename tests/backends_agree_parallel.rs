@@ -347,6 +347,26 @@ macro_rules! reduced_agreement {
             let Ok(previous) = $ty::dgm(&ik.q, &x) else {
                 return Ok(());
             };
+            // At its own solution the reduced solve takes no step and keeps the equations
+            // linearised there: `q_IGM(R) = q` to the tolerance, and the step's matrix is
+            // `-J_e^b`, which the tick computes through the chain Jacobians (eqs. 24–26).
+            let settled = $ty::dgm_from_reduced(&ik.q, &previous.state, 10)
+                .ok_or_else(|| TestCaseError::fail("the reduced DGM declined at a solution"))?;
+            prop_assert_eq!(settled.iterations, 0);
+            let linear = settled
+                .state
+                .reduced
+                .ok_or_else(|| TestCaseError::fail("a reduced solution without linearisation"))?;
+            agree("linearised q", relative(&linear.q, &ik.q, false), 2e-12)?;
+            let at_x = $ty::tick(&x, &[0.0; 3], &[0.0; 3])
+                .map_err(|e| TestCaseError::fail(e.to_string()))?;
+            let je = nalgebra::Matrix3::from_fn(|r, c| at_x.jacobian_inverse[r][c])
+                .try_inverse()
+                .ok_or_else(|| TestCaseError::fail("singular"))?;
+            let step = nalgebra::Matrix3::from_fn(|r, c| linear.step[r][c]);
+            agree("linearised step", (step + je).norm() / je.norm(), 1e-10)?;
+            let mut cold = settled.state;
+            cold.reduced = None;
             let mut interpreted = InterpretedParallel::new(model);
             for dt in [1e-3, 2e-2] {
                 let next: [f64; 3] = std::array::from_fn(|k| x[k] + dt * v[k]);
@@ -399,6 +419,15 @@ macro_rules! reduced_agreement {
                 let from = $ty::dgm_from(&ik.q, &previous.state, 10)
                     .map_err(|e| TestCaseError::fail(format!("dgm_from: {e}")))?;
                 prop_assert_eq!(from, reduced);
+                // From the linearised solution the first step needs no evaluation: the same
+                // iterates as from the bare state, to rounding.
+                let warm = $ty::dgm_from_reduced(&ik.q, &settled.state, 10);
+                let fresh = $ty::dgm_from_reduced(&ik.q, &cold, 10);
+                let (Some(warm), Some(fresh)) = (warm, fresh) else {
+                    return Err(TestCaseError::fail("a reduced solve declined"));
+                };
+                prop_assert_eq!(warm.iterations, fresh.iterations);
+                agree("warm start", relative(&warm.x, &fresh.x, false), 1e-14)?;
             }
             Ok(())
         }

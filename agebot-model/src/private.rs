@@ -39,8 +39,8 @@ pub use agebot_rt::{check_chain, check_finite, check_platform, planar_prrr_check
 pub use crate::backend::{DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick};
 pub use crate::runtime::parallel::{
     DGM_MAX_ITERATIONS, DgmSolution, FixedSolution, ParallelEvaluation, PrismaticDistanceBranch,
-    REGULAR_BOUND_SQUARED, ReducedEquations, boundary_root, cayley_retraction, condition_of,
-    newton_direction, solve_reduced, wrap_angle as wrap_chain_angle,
+    REGULAR_BOUND_SQUARED, ReducedEquations, ReducedStart, boundary_root, cayley_retraction,
+    condition_of, newton_direction, solve_reduced, wrap_angle as wrap_chain_angle,
 };
 // The fallible solvers and reach checks with the generated functions' error.
 pub use agebot_rt::{planar_rr_root, prismatic_distance_root, solve_fixed};

@@ -345,52 +345,70 @@ pub struct ReducedEquations<const M: usize, P, B> {
     pub residual: [f64; M],
     /// The Newton step `w = -J_e^b f` (rad, in F_b).
     pub step: [f64; M],
-    /// Gives the square of an upper bound of the loop-closure Jacobian's condition number at
-    /// the configuration (infinite or NaN when singular): called once, at the solution only,
-    /// so the iterates before it do not pay for it (generated code: the rest of the same
-    /// straight-line body). Squared, so that it needs no square root.
-    pub condition_bound_squared: B,
+    /// What only the solution needs, called once, there, so the iterates before it do not
+    /// pay for it (generated code: the rest of the same straight-line body): the square of an
+    /// upper bound of the loop-closure Jacobian's condition number at the configuration
+    /// (infinite or NaN when singular; squared, so that it needs no square root), and the
+    /// linearisation to keep in the solution's state ([`crate::ReducedStart`]).
+    pub at_solution: B,
     /// What the caller needs again at the solution (generated code: the IGM's square roots).
     pub at: P,
 }
 
 /// Newton on the reduced equations from `start`: `equations(s)` evaluates them (`None` when a
-/// chain is out of reach), `retract(s, w)` moves the state by a step. Returns the solution and
-/// the payload of its last evaluation, or `None` when the caller must run the loop-closure
-/// DGM instead (see the module documentation); it never returns a non-finite solution.
-pub fn solve_reduced<S, P, B: FnOnce() -> f64, const M: usize>(
+/// chain is out of reach), `retract(s, w)` moves the state by a step, and `first`, when
+/// known, is the residual and the step at `start` (from the previous solution's
+/// [`crate::ReducedStart`]), so that the equations are evaluated at the iterates only.
+/// Returns the solution with the payload and the linearisation of its last evaluation, or
+/// `None` when the caller must run the loop-closure DGM instead (see the module
+/// documentation); it never returns a non-finite solution.
+pub fn solve_reduced<S, P, L, B: FnOnce() -> (f64, L), const M: usize>(
     start: S,
+    first: Option<([f64; M], [f64; M])>,
     equations: impl Fn(&S) -> Option<ReducedEquations<M, P, B>>,
     retract: impl Fn(&S, &[f64; M]) -> S,
     max_iterations: usize,
-) -> Option<(FixedSolution<S>, P)> {
+) -> Option<(FixedSolution<S>, P, L)> {
     // Squared norms: the tests need no square root (the residual halves when its square falls
-    // to a quarter); the solution's residual is the norm of its last evaluation.
+    // to a quarter); the solution's residual is the norm of its last evaluation, which is
+    // always one of `equations` (a start that meets the tolerance is evaluated).
+    let tolerance_squared = DGM_TOLERANCE * DGM_TOLERANCE;
     let mut state = start;
-    let mut e = equations(&state)?;
-    let mut squared = squared_norm(&e.residual);
+    let (mut residual, mut step, mut last) =
+        match first.filter(|(f, _)| squared_norm(f) >= tolerance_squared) {
+            Some((f, w)) => (f, w, None),
+            None => {
+                let e = equations(&state)?;
+                (e.residual, e.step, Some(e))
+            }
+        };
+    let mut squared = squared_norm(&residual);
     let mut iterations = 0;
-    while squared >= DGM_TOLERANCE * DGM_TOLERANCE {
+    while squared >= tolerance_squared {
         if iterations == max_iterations {
             return None;
         }
-        let next = retract(&state, &e.step);
+        let next = retract(&state, &step);
         let next_e = equations(&next)?;
         let next_squared = squared_norm(&next_e.residual);
         // A non-finite residual is `f64::MAX` here (`squared_norm`), never NaN.
         if next_squared >= 0.25 * squared {
             return None;
         }
-        (state, e, squared) = (next, next_e, next_squared);
+        (state, residual, step, squared) = (next, next_e.residual, next_e.step, next_squared);
+        last = Some(next_e);
         iterations += 1;
     }
-    ((e.condition_bound_squared)() <= 0.25 * SINGULAR_CONDITION * SINGULAR_CONDITION).then_some((
+    let e = last?;
+    let (bound_squared, linearisation) = (e.at_solution)();
+    (bound_squared <= 0.25 * SINGULAR_CONDITION * SINGULAR_CONDITION).then_some((
         FixedSolution {
             state,
             iterations,
-            residual: residual_norm(&e.residual),
+            residual: residual_norm(&residual),
         },
         e.at,
+        linearisation,
     ))
 }
 

@@ -43,7 +43,7 @@ pub use igm::{
 };
 pub use math::atan2;
 pub use nalgebra;
-pub use types::{DgmState, ParallelDgm, ParallelIgm, ParallelTick, SerialTick};
+pub use types::{DgmState, ParallelDgm, ParallelIgm, ParallelTick, ReducedStart, SerialTick};
 
 /// The interpreter's name for [`wrap_angle`] in parallel chains (generated code of both kinds
 /// calls it by this name).

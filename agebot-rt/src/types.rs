@@ -53,6 +53,40 @@ pub struct DgmState<const K: usize, const C: usize> {
     pub position: [f64; 3],
     /// Every chain's joint coordinates, actuated first.
     pub chain_q: [[f64; C]; K],
+    /// The reduced equations linearised at `rotation`, when the reduced DGM
+    /// (`dgm_from_reduced`) produced this state: the next `dgm_from` from it then takes its
+    /// first Newton step without evaluating them again. `None` from `dgm_start` and the
+    /// loop-closure solve; always safe to set to `None`.
+    pub reduced: Option<ReducedStart<K>>,
+}
+
+/// The reduced DGM's equations `f(R) = q_IGM(R) - q` linearised at a solution `R`, for
+/// `M = K` actuated sliders: what the next solve from `R` needs for its first step, whatever
+/// its new `q`.
+///
+/// The Newton step (eq. 26) is linear in the residual, `w = -J_e^b f = N f`, and `q_IGM(R)`
+/// does not depend on `q`: so at the previous tick's solution both are known, and a tick's
+/// solve evaluates the equations only at its iterates (two instead of three from a pose
+/// 1 mrad away).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReducedStart<const M: usize> {
+    /// `q_IGM(R)`: the actuated coordinates of the IGM at the orientation (m).
+    pub q: [f64; M],
+    /// `N = -J_e^b` by rows (rad/m): the step is `N (q_IGM(R) - q)`.
+    pub step: [[f64; M]; M],
+}
+
+impl<const M: usize> ReducedStart<M> {
+    /// The residual `q_IGM(R) - q` and the Newton step `N (q_IGM(R) - q)` for actuated
+    /// coordinates `q`.
+    #[must_use]
+    #[inline]
+    pub fn equations_at(&self, q: &[f64; M]) -> ([f64; M], [f64; M]) {
+        let residual: [f64; M] = core::array::from_fn(|i| self.q[i] - q[i]);
+        let step =
+            core::array::from_fn(|i| self.step[i].iter().zip(&residual).map(|(n, f)| n * f).sum());
+        (residual, step)
+    }
 }
 
 /// A DGM solution of generated code: one assembly mode.

@@ -2430,6 +2430,7 @@ impl AgebotWrist {
             rotation,
             position,
             chain_q,
+            reduced: None,
         }
     }
     ///The DGM (no closed form, paper §I-B): Newton from the pose `seed` (see `dgm_start`) with at most 50 steps, as the interpreter (same tolerance, 1e-12 m, same step halving and stall rule, no damped fallback).
@@ -2558,7 +2559,7 @@ impl AgebotWrist {
             passive_positive: true,
         },
     ];
-    ///The reduced DGM's equations at the platform orientation `rotation` (rows of `R_e^b`) for the actuated coordinates `q`: the residual `q_IGM(R) - q` (eq. 11, m), the Newton step `w = -J_e^b (q_IGM(R) - q)` (eq. 26; `R <- cay(w) R`, rad in F_b), and (computed when called, at the solution) the square of an upper bound of the loop-closure Jacobian's condition number. `None` when a chain cannot reach its attachment point.
+    ///The reduced DGM's equations at the platform orientation `rotation` (rows of `R_e^b`) for the actuated coordinates `q`: the residual `q_IGM(R) - q` (eq. 11, m), the Newton step `w = -J_e^b (q_IGM(R) - q)` (eq. 26; `R <- cay(w) R`, rad in F_b), and (computed when called, at the solution) the square of an upper bound of the loop-closure Jacobian's condition number with the linearisation `q_IGM(R)`, `-J_e^b` that the next solve from this orientation starts from. `None` when a chain cannot reach its attachment point.
     #[inline]
     fn dgm_reduced_equations(
         q: &[f64; 3],
@@ -2567,7 +2568,7 @@ impl AgebotWrist {
         ::agebot_model::__private::ReducedEquations<
             3,
             [f64; 3],
-            impl FnOnce() -> f64 + use<>,
+            impl FnOnce() -> (f64, ::agebot_model::__private::ReducedStart<3>) + use<>,
         >,
     > {
         let t1 = rotation[0][0] * 0.029179282604843697 + rotation[0][1] * 0.05054;
@@ -2604,70 +2605,91 @@ impl AgebotWrist {
             + rotation[2][1] * 0.000000000000000020816681711721685;
         let t12 = rotation[2][0] * 0.029179282604843655
             + rotation[2][1] * -0.05054000000000002;
-        let t24 = q[0] + roots[0] - (0.278 + t3);
-        let t25 = -t24;
-        let t26 = q[1] + roots[1] - (0.278 + t7);
-        let t27 = -t26;
-        let t28 = q[2] + roots[2] - (0.278 + t12);
-        let t29 = -t28;
-        let t30 = roots[0] * t2 - t2 * t3;
-        let t31 = t3 * t4 - roots[0] * t1;
-        let t32 = t1 * t2 - t2 * t4;
-        let t33 = roots[1] * t6 - t7 * t9;
-        let t34 = t7 * t8 - roots[1] * t5;
-        let t35 = t5 * t9 - t6 * t8;
-        let t36 = roots[2] * t11 - t12 * t14;
-        let t37 = t12 * t13 - roots[2] * t10;
-        let t38 = t10 * t14 - t11 * t13;
-        let t39 = t34 * t38 - t35 * t37;
-        let t40 = t35 * t36 - t33 * t38;
-        let t41 = t33 * t37 - t34 * t36;
-        let t42 = t32 * t37 - t31 * t38;
-        let t43 = t30 * t38 - t32 * t36;
-        let t44 = t31 * t36 - t30 * t37;
-        let t45 = t31 * t35 - t32 * t34;
-        let t46 = t32 * t33 - t30 * t35;
-        let t47 = t30 * t34 - t31 * t33;
-        let t48 = roots[0] * t24;
-        let t49 = roots[1] * t26;
-        let t50 = roots[2] * t28;
-        let t51 = 1.0 / (t32 * t41 + t30 * t39 + t31 * t40);
-        let t52 = t51 * (t39 * t48 + t42 * t49 + t45 * t50);
-        let t53 = t51 * (t40 * t48 + t43 * t49 + t46 * t50);
-        let t54 = t51 * (t41 * t48 + t44 * t49 + t47 * t50);
+        let t24 = roots[0] - (0.278 + t3);
+        let t26 = roots[1] - (0.278 + t7);
+        let t28 = roots[2] - (0.278 + t12);
+        let t30 = q[0] + t24;
+        let t31 = -t30;
+        let t32 = q[1] + t26;
+        let t33 = -t32;
+        let t34 = q[2] + t28;
+        let t35 = -t34;
+        let t36 = roots[0] * t2 - t2 * t3;
+        let t37 = t3 * t4 - roots[0] * t1;
+        let t38 = t1 * t2 - t2 * t4;
+        let t39 = roots[1] * t6 - t7 * t9;
+        let t40 = t7 * t8 - roots[1] * t5;
+        let t41 = t5 * t9 - t6 * t8;
+        let t42 = roots[2] * t11 - t12 * t14;
+        let t43 = t12 * t13 - roots[2] * t10;
+        let t44 = t10 * t14 - t11 * t13;
+        let t45 = t40 * t44 - t41 * t43;
+        let t46 = t41 * t42 - t39 * t44;
+        let t47 = t39 * t43 - t40 * t42;
+        let t48 = t38 * t43 - t37 * t44;
+        let t49 = t36 * t44 - t38 * t42;
+        let t50 = t37 * t42 - t36 * t43;
+        let t51 = t37 * t41 - t38 * t40;
+        let t52 = t38 * t39 - t36 * t41;
+        let t53 = t36 * t40 - t37 * t39;
+        let t54 = roots[0] * t30;
+        let t55 = roots[1] * t32;
+        let t56 = roots[2] * t34;
+        let t57 = 1.0 / (t38 * t47 + t36 * t45 + t37 * t46);
+        let t58 = t57 * (t45 * t54 + t48 * t55 + t51 * t56);
+        let t59 = t57 * (t46 * t54 + t49 * t55 + t52 * t56);
+        let t60 = t57 * (t47 * t54 + t50 * t55 + t53 * t56);
         Some(::agebot_model::__private::ReducedEquations {
-            residual: [t25, t27, t29],
-            step: [t52, t53, t54],
-            condition_bound_squared: move || {
-                let t55 = t15 + t16;
-                let t56 = roots[0] * roots[0];
-                let t57 = 2.0 * (t3 * t3 + t16 + t1 * t1);
-                let t58 = 0.02146225 + t55;
-                let t59 = 0.02146225 - t56;
-                let t60 = (t55 * t58 - t59 * t59) / (t55 * t55 * t56);
-                let t61 = t18 + t19;
-                let t62 = roots[1] * roots[1];
-                let t63 = 2.0 * (t7 * t7 + t5 * t5 + t6 * t6);
-                let t64 = 0.02146225 + t61;
-                let t65 = 0.02146225 - t62;
-                let t66 = (t61 * t64 - t65 * t65) / (t61 * t61 * t62);
-                let t67 = t21 + t22;
-                let t68 = roots[2] * roots[2];
-                let t69 = 2.0 * (t12 * t12 + t10 * t10 + t11 * t11);
-                let t70 = 0.02146225 + t67;
-                let t71 = 0.02146225 - t68;
-                let t72 = (t67 * t70 - t71 * t71) / (t67 * t67 * t68);
-                let t73 = (0.02146225 / t56 + 0.02146225 / t62 + 0.02146225 / t68) * t51
-                    * t51
-                    * (t56 * (t41 * t41 + t39 * t39 + t40 * t40)
-                        + t62 * (t44 * t44 + t42 * t42 + t43 * t43)
-                        + t68 * (t47 * t47 + t45 * t45 + t46 * t46));
-                let t74 = (t57 + t58 + t63 + t64 + t69 + t70)
-                    * (t73
+            residual: [t31, t33, t35],
+            step: [t58, t59, t60],
+            at_solution: move || {
+                let t25 = -t24;
+                let t27 = -t26;
+                let t29 = -t28;
+                let t61 = -(t57 * roots[0] * t45);
+                let t62 = -(t57 * roots[0] * t46);
+                let t63 = -(t57 * roots[0] * t47);
+                let t64 = -(t57 * roots[1] * t48);
+                let t65 = -(t57 * roots[1] * t49);
+                let t66 = -(t57 * roots[1] * t50);
+                let t67 = -(t57 * roots[2] * t51);
+                let t68 = -(t57 * roots[2] * t52);
+                let t69 = -(t57 * roots[2] * t53);
+                let t70 = t15 + t16;
+                let t71 = roots[0] * roots[0];
+                let t72 = 2.0 * (t3 * t3 + t16 + t1 * t1);
+                let t73 = 0.02146225 + t70;
+                let t74 = 0.02146225 - t71;
+                let t75 = (t70 * t73 - t74 * t74) / (t70 * t70 * t71);
+                let t76 = t18 + t19;
+                let t77 = roots[1] * roots[1];
+                let t78 = 2.0 * (t7 * t7 + t5 * t5 + t6 * t6);
+                let t79 = 0.02146225 + t76;
+                let t80 = 0.02146225 - t77;
+                let t81 = (t76 * t79 - t80 * t80) / (t76 * t76 * t77);
+                let t82 = t21 + t22;
+                let t83 = roots[2] * roots[2];
+                let t84 = 2.0 * (t12 * t12 + t10 * t10 + t11 * t11);
+                let t85 = 0.02146225 + t82;
+                let t86 = 0.02146225 - t83;
+                let t87 = (t82 * t85 - t86 * t86) / (t82 * t82 * t83);
+                let t88 = (0.02146225 / t71 + 0.02146225 / t77 + 0.02146225 / t83) * t57
+                    * t57
+                    * (t71 * (t47 * t47 + t45 * t45 + t46 * t46)
+                        + t77 * (t50 * t50 + t48 * t48 + t49 * t49)
+                        + t83 * (t53 * t53 + t51 * t51 + t52 * t52));
+                let t89 = (t72 + t73 + t78 + t79 + t84 + t85)
+                    * (t88
                         + 2.0
-                            * (t60 + t66 + t72
-                                + (t57 * t60 + t63 * t66 + t69 * t72) * t73));
-                t74
+                            * (t75 + t81 + t87
+                                + (t72 * t75 + t78 * t81 + t84 * t87) * t88));
+                (
+                    t89,
+                    ::agebot_model::__private::ReducedStart {
+                        q: [t25, t27, t29],
+                        step: [[t61, t64, t67], [t62, t65, t68], [t63, t66, t69]],
+                    },
+                )
             },
             at: roots,
         })
@@ -2684,8 +2706,9 @@ impl AgebotWrist {
         if !Self::DGM_BRANCHES.iter().zip(&start.chain_q).all(|(b, c)| b.contains(c)) {
             return None;
         }
-        let (solution, roots) = ::agebot_model::__private::solve_reduced(
+        let (solution, roots, linear) = ::agebot_model::__private::solve_reduced(
             start.rotation,
+            start.reduced.map(|l| l.equations_at(q)),
             |r| Self::dgm_reduced_equations(q, r),
             ::agebot_model::__private::cayley_retraction,
             max_iterations,
@@ -2761,6 +2784,7 @@ impl AgebotWrist {
                 rotation,
                 position: start.position,
                 chain_q,
+                reduced: Some(linear),
             },
             iterations: solution.iterations,
             residual: solution.residual,

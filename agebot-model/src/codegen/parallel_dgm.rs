@@ -232,7 +232,7 @@ fn dgm_solve_fns(model: &ParallelModel, reduced: bool) -> Result<TokenStream, St
             let (rotation, position) = { #(#seed_statements)* (#rotation, [#(#position),*]) };
             let mut chain_q = #start_chains;
             #set_start
-            #p::DgmState { rotation, position, chain_q }
+            #p::DgmState { rotation, position, chain_q, reduced: None }
         }
 
         #[doc = "The DGM (no closed form, paper §I-B): Newton from the pose `seed` (see `dgm_start`) with at most 50 steps, as the interpreter (same tolerance, 1e-12 m, same step halving and stall rule, no damped fallback)."]

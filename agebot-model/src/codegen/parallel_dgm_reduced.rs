@@ -69,13 +69,14 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
     let s = Sizes::of(model);
     let (ml, kl, cl, g) = (lit(s.m), lit(s.k), lit(s.c), s.generics());
     let p = private();
-    // Stage 1 (the radicands), the equations, and the condition bound in a last phase:
-    // computed once, at the solution.
+    // Stage 1 (the radicands), the equations, and in a last phase what only the solution
+    // needs (the condition bound, the linearisation for the next solve): computed once.
     let equations = pt::reduced_equations(model);
-    let mut phases = phased_bodies(&equations, &[equations.stage1, 2 * s.m, 1])?;
+    let last = 1 + s.m + s.m * s.m;
+    let mut phases = phased_bodies(&equations, &[equations.stage1, 2 * s.m, last])?;
     let Body {
         statements: check,
-        outputs: bound,
+        outputs: at_solution,
     } = phases.pop().ok_or("no phases")?;
     let Body {
         statements: stage2,
@@ -90,7 +91,9 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
         quote! { #p::boundary_root(#r, #scale)? }
     });
     let (residual, step) = outputs.split_at(s.m);
-    let bound = &bound[0];
+    let (bound, linear) = at_solution.split_first().ok_or("no condition bound")?;
+    let (linear_q, linear_step) = linear.split_at(s.m);
+    let linear_step = rows_of(linear_step, s.m);
     let Body {
         statements: stage3,
         outputs: joints,
@@ -100,7 +103,7 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
     let set = super::parallel_dgm::set_actuated(model, &quote! { chain_q });
     let branches = branches(model);
     let equations_doc = docs(&[
-        "The reduced DGM's equations at the platform orientation `rotation` (rows of `R_e^b`) for the actuated coordinates `q`: the residual `q_IGM(R) - q` (eq. 11, m), the Newton step `w = -J_e^b (q_IGM(R) - q)` (eq. 26; `R <- cay(w) R`, rad in F_b), and (computed when called, at the solution) the square of an upper bound of the loop-closure Jacobian's condition number. `None` when a chain cannot reach its attachment point.",
+        "The reduced DGM's equations at the platform orientation `rotation` (rows of `R_e^b`) for the actuated coordinates `q`: the residual `q_IGM(R) - q` (eq. 11, m), the Newton step `w = -J_e^b (q_IGM(R) - q)` (eq. 26; `R <- cay(w) R`, rad in F_b), and (computed when called, at the solution) the square of an upper bound of the loop-closure Jacobian's condition number with the linearisation `q_IGM(R)`, `-J_e^b` that the next solve from this orientation starts from. `None` when a chain cannot reach its attachment point.",
     ]);
     let solve_doc = docs(&[
         "The DGM from a previous solution's `state` by the reduced solve (paper eqs. 11 and 26): Newton on `q_IGM(R) = q` alone, an M x M step from the IGM and `(J_e^b)^-1`, instead of the loop closure with the passive joints. It returns what `dgm_from` does, or `None` when it cannot tell: a start off the description's IGM branch, a step that does not halve the residual (no longer near the solution), a chain out of reach, the iteration limit, or a solution whose loop-closure Jacobian may be near singular. `dgm_from` then runs the loop-closure DGM from the same start.",
@@ -113,14 +116,17 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
 
         #equations_doc
         #[inline]
-        fn dgm_reduced_equations(q: &[f64; #ml], rotation: &[[f64; 3]; 3]) -> Option<#p::ReducedEquations<#ml, [f64; #kl], impl FnOnce() -> f64 + use<>>> {
+        fn dgm_reduced_equations(q: &[f64; #ml], rotation: &[[f64; 3]; 3]) -> Option<#p::ReducedEquations<#ml, [f64; #kl], impl FnOnce() -> (f64, #p::ReducedStart<#ml>) + use<>>> {
             #(#stage1)*
             let roots = [#(#roots),*];
             #(#stage2)*
             Some(#p::ReducedEquations {
                 residual: [#(#residual),*],
                 step: [#(#step),*],
-                condition_bound_squared: move || { #(#check)* #bound },
+                at_solution: move || {
+                    #(#check)*
+                    (#bound, #p::ReducedStart { q: [#(#linear_q),*], step: #linear_step })
+                },
                 at: roots,
             })
         }
@@ -131,8 +137,9 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
             if !Self::DGM_BRANCHES.iter().zip(&start.chain_q).all(|(b, c)| b.contains(c)) {
                 return None;
             }
-            let (solution, roots) = #p::solve_reduced(
+            let (solution, roots, linear) = #p::solve_reduced(
                 start.rotation,
+                start.reduced.map(|l| l.equations_at(q)),
                 |r| Self::dgm_reduced_equations(q, r),
                 #p::cayley_retraction,
                 max_iterations,
@@ -144,7 +151,7 @@ pub(super) fn reduced_dgm_fns(model: &ParallelModel) -> Result<Option<TokenStrea
             Some(#p::ParallelDgm {
                 x: #p::euler_coordinates(&rotation),
                 chain_q,
-                state: #p::DgmState { rotation, position: start.position, chain_q },
+                state: #p::DgmState { rotation, position: start.position, chain_q, reduced: Some(linear) },
                 iterations: solution.iterations,
                 residual: solution.residual,
             })

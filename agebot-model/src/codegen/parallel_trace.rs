@@ -550,9 +550,11 @@ fn reduced_frame(inputs: &mut Inputs, model: &ParallelModel) -> Frame<Sym> {
 
 /// The reduced DGM's equations: inputs `q`, `rotation`, `roots`; outputs per chain the
 /// radicand of eq. 11 (stage 1), then from their roots the residual `q_IGM(R) - q` (M), the
-/// Newton step `-J_e^b (q_IGM(R) - q)` (M) and the squared condition bound (1), both from the
+/// Newton step `-J_e^b (q_IGM(R) - q)` (M), and for the solution the squared condition bound
+/// (1), `q_IGM(R)` (M) and the step's matrix `N = -J_e^b` by rows (M x M), all from the
 /// chains' rods ([`reduced_newton_step`], [`reduced_condition_bound_squared`]): no passive
-/// angle, no chain Jacobian.
+/// angle, no chain Jacobian. The step is linear in the residual, so column j of `N` is the
+/// step of the unit residual `e_j`: the same trace, whose zeros fold away.
 #[must_use]
 pub fn reduced_equations(model: &ParallelModel) -> ParallelTraced {
     staged(|inputs| {
@@ -563,18 +565,28 @@ pub fn reduced_equations(model: &ParallelModel) -> ParallelTraced {
         compute_platform_frame(model, &mut data, platform);
         let stage1 = radicands(model, &data);
         let chain_q = chain_joints(model, &data, &roots);
-        let residual: Vec<Sym> = model
+        let actuated: Vec<Sym> = model
             .chains
             .iter()
             .zip(&chain_q)
             .flat_map(|(chain, c)| c[..chain.actuated].to_vec())
-            .zip(&q)
-            .map(|(a, b)| a - *b)
             .collect();
+        let residual: Vec<Sym> = actuated.iter().zip(&q).map(|(a, b)| *a - *b).collect();
         let step = reduced_newton_step(model, &data, &roots, &residual);
+        let m = residual.len();
+        let columns: Vec<[Sym; 3]> = (0..m)
+            .map(|j| {
+                let unit: Vec<Sym> = (0..m)
+                    .map(|i| Sym::from_f64(if i == j { 1.0 } else { 0.0 }))
+                    .collect();
+                reduced_newton_step(model, &data, &roots, &unit)
+            })
+            .collect();
         let mut out = residual;
         out.extend(step);
         out.push(reduced_condition_bound_squared(model, &data, &roots));
+        out.extend(actuated);
+        out.extend((0..3).flat_map(|i| columns.iter().map(move |c| c[i])));
         (stage1, out)
     })
 }

@@ -33,7 +33,7 @@
 //! decides (a solution, or its error).
 
 // The solver is in `agebot-rt`, shared with `no_std` generated code.
-pub use agebot_rt::{ReducedEquations, cayley_retraction, solve_reduced};
+pub use agebot_rt::{ReducedEquations, ReducedStart, cayley_retraction, solve_reduced};
 
 use super::ParallelData;
 use super::igm_closed::prismatic_distance_rod;
@@ -290,30 +290,55 @@ mod tests {
 
     #[test]
     fn solve_reduced_converges_or_declines() {
+        let evaluations = std::cell::Cell::new(0);
         let equations = |x: &f64| {
+            evaluations.set(evaluations.get() + 1);
             Some(ReducedEquations {
                 residual: [x * x - 2.0],
                 step: [-(x * x - 2.0) / (2.0 * x)],
-                condition_bound_squared: || 1.0,
+                at_solution: {
+                    let slope = 2.0 * x;
+                    move || (1.0, slope)
+                },
                 at: *x,
             })
         };
         let retract = |x: &f64, w: &[f64; 1]| x + w[0];
-        let (solution, at) = solve_reduced(1.5, equations, retract, 10).expect("converges");
+        let (solution, at, slope) =
+            solve_reduced(1.5, None, equations, retract, 10).expect("converges");
         assert!((solution.state - 2f64.sqrt()).abs() < 1e-15);
         assert_eq!(at, solution.state);
+        assert_eq!(
+            slope,
+            2.0 * solution.state,
+            "the last evaluation's linearisation"
+        );
         assert!(solution.iterations <= 4, "{}", solution.iterations);
-        assert!(solve_reduced(1.5, equations, retract, 1).is_none(), "limit");
+        let fresh = evaluations.replace(0);
+        // The residual and step at the start given: the same iterates, one evaluation less.
+        let first = Some(([1.5 * 1.5 - 2.0], [-(1.5 * 1.5 - 2.0) / 3.0]));
+        let (cached, ..) = solve_reduced(1.5, first, equations, retract, 10).expect("converges");
+        assert_eq!(cached, solution);
+        assert_eq!(evaluations.replace(0), fresh - 1);
+        // A start that already meets the tolerance is evaluated: its bound decides.
+        let root = 2f64.sqrt();
+        let at_root = Some(([root * root - 2.0], [0.0]));
+        let (still, ..) = solve_reduced(root, at_root, equations, retract, 10).expect("solved");
+        assert_eq!((still.iterations, evaluations.get()), (0, 1));
+        assert!(
+            solve_reduced(1.5, None, equations, retract, 1).is_none(),
+            "limit"
+        );
         // From 0.01 the first step overshoots to about 100: the residual grows.
-        assert!(solve_reduced(0.01, equations, retract, 10).is_none());
+        assert!(solve_reduced(0.01, None, equations, retract, 10).is_none());
         let singular = |x: &f64| {
             equations(x).map(|e| ReducedEquations {
                 residual: e.residual,
                 step: e.step,
-                condition_bound_squared: || f64::NAN,
+                at_solution: || (f64::NAN, 0.0),
                 at: e.at,
             })
         };
-        assert!(solve_reduced(1.5, singular, retract, 10).is_none());
+        assert!(solve_reduced(1.5, None, singular, retract, 10).is_none());
     }
 }

@@ -67,8 +67,8 @@ pub use dgm::{
     retract_rotation, spatial_coordinates,
 };
 pub use dgm_reduced::{
-    ReducedEquations, cayley_retraction, reduced_condition_bound_squared, reduced_newton_step,
-    solve_reduced,
+    ReducedEquations, ReducedStart, cayley_retraction, reduced_condition_bound_squared,
+    reduced_newton_step, solve_reduced,
 };
 pub use energy::potential_energy;
 pub use evaluate::{
