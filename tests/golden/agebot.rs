@@ -2048,222 +2048,183 @@ impl AgebotWrist {
         let t70 = t12 * t49 + t14 * t47;
         let t71 = 1.0 / t70;
         let t72 = t14 * t51 * t71;
-        let t73 = t49 * t71;
-        let t74 = -t73;
-        let t75 = t14 * t71;
-        let t76 = -t75;
-        let t77 = t71 * t12 * t51;
-        let t78 = t47 * t71;
-        let t79 = t12 * t71;
-        let t80 = -t79;
-        let t81 = t19 * t58 + t18 * t56;
-        let t82 = 1.0 / t81;
-        let t83 = t18 * t60 * t82;
-        let t84 = t58 * t82;
+        let t73 = -(t49 * t71);
+        let t74 = t14 * t71;
+        let t75 = -t74;
+        let t76 = t71 * t12 * t51;
+        let t77 = t47 * t71;
+        let t78 = t12 * t71;
+        let t79 = -t78;
+        let t80 = t19 * t58 + t18 * t56;
+        let t81 = 1.0 / t80;
+        let t82 = t18 * t60 * t81;
+        let t83 = -(t58 * t81);
+        let t84 = t18 * t81;
         let t85 = -t84;
-        let t86 = t18 * t82;
-        let t87 = -t86;
-        let t88 = t82 * t19 * t60;
-        let t89 = t56 * t82;
-        let t90 = t19 * t82;
-        let t91 = -t90;
-        let t92 = t24 * t67 + t23 * t65;
-        let t93 = 1.0 / t92;
-        let t94 = t23 * t69 * t93;
-        let t95 = t67 * t93;
-        let t96 = -t95;
-        let t97 = t23 * t93;
-        let t98 = -t97;
-        let t99 = t93 * t24 * t69;
-        let t100 = t65 * t93;
-        let t101 = t24 * t93;
-        let t102 = -t101;
-        let t103 = xd[0] + xd[2] * s_beta;
-        let t104 = xd[1] * c_alpha - xd[2] * t3;
-        let t105 = xd[1] * s_alpha + xd[2] * t4;
-        let t106 = t13 * t104 + t12 * t105;
-        let t107 = t11 * t105 + t13 * t103;
-        let t108 = t12 * t103 - t11 * t104;
-        let t109 = t108 - (t72 * t106 - t77 * t107);
-        let t110 = t73 * t106 + t78 * t107;
-        let t111 = t75 * t106 - t79 * t107;
-        let t112 = t17 * t104 + t16 * t105;
-        let t113 = t15 * t105 + t17 * t103;
-        let t114 = t16 * t103 - t15 * t104;
-        let t115 = t114 - (t83 * t112 - t88 * t113);
-        let t116 = t84 * t112 + t89 * t113;
-        let t117 = t86 * t112 - t90 * t113;
-        let t118 = t22 * t104 + t21 * t105;
-        let t119 = t20 * t105 + t22 * t103;
-        let t120 = t21 * t103 - t20 * t104;
-        let t121 = t120 - (t94 * t118 - t99 * t119);
-        let t122 = t95 * t118 + t100 * t119;
-        let t123 = t97 * t118 - t101 * t119;
-        let t124 = xd[2] * xd[1] * c_beta + xdd[0] + xdd[2] * s_beta;
-        let t125 = xd[1] * xd[0] * s_alpha + xd[2] * (xd[0] * t4 - xd[1] * t1)
+        let t86 = t81 * t19 * t60;
+        let t87 = t56 * t81;
+        let t88 = t19 * t81;
+        let t89 = -t88;
+        let t90 = t24 * t67 + t23 * t65;
+        let t91 = 1.0 / t90;
+        let t92 = t23 * t69 * t91;
+        let t93 = -(t67 * t91);
+        let t94 = t23 * t91;
+        let t95 = -t94;
+        let t96 = t91 * t24 * t69;
+        let t97 = t65 * t91;
+        let t98 = t24 * t91;
+        let t99 = -t98;
+        let t100 = xd[0] + xd[2] * s_beta;
+        let t101 = xd[1] * c_alpha - xd[2] * t3;
+        let t102 = xd[1] * s_alpha + xd[2] * t4;
+        let t103 = t13 * t101 + t12 * t102;
+        let t104 = t11 * t102 + t13 * t100;
+        let t105 = t12 * t100 - t11 * t101;
+        let t106 = t72 * t103 - t76 * t104;
+        let t107 = t105 - t106;
+        let t108 = t17 * t101 + t16 * t102;
+        let t109 = t15 * t102 + t17 * t100;
+        let t110 = t16 * t100 - t15 * t101;
+        let t111 = t82 * t108 - t86 * t109;
+        let t112 = t110 - t111;
+        let t113 = t22 * t101 + t21 * t102;
+        let t114 = t20 * t102 + t22 * t100;
+        let t115 = t21 * t100 - t20 * t101;
+        let t116 = t92 * t113 - t96 * t114;
+        let t117 = t115 - t116;
+        let t118 = xd[2] * xd[1] * c_beta + xdd[0] + xdd[2] * s_beta;
+        let t119 = xd[1] * xd[0] * s_alpha + xd[2] * (xd[0] * t4 - xd[1] * t1)
             - (xdd[1] * c_alpha - xdd[2] * t3);
-        let t126 = xd[1] * xd[0] * c_alpha - xd[2] * (xd[0] * t3 + xd[1] * t2)
+        let t120 = xd[1] * xd[0] * c_alpha - xd[2] * (xd[0] * t3 + xd[1] * t2)
             + xdd[1] * s_alpha + xdd[2] * t4;
-        let t127 = t44 * t111;
-        let t128 = t45 * t111;
-        let t129 = roots[0] * t128 + t12 * t110;
-        let t130 = t14 * t110 - roots[0] * t127;
-        let t131 = t12 * t127 + t14 * t128;
-        let t132 = t45 * t110;
-        let t133 = t44 * t110;
-        let t134 = t12 * t124 + t11 * t125 + t103 * t107 + t104 * t106
-            - t111 * (t12 * t132 - t14 * t133 + t44 * t130 - t45 * t129)
-            + t72
-                * (t13 * t125 - t12 * t126 + t104 * t108 - t105 * t107 + t110 * t130
-                    - t111 * (roots[0] * t133 - t45 * t131))
-            + t77
-                * (t11 * t126 + t13 * t124 - (t105 * t106 + t103 * t108) + t110 * t129
-                    + t111 * (roots[0] * t132 + t44 * t131));
-        let t135 = t53 * t117;
-        let t136 = t54 * t117;
-        let t137 = roots[1] * t136 + t19 * t116;
-        let t138 = t18 * t116 - roots[1] * t135;
-        let t139 = t19 * t135 + t18 * t136;
-        let t140 = t54 * t116;
-        let t141 = t53 * t116;
-        let t142 = t16 * t124 + t15 * t125 + t103 * t113 + t104 * t112
-            - t117 * (t19 * t140 - t18 * t141 + t53 * t138 - t54 * t137)
-            + t83
-                * (t17 * t125 - t16 * t126 + t104 * t114 - t105 * t113 + t116 * t138
-                    - t117 * (roots[1] * t141 - t54 * t139))
-            + t88
-                * (t15 * t126 + t17 * t124 - (t105 * t112 + t103 * t114) + t116 * t137
-                    + t117 * (roots[1] * t140 + t53 * t139));
-        let t143 = t62 * t123;
-        let t144 = t63 * t123;
-        let t145 = roots[2] * t144 + t24 * t122;
-        let t146 = t23 * t122 - roots[2] * t143;
-        let t147 = t24 * t143 + t23 * t144;
-        let t148 = t63 * t122;
-        let t149 = t62 * t122;
-        let t150 = t21 * t124 + t20 * t125 + t103 * t119 + t104 * t118
-            - t123 * (t24 * t148 - t23 * t149 + t62 * t146 - t63 * t145)
-            + t94
-                * (t22 * t125 - t21 * t126 + t104 * t120 - t105 * t119 + t122 * t146
-                    - t123 * (roots[2] * t149 - t63 * t147))
-            + t99
-                * (t20 * t126 + t22 * t124 - (t105 * t118 + t103 * t120) + t122 * t145
-                    + t123 * (roots[2] * t148 + t62 * t147));
-        let t151 = t12 + t13 * t77;
-        let t152 = t11 + t13 * t72;
-        let t153 = -t152;
-        let t154 = t12 * t72 - t11 * t77;
-        let t155 = -t154;
-        let t156 = t16 + t17 * t88;
-        let t157 = t15 + t17 * t83;
-        let t158 = -t157;
-        let t159 = t16 * t83 - t15 * t88;
-        let t160 = -t159;
-        let t161 = t21 + t22 * t99;
-        let t162 = t20 + t22 * t94;
-        let t163 = -t162;
-        let t164 = t21 * t94 - t20 * t99;
-        let t165 = -t164;
-        let t166 = t44 * t12 * 9.81 + t45 * t14 * 9.81;
-        let t167 = t72 * 34.335 - t75 * t166;
-        let t168 = t77 * 34.335 - t79 * t166;
-        let t169 = t53 * t19 * 9.81 + t54 * t18 * 9.81;
-        let t170 = t83 * 34.335 - t86 * t169;
-        let t171 = t88 * 34.335 - t90 * t169;
-        let t172 = t62 * t24 * 9.81 + t63 * t23 * 9.81;
-        let t173 = t94 * 34.335 - t97 * t172;
-        let t174 = t99 * 34.335 - t101 * t172;
-        let t175 = t12 * 34.335 + t13 * t168 + t16 * 34.335 + t17 * t171 + t21 * 34.335
-            + t22 * t174;
-        let t176 = t13 * t167 + t11 * 34.335 + t17 * t170 + t15 * 34.335 + t22 * t173
+        let t121 = (roots[0] * (t12 * t118 + t11 * t119 + t100 * t104 + t101 * t103)
+            + t14 * (t13 * t119 - t12 * t120 + t101 * t105 - t102 * t104)
+            + t12 * (t11 * t120 + t13 * t118 - (t102 * t103 + t100 * t105)) + t106 * t106
+            + t103 * t103 + t104 * t104) / roots[0];
+        let t122 = (roots[1] * (t16 * t118 + t15 * t119 + t100 * t109 + t101 * t108)
+            + t18 * (t17 * t119 - t16 * t120 + t101 * t110 - t102 * t109)
+            + t19 * (t15 * t120 + t17 * t118 - (t102 * t108 + t100 * t110)) + t111 * t111
+            + t108 * t108 + t109 * t109) / roots[1];
+        let t123 = (roots[2] * (t21 * t118 + t20 * t119 + t100 * t114 + t101 * t113)
+            + t23 * (t22 * t119 - t21 * t120 + t101 * t115 - t102 * t114)
+            + t24 * (t20 * t120 + t22 * t118 - (t102 * t113 + t100 * t115)) + t116 * t116
+            + t113 * t113 + t114 * t114) / roots[2];
+        let t124 = t12 + t13 * t76;
+        let t125 = t11 + t13 * t72;
+        let t126 = -t125;
+        let t127 = t12 * t72 - t11 * t76;
+        let t128 = -t127;
+        let t129 = t16 + t17 * t86;
+        let t130 = t15 + t17 * t82;
+        let t131 = -t130;
+        let t132 = t16 * t82 - t15 * t86;
+        let t133 = -t132;
+        let t134 = t21 + t22 * t96;
+        let t135 = t20 + t22 * t92;
+        let t136 = -t135;
+        let t137 = t21 * t92 - t20 * t96;
+        let t138 = -t137;
+        let t139 = t44 * t12 * 9.81 + t45 * t14 * 9.81;
+        let t140 = t72 * 34.335 - t74 * t139;
+        let t141 = t76 * 34.335 - t78 * t139;
+        let t142 = t53 * t19 * 9.81 + t54 * t18 * 9.81;
+        let t143 = t82 * 34.335 - t84 * t142;
+        let t144 = t86 * 34.335 - t88 * t142;
+        let t145 = t62 * t24 * 9.81 + t63 * t23 * 9.81;
+        let t146 = t92 * 34.335 - t94 * t145;
+        let t147 = t96 * 34.335 - t98 * t145;
+        let t148 = t12 * 34.335 + t13 * t141 + t16 * 34.335 + t17 * t144 + t21 * 34.335
+            + t22 * t147;
+        let t149 = t13 * t140 + t11 * 34.335 + t17 * t143 + t15 * 34.335 + t22 * t146
             + t20 * 34.335;
-        let t177 = t11 * t168 - t12 * t167 + t15 * t171 - t16 * t170 + t20 * t174
-            - t21 * t173;
-        let t178 = t157 * t164 - t159 * t162;
-        let t179 = t159 * t161 - t156 * t164;
-        let t180 = t156 * t162 - t157 * t161;
-        let t181 = t151 * t178 + t152 * t179 + t154 * t180;
-        let t182 = 1.0 / t181;
-        let t183 = t178 * t182;
-        let t184 = t179 * t182;
-        let t185 = -t184;
-        let t186 = t180 * t182;
-        let t187 = -t186;
-        let t188 = t182 * (t154 * t162 - t152 * t164);
-        let t189 = t182 * (t151 * t164 - t154 * t161);
-        let t190 = -t189;
-        let t191 = t182 * (t152 * t161 - t151 * t162);
-        let t192 = -t191;
-        let t193 = t182 * (t152 * t159 - t154 * t157);
-        let t194 = t182 * (t154 * t156 - t151 * t159);
-        let t195 = -t194;
-        let t196 = t182 * (t151 * t157 - t152 * t156);
-        let t197 = -t196;
-        let t198 = t175 * t183 + t176 * t184 - t177 * t186;
-        let t199 = t175 * t188 + t176 * t189 - t177 * t191;
-        let t200 = t175 * t193 + t176 * t194 - t177 * t196;
-        let t201 = t25 + 1.0 + t26 + t47 * t47 + t49 * t49 + t51 * t51;
-        let t202 = t201 * t201 * t201 / (t70 * t70);
-        let t203 = t28 + 1.0 + t29 + t56 * t56 + t58 * t58 + t60 * t60;
-        let t204 = t203 * t203 * t203 / (t81 * t81);
-        let t205 = t31 + 1.0 + t32 + t65 * t65 + t67 * t67 + t69 * t69;
-        let t206 = t205 * t205 * t205 / (t92 * t92);
-        let t207 = t151 * t151 + t156 * t156 + t161 * t161 + t152 * t152 + t157 * t157
-            + t162 * t162 + t154 * t154 + t159 * t159 + t164 * t164;
-        let t208 = t207 * t207 * t207 / (t181 * t181);
-        if ::agebot_model::__private::needs_check(t202) {
+        let t150 = t11 * t141 - t12 * t140 + t15 * t144 - t16 * t143 + t20 * t147
+            - t21 * t146;
+        let t151 = t130 * t137 - t132 * t135;
+        let t152 = t132 * t134 - t129 * t137;
+        let t153 = t129 * t135 - t130 * t134;
+        let t154 = t124 * t151 + t125 * t152 + t127 * t153;
+        let t155 = 1.0 / t154;
+        let t156 = t151 * t155;
+        let t157 = t152 * t155;
+        let t158 = -t157;
+        let t159 = t153 * t155;
+        let t160 = -t159;
+        let t161 = t155 * (t127 * t135 - t125 * t137);
+        let t162 = t155 * (t124 * t137 - t127 * t134);
+        let t163 = -t162;
+        let t164 = t155 * (t125 * t134 - t124 * t135);
+        let t165 = -t164;
+        let t166 = t155 * (t125 * t132 - t127 * t130);
+        let t167 = t155 * (t127 * t129 - t124 * t132);
+        let t168 = -t167;
+        let t169 = t155 * (t124 * t130 - t125 * t129);
+        let t170 = -t169;
+        let t171 = t148 * t156 + t149 * t157 - t150 * t159;
+        let t172 = t148 * t161 + t149 * t162 - t150 * t164;
+        let t173 = t148 * t166 + t149 * t167 - t150 * t169;
+        let t174 = t25 + 1.0 + t26 + t47 * t47 + t49 * t49 + t51 * t51;
+        let t175 = t174 * t174 * t174 / (t70 * t70);
+        let t176 = t28 + 1.0 + t29 + t56 * t56 + t58 * t58 + t60 * t60;
+        let t177 = t176 * t176 * t176 / (t80 * t80);
+        let t178 = t31 + 1.0 + t32 + t65 * t65 + t67 * t67 + t69 * t69;
+        let t179 = t178 * t178 * t178 / (t90 * t90);
+        let t180 = t124 * t124 + t129 * t129 + t134 * t134 + t125 * t125 + t130 * t130
+            + t135 * t135 + t127 * t127 + t132 * t132 + t137 * t137;
+        let t181 = t180 * t180 * t180 / (t154 * t154);
+        if ::agebot_model::__private::needs_check(t175) {
             ::agebot_model::__private::check_chain(
                 "leg1",
                 &::agebot_model::__private::matrix(
                     &[[0.0, t46, t48], [0.0, t14, t50], [1.0, 0.0, t51]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t72, t77, 1.0], [t74, t78, 0.0], [t76, t80, 0.0]],
+                    &[[t72, t76, 1.0], [t73, t77, 0.0], [t75, t79, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t204) {
+        if ::agebot_model::__private::needs_check(t177) {
             ::agebot_model::__private::check_chain(
                 "leg2",
                 &::agebot_model::__private::matrix(
                     &[[0.0, t55, t57], [0.0, t18, t59], [1.0, 0.0, t60]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t83, t88, 1.0], [t85, t89, 0.0], [t87, t91, 0.0]],
+                    &[[t82, t86, 1.0], [t83, t87, 0.0], [t85, t89, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t206) {
+        if ::agebot_model::__private::needs_check(t179) {
             ::agebot_model::__private::check_chain(
                 "leg3",
                 &::agebot_model::__private::matrix(
                     &[[0.0, t64, t66], [0.0, t23, t68], [1.0, 0.0, t69]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t94, t99, 1.0], [t96, t100, 0.0], [t98, t102, 0.0]],
+                    &[[t92, t96, 1.0], [t93, t97, 0.0], [t95, t99, 0.0]],
                 ),
             )?;
         }
-        if ::agebot_model::__private::needs_check(t208) {
+        if ::agebot_model::__private::needs_check(t181) {
             ::agebot_model::__private::check_platform(
                 &::agebot_model::__private::matrix(
-                    &[[t151, t153, t155], [t156, t158, t160], [t161, t163, t165]],
+                    &[[t124, t126, t128], [t129, t131, t133], [t134, t136, t138]],
                 ),
                 &::agebot_model::__private::matrix(
-                    &[[t183, t188, t193], [t185, t190, t195], [t187, t192, t197]],
+                    &[[t156, t161, t166], [t158, t163, t168], [t160, t165, t170]],
                 ),
             )?;
         }
         Ok(::agebot_model::__private::ParallelTick {
             q: [t34, t37, t40],
-            qd: [t109, t115, t121],
-            qdd: [t134, t142, t150],
+            qd: [t107, t112, t117],
+            qdd: [t121, t122, t123],
             jacobian_inverse: [
-                [t151, t153, t155],
-                [t156, t158, t160],
-                [t161, t163, t165],
+                [t124, t126, t128],
+                [t129, t131, t133],
+                [t134, t136, t138],
             ],
-            gravity: [t198, t199, t200],
+            gravity: [t171, t172, t173],
         })
     }
     ///The DGM's loop closure (paper §I-B) at `state` for the actuated coordinates `q`: the residual `e_i = FK_i(q_i) - R_i^T (O_e + R_e^b D_i^e - B_i)` on the closure rows, stacked chain by chain (N = K C, m), and its Jacobian (N x N) with respect to the platform's velocity coordinates (spherical: a rotation `exp(S(w)) R` on the left) and the passive joints, chain by chain. The actuated entries of `state.chain_q` are not read.

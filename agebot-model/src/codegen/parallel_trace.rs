@@ -21,9 +21,10 @@ use crate::runtime::parallel::{
     ParallelData, closure_jacobian, compute_accelerations, compute_chain_jacobians,
     compute_closure_inverses, compute_gravity, compute_inverse_dynamics, compute_jacobian_inverse,
     compute_platform_frame, compute_platform_pose, compute_velocities, determinant_small,
-    inverse_small, loop_jacobian, loop_residual, planar_rr_radicand, planar_rr_with_root,
-    platform_pose, potential_energy, prismatic_distance_radicand, prismatic_distance_with_root,
-    reduced_condition_bound_squared, reduced_newton_step,
+    has_rod_chains, inverse_small, loop_jacobian, loop_residual, planar_rr_radicand,
+    planar_rr_with_root, platform_pose, potential_energy, prismatic_distance_radicand,
+    prismatic_distance_with_root, reduced_condition_bound_squared, reduced_newton_step,
+    rod_accelerations,
 };
 use nalgebra::{Matrix3, Vector3};
 
@@ -441,7 +442,19 @@ pub fn tick(model: &ParallelModel) -> ParallelTraced {
         let stage1 = radicands(model, &data);
         let chain_q = chain_joints(model, &data, &roots);
         let mut data = configured(model, &x, chain_q.clone());
-        compute_accelerations(model, &mut data, &x, &xd, &xdd);
+        // P U S chains: the accelerations from their rods, without the chains' Jd.
+        let qdd: Vec<Sym> = if has_rod_chains(model) {
+            let qd: Vec<Sym> = compute_velocities(model, &mut data, &x, &xd)
+                .iter()
+                .copied()
+                .collect();
+            rod_accelerations(model, &data, &roots, &qd, [&x, &xd, &xdd])
+        } else {
+            compute_accelerations(model, &mut data, &x, &xd, &xdd)
+                .iter()
+                .copied()
+                .collect()
+        };
         let mut out: Vec<Sym> = model
             .chains
             .iter()
@@ -449,7 +462,7 @@ pub fn tick(model: &ParallelModel) -> ParallelTraced {
             .flat_map(|(chain, q)| q[..chain.actuated].to_vec())
             .collect();
         out.extend(data.qd().iter().copied());
-        out.extend(data.qdd().iter().copied());
+        out.extend(qdd);
         out.extend(flat(compute_jacobian_inverse(model, &mut data)));
         out.extend(compute_gravity(model, &mut data).iter().copied());
         (stage1, append_checks(out, model, &data, true))
@@ -530,12 +543,7 @@ fn rotation_frame(inputs: &mut Inputs, centre: &Vector3<f64>, name: &'static str
 /// the closed-form IGM of eq. 11, with the slider (the first joint) as the only actuated one.
 #[must_use]
 pub fn has_reduced_dgm(model: &ParallelModel) -> bool {
-    matches!(model.motion, PlatformMotion::Spherical { .. })
-        && model.chains.iter().all(|c| {
-            matches!(c.igm, ChainIgm::PrismaticDistance { .. })
-                && c.actuated == 1
-                && c.serial.joints[0].kind == crate::model::JointKind::Prismatic
-        })
+    matches!(model.motion, PlatformMotion::Spherical { .. }) && has_rod_chains(model)
 }
 
 /// The platform pose of the reduced DGM: the spherical centre, rotation input `rotation`.

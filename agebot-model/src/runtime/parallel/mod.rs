@@ -50,6 +50,7 @@ mod evaluate;
 mod igm;
 mod igm_closed;
 mod iigm;
+mod iigm_rods;
 mod inverse_dynamics;
 mod jacobian_inverse;
 mod linalg;
@@ -88,6 +89,7 @@ pub use iigm::{
     closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,
     compute_velocities,
 };
+pub use iigm_rods::{has_rod_chains, rod_accelerations};
 pub use inverse_dynamics::{compute_inverse_dynamics, inverse_dynamics};
 pub use jacobian_inverse::compute_jacobian_inverse;
 pub use linalg::{
