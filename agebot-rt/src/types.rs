@@ -56,7 +56,10 @@ pub struct DgmState<const K: usize, const C: usize> {
     /// The reduced equations linearised at `rotation`, when the reduced DGM
     /// (`dgm_from_reduced`) produced this state: the next `dgm_from` from it then takes its
     /// first Newton step without evaluating them again. `None` from `dgm_start` and the
-    /// loop-closure solve; always safe to set to `None`.
+    /// loop-closure solve; always safe to set to `None`, and to be set so when `rotation` is
+    /// changed by hand. (A stale one only misdirects the first step: the solve then declines to
+    /// the loop closure or converges anyway, and what it returns is always checked by an
+    /// evaluation at the returned state.)
     pub reduced: Option<ReducedStart<K>>,
 }
 
