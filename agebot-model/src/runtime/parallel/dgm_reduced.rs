@@ -36,12 +36,12 @@
 pub use agebot_rt::{ReducedEquations, ReducedStart, cayley_retraction, solve_reduced};
 
 use super::ParallelData;
-use super::igm_closed::prismatic_distance_rod;
+use super::igm_closed::chain_rod;
 use crate::math::Real;
-use crate::model::{ChainIgm, ParallelModel};
+use crate::model::ParallelModel;
 use nalgebra::Vector3;
 
-/// Per chain the rod `n_i = D_i - C_i` in F_i0 ([`prismatic_distance_rod`]) and the row
+/// Per chain the rod `n_i = D_i - C_i` in F_i0 ([`super::prismatic_distance_rod`]) and the row
 /// `a_i = r_i x R_i0 n_i` (`r_i = R d_i`, F_b) that both [`reduced_newton_step`] and
 /// [`reduced_condition_bound_squared`] use: computed alike, so a traced graph shares them.
 fn rods<T: Real>(
@@ -52,9 +52,7 @@ fn rods<T: Real>(
     let zero = Vector3::from_element(T::zero());
     let mut out = [(zero, zero); 3];
     for (i, chain) in model.chains.iter().enumerate().take(3) {
-        if let ChainIgm::PrismaticDistance { slider_below, .. } = chain.igm {
-            let (_, rod) =
-                prismatic_distance_rod(&chain.serial, &data.targets[i], roots[i], slider_below);
+        if let Some(rod) = chain_rod(chain, &data.targets[i], roots[i]) {
             let rod_in_base = chain.base.rot.map(T::from_f64) * rod;
             out[i] = (rod, data.attach[i].cross(&rod_in_base));
         }
@@ -74,7 +72,7 @@ fn adjugate_columns<T: Real>(rows: [Vector3<T>; 3]) -> [Vector3<T>; 3] {
 ///
 /// Row i of `(J_e^b)^-1` is the slider's rate for the platform's angular velocity: the
 /// attachment point `r_i = R d_i` moves by `omega x r_i`, and the slider by
-/// `n_i . dD / n_iz` with the rod `n_i` ([`prismatic_distance_rod`]), so the row is
+/// `n_i . dD / n_iz` with the rod `n_i` ([`super::prismatic_distance_rod`]), so the row is
 /// `(r_i x R_i0 n_i)^T / n_iz`. The step solves `A w = -g` with the rows `a_i = r_i x R_i0 n_i`
 /// and `g_i = n_iz f_i` (no division per chain), by Cramer's rule. It is the step of the
 /// chain Jacobians' route (eqs. 24–26, [`super::compute_jacobian_inverse`]) in a fraction of its

@@ -5,7 +5,7 @@
 //! (when it is negative the coordinates are not finite).
 
 use crate::math::{Real, dh_transform};
-use crate::model::SerialModel;
+use crate::model::{Chain, ChainIgm, SerialModel};
 use nalgebra::Vector3;
 
 /// A closed-form chain solution: the chain's joint coordinates (actuated first) and the
@@ -116,6 +116,19 @@ pub fn prismatic_distance_rod<T: Real>(
         (w.z + root, -root)
     };
     (slider, Vector3::new(w.x, w.y, rise))
+}
+
+/// The rod `D_i - C` (F_i0, m) of `chain` at its attachment point `target` from the square
+/// root of its radicand ([`prismatic_distance_rod`] on the chain's branch); `None` for a chain
+/// without the closed form of eq. 11.
+#[must_use]
+pub fn chain_rod<T: Real>(chain: &Chain, target: &Vector3<T>, root: T) -> Option<Vector3<T>> {
+    match chain.igm {
+        ChainIgm::PrismaticDistance { slider_below, .. } => {
+            Some(prismatic_distance_rod(&chain.serial, target, root, slider_below).1)
+        }
+        ChainIgm::PlanarRr { .. } | ChainIgm::Numeric { .. } => None,
+    }
 }
 
 /// The IGM of a planar R R chain: two revolute joints with axes along z_i0 (`alpha1 = alpha2

@@ -14,7 +14,7 @@
 //! the interpreter keeps it (its inverse dynamics needs the passive rows), so the agreement
 //! of generated and interpreted code checks one against the other.
 
-use super::igm_closed::prismatic_distance_rod;
+use super::igm_closed::chain_rod;
 use super::{ParallelData, platform_twist, platform_twist_dot};
 use crate::math::Real;
 use crate::model::{ChainIgm, JointKind, ParallelModel};
@@ -52,11 +52,9 @@ pub fn rod_accelerations<T: Real>(
         .iter()
         .enumerate()
         .map(|(i, chain)| {
-            let ChainIgm::PrismaticDistance { slider_below, .. } = chain.igm else {
+            let Some(rod) = chain_rod(chain, &data.targets[i], roots[i]) else {
                 return T::zero();
             };
-            let (_, rod) =
-                prismatic_distance_rod(&chain.serial, &data.targets[i], roots[i], slider_below);
             let to_chain = chain.base.rot.transpose().map(T::from_f64);
             let r = data.attach[i];
             let velocity = to_chain * (v + omega.cross(&r));
@@ -72,7 +70,9 @@ pub fn rod_accelerations<T: Real>(
 mod tests {
     use super::*;
     use crate::model::Robot;
-    use crate::runtime::parallel::{compute_accelerations, compute_configuration};
+    use crate::runtime::parallel::{
+        compute_accelerations, compute_configuration, prismatic_distance_radicand,
+    };
 
     /// On the AGEBOT wrist and the hexaglide (a spatial platform: linear terms too), the rods
     /// give the chain route's actuated accelerations, over poses and motions across the
@@ -103,16 +103,11 @@ mod tests {
                 let roots: Vec<f64> = model
                     .chains
                     .iter()
-                    .enumerate()
-                    .map(|(i, chain)| {
-                        let ChainIgm::PrismaticDistance { slider_below, .. } = chain.igm else {
-                            unreachable!("checked by has_rod_chains")
-                        };
-                        // The rod's z is the root, signed by the branch (its definition).
-                        let (slider, _) =
-                            prismatic_distance_rod(&chain.serial, &data.targets[i], 0.0, true);
-                        let root = slider - data.q[i][0];
-                        if slider_below { root } else { -root }
+                    .zip(&data.targets)
+                    .map(|(chain, target)| {
+                        prismatic_distance_radicand(&chain.serial, target)
+                            .max(0.0)
+                            .sqrt()
                     })
                     .collect();
                 let rods = rod_accelerations(model, &data, &roots, &qd, [&x, &xd, &xdd]);
