@@ -23,8 +23,8 @@ pub use parallel::{
 pub use quantity::{Quantity, Unit};
 pub use robot::RobotDesc;
 pub use serial::{
-    BodyDesc, Elbow, IgmDesc, IgmMethodDesc, JointDesc, JointKindDesc, LimitsDesc,
-    OrientationConvention, SerialPartDesc, TaskAxis, TaskCoordinateDesc, ToolDesc,
+    BodyDesc, Elbow, FrameDesc, IgmDesc, IgmMethodDesc, JointConvention, JointDesc, JointKindDesc,
+    LimitsDesc, OrientationConvention, SerialPartDesc, TaskAxis, TaskCoordinateDesc, ToolDesc,
 };
 
 /// A value together with where it is written in the YAML file.

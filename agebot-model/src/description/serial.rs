@@ -3,15 +3,23 @@
 use super::{Quantity, Spanned};
 use serde::Deserialize;
 
-/// A serial part (a DH chain whose joints are all actuated).
+/// A serial part (an open chain whose joints are all actuated).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SerialPartDesc {
     /// The part's name, unique in the robot (`arm`).
     pub name: Spanned<String>,
-    /// Gravitational acceleration in the part's base frame F_0, m/s² (3 numbers).
+    /// How the joints are written: standard DH (the default), modified DH or URDF-style.
+    #[serde(default)]
+    pub convention: Option<Spanned<JointConvention>>,
+    /// The part's base frame in the world frame (or in its mount frame), as URDF's `<origin>`
+    /// (default: the world frame itself).
+    #[serde(default)]
+    pub base: Option<FrameDesc>,
+    /// Gravitational acceleration in the world frame (the frame `base` is stated in; the base
+    /// frame F_0 without `base`), m/s² (3 numbers).
     pub gravity: Spanned<Vec<f64>>,
-    /// The DH rows, from the base to the flange.
+    /// The joints, from the base to the flange, in the part's `convention`.
     pub joints: Spanned<Vec<JointDesc>>,
     /// A point mass (or body) carried by the flange frame F_n.
     #[serde(default)]
@@ -25,21 +33,38 @@ pub struct SerialPartDesc {
     /// The tool frame (tool centre point and orientation) in the flange frame F_n: `pose`, the
     /// Jacobians, the task and the IGM then refer to it (default: the flange itself).
     #[serde(default)]
-    pub tool: Option<ToolDesc>,
+    pub tool: Option<FrameDesc>,
 }
 
-/// A fixed transform from the flange frame F_n to the tool frame, as URDF's `<origin>`.
+/// How a part's joints are written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JointConvention {
+    /// Standard (distal) DH rows, `T = Rz(theta) Tz(d) Tx(a) Rx(alpha)`.
+    Dh,
+    /// Modified (proximal) DH rows, Craig's `T = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i)
+    /// Tz(d_i)`: each row's `alpha` and `a` are the previous link's.
+    ModifiedDh,
+    /// URDF-style joints: a fixed `origin`, then a motion about or along a unit `axis`.
+    Urdf,
+}
+
+/// A fixed transform, as URDF's `<origin>`: the tool frame in the flange frame F_n, a part's
+/// base frame in the world, a URDF-style joint's frame in the previous link's frame.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ToolDesc {
-    /// The tool centre point in F_n, m (3 numbers; default the flange origin).
+pub struct FrameDesc {
+    /// The frame's origin, m (3 numbers; default zero).
     #[serde(default)]
     pub xyz: Option<Spanned<Vec<f64>>>,
-    /// The tool frame's orientation in F_n, fixed-axis roll, pitch, yaw:
-    /// `R = Rz(yaw) Ry(pitch) Rx(roll)` (3 angles; default the flange's axes).
+    /// The frame's orientation, fixed-axis roll, pitch, yaw: `R = Rz(yaw) Ry(pitch) Rx(roll)`
+    /// (3 angles; default none).
     #[serde(default)]
     pub rpy: Option<Spanned<Vec<Quantity>>>,
 }
+
+/// The former name of [`FrameDesc`], when it only described the tool.
+pub type ToolDesc = FrameDesc;
 
 /// The type of a DH joint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
@@ -51,7 +76,8 @@ pub enum JointKindDesc {
     Prismatic,
 }
 
-/// One row of a standard DH table, `T = Rz(theta) Tz(d) Tx(a) Rx(alpha)`, and the link it moves.
+/// One joint and the link it moves: a standard or modified DH row (`theta`, `d`, `a`, `alpha`,
+/// `offset`), or a URDF-style joint (`origin`, `axis`), as the part's convention says.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct JointDesc {
@@ -75,7 +101,16 @@ pub struct JointDesc {
     /// A constant added to the joint variable (rad for revolute, m for prismatic joints).
     #[serde(default)]
     pub offset: Option<Spanned<Quantity>>,
-    /// The inertial data of link i (the body between this joint and the next).
+    /// URDF-style joints: the joint frame in the previous link's frame (the part's base frame
+    /// for the first joint) at zero joint value, as URDF's `<origin>`.
+    #[serde(default)]
+    pub origin: Option<FrameDesc>,
+    /// URDF-style joints: the unit direction of the motion in the joint frame, as URDF's
+    /// `<axis>` (default `[1, 0, 0]`, as URDF's).
+    #[serde(default)]
+    pub axis: Option<Spanned<Vec<f64>>>,
+    /// The inertial data of link i (the body between this joint and the next), in its frame:
+    /// the DH frame F_i, the modified-DH frame F_i, or the URDF joint frame.
     #[serde(default)]
     pub link: Option<BodyDesc>,
     /// The joint's limits (URDF's `<limit>`), each optional.

@@ -3,11 +3,12 @@
 //! One function per concept; each rule carries a comment with the rule and the YAML it rejects.
 //! Problems go into a [`Diagnostics`] accumulator, so one run reports all of a file's errors.
 
+use super::build_convention::{JointContext, check_fields, frame};
 use super::task::{TaskAxis, TaskCoordinate};
 use super::{Body, Dh, IgmMethod, Joint, JointKind, Robot, SerialModel};
 use crate::description::{
-    self as desc, BodyDesc, Elbow, IgmMethodDesc, JointDesc, JointKindDesc, Quantity, RobotDesc,
-    SerialPartDesc, Spanned, ToolDesc,
+    self as desc, BodyDesc, Elbow, IgmMethodDesc, JointConvention, JointDesc, JointKindDesc,
+    Quantity, RobotDesc, SerialPartDesc, Spanned,
 };
 use crate::diagnostics::{Diagnostic, Diagnostics, Location};
 use nalgebra::{Matrix3, Vector3};
@@ -140,11 +141,23 @@ fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<S
             .map(|(j, joint)| (format!("{path}.joints[{j}].name"), &joint.name)),
         "joint",
     );
+    let convention = p
+        .convention
+        .as_ref()
+        .map_or(JointConvention::Dh, |c| c.value);
     let mut joints = Vec::new();
     let mut links = Vec::new();
+    let mut axes = Vec::new();
     for (j, jd) in p.joints.value.iter().enumerate() {
         let jpath = format!("{path}.joints[{j}]");
-        joints.push(joint(cx, &jpath, jd));
+        check_fields(cx, &jpath, jd, JointContext::Serial(convention));
+        if convention == JointConvention::Urdf {
+            let joint = urdf_joint(cx, &jpath, jd);
+            axes.extend(super::build_convention::axis_joint(cx, &jpath, jd));
+            joints.push(joint);
+        } else {
+            joints.push(joint(cx, &jpath, jd));
+        }
         links.push(
             jd.link
                 .as_ref()
@@ -166,33 +179,59 @@ fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<S
     let tool = p
         .tool
         .as_ref()
-        .and_then(|t| tool(cx, &format!("{path}.tool"), t));
-    // Rule: the closed form of eqs. 5-8 solves for the flange, so a part with a tool frame
-    // uses the numeric IGM (`tool:` with `igm: {method: planar_prrr}` is rejected).
-    if let (Some(_), IgmMethod::PlanarPrrr { .. }, Some(method)) =
-        (&p.tool, igm, p.igm.as_ref().map(|i| &i.method))
-    {
-        cx.push(
-            Diagnostic::new(
-                format!("{path}.igm.method"),
-                "a tool frame needs the numeric IGM: `planar_prrr` solves for the flange",
-            )
-            .at(at(method))
-            .help("use `method: numeric`, or drop `tool:` and solve for the flange"),
-        );
+        .and_then(|t| frame(cx, &format!("{path}.tool"), t, "a tool's"));
+    let base = p
+        .base
+        .as_ref()
+        .and_then(|b| frame(cx, &format!("{path}.base"), b, "a base's"));
+    // Rule: the closed form of eqs. 5-8 solves for the flange in F_0, so a part with a tool
+    // frame, a base frame or joints that are not standard DH uses the numeric IGM
+    // (`tool:` with `igm: {method: planar_prrr}` is rejected).
+    if let (IgmMethod::PlanarPrrr { .. }, Some(method)) = (igm, p.igm.as_ref().map(|i| &i.method)) {
+        let reason = if p.tool.is_some() {
+            Some(("a tool frame", "drop `tool:` and solve for the flange"))
+        } else if p.base.is_some() {
+            Some((
+                "a base frame",
+                "drop `base:` and place the part with a mount",
+            ))
+        } else if convention != JointConvention::Dh {
+            Some((
+                "joints that are not standard DH",
+                "write the joints as standard DH rows",
+            ))
+        } else {
+            None
+        };
+        if let Some((what, alternative)) = reason {
+            cx.push(
+                Diagnostic::new(
+                    format!("{path}.igm.method"),
+                    format!(
+                        "{what} needs the numeric IGM: `planar_prrr` solves for the flange in F_0"
+                    ),
+                )
+                .at(at(method))
+                .help(format!("use `method: numeric`, or {alternative}")),
+            );
+        }
     }
     if cx.len() > errors_before {
         return None;
     }
+    let chain =
+        super::build_convention::to_dh(convention, joints, links, payload, &axes, base, tool);
     let model = SerialModel {
         name: p.name.value.clone(),
-        joints,
-        links,
-        payload,
+        base: chain.base,
+        joints: chain.joints,
+        links: chain.links,
+        payload: chain.payload,
         gravity: gravity?,
         task,
         igm,
-        tool,
+        tool: chain.tool,
+        link_frames: chain.link_frames,
     };
     check_task_controllable(cx, &format!("{path}.task"), p.task.as_ref(), &model);
     // A coordinate the chain cannot move at all is reported as such, not as inexact.
@@ -200,24 +239,6 @@ fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<S
         check_planar_angles(cx, &format!("{path}.task"), p.task.as_ref(), &model);
     }
     (cx.len() == errors_before).then_some(model)
-}
-
-/// Rule: a tool frame is `xyz` (3 finite numbers, m) and `rpy` (3 angles); either may be left
-/// out (`tool: {xyz: [0, 0]}` and `tool: {rpy: [0, 1]}` are rejected).
-fn tool(cx: &mut Diagnostics, path: &str, t: &ToolDesc) -> Option<crate::math::Frame<f64>> {
-    let pos = t.xyz.as_ref().map_or(Some(Vector3::zeros()), |v| {
-        vector3(cx, &format!("{path}.xyz"), v, "a tool's `xyz` (m)")
-    });
-    let rot = t
-        .rpy
-        .as_ref()
-        .map_or(Some(nalgebra::Rotation3::identity()), |r| {
-            super::build_composition::rpy(cx, &format!("{path}.rpy"), r)
-        });
-    Some(crate::math::Frame {
-        rot: rot?.into_inner(),
-        pos: pos?,
-    })
 }
 
 /// Rule: gravity is 3 finite numbers, not all zero (`gravity: [0, -9.81]` and
@@ -391,6 +412,23 @@ pub(super) fn joint(cx: &mut Diagnostics, path: &str, j: &JointDesc) -> Joint {
         JointKind::Prismatic => dh.d = offset,
     }
     let mut joint = Joint::new(j.name.value.clone(), kind, dh);
+    if let Some(l) = &j.limits {
+        joint.limits = super::limits::limits(cx, &format!("{path}.limits"), l, kind);
+    }
+    joint
+}
+
+/// A URDF-style joint's name, type and limits; its DH row is found when the chain is lowered.
+fn urdf_joint(cx: &mut Diagnostics, path: &str, j: &JointDesc) -> Joint {
+    let kind = match j.kind.value {
+        JointKindDesc::Revolute => JointKind::Revolute,
+        JointKindDesc::Prismatic => JointKind::Prismatic,
+    };
+    let mut joint = Joint::new(
+        j.name.value.clone(),
+        kind,
+        super::build_convention::zero_row(),
+    );
     if let Some(l) = &j.limits {
         joint.limits = super::limits::limits(cx, &format!("{path}.limits"), l, kind);
     }

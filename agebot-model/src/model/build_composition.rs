@@ -174,14 +174,21 @@ fn mount(
             return None;
         }
     }
+    let stated = Frame {
+        rot: rot.into_inner(),
+        pos,
+    };
+    // The description states the mount in its own frame of the parent's link; the model's
+    // site is the DH frame, which differs for modified DH and URDF-style joints.
+    let transform = match (parent, site) {
+        (PartId::Serial(i), Site::SerialFrame(k)) => parts.serial[i].link_frame(k).compose(&stated),
+        _ => stated,
+    };
     Some(Mount {
         part,
         parent,
         site,
-        transform: Frame {
-            rot: rot.into_inner(),
-            pos,
-        },
+        transform,
         replaces_payload,
     })
 }
@@ -467,6 +474,23 @@ fn task_group(
         }
         (None, Some(f)) => {
             let (part, site) = site(cx, &format!("{path}.frame"), f, parts)?;
+            // Rule: a `frame` group measures a DH frame; on a part written in modified DH or
+            // URDF-style joints that is not the link frame the description names, so it is
+            // rejected rather than measured in the wrong frame.
+            if let (PartId::Serial(i), Site::SerialFrame(k)) = (part, site)
+                && !parts.serial[i].link_frames.is_empty()
+                && parts.serial[i].link_frame(k) != Frame::identity()
+            {
+                cx.push(
+                    Diagnostic::new(
+                        format!("{path}.frame"),
+                        format!("a `frame` group on `{}` is not supported yet: the part's joints are not standard DH, and its link frames are not the model's", f.value),
+                    )
+                    .at(at(f))
+                    .help("use the part's own task (`part:`), or write the part in standard DH"),
+                );
+                return None;
+            }
             let Some(coords) = &t.coordinates else {
                 cx.push(
                     Diagnostic::new(path, "a `frame` group lists its `coordinates`")

@@ -44,7 +44,9 @@ pub struct Mount {
     pub parent: PartId,
     /// The parent's frame that carries it.
     pub site: Site,
-    /// `t_site_base`: the pose of the mounted part's base frame in the site frame.
+    /// `t_site_base`: the pose of the mounted part's base frame in the site frame (for a
+    /// serial part's frame, the DH frame F_k: a mount the description states on a modified-DH
+    /// or URDF-style link frame has that frame's offset folded in).
     pub transform: Frame<f64>,
     /// The parent's flange payload stood for this part; the whole robot drops it.
     pub replaces_payload: bool,

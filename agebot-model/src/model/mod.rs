@@ -10,10 +10,12 @@
 mod body;
 mod build;
 mod build_composition;
+mod build_convention;
 mod build_parallel;
 mod composition;
 mod joint;
 mod limits;
+mod lowering;
 mod parallel;
 mod plausibility;
 mod robot;

@@ -17,7 +17,9 @@ pub enum IgmMethod {
     Numeric,
 }
 
-/// A serial part: an open DH chain whose joints are all actuated.
+/// A serial part: an open chain whose joints are all actuated, in standard DH (a description
+/// in modified DH or URDF-style joints is lowered to it when the robot is loaded, with the
+/// constant transforms in `base`, `tool` and `link_frames`: see `model/lowering.rs`).
 ///
 /// Invariants (checked when the robot is loaded): at least one joint; `links.len() ==
 /// joints.len()`; joint names unique; the task coordinates distinct, at most `nq` of them,
@@ -26,6 +28,11 @@ pub enum IgmMethod {
 pub struct SerialModel {
     /// The part's name.
     pub name: String,
+    /// The DH base frame F_0 in the part's reference frame, the frame its poses, Jacobians,
+    /// task coordinates and `gravity` are given in: the world frame, or the mount frame of a
+    /// mounted part (`None`: F_0 is that frame). It holds a description's `base:` and, for
+    /// modified DH or URDF-style joints, the transform to the first DH frame.
+    pub base: Option<Frame<f64>>,
     /// The DH rows from the base to the flange; `joints[j - 1]` is the paper's joint `j`.
     pub joints: Vec<Joint>,
     /// `links[i]` is the body moved by `joints[i]`, in frame F_{i+1} (1-based F_i of the paper).
@@ -42,6 +49,10 @@ pub struct SerialModel {
     /// pose, the Jacobian and its derivative, the task coordinates and the IGM refer to it;
     /// it carries no mass (that is the `payload`), so the dynamics ignore it.
     pub tool: Option<Frame<f64>>,
+    /// `link_frames[k]`: the frame the description gave link `k + 1` in (its `link:` body,
+    /// the mounts on `PART.JOINT`), in the DH frame F_{k+1}; empty when they are the DH
+    /// frames (standard DH).
+    pub link_frames: Vec<Frame<f64>>,
 }
 
 impl SerialModel {
@@ -55,6 +66,16 @@ impl SerialModel {
     #[must_use]
     pub fn moving_mass(&self) -> f64 {
         self.links.iter().map(|b| b.mass).sum::<f64>() + self.payload.mass
+    }
+
+    /// The frame the description gave link `k` in (1-based, `nq` the flange), in the DH frame
+    /// F_k: the identity for standard DH.
+    #[must_use]
+    pub fn link_frame(&self, k: usize) -> Frame<f64> {
+        k.checked_sub(1)
+            .and_then(|i| self.link_frames.get(i))
+            .copied()
+            .unwrap_or_else(Frame::identity)
     }
 
     /// The task coordinates' rows of the 6-row geometric Jacobian.

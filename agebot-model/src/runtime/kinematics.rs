@@ -1,7 +1,7 @@
 //! Direct geometric model (DGM) of a serial chain.
 
 use super::SerialData;
-use crate::math::{Real, dh_transform};
+use crate::math::{Frame, Real, dh_transform};
 use crate::model::{JointKind, SerialModel};
 use nalgebra::Vector3;
 
@@ -18,7 +18,7 @@ pub fn forward_kinematics<'d, T: Real>(
     model: &SerialModel,
     data: &'d mut SerialData<T>,
     q: &[T],
-) -> &'d crate::math::Frame<T> {
+) -> &'d Frame<T> {
     assert_eq!(
         q.len(),
         model.nq(),
@@ -27,6 +27,13 @@ pub fn forward_kinematics<'d, T: Real>(
         model.nq()
     );
     debug_assert!(data.fits(model), "the workspace was made for another model");
+    // Without a base frame F_0 stays the identity, and traced code for such a part is unchanged.
+    if let Some(base) = &model.base {
+        data.frames[0] = Frame {
+            rot: base.rot.map(T::from_f64),
+            pos: base.pos.map(T::from_f64),
+        };
+    }
     for (k, joint) in model.joints.iter().enumerate() {
         let c = T::from_f64;
         let (sa, ca) = joint.sin_cos_alpha;

@@ -1,7 +1,8 @@
 //! URDF export, so that a robot described for agebot can be looked at (and cross-checked) in
 //! the tools that read URDF: RViz, Pinocchio, the `k` crate, MuJoCo's importer.
 //!
-//! - A serial part becomes a chain of links `<part>_F0 .. <part>_Fn`, the DH frames, each with
+//! - A serial part becomes a chain of links `<part>_F0 .. <part>_Fn`, the DH frames (below a
+//!   root link `<part>_base` when the part has a `base:` frame), each with
 //!   its body's inertial data (mass, centre of gravity, inertia about it in the link's axes, as
 //!   in the YAML; a link with no mass but an inertia keeps its inertia, with mass 0 and a
 //!   comment). A standard DH row `Rz(theta) Tz(d) Tx(a) Rx(alpha)` becomes the joint's
@@ -32,15 +33,21 @@ use xml::Urdf;
 #[must_use]
 pub fn serial_part(robot: &str, model: &SerialModel) -> String {
     let mut u = Urdf::new(robot);
+    // With a base frame the root is the frame the part is placed in, and the first joint sits
+    // at F_0 in it; without, the root is F_0 itself.
+    let root = if model.base.is_some() {
+        format!("{}_base", model.name)
+    } else {
+        format!("{}_F0", model.name)
+    };
     u.comment(&format!(
-        "Serial part `{}`: {} joints, all actuated, from link `{}_F0`.",
+        "Serial part `{}`: {} joints, all actuated, from link `{root}`.",
         model.name,
         model.nq(),
-        model.name
     ));
-    let base = format!("{}_F0", model.name);
-    u.link(&base, None);
-    chain(&mut u, &model.name, &base, &Frame::identity(), model);
+    u.link(&root, None);
+    let origin = model.base.unwrap_or_else(Frame::identity);
+    chain(&mut u, &model.name, &root, &origin, model);
     u.finish()
 }
 

@@ -1,6 +1,7 @@
 //! Validation of one chain description, and its expansion into copies (`repeat`).
 
 use super::super::build::{Dimension, at, body, check_unique_names, joint, scalar, vector3};
+use super::super::build_convention::{JointContext, check_fields};
 use super::super::{
     Body, Chain, IgmMethod, Joint, JointKind, PlatformMotion, SerialModel, TaskAxis, TaskCoordinate,
 };
@@ -75,6 +76,8 @@ pub(super) fn chains(
             };
             let serial = SerialModel {
                 name: name.clone(),
+                base: None,
+                link_frames: Vec::new(),
                 joints: joints.clone(),
                 links: links.clone(),
                 payload: Body::massless(),
@@ -185,6 +188,7 @@ fn joints(cx: &mut Diagnostics, path: &str, d: &ChainDesc) -> (Vec<Joint>, Vec<B
                 .link
                 .as_ref()
                 .map_or_else(Body::massless, |b| body(cx, &format!("{jpath}.link"), b));
+            check_fields(cx, &jpath, jd, JointContext::Chain);
             (joint(cx, &jpath, jd), link)
         })
         .unzip()
