@@ -1,5 +1,5 @@
 //! Criterion benchmarks of the generated code of the robots that show the framework is generic
-//! (the PUMA 560 arm and the hexaglide, and the whole-robot statics of the two AGEBOT designs),
+//! (the PUMA 560 and Panda arms and the hexaglide, and the whole-robot statics of the two AGEBOT designs),
 //! read as ratios within one run like the AGEBOT figures
 //! of `benches/kinematics.rs`: against a floor of bare `f64::sin_cos` calls measured in the same
 //! run (one per revolute joint of the arm, one per Euler angle of the platform), and against the
@@ -7,7 +7,7 @@
 //!
 //! Run: `cargo bench --bench generality`. Figures and the machine: docs/benchmarks.md.
 
-use agebot::generated::{AgebotWhole, Hexaglide, Puma560Arm, ScaraWhole};
+use agebot::generated::{AgebotWhole, Hexaglide, PandaArm, Puma560Arm, ScaraWhole};
 use agebot_model::model::Robot;
 use agebot_model::runtime::parallel::{self as parallel, ParallelData};
 use agebot_model::runtime::{SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot};
@@ -42,6 +42,43 @@ fn bench_puma(c: &mut Criterion) {
     });
     group.bench_function("generated/tick", |b| {
         b.iter(|| Puma560Arm::tick(black_box(&q), black_box(&qd)))
+    });
+    group.bench_function("interpreted/tick", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            let j = compute_jacobian(&model, &mut data, q)[(0, 1)];
+            let jd = compute_jacobian_dot(&model, &mut data, q, black_box(&qd))[(0, 1)];
+            let g = compute_gravity(&model, &mut data, q)[1];
+            j + jd + g
+        });
+    });
+    group.finish();
+}
+
+/// The Franka Panda (7 joints, written in modified DH: its generated code is a DH chain with a
+/// constant base and tool folded in): the tick, as the PUMA's.
+fn bench_panda(c: &mut Criterion) {
+    let model = robot("robots/panda.yaml").serial[0].clone();
+    let mut data = SerialData::new(&model);
+    let q: [f64; 7] = [0.3, -0.5, 0.4, -1.7, -0.6, 1.9, 0.5];
+    let qd: [f64; 7] = [0.2, -0.3, 0.5, 0.1, -0.4, 0.6, 0.3];
+    let mut group = c.benchmark_group("panda");
+    group.bench_function("sin_cos_x7", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            (
+                q[0].sin_cos(),
+                q[1].sin_cos(),
+                q[2].sin_cos(),
+                q[3].sin_cos(),
+                q[4].sin_cos(),
+                q[5].sin_cos(),
+                q[6].sin_cos(),
+            )
+        });
+    });
+    group.bench_function("generated/tick", |b| {
+        b.iter(|| PandaArm::tick(black_box(&q), black_box(&qd)))
     });
     group.bench_function("interpreted/tick", |b| {
         b.iter(|| {
@@ -161,5 +198,11 @@ fn bench_whole(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench_puma, bench_hexaglide, bench_whole);
+criterion_group!(
+    benches,
+    bench_puma,
+    bench_panda,
+    bench_hexaglide,
+    bench_whole
+);
 criterion_main!(benches);

@@ -32,6 +32,11 @@ pub struct Puma560Arm;
 #[robot(path = "robots/ur5.yaml", part = "arm")]
 pub struct Ur5Arm;
 
+/// The Franka Emika Panda of `robots/panda.yaml` (7 revolute joints, modified DH).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/panda.yaml", part = "arm")]
+pub struct PandaArm;
+
 /// The 6-P U S hexaglide of `robots/hexaglide.yaml` (a parallel part with a spatial platform).
 #[derive(agebot_derive::Robot)]
 #[robot(path = "robots/hexaglide.yaml", part = "platform")]
@@ -119,6 +124,12 @@ pub const COMPILED: &[Compiled] = &[
         part: Ur5Arm::PART,
         source_hash: Ur5Arm::SOURCE_HASH,
         backend: Constructor::Serial(|| Box::new(Ur5Arm)),
+    },
+    Compiled {
+        file: "robots/panda.yaml",
+        part: PandaArm::PART,
+        source_hash: PandaArm::SOURCE_HASH,
+        backend: Constructor::Serial(|| Box::new(PandaArm)),
     },
     Compiled {
         file: "robots/hexaglide.yaml",
