@@ -67,7 +67,7 @@ fn draw_workspace<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(root)
         .caption(
             format!(
-                "reachable positions of `{group}` in the x-y plane (joint limits not modelled)"
+                "reachable positions of `{group}` in the x-y plane (within the serial joints' position limits)"
             ),
             (FONT, 18),
         )

@@ -27,13 +27,13 @@ pub struct Workspace2d {
     pub valid: usize,
 }
 
-/// Samples `draws` configurations uniformly (revolute joints over a turn, prismatic joints at
-/// zero: they move the frame out of the plane; planar platforms over their chains' reach
-/// around `home`; spherical ones within 45° of `home`), keeps those every part accepts (the
-/// parallel IGMs reach and are not singular), and counts the grid cells that the frame of
-/// group `group` falls in (a `GRID`-cell grid over the points' extent). Joint limits are not
-/// modelled, so this is the reach of the kinematics; the counted area converges from below as
-/// `draws` grows.
+/// Samples `draws` configurations uniformly (revolute joints over their `limits: position`
+/// range, or over a turn without one; prismatic joints at zero: they move the frame out of the
+/// plane; planar platforms over their chains' reach around `home`; spherical ones within 45°
+/// of `home`), keeps those every part accepts (the parallel IGMs reach and are not singular),
+/// and counts the grid cells that the frame of group `group` falls in (a `GRID`-cell grid over
+/// the points' extent). Parallel chains take no limits yet, so for them this is the reach of
+/// the kinematics; the counted area converges from below as `draws` grows.
 ///
 /// # Errors
 /// An unknown group, or no valid configuration at all.
@@ -66,9 +66,13 @@ pub fn workspace(robot: &Robot, group: &str, draws: usize) -> Result<Workspace2d
         let mut c = Configuration::reference(robot);
         for (i, p) in robot.serial.iter().enumerate() {
             for (k, j) in p.joints.iter().enumerate() {
-                c.serial[i][k] = match j.kind {
-                    JointKind::Revolute => std::f64::consts::PI * unit(),
-                    JointKind::Prismatic => 0.0,
+                c.serial[i][k] = match (j.kind, j.limits.position) {
+                    // Within the joint's position limits where it has them.
+                    (JointKind::Revolute, Some((lower, upper))) => {
+                        lower + (upper - lower) * 0.5 * (unit() + 1.0)
+                    }
+                    (JointKind::Revolute, None) => std::f64::consts::PI * unit(),
+                    (JointKind::Prismatic, _) => 0.0,
                 };
             }
         }
