@@ -57,6 +57,26 @@ pub enum Command {
     /// comparison.html, comparison.json, workspace.svg/.png, statics-SCENARIO.svg/.png, and
     /// prints the Markdown (or, with --json, the JSON).
     Compare(CompareArgs),
+    /// Sweep a design's parameters: every design of a sweep file (docs/sweep-format.md) runs
+    /// its scenarios on the whole robot, with the figures of `compare` as objectives.
+    ///
+    /// Writes into --out: designs.csv (one row per design: parameters, status, objectives,
+    /// constraint margins, the reason a design failed), pareto.csv (the feasible designs no
+    /// other feasible design dominates), summary.md, and pareto/design-N.yaml (each Pareto
+    /// design's description). Designs run in parallel, with a progress bar.
+    Sweep(SweepArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The sweep file (YAML, docs/sweep-format.md).
+    pub file: PathBuf,
+    /// The directory the results are written to (created if missing).
+    #[arg(long, default_value = "agebot-out/sweep")]
+    pub out: PathBuf,
+    /// Worker threads (default: one per core).
+    #[arg(long)]
+    pub jobs: Option<usize>,
 }
 
 #[derive(Debug, Args)]

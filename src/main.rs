@@ -13,6 +13,7 @@ mod input;
 mod plot_line;
 mod report;
 mod simulate;
+mod sweep;
 mod urdf;
 mod vector_arg;
 
@@ -28,6 +29,7 @@ fn main() -> ExitCode {
         cli::Command::Simulate(args) => simulate::run(args),
         cli::Command::Urdf(args) => urdf::run(args),
         cli::Command::Compare(args) => compare::run(args),
+        cli::Command::Sweep(args) => sweep::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -45,5 +45,7 @@ pub mod runtime;
 pub mod scenario;
 pub mod simulation;
 pub mod suggest;
+#[cfg(feature = "numeric")]
+pub mod sweep;
 pub mod trajectory;
 pub mod urdf;

@@ -1,0 +1,131 @@
+//! The figures a sweep measures on each design: those of `agebot compare`, one number each.
+
+use crate::comparison::PathFigures;
+use crate::model::Robot;
+
+/// Every objective a sweep knows, as written in a sweep file; `ACTUATOR` is a whole-robot
+/// actuator name (`arm.theta1`, `wrist.leg1.l`).
+pub const OBJECTIVES: &[(&str, &str)] = &[
+    ("moving_mass", "kg, every moving body (Robot::moving_mass)"),
+    ("payload_ratio", "the sweep's payload over the moving mass"),
+    (
+        "peak_static.ACTUATOR",
+        "N or N m, max |static force| over every scenario's samples",
+    ),
+    (
+        "rms_static.ACTUATOR",
+        "N or N m, the largest of the scenarios' RMS static forces",
+    ),
+    (
+        "peak_total.ACTUATOR",
+        "N or N m, max |total force| (whole-robot inverse dynamics)",
+    ),
+    (
+        "rms_total.ACTUATOR",
+        "N or N m, the largest of the scenarios' RMS total forces",
+    ),
+    (
+        "condition_max",
+        "the largest condition number of the scenarios' task-Jacobian blocks",
+    ),
+    (
+        "stiffness_min",
+        "N/m, the smallest translational flange stiffness along the scenarios",
+    ),
+];
+
+/// An objective with its actuator resolved.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Objective {
+    /// `moving_mass`.
+    MovingMass,
+    /// `payload_ratio`.
+    PayloadRatio,
+    /// `peak_static.ACTUATOR`, by actuator index.
+    PeakStatic(usize),
+    /// `rms_static.ACTUATOR`.
+    RmsStatic(usize),
+    /// `peak_total.ACTUATOR`.
+    PeakTotal(usize),
+    /// `rms_total.ACTUATOR`.
+    RmsTotal(usize),
+    /// `condition_max`.
+    ConditionMax,
+    /// `stiffness_min`.
+    StiffnessMin,
+}
+
+impl Objective {
+    /// Parses an objective name for `robot` (whose actuators name the per-actuator ones).
+    ///
+    /// # Errors
+    /// A message listing the objectives, or the robot's actuators.
+    pub fn parse(name: &str, robot: &Robot) -> Result<Self, String> {
+        match name {
+            "moving_mass" => return Ok(Self::MovingMass),
+            "payload_ratio" => return Ok(Self::PayloadRatio),
+            "condition_max" => return Ok(Self::ConditionMax),
+            "stiffness_min" => return Ok(Self::StiffnessMin),
+            _ => {}
+        }
+        let Some((figure, actuator)) = name.split_once('.') else {
+            return Err(unknown(name));
+        };
+        let make: fn(usize) -> Self = match figure {
+            "peak_static" => Self::PeakStatic,
+            "rms_static" => Self::RmsStatic,
+            "peak_total" => Self::PeakTotal,
+            "rms_total" => Self::RmsTotal,
+            _ => return Err(unknown(name)),
+        };
+        let names = robot.actuated_names();
+        names
+            .iter()
+            .position(|n| n == actuator)
+            .map(make)
+            .ok_or_else(|| {
+                format!(
+                    "robot `{}` has no actuator `{actuator}`; its actuators: {}",
+                    robot.name,
+                    names.join(", ")
+                )
+            })
+    }
+
+    /// The objective's value for a design with these scenario figures.
+    ///
+    /// # Errors
+    /// When the figure does not exist for the design (no square task block, no position
+    /// coordinates).
+    pub fn value(&self, robot: &Robot, payload: f64, paths: &[PathFigures]) -> Result<f64, String> {
+        let worst = |f: &dyn Fn(&PathFigures) -> f64| paths.iter().map(f).fold(0.0, f64::max);
+        match *self {
+            Self::MovingMass => Ok(robot.moving_mass()),
+            Self::PayloadRatio => Ok(payload / robot.moving_mass()),
+            Self::PeakStatic(k) => Ok(worst(&|p| p.peak_static[k])),
+            Self::RmsStatic(k) => Ok(worst(&|p| p.rms_static[k])),
+            Self::PeakTotal(k) => Ok(worst(&|p| p.peak_total[k])),
+            Self::RmsTotal(k) => Ok(worst(&|p| p.rms_total[k])),
+            Self::ConditionMax => paths
+                .iter()
+                .map(|p| p.condition.map(|c| c.0))
+                .try_fold(0.0, |acc: f64, c| c.map(|c| acc.max(c)))
+                .ok_or_else(|| "condition_max: a scenario's task block is not square".to_string()),
+            Self::StiffnessMin => paths
+                .iter()
+                .map(|p| p.stiffness_min)
+                .try_fold(f64::INFINITY, |acc: f64, s| s.map(|s| acc.min(s)))
+                .ok_or_else(|| {
+                    "stiffness_min: a scenario's group has no position coordinates".to_string()
+                }),
+        }
+    }
+}
+
+fn unknown(name: &str) -> String {
+    let names: Vec<&str> = OBJECTIVES.iter().map(|(n, _)| *n).collect();
+    format!(
+        "unknown objective `{name}`; the objectives: {}",
+        names.join(", ")
+    )
+}

@@ -1,0 +1,173 @@
+//! `agebot sweep`: every design of a sweep file evaluated (in parallel), written as
+//! `designs.csv`, `pareto.csv` and `summary.md`, the Pareto designs' descriptions beside them.
+
+use crate::cli::SweepArgs;
+use crate::report::Failure;
+use agebot_model::sweep::{Outcome, Sweep, front};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::fmt::Write as _;
+use std::path::Path;
+
+pub fn run(args: &SweepArgs) -> Result<(), Failure> {
+    let sweep = Sweep::from_path(&args.file)?;
+    let bar = ProgressBar::new(sweep.designs.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template(
+            "designs [{bar:30}] {pos}/{len}, {elapsed} elapsed, about {eta} left",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| Failure::Request(format!("cannot start the worker threads: {e}")))?;
+    // Order is the sweep's: the results are collected by index, whatever finishes first.
+    let outcomes: Vec<Outcome> = pool.install(|| {
+        sweep
+            .designs
+            .par_iter()
+            .map(|values| {
+                let o = sweep.evaluate(values);
+                bar.inc(1);
+                o
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| Failure::Request(format!("cannot create `{}`: {e}", args.out.display())))?;
+    let feasible: Vec<usize> = (0..outcomes.len())
+        .filter(|&i| outcomes[i].feasible())
+        .collect();
+    let table: Vec<Vec<f64>> = feasible
+        .iter()
+        .map(|&i| match &outcomes[i] {
+            Outcome::Evaluated { objectives, .. } => sweep.minimised(objectives),
+            Outcome::Failed(_) => unreachable!("feasible designs were evaluated"),
+        })
+        .collect();
+    let pareto: Vec<usize> = front(&table).into_iter().map(|k| feasible[k]).collect();
+    let write = |name: &str, text: String| -> Result<(), Failure> {
+        let path = args.out.join(name);
+        std::fs::write(&path, text)
+            .map_err(|e| Failure::Request(format!("cannot write `{}`: {e}", path.display())))
+    };
+    let all: Vec<usize> = (0..outcomes.len()).collect();
+    write("designs.csv", csv(&sweep, &outcomes, &all)?)?;
+    write("pareto.csv", csv(&sweep, &outcomes, &pareto)?)?;
+    write(
+        "summary.md",
+        summary(&sweep, &outcomes, &pareto, &args.file),
+    )?;
+    let dir = args.out.join("pareto");
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| Failure::Request(format!("cannot create `{}`: {e}", dir.display())))?;
+    for &i in &pareto {
+        let text = sweep
+            .design_text(&sweep.designs[i])
+            .map_err(Failure::Rejected)?;
+        write(&format!("pareto/design-{i}.yaml"), text)?;
+    }
+    print!("{}", summary(&sweep, &outcomes, &pareto, &args.file));
+    Ok(())
+}
+
+/// The status of a design: `feasible`, `infeasible` (a constraint violated) or `failed`.
+fn status(o: &Outcome) -> &'static str {
+    match o {
+        _ if o.feasible() => "feasible",
+        Outcome::Evaluated { .. } => "infeasible",
+        Outcome::Failed(_) => "failed",
+    }
+}
+
+/// The rows `rows` of the sweep: design index, parameters, status, objectives, constraint
+/// margins, reason; numbers with Rust's shortest round-trip form (full precision).
+fn csv(sweep: &Sweep, outcomes: &[Outcome], rows: &[usize]) -> Result<String, Failure> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header = vec!["design".to_string()];
+    header.extend(sweep.parameters.iter().map(|p| p.name.clone()));
+    header.push("status".into());
+    header.extend(sweep.objectives.iter().map(|o| o.name.clone()));
+    header.extend(
+        sweep
+            .constraints
+            .iter()
+            .map(|c| format!("margin:{}", c.name)),
+    );
+    header.push("reason".into());
+    let error = |e: csv::Error| Failure::Request(format!("cannot write the CSV: {e}"));
+    w.write_record(&header).map_err(error)?;
+    for &i in rows {
+        let mut record = vec![i.to_string()];
+        record.extend(sweep.designs[i].iter().map(|v| format!("{v:?}")));
+        record.push(status(&outcomes[i]).into());
+        match &outcomes[i] {
+            Outcome::Evaluated {
+                objectives,
+                margins,
+            } => {
+                record.extend(objectives.iter().chain(margins).map(|v| format!("{v:?}")));
+                record.push(String::new());
+            }
+            Outcome::Failed(reason) => {
+                record.extend(std::iter::repeat_n(
+                    String::new(),
+                    sweep.objectives.len() + sweep.constraints.len(),
+                ));
+                record.push(reason.clone());
+            }
+        }
+        w.write_record(&record).map_err(error)?;
+    }
+    let bytes = w
+        .into_inner()
+        .map_err(|e| Failure::Request(format!("cannot write the CSV: {e}")))?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
+
+fn summary(sweep: &Sweep, outcomes: &[Outcome], pareto: &[usize], file: &Path) -> String {
+    let count = |s: &str| outcomes.iter().filter(|o| status(o) == s).count();
+    let mut m = format!(
+        "# Sweep `{}`\n\nBase robot `{}`, {} scenario(s), {} designs: {} feasible, {} infeasible (a constraint violated), {} failed (invalid, unreachable or singular; the reason is in designs.csv).\n\n",
+        file.display(),
+        sweep.robot_file.display(),
+        sweep.scenarios.len(),
+        outcomes.len(),
+        count("feasible"),
+        count("infeasible"),
+        count("failed"),
+    );
+    let _ = writeln!(
+        m,
+        "## Pareto front ({} designs, over every objective)\n",
+        pareto.len()
+    );
+    let mut head = vec!["design".to_string()];
+    head.extend(sweep.parameters.iter().map(|p| p.name.clone()));
+    head.extend(sweep.objectives.iter().map(|o| {
+        format!(
+            "{} ({})",
+            o.name,
+            if o.goal == agebot_model::sweep::Goal::Max {
+                "max"
+            } else {
+                "min"
+            }
+        )
+    }));
+    let _ = writeln!(m, "| {} |", head.join(" | "));
+    let _ = writeln!(m, "|{}", "---|".repeat(head.len()));
+    for &i in pareto {
+        let mut row = vec![i.to_string()];
+        row.extend(sweep.designs[i].iter().map(|v| format!("{v:.6}")));
+        if let Outcome::Evaluated { objectives, .. } = &outcomes[i] {
+            row.extend(objectives.iter().map(|v| format!("{v:.6e}")));
+        }
+        let _ = writeln!(m, "| {} |", row.join(" | "));
+    }
+    m.push_str("\nEach Pareto design's description is in `pareto/design-N.yaml` (`agebot check` reads it).\n");
+    m
+}
