@@ -132,6 +132,63 @@ pub struct SimulateArgs {
     /// Print the summaries as one JSON array on stdout instead of tables.
     #[arg(long)]
     pub json: bool,
+    /// Drive the part by actuator forces instead of prescribing its motion: the controller
+    /// tracks the scenario's motion and the forward dynamics, integrated by fixed-step RK4,
+    /// gives the motion that results. computed-torque: tau = M(q) (qdd_ref + Kd e_d + Kp e) +
+    /// h(q, qd), Kp = w², Kd = 2 zeta w; pd-gravity: tau = Kp e + Kd e_d + g(q) with Kp, Kd
+    /// those times each actuator's M_ii at the start. Adds the tracking error and the applied
+    /// forces to the CSV, a tracking-error figure (SCENARIO-tracking.svg/.png) and the peak,
+    /// RMS and final error to the summary. Serial and parallel parts (parallel: interpreted
+    /// backend); not the whole robot.
+    #[arg(long, value_enum)]
+    pub controller: Option<ControllerArg>,
+    /// The controller's natural frequency w, rad/s, the same for every actuator.
+    #[arg(long, default_value_t = 10.0, value_parser = parse_positive, requires = "controller")]
+    pub frequency: f64,
+    /// The controller's damping ratio zeta (1: critically damped), the same for every actuator.
+    #[arg(long, default_value_t = 1.0, value_parser = parse_positive, requires = "controller")]
+    pub damping: f64,
+    /// The largest RK4 step, s. The default, 1 ms, keeps RK4's error per step, about
+    /// (h w)^5 / 120 of the error for the closed loop's frequency w, near 1e-12 at the default
+    /// w = 10 rad/s, and the step well inside RK4's stability limit (h w < 2.78); steps also
+    /// end on every sample and every switch of the path's profile.
+    #[arg(long, default_value_t = 1e-3, value_parser = parse_step, requires = "controller")]
+    pub step: f64,
+    /// The tracking error at t = 0, e = q_ref - q, in the actuators' units (m or rad; angles
+    /// may carry `deg`): one value for every actuator, or one per actuator. Default 0.
+    #[arg(long, allow_hyphen_values = true, requires = "controller")]
+    pub initial_error: Option<crate::vector_arg::Values>,
+    /// Go on for this long after the motion ends, s, with the reference at rest on the last
+    /// point (a set point), so that the error's decay is visible.
+    #[arg(long, default_value_t = 0.0, value_parser = parse_hold, requires = "controller")]
+    pub hold: f64,
+}
+
+/// The control laws of `agebot simulate --controller`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ControllerArg {
+    /// tau = M(q) (qdd_ref + Kd e_d + Kp e) + h(q, qd).
+    ComputedTorque,
+    /// tau = Kp e + Kd e_d + g(q).
+    PdGravity,
+}
+
+fn parse_step(text: &str) -> Result<f64, String> {
+    let v: f64 = text.parse().map_err(|e| format!("{e}"))?;
+    if v.is_finite() && (1e-6..=0.1).contains(&v) {
+        Ok(v)
+    } else {
+        Err("the step is in seconds, from 1e-6 to 0.1".into())
+    }
+}
+
+fn parse_hold(text: &str) -> Result<f64, String> {
+    let v: f64 = text.parse().map_err(|e| format!("{e}"))?;
+    if v.is_finite() && (0.0..=3600.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err("the hold is in seconds, from 0 to 3600".into())
+    }
 }
 
 fn parse_share(text: &str) -> Result<f64, String> {

@@ -24,15 +24,30 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 
 /// The runs: (label, robot, scenario, extra arguments).
 const RUNS: [(&str, &str, &str, &[&str]); 4] = [
-    ("arm", "robots/agebot.yaml", "scenarios/agebot-arm.yaml", &[]),
-    ("wrist", "robots/agebot.yaml", "scenarios/agebot-wrist.yaml", &[]),
+    (
+        "arm",
+        "robots/agebot.yaml",
+        "scenarios/agebot-arm.yaml",
+        &[],
+    ),
+    (
+        "wrist",
+        "robots/agebot.yaml",
+        "scenarios/agebot-wrist.yaml",
+        &[],
+    ),
     (
         "wrist-generated-json",
         "robots/agebot.yaml",
         "scenarios/agebot-wrist.yaml",
         &["--backend", "generated", "--json"],
     ),
-    ("ur5", "robots/ur5.yaml", "scenarios/ur5-turn-tool.yaml", &[]),
+    (
+        "ur5",
+        "robots/ur5.yaml",
+        "scenarios/ur5-turn-tool.yaml",
+        &[],
+    ),
 ];
 
 /// Runs every case in its own directory (the summaries name the files relative to it) and
@@ -63,7 +78,10 @@ fn fingerprints() -> BTreeMap<String, u64> {
         files.sort();
         for f in files {
             let name = f.file_name().unwrap().to_string_lossy().to_string();
-            out.insert(format!("{label}/{name}"), fnv1a(&std::fs::read(&f).unwrap()));
+            out.insert(
+                format!("{label}/{name}"),
+                fnv1a(&std::fs::read(&f).unwrap()),
+            );
         }
     }
     out
@@ -73,7 +91,10 @@ fn fingerprints() -> BTreeMap<String, u64> {
 fn simulate_without_a_controller_writes_the_recorded_bytes() {
     let golden = repo_path("tests/golden/simulate-unchanged.txt");
     let got = fingerprints();
-    let text: String = got.iter().map(|(k, v)| format!("{v:016x}  {k}\n")).collect();
+    let text: String = got
+        .iter()
+        .map(|(k, v)| format!("{v:016x}  {k}\n"))
+        .collect();
     if std::env::var_os("AGEBOT_BLESS").is_some() {
         std::fs::write(&golden, &text).unwrap();
         return;

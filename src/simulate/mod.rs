@@ -3,13 +3,17 @@
 mod csv_table;
 pub(crate) mod plot;
 mod summary_report;
+mod tracking;
+mod tracking_plot;
 
 use crate::backends::{parallel_backend, serial_backend};
 use crate::cli::SimulateArgs;
 use crate::report::Failure;
 use agebot_model::model::Robot;
 use agebot_model::scenario::Scenario;
-use agebot_model::simulation::{Simulation, simulate_parallel, simulate_serial, summarize};
+use agebot_model::simulation::{
+    Simulation, Tracking, TrackingOptions, simulate_parallel, simulate_serial, summarize,
+};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
 
@@ -20,10 +24,12 @@ pub struct Written {
     pub png: PathBuf,
     pub markdown: PathBuf,
     pub json: PathBuf,
+    /// With `--controller`: the tracking-error figure, SVG and PNG.
+    pub tracking: Option<(PathBuf, PathBuf)>,
 }
 
 impl Written {
-    fn new(out: &Path, scenario: &str) -> Self {
+    fn new(out: &Path, scenario: &str, tracking: bool) -> Self {
         let file = |suffix: &str| out.join(format!("{scenario}{suffix}"));
         Self {
             csv: file(".csv"),
@@ -31,6 +37,7 @@ impl Written {
             png: file(".png"),
             markdown: file("-summary.md"),
             json: file("-summary.json"),
+            tracking: tracking.then(|| (file("-tracking.svg"), file("-tracking.png"))),
         }
     }
 }
@@ -55,21 +62,51 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
             )));
         }
     }
+    // With a controller, every scenario's part and options are checked before the first runs
+    // too (the whole robot is refused).
+    let options = scenarios
+        .iter()
+        .map(|s| {
+            let actuators = match args.controller {
+                Some(_) => tracking::actuators(&robot, s)?,
+                None => Vec::new(),
+            };
+            if args.controller.is_some() {
+                tracking::check_size(s, args.hold)?;
+            }
+            tracking::options(args, &actuators)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     std::fs::create_dir_all(&args.out)
         .map_err(|e| Failure::Request(format!("cannot create `{}`: {e}", args.out.display())))?;
     let mut reports = Vec::new();
-    for scenario in &scenarios {
+    for (scenario, options) in scenarios.iter().zip(&options) {
         let simulation = simulate(&robot, &source, scenario, args)?;
+        let tracked = match options {
+            Some(options) => Some(track(&robot, &source, scenario, args, options)?),
+            None => None,
+        };
         let summary = summarize(&simulation);
-        let written = Written::new(&args.out, &scenario.name);
+        let written = Written::new(&args.out, &scenario.name, tracked.is_some());
         let io = |what: &Path, e: String| {
             Failure::Request(format!("cannot write `{}`: {e}", what.display()))
         };
-        csv_table::write(&simulation, &written.csv).map_err(|e| io(&written.csv, e))?;
+        csv_table::write(&simulation, tracked.as_ref(), &written.csv)
+            .map_err(|e| io(&written.csv, e))?;
         plot::write_svg(&simulation, &written.svg).map_err(|e| io(&written.svg, e))?;
         plot::write_png(&simulation, &written.png).map_err(|e| io(&written.png, e))?;
-        let report =
-            summary_report::Report::new(scenario, &simulation, &summary, args.threshold, &written);
+        if let (Some(t), Some((svg, png))) = (&tracked, &written.tracking) {
+            tracking_plot::write_svg(&simulation, t, svg).map_err(|e| io(svg, e))?;
+            tracking_plot::write_png(&simulation, t, png).map_err(|e| io(png, e))?;
+        }
+        let report = summary_report::Report::new(
+            scenario,
+            &simulation,
+            &summary,
+            args.threshold,
+            &written,
+            tracked.as_ref(),
+        );
         std::fs::write(&written.markdown, report.markdown())
             .map_err(|e| io(&written.markdown, e.to_string()))?;
         std::fs::write(&written.json, report.json_text())
@@ -117,4 +154,35 @@ fn simulate(
     };
     bar.finish_and_clear();
     result.map_err(|e| Failure::Rejected(format!("error: {e}")))
+}
+
+/// The torque-driven run of one scenario, with its progress bar.
+fn track(
+    robot: &Robot,
+    source: &crate::input::Text,
+    scenario: &Scenario,
+    args: &SimulateArgs,
+    options: &TrackingOptions,
+) -> Result<Tracking, Failure> {
+    let bar = ProgressBar::new(0);
+    bar.set_style(
+        ProgressStyle::with_template("{msg:>12} [{bar:40}] {pos}/{len} samples, {eta} left")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.set_message(format!("{} (torque)", scenario.name));
+    let mut progress = |done: usize, total: usize| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    };
+    let result = tracking::run(
+        robot,
+        source,
+        scenario,
+        args.backend,
+        options,
+        &mut progress,
+    );
+    bar.finish_and_clear();
+    result
 }

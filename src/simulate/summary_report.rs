@@ -3,7 +3,7 @@
 
 use super::Written;
 use agebot_model::scenario::Scenario;
-use agebot_model::simulation::{ActuatorSummary, Simulation};
+use agebot_model::simulation::{ActuatorSummary, Simulation, Tracking, summarize_tracking};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
 
@@ -14,6 +14,8 @@ pub struct Report<'a> {
     summary: &'a [ActuatorSummary],
     threshold: f64,
     written: &'a Written,
+    /// With `--controller`: the torque-driven run.
+    tracking: Option<&'a Tracking>,
 }
 
 impl<'a> Report<'a> {
@@ -23,6 +25,7 @@ impl<'a> Report<'a> {
         summary: &'a [ActuatorSummary],
         threshold: f64,
         written: &'a Written,
+        tracking: Option<&'a Tracking>,
     ) -> Self {
         Self {
             scenario,
@@ -30,13 +33,14 @@ impl<'a> Report<'a> {
             summary,
             threshold,
             written,
+            tracking,
         }
     }
 
-    /// The files written, by kind.
-    fn files(&self) -> [(&'static str, String); 5] {
+    /// The files written, by kind (the tracking figure's only with a controller).
+    fn files(&self) -> Vec<(&'static str, String)> {
         let w = self.written;
-        [
+        let mut files: Vec<_> = [
             ("csv", &w.csv),
             ("svg", &w.svg),
             ("png", &w.png),
@@ -44,6 +48,102 @@ impl<'a> Report<'a> {
             ("json", &w.json),
         ]
         .map(|(kind, path)| (kind, path.display().to_string()))
+        .into();
+        if let Some((svg, png)) = &w.tracking {
+            files.push(("tracking_svg", svg.display().to_string()));
+            files.push(("tracking_png", png.display().to_string()));
+        }
+        files
+    }
+
+    /// The tracking section of the Markdown: the controller, and per actuator the peak, RMS
+    /// and final error and the peak applied force.
+    fn tracking_markdown(&self, out: &mut String) {
+        let Some(t) = self.tracking else { return };
+        let o = &t.options;
+        let _ = writeln!(
+            out,
+            "
+Driven by forces: `{}` controller, w = {} rad/s, zeta = {}{}, RK4 with {} steps of at \
+             most {} s ({} s at most taken), {} output samples ({} s held at the last point). \
+             Error e = q_ref − q (m or rad); RMS over the output samples.\n",
+            o.controller.name(),
+            o.gains.natural_frequency,
+            o.gains.damping_ratio,
+            if t.gain_scale.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    ", gains scaled by M_ii(q_0) = [{}]",
+                    t.gain_scale
+                        .iter()
+                        .map(|v| format!("{v:.4}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            },
+            t.steps,
+            o.max_step,
+            t.largest_step,
+            t.samples.len(),
+            o.hold,
+        );
+        let _ = writeln!(
+            out,
+            "| actuator | initial error | peak error (at t) | RMS error | final error | peak applied |"
+        );
+        let _ = writeln!(out, "|---|---:|---:|---:|---:|---:|");
+        for ((a, s), e0) in self
+            .simulation
+            .actuators
+            .iter()
+            .zip(summarize_tracking(t))
+            .zip(&o.initial_error)
+        {
+            let _ = writeln!(
+                out,
+                "| {} | {:.3e} {u} | {:.3e} {u} ({:.3} s) | {:.3e} {u} | {:.3e} {u} | {:.3} {} |",
+                a.name,
+                e0,
+                s.peak_error,
+                s.peak_error_at,
+                s.rms_error,
+                s.final_error,
+                s.peak_torque,
+                a.force_unit,
+                u = a.position_unit,
+            );
+        }
+    }
+
+    /// The tracking section of the JSON.
+    fn tracking_json(&self) -> Option<Value> {
+        let t = self.tracking?;
+        let o = &t.options;
+        Some(json!({
+            "controller": o.controller.name(),
+            "natural_frequency": o.gains.natural_frequency,
+            "damping_ratio": o.gains.damping_ratio,
+            "kp": o.gains.kp(),
+            "kd": o.gains.kd(),
+            "gain_scale": t.gain_scale,
+            "max_step": o.max_step,
+            "largest_step": t.largest_step,
+            "steps": t.steps,
+            "hold": o.hold,
+            "samples": t.samples.len(),
+            "actuators": self.simulation.actuators.iter().zip(summarize_tracking(t)).zip(&o.initial_error).map(|((a, s), e0)| json!({
+                "name": a.name,
+                "unit": a.position_unit,
+                "force_unit": a.force_unit,
+                "initial_error": e0,
+                "peak_error": s.peak_error,
+                "peak_error_at": s.peak_error_at,
+                "rms_error": s.rms_error,
+                "final_error": s.final_error,
+                "peak_applied": s.peak_torque,
+            })).collect::<Vec<_>>(),
+        }))
     }
 
     /// The actuators that carry a static load, and whether all their dynamic shares are
@@ -154,6 +254,7 @@ impl<'a> Report<'a> {
                 if self.within_limits() { "yes" } else { "no" }
             );
         }
+        self.tracking_markdown(&mut out);
         let _ = writeln!(out, "\nFiles:");
         for (_, f) in &self.files() {
             let _ = writeln!(out, "- `{f}`");
@@ -162,6 +263,14 @@ impl<'a> Report<'a> {
     }
 
     pub fn json(&self) -> Value {
+        let mut value = self.prescribed_json();
+        if let (Some(tracking), Some(map)) = (self.tracking_json(), value.as_object_mut()) {
+            map.insert("tracking".to_string(), tracking);
+        }
+        value
+    }
+
+    fn prescribed_json(&self) -> Value {
         let s = self.simulation;
         json!({
             "scenario": s.scenario,

@@ -12,10 +12,32 @@
 //!
 //! The computation goes through the backend traits, so the interpreter and the generated code
 //! give the same simulation.
+//!
+//! The torque-driven simulation ([`simulate_tracking`], `agebot simulate --controller`) runs
+//! the other way: a controller ([`Controller`]) computes actuator forces from the tracking
+//! error against the same prescribed motion, and the forward dynamics, integrated by RK4
+//! ([`rk4_step`]), gives the motion that results.
 
+mod controller;
+mod plant;
+mod reference;
+mod rk4;
 mod summary;
+mod tracking;
+mod tracking_summary;
 
+pub use controller::{Controller, Gains, ModelTerms, ReferenceState, control_law};
+pub use plant::{ParallelPlant, Plant, SerialPlant};
+pub use reference::{
+    parallel_reference, serial_reference, simulate_tracking_parallel, simulate_tracking_serial,
+};
+pub use rk4::rk4_step;
 pub use summary::{ActuatorSummary, LimitMargin, summarize};
+pub use tracking::{
+    ReferenceFn, Tracking, TrackingFailure, TrackingOptions, TrackingSample, output_times,
+    simulate_tracking,
+};
+pub use tracking_summary::{TrackingSummary, summarize_tracking};
 
 use crate::backend::{ParallelBackend, SerialBackend};
 use crate::model::{JointKind, JointLimits, ParallelModel, SerialModel};

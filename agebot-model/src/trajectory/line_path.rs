@@ -135,6 +135,28 @@ impl LinePath {
         self.duration
     }
 
+    /// Every time in `(0, duration)` where the path's acceleration can jump, sorted: each
+    /// segment's switches of its bang-bang profile ([`BangBang::switching_times`]) and each
+    /// stop point between segments. Between two of them (and 0 and the duration) the motion
+    /// is smooth, which a fixed-step integrator needs to keep its order
+    /// ([`crate::simulation::simulate_tracking`] puts a step boundary on each).
+    #[must_use]
+    pub fn switching_times(&self) -> Vec<f64> {
+        let mut times: Vec<f64> = self
+            .profiles
+            .iter()
+            .zip(&self.starts)
+            .flat_map(|(p, &start)| {
+                let [a, b] = p.switching_times();
+                [start, start + a, start + b]
+            })
+            .filter(|&t| t > 0.0 && t < self.duration)
+            .collect();
+        times.sort_by(f64::total_cmp);
+        times.dedup();
+        times
+    }
+
     /// The time at which the motion arrives at point `k` (0 for the first), s.
     #[must_use]
     pub fn arrival(&self, k: usize) -> f64 {

@@ -73,6 +73,14 @@ impl BangBang {
         2.0 * self.ramp + self.cruise
     }
 
+    /// The times (from the profile's start) where its acceleration jumps: the end of the
+    /// acceleration phase and the start of the deceleration phase (equal without cruise).
+    /// Between them, and from the start and to the end, `s(t)` is a polynomial of degree 2.
+    #[must_use]
+    pub fn switching_times(&self) -> [f64; 2] {
+        [self.ramp, self.ramp + self.cruise]
+    }
+
     /// The peak speed reached.
     #[must_use]
     pub fn peak_velocity(&self) -> f64 {
