@@ -67,7 +67,8 @@ fn the_pages_std_dependencies_and_controller_are_the_example_crates() {
         "docs/controller.md does not show examples/controller-crate/src/main.rs as it is"
     );
     assert!(
-        main.lines().count() <= 45,
+        // 45 lines until the computed-torque loop on a simulated arm joined it (issue 17).
+        main.lines().count() <= 60,
         "the controller grew past a page"
     );
 }

@@ -4,7 +4,9 @@
 //! Per tick, [`Controller::tick`] reads the joint positions and velocities ([`Measurement`])
 //! and the trajectory's reference accelerations ([`Reference`]), and computes
 //! - for the arm: the gravity feed-forward, the inverse-dynamics feed-forward
-//!   `M(q) qdd_ref + C(q, qd) qd + g(q)` and the flange pose;
+//!   `M(q) qdd_ref + C(q, qd) qd + g(q)`, the computed-torque law
+//!   `M(q) (qdd_ref + Kd e_d + Kp e) + h(q, qd)` ([`computed_torque`], the generated
+//!   `mass_matrix` and `nonlinear_effects`) and the flange pose;
 //! - for the wrist: the platform pose by the DGM from the previous tick's solution with at
 //!   most [`DGM_ITERATIONS`] Newton steps, the platform's angular velocity, the actuators'
 //!   gravity feed-forward and the inverse-dynamics feed-forward along the reference motion.
@@ -54,6 +56,44 @@ pub struct Wrist;
 /// the tick's time when the wrist has jumped or left its workspace.
 pub const DGM_ITERATIONS: usize = 8;
 
+/// The arm's computed-torque gains: `Kp = w²` (1/s²) and `Kd = 2 zeta w` (1/s) for
+/// `w = 20 rad/s`, `zeta = 1` (critically damped), every joint alike.
+pub const ARM_GAINS: Gains = Gains {
+    kp: 400.0,
+    kd: 40.0,
+};
+
+/// Joint-space gains of the computed-torque law, the same for every joint.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gains {
+    /// Position gain `Kp`, 1/s².
+    pub kp: f64,
+    /// Velocity gain `Kd`, 1/s.
+    pub kd: f64,
+}
+
+/// The computed-torque law (Siciliano et al., *Robotics*, eqs. 8.57–8.58) for the arm:
+/// `tau = M(q) (qdd_ref + Kd (qd_ref - qd) + Kp (q_ref - q)) + h(q, qd)` (N, N m), with the
+/// generated `Arm::mass_matrix` and `Arm::nonlinear_effects` (`h = C qd + g`). With the exact
+/// model each joint's error `e = q_ref - q` then obeys `e'' + Kd e' + Kp e = 0`. The error is
+/// not wrapped: give `q_ref` on the same turn as `q`. Fixed-size, allocation-free; with finite
+/// inputs the result is finite unless the state overflows.
+#[must_use]
+pub fn computed_torque(
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    reference: &Reference,
+    gains: Gains,
+) -> [f64; 4] {
+    let v: [f64; 4] = core::array::from_fn(|i| {
+        reference.arm_qdd[i]
+            + gains.kd * (reference.arm_qd[i] - qd[i])
+            + gains.kp * (reference.arm_q[i] - q[i])
+    });
+    let (m, h) = (Arm::mass_matrix(q), Arm::nonlinear_effects(q, qd));
+    core::array::from_fn(|i| h[i] + (0..4).map(|j| m[i][j] * v[j]).sum::<f64>())
+}
+
 /// What the controller reads each tick.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Measurement {
@@ -67,9 +107,14 @@ pub struct Measurement {
     pub wrist_qd: [f64; 3],
 }
 
-/// The trajectory's reference motion for the inverse-dynamics feed-forward (zero: holding).
+/// The trajectory's reference motion for the feed-forward and the computed-torque law (zero:
+/// holding the arm at `q = 0`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Reference {
+    /// The arm's reference joint positions (m, rad).
+    pub arm_q: [f64; 4],
+    /// The arm's reference joint velocities (m/s, rad/s).
+    pub arm_qd: [f64; 4],
     /// The arm's reference joint accelerations (m/s², rad/s²).
     pub arm_qdd: [f64; 4],
     /// The wrist's reference platform rates: XYZ Euler angle rates (rad/s).
@@ -106,6 +151,8 @@ pub struct ArmOutput {
     pub gravity: [f64; 4],
     /// Inverse dynamics `M(q) qdd_ref + C(q, qd) qd + g(q)` (N, N m).
     pub feed_forward: [f64; 4],
+    /// The computed-torque law at [`ARM_GAINS`] ([`computed_torque`]), N, N m.
+    pub computed_torque: [f64; 4],
     /// The flange pose `t_0_n`, rows of the 4x4 homogeneous transform in F_0 (m).
     pub pose: [[f64; 4]; 4],
     /// How these values were obtained.
@@ -166,9 +213,11 @@ impl Controller {
     pub fn new() -> Self {
         let q = [0.0; 4];
         let tick = Arm::tick(&q, &q);
+        let feed_forward = Arm::inverse_dynamics(&q, &q, &q);
         let arm = ArmOutput {
             gravity: tick.gravity,
-            feed_forward: Arm::inverse_dynamics(&q, &q, &q),
+            feed_forward,
+            computed_torque: feed_forward,
             pose: tick.pose,
             status: Status::Ok,
         };
@@ -282,13 +331,18 @@ impl Controller {
 /// The arm's outputs, or why they are held.
 fn arm_outputs(m: &Measurement, r: &Reference) -> Result<ArmOutput, Status> {
     let (q, qd) = (&m.arm_q, &m.arm_qd);
-    if !finite(q) || !finite(qd) || !finite(&r.arm_qdd) {
+    if !finite(q) || !finite(qd) || !finite(&r.arm_qdd) || !finite(&r.arm_q) || !finite(&r.arm_qd) {
         return Err(Status::NonFinite);
     }
     let tick = Arm::tick(q, qd);
     let feed_forward = Arm::inverse_dynamics(q, qd, &r.arm_qdd);
+    let computed_torque = computed_torque(q, qd, r, ARM_GAINS);
     // Finite inputs can still overflow (a prismatic joint at 1e300 m: out of any workspace).
-    if !finite(&tick.gravity) || !finite(&feed_forward) || !tick.pose.iter().all(|r| finite(r)) {
+    if !finite(&tick.gravity)
+        || !finite(&feed_forward)
+        || !finite(&computed_torque)
+        || !tick.pose.iter().all(|r| finite(r))
+    {
         return Err(Status::NonFinite);
     }
     // The IIGM's singularity check, with a zero task velocity: whether task-space velocities
@@ -300,6 +354,7 @@ fn arm_outputs(m: &Measurement, r: &Reference) -> Result<ArmOutput, Status> {
     Ok(ArmOutput {
         gravity: tick.gravity,
         feed_forward,
+        computed_torque,
         pose: tick.pose,
         status,
     })

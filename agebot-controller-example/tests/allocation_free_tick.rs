@@ -173,6 +173,7 @@ fn is_finite(out: &TickOutput) -> bool {
     a.gravity
         .iter()
         .chain(&a.feed_forward)
+        .chain(&a.computed_torque)
         .chain(a.pose.iter().flatten())
         .chain(&w.x)
         .chain(w.chain_q.iter().flatten())
@@ -218,6 +219,8 @@ fn the_tick_allocates_nothing_and_never_panics_over_random_states() {
     for tick in 0..TICKS {
         m = measurement(&mut rng, &m, home);
         let reference = Reference {
+            arm_q: core::array::from_fn(|i| m.arm_q[i] + rng.uniform(-0.05, 0.05)),
+            arm_qd: [(); 4].map(|()| rng.uniform(-1.0, 1.0)),
             arm_qdd: [(); 4].map(|()| rng.uniform(-2.0, 2.0)),
             wrist_xd: [(); 3].map(|()| rng.uniform(-0.5, 0.5)),
             wrist_xdd: [(); 3].map(|()| rng.uniform(-1.0, 1.0)),
