@@ -39,6 +39,11 @@ pub enum Command {
     /// SCENARIO.svg and SCENARIO.png (one panel per actuator, total solid, static dashed),
     /// SCENARIO-summary.md and SCENARIO-summary.json (per actuator the peak static, peak total
     /// and peak dynamic force, and the dynamic share). The summary table is printed too.
+    ///
+    /// With --controller the part is driven by actuator forces instead: the controller tracks
+    /// the motion, the forward dynamics (RK4) gives the motion that results, and the CSV adds
+    /// the tracking error and the applied forces, a figure SCENARIO-tracking.svg/.png the
+    /// error, the summary its peak, RMS and final value.
     Simulate(SimulateArgs),
     /// Print a part as URDF, to look at it in the tools that read URDF (RViz, Pinocchio, ...).
     ///

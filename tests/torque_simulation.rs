@@ -110,9 +110,9 @@ fn check_closed_form(tracked: &Tracking, free: &Tracking, e0: &[f64]) -> (f64, f
     let mut checked = 0;
     for (a, b) in tracked.samples.iter().zip(&free.samples) {
         assert_eq!(a.t, b.t);
-        for k in 0..e0.len() {
+        for (k, &e0k) in e0.iter().enumerate() {
             let got = a.error[k] - b.error[k];
-            let expected = closed_form(gains, e0[k], a.t);
+            let expected = closed_form(gains, e0k, a.t);
             let deviation = (got - expected).abs();
             // The bound grows with the steps taken: the one at the end holds everywhere.
             assert!(
@@ -270,13 +270,13 @@ fn free_motion(
     q0: &[f64],
     qd0: &[f64],
     duration: f64,
-    energy: &mut dyn FnMut(&mut dyn Plant, &[f64], &[f64]) -> f64,
+    energy: &mut dyn FnMut(&[f64], &[f64]) -> f64,
 ) -> Vec<f64> {
     let n = q0.len();
     let h = 1e-3;
     let zero = vec![0.0; n];
     let mut y: Vec<f64> = q0.iter().chain(qd0).copied().collect();
-    let mut energies = vec![energy(plant, &y[..n], &y[n..])];
+    let mut energies = vec![energy(&y[..n], &y[n..])];
     let steps = (duration / h).round() as usize;
     for k in 0..steps {
         y = rk4_step(k as f64 * h, h, &y, &mut |_, y: &[f64]| {
@@ -288,7 +288,7 @@ fn free_motion(
         .unwrap();
         plant.accept(&y[..n]).unwrap();
         if (k + 1) % 10 == 0 {
-            energies.push(energy(plant, &y[..n], &y[n..]));
+            energies.push(energy(&y[..n], &y[n..]));
         }
     }
     energies
@@ -311,7 +311,7 @@ fn arm_free_motion(duration: f64) {
     let kinds: Vec<_> = part.joints.iter().map(|j| j.kind).collect();
     let mut plant = SerialPlant::new(&mut backend, &kinds);
     let (mut max_t, mut v_data) = (0.0_f64, SerialData::new(&part));
-    let mut energy = |_: &mut dyn Plant, q: &[f64], qd: &[f64]| {
+    let mut energy = |q: &[f64], qd: &[f64]| {
         let t = serial_kinetic_energy(&part, q, qd);
         max_t = max_t.max(t);
         t + potential_energy(&part, &mut v_data, q)

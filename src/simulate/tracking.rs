@@ -27,10 +27,17 @@ pub fn options(
     let initial_error = match &args.initial_error {
         None => vec![0.0; m],
         Some(values) => {
+            // One value stands for every actuator: an angle unit on it is refused if any of
+            // them is a length.
+            let single = values.0.len() == 1;
             values
                 .check_units("initial-error", |k| {
-                    let (name, angle) = &actuators[k.min(m - 1)];
-                    (name.clone(), *angle || values.0.len() == 1)
+                    let (name, angle) = if single {
+                        actuators.iter().find(|a| !a.1).unwrap_or(&actuators[0])
+                    } else {
+                        &actuators[k.min(m - 1)]
+                    };
+                    (name.clone(), *angle)
                 })
                 .map_err(Failure::Request)?;
             match values.0.len() {

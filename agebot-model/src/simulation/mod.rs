@@ -31,7 +31,7 @@ pub use plant::{ParallelPlant, Plant, SerialPlant};
 pub use reference::{
     parallel_reference, serial_reference, simulate_tracking_parallel, simulate_tracking_serial,
 };
-pub use rk4::rk4_step;
+pub use rk4::{Rhs, rk4_step};
 pub use summary::{ActuatorSummary, LimitMargin, summarize};
 pub use tracking::{
     ReferenceFn, Tracking, TrackingFailure, TrackingOptions, TrackingSample, output_times,

@@ -108,7 +108,16 @@ pub struct ParallelPlant<'m> {
     seed: Vec<f64>,
     /// The last state mapped to the platform, `(q, qd) -> (x, xd)`: one RHS evaluation asks
     /// for the dynamics and the forward dynamics at the same state.
-    last: Option<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)>,
+    last: Option<MappedState>,
+}
+
+/// A state `(q, qd)` and its platform pose and rates `(x, xd)`.
+#[derive(Clone, Debug)]
+struct MappedState {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    x: Vec<f64>,
+    xd: Vec<f64>,
 }
 
 impl<'m> ParallelPlant<'m> {
@@ -145,10 +154,11 @@ impl<'m> ParallelPlant<'m> {
         q: &[f64],
         qd: &[f64],
     ) -> Result<(Vec<f64>, Vec<f64>), KinematicsError> {
-        if let Some((lq, lqd, x, xd)) = &self.last {
-            if lq == q && lqd == qd {
-                return Ok((x.clone(), xd.clone()));
-            }
+        if let Some(last) = &self.last
+            && last.q == q
+            && last.qd == qd
+        {
+            return Ok((last.x.clone(), last.xd.clone()));
         }
         let x = prt::dgm(self.model, &mut self.data, q, Some(&self.seed))?.x;
         prt::compute_configuration(self.model, &mut self.data, &x)?;
@@ -167,7 +177,12 @@ impl<'m> ParallelPlant<'m> {
             .solve(&DVector::from_column_slice(qd))
             .ok_or(KinematicsError::Singular { condition })?;
         let xd: Vec<f64> = xd.iter().copied().collect();
-        self.last = Some((q.to_vec(), qd.to_vec(), x.clone(), xd.clone()));
+        self.last = Some(MappedState {
+            q: q.to_vec(),
+            qd: qd.to_vec(),
+            x: x.clone(),
+            xd: xd.clone(),
+        });
         Ok((x, xd))
     }
 }

@@ -7,18 +7,16 @@
 //! the accuracy the closed-form oracle checks. For free motion RK4's energy drift is `O(h^4)`
 //! per unit time, which at the default step is far below what the energy test asks.
 
+/// The right-hand side `f(t, y)` of an ODE `y' = f(t, y)`, or why it has none at `(t, y)`.
+pub type Rhs<'a, E> = &'a mut dyn FnMut(f64, &[f64]) -> Result<Vec<f64>, E>;
+
 /// One step of size `h` from `(t, y)` of `y' = f(t, y)`:
 /// `k1 = f(t, y)`, `k2 = f(t + h/2, y + h/2 k1)`, `k3 = f(t + h/2, y + h/2 k2)`,
 /// `k4 = f(t + h, y + h k3)`, `y + h/6 (k1 + 2 k2 + 2 k3 + k4)`.
 ///
 /// # Errors
 /// The first error of `f`.
-pub fn rk4_step<E>(
-    t: f64,
-    h: f64,
-    y: &[f64],
-    f: &mut dyn FnMut(f64, &[f64]) -> Result<Vec<f64>, E>,
-) -> Result<Vec<f64>, E> {
+pub fn rk4_step<E>(t: f64, h: f64, y: &[f64], f: Rhs<'_, E>) -> Result<Vec<f64>, E> {
     let along =
         |k: &[f64], c: f64| -> Vec<f64> { y.iter().zip(k).map(|(y, k)| y + c * k).collect() };
     let k1 = f(t, y)?;

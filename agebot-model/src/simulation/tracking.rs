@@ -218,10 +218,10 @@ fn cached(
     reference: &mut dyn FnMut(f64) -> Result<ReferenceState, KinematicsError>,
     t: f64,
 ) -> Result<ReferenceState, KinematicsError> {
-    if let Some((tc, r)) = cache {
-        if *tc == t {
-            return Ok(r.clone());
-        }
+    if let Some((tc, r)) = cache
+        && *tc == t
+    {
+        return Ok(r.clone());
     }
     let r = reference(t)?;
     *cache = Some((t, r.clone()));
