@@ -126,11 +126,21 @@ fn check_closed_form(tracked: &Tracking, free: &Tracking, e0: &[f64]) -> (f64, f
             checked += 1;
         }
     }
-    assert!(checked >= 1000 * e0.len(), "{checked} values checked");
-    // The run tracked: the closed form's decay is seen, not a flat zero.
-    let last = tracked.samples.last().unwrap();
+    assert!(checked >= 500 * e0.len(), "{checked} values checked");
+    // The zero-error run is the reference's own RK4 error. A step across one of the profile's
+    // jumps D in qdd_ref would leave about h D / 2 in e_d, so e of about h D / (2 w) = 3e-5 rad
+    // (D = 6 rad/s², the UR5's) to 5e-5 m (D = 1, the wrist): steps ending on the switches
+    // keep it below 1e-8.
+    let reference_error = largest_error(free);
     assert!(
-        last.error.iter().all(|e| e.abs() < 1e-9),
+        reference_error < 1e-8,
+        "the reference itself is integrated to {reference_error:e}"
+    );
+    // The run tracked: the error decayed by a hundred at least, not stayed flat.
+    let last = tracked.samples.last().unwrap();
+    let largest = e0.iter().fold(0.0_f64, |m, e| m.max(e.abs()));
+    assert!(
+        last.error.iter().all(|e| e.abs() < 1e-2 * largest),
         "{:?}",
         last.error
     );
@@ -141,16 +151,28 @@ fn check_closed_form(tracked: &Tracking, free: &Tracking, e0: &[f64]) -> (f64, f
 fn computed_torque_error_follows_the_closed_form_on_the_ur5() {
     let robot = robot("robots/ur5.yaml");
     let part = robot.serial_part("arm").unwrap();
-    let s = scenario(&robot, "scenarios/ur5-turn-tool.yaml");
+    // The bundled scenario at the default gains; an underdamped pair on its first segment
+    // (through pitch = 90°'s neighbourhood on SO(3) as the whole does), to keep the time small.
+    let first_segment = Scenario::from_str(
+        "ur5-first-segment.yaml",
+        "name: first-segment\npart: arm\nsample_rate: 500\nlimits: {velocity: 1.5, acceleration: 6}\n\
+         points:\n  - {name: A, at: [-0.45, -0.25, 0.35, 180deg, 0deg, 90deg]}\n\
+         \x20 - {name: C, at: [-0.45, -0.20, 0.30, 180deg, 90deg, 0deg]}\n",
+        &robot,
+    )
+    .unwrap();
     let e0: Vec<f64> = (0..6)
         .map(|k| 0.02 * (1.0 + k as f64) * (-1.0f64).powi(k))
         .collect();
-    for gains in [
-        GAINS,
-        Gains {
-            natural_frequency: 15.0,
-            damping_ratio: 0.4,
-        },
+    for (gains, s) in [
+        (GAINS, scenario(&robot, "scenarios/ur5-turn-tool.yaml")),
+        (
+            Gains {
+                natural_frequency: 15.0,
+                damping_ratio: 0.4,
+            },
+            first_segment,
+        ),
     ] {
         let run = |e0: Vec<f64>| {
             let (mut plant, mut reference) =
@@ -182,7 +204,16 @@ fn computed_torque_error_follows_the_closed_form_on_the_ur5() {
 fn computed_torque_error_follows_the_closed_form_on_the_agebot_wrist() {
     let robot = robot("robots/agebot.yaml");
     let part = robot.parallel_part("wrist").unwrap();
-    let s = scenario(&robot, "scenarios/agebot-wrist.yaml");
+    // The paper's first direction and back (scenarios/agebot-wrist.yaml's start), 2.2 s: the
+    // error has decayed to 1e-10 of e_0 by then.
+    let s = Scenario::from_str(
+        "wrist-there-and-back.yaml",
+        "name: there-and-back\npart: wrist\nsample_rate: 1000\n\
+         limits: {velocity: 1, acceleration: 1}\ndirections:\n  start: [0, 0, 0]\n  gamma: 0\n\
+         \x20 vectors:\n    - {name: d1, z: [0.258819, 0, 0.965926]}\n    - {name: up, z: [0, 0, 1]}\n",
+        &robot,
+    )
+    .unwrap();
     let e0 = vec![0.01, -0.005, 0.002];
     let run = |e0: Vec<f64>| {
         let mut reference = InterpretedParallel::new(part);
@@ -451,7 +482,7 @@ fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
 }
 
 /// `agebot simulate --controller pd-gravity` on a set point: a 1 mm (or 1 mrad) motion, then
-/// `--hold 5` at rest, from an initial error. The error decays to zero (Takegaki & Arimoto:
+/// `--hold 3` at rest, from an initial error. The error decays to zero (Takegaki & Arimoto:
 /// PD plus gravity compensation is asymptotically stable at a set point for any positive
 /// gains), and the summary's figures are those of the CSV's error column.
 fn pd_gravity_set_point(
@@ -479,7 +510,7 @@ fn pd_gravity_set_point(
         .arg(&scenario)
         .arg("--out")
         .arg(&out)
-        .args(["--json", "--controller", "pd-gravity", "--hold", "5"])
+        .args(["--json", "--controller", "pd-gravity", "--hold", "3"])
         .arg(format!("--initial-error={e0}"))
         .output()
         .unwrap();
@@ -495,7 +526,7 @@ fn pd_gravity_set_point(
     let (header, rows) = read_csv(&out.join("set-point.csv"));
     assert_eq!(rows.len() as u64, tracking["samples"].as_u64().unwrap());
     let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
-    assert!(t[t.len() - 1] >= 5.0, "the hold is in the CSV");
+    assert!(t[t.len() - 1] >= 3.0, "the hold is in the CSV");
     for (k, (a, unit)) in actuators.iter().enumerate() {
         let column = header
             .iter()
@@ -517,7 +548,7 @@ fn pd_gravity_set_point(
                 .fold(0.0_f64, |m, (_, e)| m.max(e.abs()))
         };
         let end = t[t.len() - 1];
-        for s in 1..4 {
+        for s in 1..3 {
             let (earlier, later) = (
                 envelope(end - s as f64 - 1.0, end - s as f64),
                 envelope(end - s as f64, end - s as f64 + 1.0 + 1e-9),

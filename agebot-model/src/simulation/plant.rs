@@ -109,6 +109,9 @@ pub struct ParallelPlant<'m> {
     /// The last state mapped to the platform, `(q, qd) -> (x, xd)`: one RHS evaluation asks
     /// for the dynamics and the forward dynamics at the same state.
     last: Option<MappedState>,
+    /// The actuator dynamics of the last state asked for: computed torque asks for `M_a`, `h_a`
+    /// and then the forward dynamics at the same state, which then costs only the solve.
+    dynamics: Option<(Vec<f64>, Vec<f64>, prt::ActuatorDynamics)>,
 }
 
 /// A state `(q, qd)` and its platform pose and rates `(x, xd)`.
@@ -129,6 +132,7 @@ impl<'m> ParallelPlant<'m> {
             data: ParallelData::new(model),
             seed: x0.to_vec(),
             last: None,
+            dynamics: None,
         }
     }
 
@@ -206,7 +210,9 @@ impl Plant for ParallelPlant<'_> {
     ) -> Result<(DMatrix<f64>, DVector<f64>), KinematicsError> {
         let (x, xd) = self.platform_state(q, qd)?;
         let d = prt::actuator_dynamics(self.model, &mut self.data, &x, &xd)?;
-        Ok((d.mass_matrix, d.nonlinear_effects))
+        let out = (d.mass_matrix.clone(), d.nonlinear_effects.clone());
+        self.dynamics = Some((q.to_vec(), qd.to_vec(), d));
+        Ok(out)
     }
     fn gravity(&mut self, q: &[f64]) -> Result<DVector<f64>, KinematicsError> {
         let zero = vec![0.0; self.model.dim()];
@@ -220,6 +226,13 @@ impl Plant for ParallelPlant<'_> {
         qd: &[f64],
         tau: &[f64],
     ) -> Result<DVector<f64>, KinematicsError> {
+        if let Some((lq, lqd, d)) = &self.dynamics
+            && lq == q
+            && lqd == qd
+            && let Some(qdd) = solve(d, tau)
+        {
+            return Ok(qdd);
+        }
         let (x, xd) = self.platform_state(q, qd)?;
         Ok(prt::forward_dynamics(self.model, &mut self.data, &x, &xd, tau)?.qdd)
     }
@@ -229,4 +242,16 @@ impl Plant for ParallelPlant<'_> {
         self.seed = x;
         Ok(())
     }
+}
+
+/// `qdd = M_a^-1 (tau - h_a)` from dynamics already computed: the solve of
+/// [`prt::forward_dynamics`], on the symmetric part of `M_a` (by Cholesky here). `None` when
+/// `tau` is not finite or `M_a` not positive definite: [`prt::forward_dynamics`] then says why.
+fn solve(d: &prt::ActuatorDynamics, tau: &[f64]) -> Option<DVector<f64>> {
+    if !tau.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let symmetric = (&d.mass_matrix + d.mass_matrix.transpose()) * 0.5;
+    let rhs = DVector::from_fn(tau.len(), |k, _| tau[k] - d.nonlinear_effects[k]);
+    Some(symmetric.cholesky()?.solve(&rhs))
 }
