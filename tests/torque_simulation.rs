@@ -640,3 +640,24 @@ fn the_whole_robot_is_refused_with_the_reason() {
     );
     assert!(!dir.path().join("out").exists());
 }
+
+/// A step RK4 cannot take stably on the closed loop is refused, with the longest one it can.
+#[test]
+fn a_step_past_rk4s_stability_limit_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_agebot"))
+        .arg("simulate")
+        .arg(repo_path("robots/agebot.yaml"))
+        .arg(repo_path("scenarios/agebot-wrist.yaml"))
+        .arg("--out")
+        .arg(dir.path().join("out"))
+        .args(["--controller", "computed-torque", "--frequency", "5000"])
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("RK4 is stable only") && stderr.contains("give --step 5.000e-4"),
+        "{stderr}"
+    );
+}

@@ -56,6 +56,7 @@ pub fn options(
             }
         }
     };
+    check_stability(args)?;
     Ok(Some(TrackingOptions {
         controller: match controller {
             ControllerArg::ComputedTorque => Controller::ComputedTorque,
@@ -69,6 +70,33 @@ pub fn options(
         initial_error,
         hold: args.hold,
     }))
+}
+
+/// RK4 is stable on `z' = lambda z` for `h |lambda|` up to about 2.78 (on the negative real
+/// axis; 2.83 on the imaginary one). The closed loop's rates are `w (-zeta ± sqrt(zeta² - 1))`,
+/// the fastest of modulus `w (zeta + sqrt(zeta² - 1))` when overdamped, `w` otherwise; a step
+/// past 2.5 / that (a margin for pd-gravity, whose rates are about these) would diverge, so it
+/// is refused before anything runs.
+///
+/// # Errors
+/// The step, the rate and the longest step that is stable.
+fn check_stability(args: &SimulateArgs) -> Result<(), Failure> {
+    let (w, zeta) = (args.frequency, args.damping);
+    let rate = if zeta > 1.0 {
+        w * (zeta + (zeta * zeta - 1.0).sqrt())
+    } else {
+        w
+    };
+    if args.step * rate > 2.5 {
+        return Err(Failure::Request(format!(
+            "--step {} s is too long for --frequency {w} rad/s and --damping {zeta}: the closed \
+             loop's fastest rate is {rate:.4} 1/s, and RK4 is stable only for a step times rate \
+             below about 2.78; give --step {:.3e} or less",
+            args.step,
+            2.5 / rate
+        )));
+    }
+    Ok(())
 }
 
 /// The actuators of the scenario's part, `(name, revolute)`; the whole robot is refused.
