@@ -12,7 +12,9 @@
 //!    without gravity (2 s, 10 s behind `#[ignore]`); the long runs:
 //!    `cargo test --test torque_simulation -- --ignored`;
 //! 3. PD with gravity compensation on a set point (the hold after a motion): the error goes to
-//!    zero, through the command line (CSV columns, figure, summary keys).
+//!    zero, through the command line (CSV columns, figure, summary keys);
+//! 4. the plumbing: generated and interpreted serial backends simulate alike, the whole robot
+//!    and a step past RK4's stability limit are refused with their reasons.
 //!
 //! Without `--controller` the output is unchanged: tests/simulate_unchanged.rs.
 
@@ -660,4 +662,46 @@ fn a_step_past_rk4s_stability_limit_is_refused() {
         stderr.contains("RK4 is stable only") && stderr.contains("give --step 5.000e-4"),
         "{stderr}"
     );
+}
+
+/// The generated code drives the same simulation as the interpreter (serial parts take either
+/// backend as plant and reference): the AGEBOT arm from A to B of the paper's scenario with
+/// an initial error, computed torque and pd-gravity, to 1e-9 of the error.
+#[test]
+fn generated_and_interpreted_arms_simulate_alike() {
+    let robot = robot("robots/agebot.yaml");
+    let part = robot.serial_part("arm").unwrap();
+    let s = Scenario::from_str(
+        "arm-a-b.yaml",
+        "name: a-b\npart: arm\nsample_rate: 200\nlimits: {velocity: 1, acceleration: 1}\n\
+         elbow: positive\npoints:\n  - {name: A, at: [-0.12, 1.98, 0.00, 17deg]}\n\
+         \x20 - {name: B, at: [-0.80, 1.78, 0.40, 50deg]}\n",
+        &robot,
+    )
+    .unwrap();
+    let mut compared = 0;
+    for controller in [Controller::ComputedTorque, Controller::PdGravity] {
+        let o = options(controller, GAINS, vec![0.01, -0.02, 0.03, 0.01]);
+        let (mut p, mut r) = (InterpretedSerial::new(part), InterpretedSerial::new(part));
+        let interpreted =
+            simulate_tracking_serial(part, &mut p, &mut r, &s, &o, &mut |_, _| {}).unwrap();
+        let (mut p, mut r) = (agebot::generated::AgebotArm, agebot::generated::AgebotArm);
+        let generated =
+            simulate_tracking_serial(part, &mut p, &mut r, &s, &o, &mut |_, _| {}).unwrap();
+        for (a, b) in interpreted.samples.iter().zip(&generated.samples) {
+            for k in 0..4 {
+                assert!(
+                    (a.error[k] - b.error[k]).abs() < 1e-9 * 0.03,
+                    "{controller:?} t = {}: {} vs {}",
+                    a.t,
+                    a.error[k],
+                    b.error[k]
+                );
+                let scale = a.torque[k].abs().max(1.0);
+                assert!((a.torque[k] - b.torque[k]).abs() < 1e-8 * scale);
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 2 * 4 * 300, "{compared} values compared");
 }
