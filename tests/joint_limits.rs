@@ -340,3 +340,80 @@ fn the_whole_robot_reports_its_actuators_limits() {
         found[1].2
     );
 }
+
+/// `compare` reports each actuator's peak total force against its effort limit, and agrees
+/// with `simulate`'s margin for the same motion (simulate takes the part's own recursive
+/// Newton-Euler, compare the whole robot's inverse dynamics by central differences in time:
+/// two codes, agreeing to their 1e-6 relative accuracy). A design without limits has no key.
+#[test]
+fn compare_reports_the_effort_margins_that_simulate_reports() {
+    let dir = tempfile::tempdir().unwrap();
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/ur5.yaml")).unwrap();
+    let limited = text
+        .replace(
+            "        type: revolute\n",
+            "        type: revolute\n        limits: {effort: 150}\n",
+        )
+        .replacen("name: ur5\n", "name: ur5-limited\n", 1);
+    assert_eq!(limited.matches("limits: {effort: 150}").count(), 6);
+    let file = dir.path().join("ur5-limited.yaml");
+    std::fs::write(&file, limited).unwrap();
+    let scenario = std::path::Path::new("scenarios/ur5-turn-tool.yaml");
+    let out = agebot(&[
+        "compare",
+        "robots/ur5.yaml",
+        file.to_str().unwrap(),
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--out",
+        dir.path().join("compare").to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let compare: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let out = agebot(&[
+        "simulate",
+        file.to_str().unwrap(),
+        scenario.to_str().unwrap(),
+        "--out",
+        dir.path().join("simulate").to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let simulate: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut checked = 0;
+    for (k, a) in compare["designs"][1]["actuators"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .enumerate()
+    {
+        let f = &a["scenarios"]["ur5-turn-tool"];
+        assert_eq!(f["effort_limit"], 150.0);
+        let ratio = f["peak_total_over_effort"].as_f64().unwrap();
+        let margin = &simulate[0]["actuators"][k]["limit_margins"][0];
+        assert_eq!(margin["limit"], "effort");
+        let expected = margin["ratio"].as_f64().unwrap();
+        assert!(
+            (ratio - expected).abs() <= 1e-5 * expected.max(1e-3),
+            "{}: compare {ratio} against simulate {expected}",
+            a["name"]
+        );
+        assert!(
+            compare["designs"][0]["actuators"][k]["scenarios"]["ur5-turn-tool"]
+                .get("effort_limit")
+                .is_none()
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 6);
+}

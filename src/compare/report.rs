@@ -78,6 +78,7 @@ impl Report {
 
 fn design(d: &Design, payload: f64) -> Value {
     let kinds = d.robot.actuated_kinds();
+    let limits: Vec<_> = d.robot.actuated_joints().iter().map(|j| j.limits).collect();
     let moving = d.robot.moving_mass();
     let actuators: Vec<Value> = d
         .carriers
@@ -90,13 +91,22 @@ fn design(d: &Design, payload: f64) -> Value {
                 .map(|p| {
                     (
                         p.scenario.clone(),
-                        json!({
-                            "peak_static": p.peak_static[k],
-                            "rms_static": p.rms_static[k],
-                            "peak_total": p.peak_total[k],
-                            "rms_total": p.rms_total[k],
-                            "dynamic_share": p.dynamic_share[k],
-                        }),
+                        {
+                            let mut f = json!({
+                                "peak_static": p.peak_static[k],
+                                "rms_static": p.rms_static[k],
+                                "peak_total": p.peak_total[k],
+                                "rms_total": p.rms_total[k],
+                                "dynamic_share": p.dynamic_share[k],
+                            });
+                            // Where the description gives an effort limit: the peak total
+                            // force against it (above 1: the actuator cannot follow the motion).
+                            if let Some(effort) = limits[k].effort {
+                                f["effort_limit"] = json!(effort);
+                                f["peak_total_over_effort"] = json!(p.peak_total[k] / effort);
+                            }
+                            f
+                        },
                     )
                 })
                 .collect();
@@ -458,6 +468,7 @@ fn render(v: &Value, style: Style) -> String {
             head.push(format!("{s}: RMS static"));
             head.push(format!("{s}: peak total"));
             head.push(format!("{s}: dynamic share"));
+            head.push(format!("{s}: peak total / effort limit"));
         }
         let rows: Vec<Vec<String>> = d["actuators"]
             .as_array()
@@ -478,6 +489,11 @@ fn render(v: &Value, style: Style) -> String {
                         || "no static load".into(),
                         |v| format!("{:.1} %", 100.0 * v),
                     ));
+                    r.push(
+                        f["peak_total_over_effort"]
+                            .as_f64()
+                            .map_or_else(|| "no limit".into(), |v| format!("{:.0} %", 100.0 * v)),
+                    );
                 }
                 r
             })
