@@ -21,6 +21,7 @@
 //! agebot models have no joint limits: revolute joints are `continuous`, prismatic joints get
 //! limits of ±1000 m (URDF requires some).
 
+pub mod import;
 mod xml;
 
 use crate::math::{Frame, dh_transform};
