@@ -5,7 +5,7 @@ use crate::report::Failure;
 use agebot_model::model::JointKind;
 
 pub fn run(args: &CheckArgs) -> Result<(), Failure> {
-    let loaded = crate::input::robot(&args.file)?;
+    let loaded = crate::input::robot(&args.file, &args.chain)?;
     let robot = &loaded.robot;
     // Valid but implausible values (a unit slip): warnings only, on stderr; the summary and
     // the exit status are those of a valid file.

@@ -57,6 +57,54 @@ pub enum Command {
     /// comparison.html, comparison.json, workspace.svg/.png, statics-SCENARIO.svg/.png, and
     /// prints the Markdown (or, with --json, the JSON).
     Compare(CompareArgs),
+    /// Print a URDF's arm as a robot description (YAML): one serial part with URDF-style joints
+    /// (`convention: urdf`), from the base link to the tip link.
+    ///
+    /// Fixed joints fold into the next joint's origin (after the last moving joint: into the
+    /// `tool` frame, the tip link's frame); links fixed to a moving link or hanging off the
+    /// chain (fingers, sensors, a gripper beyond the tip) fold into its mass properties, their
+    /// joints locked at zero; meshes are ignored; gravity is [0, 0, -9.81] in the root link's
+    /// frame (ROS: z up). The commands that read a description also take a `.urdf` file
+    /// directly (with --base/--tip). See docs/robot-format.md "URDF import".
+    Import(ImportArgs),
+}
+
+/// Which chain of a URDF file to import (the commands that read a description take a `.urdf`
+/// file too; these flags are refused for a YAML file).
+#[derive(Debug, Args, Default, Clone)]
+pub struct UrdfChain {
+    /// For a URDF file: the link the imported chain starts at (default: the root link); its
+    /// pose in the root link at zero of the joints above it becomes the part's `base:` frame.
+    #[arg(long, value_name = "LINK")]
+    pub base: Option<String>,
+    /// For a URDF file: the link the imported chain ends at, the tool frame (default: the end
+    /// of the only chain of moving joints; with several, the error lists them).
+    #[arg(long, value_name = "LINK")]
+    pub tip: Option<String>,
+}
+
+impl UrdfChain {
+    /// The first flag given (`--base` or `--tip`), for the message that refuses it on YAML.
+    pub fn flag(&self) -> Option<&'static str> {
+        if self.base.is_some() {
+            Some("--base")
+        } else if self.tip.is_some() {
+            Some("--tip")
+        } else {
+            None
+        }
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct ImportArgs {
+    /// The URDF file (`-` reads standard input).
+    pub file: PathBuf,
+    #[command(flatten)]
+    pub chain: UrdfChain,
+    /// The name of the serial part (default `arm`).
+    #[arg(long, value_name = "PART")]
+    pub name: Option<String>,
 }
 
 #[derive(Debug, Args)]
@@ -105,8 +153,10 @@ fn parse_positive(text: &str) -> Result<f64, String> {
 
 #[derive(Debug, Args)]
 pub struct UrdfArgs {
-    /// The robot description (YAML; `-` reads standard input).
+    /// The robot description (YAML or URDF; `-` reads standard input).
     pub file: PathBuf,
+    #[command(flatten)]
+    pub chain: UrdfChain,
     /// The part to export (default: the only part, when there is one).
     #[arg(long)]
     pub part: Option<String>,
@@ -145,8 +195,10 @@ fn parse_share(text: &str) -> Result<f64, String> {
 
 #[derive(Debug, Args)]
 pub struct CodegenArgs {
-    /// The robot description (YAML; `-` reads standard input).
+    /// The robot description (YAML or URDF; `-` reads standard input).
     pub file: PathBuf,
+    #[command(flatten)]
+    pub chain: UrdfChain,
     /// The part to generate (default: every part).
     #[arg(long)]
     pub part: Option<String>,
@@ -160,8 +212,10 @@ pub struct CodegenArgs {
 
 #[derive(Debug, Args)]
 pub struct CheckArgs {
-    /// The robot description (YAML; `-` reads standard input).
+    /// The robot description (YAML or URDF; `-` reads standard input).
     pub file: PathBuf,
+    #[command(flatten)]
+    pub chain: UrdfChain,
 }
 
 /// Which implementation computes the numbers.
@@ -185,8 +239,10 @@ pub enum Elbow {
 
 #[derive(Debug, Args)]
 pub struct EvalArgs {
-    /// The robot description (YAML; `-` reads standard input).
+    /// The robot description (YAML or URDF; `-` reads standard input).
     pub file: PathBuf,
+    #[command(flatten)]
+    pub chain: UrdfChain,
     /// The part to evaluate (default: the only part, when there is one), or `all` for the
     /// whole robot: its task (--x: every task group's coordinates in turn) or actuators (--q),
     /// with the exact hybrid statics of every part mounted on its parent.

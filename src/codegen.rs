@@ -7,7 +7,7 @@ pub fn run(args: &CodegenArgs) -> Result<(), Failure> {
     let crate::input::LoadedRobot {
         robot,
         source: crate::input::Text { shown, text },
-    } = crate::input::robot(&args.file)?;
+    } = crate::input::robot(&args.file, &args.chain)?;
     let parts: Vec<String> = match &args.part {
         Some(p) => vec![p.clone()],
         None => robot

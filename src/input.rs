@@ -3,6 +3,7 @@
 //! standard input, as Unix tools read it (`cat robot.yaml | agebot check -`); a stream can be
 //! read once, so a command takes `-` for one of its files at most.
 
+use crate::cli::UrdfChain;
 use crate::report::Failure;
 use agebot_model::description::{read_bounded, read_source};
 use agebot_model::model::Robot;
@@ -53,11 +54,51 @@ pub fn read(path: &Path, what: &str) -> Result<Text, Failure> {
     })
 }
 
-/// Reads and validates a robot description.
-pub fn robot(path: &Path) -> Result<LoadedRobot, Failure> {
+/// Reads and validates a robot description: YAML, or a URDF file (by its `.urdf` extension,
+/// or on standard input by its leading `<`), imported with `chain`'s choice of links and then
+/// loaded like YAML. For a URDF, the source text is the imported YAML: its hash picks the
+/// generated code of that chain (the same URDF with another `--tip` is another model).
+pub fn robot(path: &Path, chain: &UrdfChain) -> Result<LoadedRobot, Failure> {
     let source = read(path, "robot file")?;
-    let robot = Robot::from_str(&source.shown, &source.text)?;
-    Ok(LoadedRobot { robot, source })
+    let is_urdf = agebot_model::urdf::import::is_urdf_path(path)
+        || (is_stdin(path)
+            && source
+                .text
+                .trim_start_matches('\u{feff}')
+                .trim_start()
+                .starts_with('<'));
+    if !is_urdf {
+        if let Some(flag) = chain.flag() {
+            return Err(Failure::Request(format!(
+                "{flag} chooses the chain of a URDF file; `{}` is read as YAML (a URDF file ends in `.urdf`)",
+                source.shown
+            )));
+        }
+        let robot = Robot::from_str(&source.shown, &source.text)?;
+        return Ok(LoadedRobot { robot, source });
+    }
+    let yaml = imported(&source, chain, None)?;
+    // A description the importer wrote and the loader refuses is shown as the YAML it is.
+    let shown = format!("{} (imported)", source.shown);
+    let robot = Robot::from_str(&shown, &yaml)?;
+    Ok(LoadedRobot {
+        robot,
+        source: Text { shown, text: yaml },
+    })
+}
+
+/// The YAML of the URDF `source`'s chain (`agebot import`).
+pub fn imported(source: &Text, chain: &UrdfChain, name: Option<&str>) -> Result<String, Failure> {
+    let options = agebot_model::urdf::import::ImportOptions {
+        base: chain.base.as_deref(),
+        tip: chain.tip.as_deref(),
+        name,
+    };
+    Ok(agebot_model::urdf::import::to_yaml(
+        &source.shown,
+        &source.text,
+        &options,
+    )?)
 }
 
 /// Reads a scenario file's text (checked against each robot by [`scenario`]).

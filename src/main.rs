@@ -9,6 +9,7 @@ mod cli;
 mod codegen;
 mod compare;
 mod eval;
+mod import;
 mod input;
 mod plot_line;
 mod report;
@@ -28,6 +29,7 @@ fn main() -> ExitCode {
         cli::Command::Simulate(args) => simulate::run(args),
         cli::Command::Urdf(args) => urdf::run(args),
         cli::Command::Compare(args) => compare::run(args),
+        cli::Command::Import(args) => import::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -83,10 +83,18 @@ fn scratch() -> PathBuf {
 fn every_file_of_the_hostile_corpus_is_refused_cleanly() {
     let files = fuzz::files_under(&fuzz::repo("tests/hostile"));
     assert!(files.len() >= 20, "the corpus is gone: {files:?}");
+    let mut urdf = 0;
     for file in files {
         let relative = file.strip_prefix(env!("CARGO_MANIFEST_DIR")).unwrap();
         both_commands(relative);
+        // The URDF files (issue 16): `import` refuses each of them too, located.
+        if relative.extension().is_some_and(|e| e == "urdf") {
+            let f = relative.to_str().unwrap();
+            assert_eq!(keeps_its_promises(&["import", f], relative), 1, "{f}");
+            urdf += 1;
+        }
     }
+    assert!(urdf >= 15, "the URDF corpus is gone: {urdf} files");
 }
 
 #[test]
@@ -116,6 +124,17 @@ fn big_files_a_directory_and_a_missing_file_are_refused_cleanly() {
         );
         std::fs::remove_file(&path).unwrap();
     }
+    // A URDF over the limit is refused when it is read, as a YAML file is.
+    let urdf = dir.join("over-the-limit.urdf");
+    std::fs::write(
+        &urdf,
+        vec![b' '; (agebot_model::model::MAX_FILE_BYTES + 1) as usize],
+    )
+    .unwrap();
+    both_commands(&urdf);
+    let shown = urdf.to_str().unwrap();
+    assert_eq!(keeps_its_promises(&["import", shown], &urdf), 1);
+    std::fs::remove_file(&urdf).unwrap();
     let sub = dir.join("a-directory.yaml");
     std::fs::create_dir_all(&sub).unwrap();
     both_commands(&sub);

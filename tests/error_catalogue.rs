@@ -3,8 +3,8 @@
 //! - every variant of `KinematicsError` (the list is read from `runtime/error.rs`, so a new
 //!   variant fails here until it is documented) with its exact message for an example;
 //! - every diagnostic message of the validator: the message arguments of `Diagnostic::new` and
-//!   `reject` in `agebot-model/src/model/` are read from the source, and each of their fixed
-//!   fragments must appear in the catalogue;
+//!   `reject` in `agebot-model/src/model/` (and of the URDF importer, `urdf/import/`) are read
+//!   from the source, and each of their fixed fragments must appear in the catalogue;
 //! - every request error of the command line (`Failure::Request(format!(...))` in `src/`);
 //! - the parser's messages, one example input each, with the exact first line printed.
 
@@ -239,6 +239,21 @@ fn every_validation_message_is_catalogued() {
             templates.push((name.clone(), t));
         }
         for t in call_literals(&src, "reject(", None) {
+            templates.push((name.clone(), t));
+        }
+    }
+    // The URDF importer's messages (`urdf/import/`): its diagnostics and its command-line
+    // choices (`request(tree, flag, link, message)`).
+    for file in rust_files(&repo_path("agebot-model/src/urdf/import")) {
+        let src = std::fs::read_to_string(&file).unwrap();
+        let name = file.file_name().unwrap().to_string_lossy().to_string();
+        if name == "tests.rs" {
+            continue;
+        }
+        for t in call_literals(&src, "Diagnostic::new(", Some(1)) {
+            templates.push((name.clone(), t));
+        }
+        for t in call_literals(&src, "request(", Some(3)) {
             templates.push((name.clone(), t));
         }
     }

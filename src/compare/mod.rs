@@ -42,7 +42,7 @@ pub fn run(args: &CompareArgs) -> Result<(), Failure> {
     let robots = args
         .designs
         .iter()
-        .map(|path| crate::input::robot(path).map(|l| l.robot))
+        .map(|path| crate::input::robot(path, &crate::cli::UrdfChain::default()).map(|l| l.robot))
         .collect::<Result<Vec<_>, _>>()?;
     // Each scenario is read once and checked against every design before anything runs.
     let texts = args

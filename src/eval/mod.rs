@@ -39,7 +39,7 @@ fn run_unnamed(args: &EvalArgs) -> Result<(), Failure> {
             v.check_plain(flag).map_err(Failure::Request)?;
         }
     }
-    let crate::input::LoadedRobot { robot, source } = crate::input::robot(&args.file)?;
+    let crate::input::LoadedRobot { robot, source } = crate::input::robot(&args.file, &args.chain)?;
     if args.part.as_deref() == Some(whole::ALL) {
         if args.all_solutions {
             return Err(Failure::Request(

@@ -36,7 +36,8 @@ impl Written {
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
-    let crate::input::LoadedRobot { robot, source } = crate::input::robot(&args.file)?;
+    let crate::input::LoadedRobot { robot, source } =
+        crate::input::robot(&args.file, &crate::cli::UrdfChain::default())?;
     // Check every scenario before the first one runs: a typo in the last file should not cost
     // the time of the others.
     let scenarios = args
