@@ -151,7 +151,7 @@ fn several_chains_of_moving_joints_ask_for_the_tip() {
         &urdf(&two_fingers),
         None,
         "2 chains of moving joints, ending at the links `finger`, `finger2`",
-        None,
+        Some(3),
     );
     assert_eq!(d.path, "--tip");
     // With one finger, the default tip is the finger (the only last moving joint).
