@@ -81,6 +81,10 @@ pub struct UrdfChain {
     /// of the only chain of moving joints; with several, the error lists them).
     #[arg(long, value_name = "LINK")]
     pub tip: Option<String>,
+    /// For a URDF file: gravity in the root link's frame, m/s² (default 0,0,-9.81: URDF
+    /// states none, and ROS has z up).
+    #[arg(long, allow_hyphen_values = true, value_name = "GX,GY,GZ")]
+    pub gravity: Option<Values>,
 }
 
 impl UrdfChain {
@@ -90,6 +94,8 @@ impl UrdfChain {
             Some("--base")
         } else if self.tip.is_some() {
             Some("--tip")
+        } else if self.gravity.is_some() {
+            Some("--gravity")
         } else {
             None
         }

@@ -70,7 +70,7 @@ pub fn robot(path: &Path, chain: &UrdfChain) -> Result<LoadedRobot, Failure> {
     if !is_urdf {
         if let Some(flag) = chain.flag() {
             return Err(Failure::Request(format!(
-                "{flag} chooses the chain of a URDF file; `{}` is read as YAML (a URDF file ends in `.urdf`)",
+                "{flag} applies to a URDF file; `{}` is read as YAML (a URDF file ends in `.urdf`)",
                 source.shown
             )));
         }
@@ -89,10 +89,26 @@ pub fn robot(path: &Path, chain: &UrdfChain) -> Result<LoadedRobot, Failure> {
 
 /// The YAML of the URDF `source`'s chain (`agebot import`).
 pub fn imported(source: &Text, chain: &UrdfChain, name: Option<&str>) -> Result<String, Failure> {
+    let gravity = match &chain.gravity {
+        None => None,
+        Some(g) => {
+            g.check_plain("gravity").map_err(Failure::Request)?;
+            match g.0[..] {
+                [x, y, z] => Some([x, y, z]),
+                _ => {
+                    return Err(Failure::Request(format!(
+                        "--gravity has {} values; it takes 3 (m/s² in the root link's frame)",
+                        g.0.len()
+                    )));
+                }
+            }
+        }
+    };
     let options = agebot_model::urdf::import::ImportOptions {
         base: chain.base.as_deref(),
         tip: chain.tip.as_deref(),
         name,
+        gravity,
     };
     Ok(agebot_model::urdf::import::to_yaml(
         &source.shown,

@@ -1,5 +1,5 @@
-//! Parsing `#[robot(path = "...", part = "...")]` (or `yaml = "..."`, and the flag `no_std`),
-//! keeping spans.
+//! Parsing `#[robot(path = "...", part = "...")]` (or `yaml = "..."`, and the flag `no_std`;
+//! for a URDF file `tip = "LINK"` and `base = "LINK"`, with `part` optional), keeping spans.
 
 use proc_macro2::Span;
 use syn::{Attribute, Ident, LitStr};
@@ -21,6 +21,18 @@ pub struct RobotArgs {
     pub part_span: Span,
     /// `no_std`: code for a `#![no_std]` crate (calls `agebot_rt`, no backend adapters).
     pub no_std: bool,
+    /// For a URDF file: the chain's tip and base links (`agebot import --tip/--base`).
+    pub tip: Option<String>,
+    /// See `tip`.
+    pub base: Option<String>,
+}
+
+/// True when the description is a URDF file (by its `.urdf` extension).
+pub fn is_urdf(description: &Description) -> bool {
+    match description {
+        Description::Path(p) => agebot_model::urdf::import::is_urdf_path(std::path::Path::new(p)),
+        Description::Inline(_) => false,
+    }
 }
 
 impl RobotArgs {
@@ -31,6 +43,8 @@ impl RobotArgs {
         let mut description = None;
         let mut part = None;
         let mut no_std = false;
+        let mut tip = None;
+        let mut base = None;
         attr.parse_nested_meta(|meta| {
             let key = meta
                 .path
@@ -62,8 +76,16 @@ impl RobotArgs {
                     part = Some((value.value(), value.span()));
                     Ok(())
                 }
+                "tip" => {
+                    tip = Some(value.value());
+                    Ok(())
+                }
+                "base" => {
+                    base = Some(value.value());
+                    Ok(())
+                }
                 _ => Err(meta.error(format!(
-                    "unknown `robot` argument `{key}`; expected `path`, `yaml`, `part` or `no_std`"
+                    "unknown `robot` argument `{key}`; expected `path`, `yaml`, `part`, `no_std`, or for a URDF file `tip` and `base`"
                 ))),
             }
         })?;
@@ -73,15 +95,34 @@ impl RobotArgs {
                 "`#[robot(...)]` needs `path = \"...\"` or `yaml = \"...\"`",
             )
         })?;
-        let (part, part_span) = part.ok_or_else(|| {
-            syn::Error::new_spanned(attr, "`#[robot(...)]` needs `part = \"...\"`")
-        })?;
+        if (tip.is_some() || base.is_some()) && !is_urdf(&description) {
+            return Err(syn::Error::new(
+                source_span,
+                "`tip` and `base` choose the chain of a URDF file (`path = \"....urdf\"`); this description is YAML",
+            ));
+        }
+        // A URDF's imported part is `arm` unless named (`agebot import --name`).
+        let (part, part_span) = match part {
+            Some(p) => p,
+            None if is_urdf(&description) => (
+                agebot_model::urdf::import::DEFAULT_PART.to_string(),
+                source_span,
+            ),
+            None => {
+                return Err(syn::Error::new_spanned(
+                    attr,
+                    "`#[robot(...)]` needs `part = \"...\"`",
+                ));
+            }
+        };
         Ok(Self {
             description,
             part,
             source_span,
             part_span,
             no_std,
+            tip,
+            base,
         })
     }
 }

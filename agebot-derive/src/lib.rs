@@ -10,7 +10,9 @@
 //! ```
 //!
 //! `path` is relative to the crate's `Cargo.toml` (`CARGO_MANIFEST_DIR`); `yaml = "..."` gives
-//! the description inline instead. The flag `no_std` (`#[robot(path = "...", part = "...",
+//! the description inline instead. A `path` ending in `.urdf` is a URDF file, imported as
+//! `agebot import` does (`#[robot(path = "robot.urdf", tip = "tool0")]`; `base = "LINK"`
+//! starts the chain elsewhere; `part` is optional, `arm` by default). The flag `no_std` (`#[robot(path = "...", part = "...",
 //! no_std)]`) generates code for a `#![no_std]` crate: it calls the `agebot-rt` crate (a
 //! dependency of that crate; no heap, maths through `libm`) and leaves out the
 //! `SerialBackend`/`ParallelBackend` adapters, which need `Vec`. The build depends on the file: editing it rebuilds. A bad
@@ -57,12 +59,30 @@ fn expand(input: &syn::DeriveInput) -> syn::Result<proc_macro2::TokenStream> {
         ));
         out
     };
+    // A URDF is imported as `agebot import` does, and its YAML loaded and hashed: the hash is
+    // that of the chain the command line imports with the same `--tip`/`--base`.
+    let (display_name, text) = if attr::is_urdf(&args.description) {
+        let options = agebot_model::urdf::import::ImportOptions {
+            base: args.base.as_deref(),
+            tip: args.tip.as_deref(),
+            name: Some(&args.part)
+                .filter(|p| *p != agebot_model::urdf::import::DEFAULT_PART)
+                .map(String::as_str),
+            gravity: None,
+        };
+        match agebot_model::urdf::import::to_yaml(&loaded.display_name, &loaded.text, &options) {
+            Ok(yaml) => (format!("{} (imported)", loaded.display_name), yaml),
+            Err(e) => return Ok(with_fallback(description_errors(&e, args.source_span))),
+        }
+    } else {
+        (loaded.display_name.clone(), loaded.text.clone())
+    };
     let src = agebot_model::codegen::Source {
         display_name: &loaded.display_name,
         absolute_path: loaded.absolute_path.as_deref(),
-        text: &loaded.text,
+        text: &text,
     };
-    let robot = match agebot_model::model::Robot::from_str(&loaded.display_name, &loaded.text) {
+    let robot = match agebot_model::model::Robot::from_str(&display_name, &text) {
         Ok(robot) => robot,
         Err(e) => return Ok(with_fallback(description_errors(&e, args.source_span))),
     };

@@ -41,6 +41,8 @@ pub struct ImportOptions<'a> {
     pub tip: Option<&'a str>,
     /// The serial part's name (default [`DEFAULT_PART`]).
     pub name: Option<&'a str>,
+    /// Gravity in the root link's frame, m/s² (default [`GRAVITY`]: URDF states none).
+    pub gravity: Option<[f64; 3]>,
 }
 
 /// True when `path` names a URDF file (its extension is `.urdf`, in any case): the loaders
@@ -88,6 +90,7 @@ pub fn to_yaml(
         root: &tree.links[tree.root].name,
         base: &tree.links[chain.base].name,
         tip: &tree.links[chain.tip].name,
+        gravity: options.gravity,
     };
     Ok(yaml::write(&header, &folded))
 }

@@ -19,7 +19,7 @@ fn problems(text: &str, base: Option<&str>, tip: Option<&str>) -> Vec<Diagnostic
     let options = ImportOptions {
         base,
         tip,
-        name: None,
+        ..ImportOptions::default()
     };
     match to_yaml("t.urdf", text, &options) {
         Ok(yaml) => panic!("accepted:\n{yaml}"),
@@ -186,12 +186,14 @@ fn base_link_pose_becomes_the_base_frame() {
             base: Some("l1"),
             tip: Some("flange"),
             name: Some("upper"),
+            gravity: Some([0.0, -9.81, 0.0]),
         },
     )
     .unwrap();
     assert!(yaml.contains("base: {xyz: [0, 0, 0.3]}"), "{yaml}");
     assert!(yaml.contains("  - name: upper"), "{yaml}");
     assert!(yaml.contains("Left out: 2 kg"), "{yaml}");
+    assert!(yaml.contains("gravity: [0, -9.81, 0]"), "{yaml}");
 }
 
 #[test]

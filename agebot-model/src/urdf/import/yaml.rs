@@ -9,7 +9,8 @@ use crate::runtime::rotation_to_rpy;
 use nalgebra::{Matrix3, Vector3};
 use std::fmt::Write as _;
 
-/// The standard gravity written for every import (URDF has none), in the root link's frame.
+/// The gravity written when none is given (URDF has none): standard gravity along -z of the
+/// root link's frame, z up as ROS's REP 103 has it.
 pub const GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
 
 /// The longest list of names written in one comment before "and N more".
@@ -29,6 +30,9 @@ pub struct Header<'a> {
     pub base: &'a str,
     /// The tip link.
     pub tip: &'a str,
+    /// The gravity given on the command line (`--gravity`), in the root link's frame; `None`
+    /// for [`GRAVITY`].
+    pub gravity: Option<[f64; 3]>,
 }
 
 /// A number as the YAML reads it back exactly: `0` for zero (either sign), otherwise Rust's
@@ -155,12 +159,22 @@ pub fn write(header: &Header<'_>, folded: &Folded) -> String {
          # previous link's frame, the motion is about or along `axis`; each link's mass properties are\n\
          # in its joint frame, URDF's inertial rotation folded in (I = R I_urdf R^T).\n",
     );
-    let _ = writeln!(
-        out,
-        "# Gravity: URDF states none; {} m/s² in the root link `{}`'s frame, z up as in ROS (REP 103).",
-        list(&GRAVITY),
-        comment_text(h.root)
-    );
+    let gravity = h.gravity.unwrap_or(GRAVITY);
+    if h.gravity.is_some() {
+        let _ = writeln!(
+            out,
+            "# Gravity: URDF states none; {} m/s² in the root link `{}`'s frame, as given (--gravity).",
+            list(&gravity),
+            comment_text(h.root)
+        );
+    } else {
+        let _ = writeln!(
+            out,
+            "# Gravity: URDF states none; {} m/s² in the root link `{}`'s frame, z up as in ROS (REP 103).",
+            list(&gravity),
+            comment_text(h.root)
+        );
+    }
     if h.base != h.root {
         let _ = writeln!(
             out,
@@ -220,7 +234,7 @@ pub fn write(header: &Header<'_>, folded: &Folded) -> String {
     if let Some(base) = pose(&folded.base) {
         let _ = writeln!(out, "    base: {base}");
     }
-    let _ = writeln!(out, "    gravity: {}", list(&GRAVITY));
+    let _ = writeln!(out, "    gravity: {}", list(&gravity));
     let _ = writeln!(out, "    joints:");
     for j in &folded.joints {
         let _ = writeln!(out, "      - name: {}", scalar(&j.name));
