@@ -239,7 +239,11 @@ fn the_bundled_ur5_urdf_agrees_with_the_k_crate() {
 /// A random URDF chain: `segments` of (a fixed joint or not, then a moving joint), each with a
 /// random origin and a random unit axis, a branch with a moving joint off every second link,
 /// and two fixed joints after the last moving joint to the tip `tip`.
-fn random_urdf(segments: &[(bool, u8, [f64; 6], [f64; 3], f64)]) -> String {
+/// One segment of [`random_urdf`]: (a fixed joint first, the moving joint's kind 0..3, its
+/// origin `[x, y, z, roll, pitch, yaw]`, its axis before normalising, its link's mass).
+type Segment = (bool, u8, [f64; 6], [f64; 3], f64);
+
+fn random_urdf(segments: &[Segment]) -> String {
     let mut out =
         String::from("<?xml version=\"1.0\"?>\n<robot name=\"random\">\n  <link name=\"root\"/>\n");
     let mut parent = "root".to_string();
