@@ -42,6 +42,8 @@ pub struct FoldedJoint {
     pub body: MassProperties,
     /// The links lumped into `body` (the child link first).
     pub links: Vec<String>,
+    /// Their indices in the tree.
+    pub link_indices: Vec<usize>,
 }
 
 /// The chain folded onto its moving joints.
@@ -94,7 +96,11 @@ pub fn fold(tree: &Tree, chain: &Chain) -> Folded {
             continue;
         }
         let next = moving.get(k + 1).copied();
-        let (body, links, tip_pose) = rigid_body(tree, joint.child, next, chain.tip);
+        let (body, link_indices, tip_pose) = rigid_body(tree, joint.child, next, chain.tip);
+        let links = link_indices
+            .iter()
+            .map(|&l| tree.links[l].name.clone())
+            .collect();
         if next.is_none() {
             tool = tip_pose.unwrap_or_else(Frame::identity);
         }
@@ -106,14 +112,26 @@ pub fn fold(tree: &Tree, chain: &Chain) -> Folded {
             limits: joint.limits,
             body,
             links,
+            link_indices,
         });
         pending = Frame::identity();
         k += 1;
     }
-    // Everything below the base that is not in a moving link: the base's rigid body, and
-    // the off-chain branches that hang off it.
-    let carried: f64 = joints.iter().map(|j| j.body.mass).sum();
-    let total: f64 = tree.links.iter().map(|l| l.body.mass).sum();
+    // The links in no moving link: the base's rigid body, the branches that hang off it,
+    // and everything above `--base`.
+    let mut carried = vec![false; tree.links.len()];
+    for j in &joints {
+        for &l in &j.link_indices {
+            carried[l] = true;
+        }
+    }
+    let static_mass: f64 = tree
+        .links
+        .iter()
+        .zip(&carried)
+        .filter(|(_, c)| !**c)
+        .map(|(l, _)| l.body.mass)
+        .sum();
     let locked = tree
         .joints
         .iter()
@@ -130,29 +148,28 @@ pub fn fold(tree: &Tree, chain: &Chain) -> Folded {
         tool,
         fixed_on_chain,
         locked,
-        static_mass: (total - carried).max(0.0),
+        static_mass,
         with_geometry: tree.links.iter().filter(|l| l.has_geometry).count(),
     }
 }
 
 /// The rigid body of `carrier` and everything below it except the subtree of joint `stop`
 /// (the chain's next moving joint), every joint locked at zero: its mass properties in
-/// `carrier`'s frame, the names of its links, and the pose of `tip` in it when `tip` is one
-/// of them.
+/// `carrier`'s frame, its links, and the pose of `tip` in it when `tip` is one of them.
 fn rigid_body(
     tree: &Tree,
     carrier: usize,
     stop: Option<usize>,
     tip: usize,
-) -> (MassProperties, Vec<String>, Option<Frame<f64>>) {
+) -> (MassProperties, Vec<usize>, Option<Frame<f64>>) {
     let mut body = MassProperties::zero();
-    let mut names = Vec::new();
+    let mut links = Vec::new();
     let mut tip_pose = None;
     let mut stack = vec![(carrier, Frame::identity())];
     while let Some((link, pose)) = stack.pop() {
         let l = &tree.links[link];
         body = body.combined(&l.body.expressed_in(&pose));
-        names.push(l.name.clone());
+        links.push(link);
         if link == tip {
             tip_pose = Some(pose);
         }
@@ -163,5 +180,5 @@ fn rigid_body(
             }
         }
     }
-    (body, names, tip_pose)
+    (body, links, tip_pose)
 }

@@ -9,8 +9,8 @@
 //! every joint naming links that exist.
 
 use super::rigid_body::MassProperties;
-use super::values::{attribute_at, child, element_at, scalar, triple};
-use crate::diagnostics::{Diagnostic, Diagnostics, Location};
+use super::values::{Reader, child, scalar, triple};
+use crate::diagnostics::{Diagnostic, Location};
 use crate::math::Frame;
 use crate::runtime::rpy_to_rotation;
 use crate::suggest::did_you_mean;
@@ -161,6 +161,7 @@ pub fn parse(text: &str) -> Result<Tree, Vec<Diagnostic>> {
                 .help("a URDF file is an XML document: `<robot name=\"...\">` with `<link>` and `<joint>` elements"),
         ]
     })?;
+    let mut cx = Reader::new(text);
     let robot = doc.root_element();
     if robot.tag_name().name() != "robot" {
         return Err(vec![
@@ -171,11 +172,10 @@ pub fn parse(text: &str) -> Result<Tree, Vec<Diagnostic>> {
                     robot.tag_name().name()
                 ),
             )
-            .at(Some(element_at(&robot)))
+            .at(Some(cx.element_at(&robot)))
             .help("a URDF file holds one `<robot name=\"...\">` element"),
         ]);
     }
-    let mut cx = Diagnostics::default();
     let name = robot.attribute("name").unwrap_or("robot").to_string();
     let mut links = Vec::new();
     let mut index = HashMap::new();
@@ -225,7 +225,7 @@ pub fn parse(text: &str) -> Result<Tree, Vec<Diagnostic>> {
     if links.is_empty() && cx.is_empty() {
         cx.push(
             Diagnostic::new("", "the robot has no `<link>`")
-                .at(Some(element_at(&robot)))
+                .at(Some(cx.element_at(&robot)))
                 .help("a URDF robot is a tree of `<link>` elements joined by `<joint>` elements"),
         );
     }
@@ -247,8 +247,8 @@ pub fn parse(text: &str) -> Result<Tree, Vec<Diagnostic>> {
 }
 
 /// `<link>`: its name, inertial data and whether it has geometry.
-fn read_link(cx: &mut Diagnostics, node: &Node<'_, '_>) -> Option<Link> {
-    let at = element_at(node);
+fn read_link(cx: &mut Reader<'_>, node: &Node<'_, '_>) -> Option<Link> {
+    let at = cx.element_at(node);
     let Some(name) = node.attribute("name") else {
         cx.push(
             Diagnostic::new("link", "a `<link>` has no `name`")
@@ -278,7 +278,7 @@ fn read_link(cx: &mut Diagnostics, node: &Node<'_, '_>) -> Option<Link> {
 
 /// `<inertial>`: mass, centre of gravity (`<origin xyz>`) and the inertia about it, turned
 /// from the inertial frame (`<origin rpy>`) into the link's axes, `I_link = R I Rᵀ`.
-fn read_inertial(cx: &mut Diagnostics, node: &Node<'_, '_>, path: &str) -> Option<MassProperties> {
+fn read_inertial(cx: &mut Reader<'_>, node: &Node<'_, '_>, path: &str) -> Option<MassProperties> {
     let before = cx.len();
     let origin = origin(cx, node, path);
     let mass = match child(node, "mass") {
@@ -292,7 +292,7 @@ fn read_inertial(cx: &mut Diagnostics, node: &Node<'_, '_>, path: &str) -> Optio
                         format!("{path}/mass@value"),
                         format!("mass {value} kg is negative"),
                     )
-                    .at(Some(attribute_at(&m, "value")))
+                    .at(Some(cx.attribute_at(&m, "value")))
                     .help("masses are in kg and cannot be negative; a massless link has `value=\"0\"` or no `<inertial>`"),
                 );
             }
@@ -323,7 +323,7 @@ fn read_inertial(cx: &mut Diagnostics, node: &Node<'_, '_>, path: &str) -> Optio
                             ipath.clone(),
                             format!("the inertia of link `{}` is not positive definite (smallest eigenvalue {smallest:e} kg m²)", path.trim_start_matches("link[").split(']').next().unwrap_or("")),
                         )
-                        .at(Some(element_at(&i)))
+                        .at(Some(cx.element_at(&i)))
                         .help("a body's principal moments are positive (all six zero for a point mass); check the signs of ixy, ixz, iyz"),
                     );
                 }
@@ -343,7 +343,7 @@ fn read_inertial(cx: &mut Diagnostics, node: &Node<'_, '_>, path: &str) -> Optio
 }
 
 /// `<origin xyz rpy>` below `node` (identity when absent; each attribute default zero).
-fn origin(cx: &mut Diagnostics, node: &Node<'_, '_>, path: &str) -> Option<Frame<f64>> {
+fn origin(cx: &mut Reader<'_>, node: &Node<'_, '_>, path: &str) -> Option<Frame<f64>> {
     let Some(o) = child(node, "origin") else {
         return Some(Frame::identity());
     };
@@ -362,12 +362,12 @@ fn origin(cx: &mut Diagnostics, node: &Node<'_, '_>, path: &str) -> Option<Frame
 
 /// `<joint>`: its type, links, origin, axis, limits and mimic.
 fn read_joint(
-    cx: &mut Diagnostics,
+    cx: &mut Reader<'_>,
     node: &Node<'_, '_>,
     index: &HashMap<String, usize>,
     links: &[Link],
 ) -> Option<Joint> {
-    let at = element_at(node);
+    let at = cx.element_at(node);
     let Some(name) = node.attribute("name") else {
         cx.push(
             Diagnostic::new("joint", "a `<joint>` has no `name`")
@@ -402,7 +402,7 @@ fn read_joint(
                     kinds.join(", ")
                 ),
             )
-            .at(Some(attribute_at(node, "type")));
+            .at(Some(cx.attribute_at(node, "type")));
             if let Some(best) = other.and_then(|t| did_you_mean(t, kinds)) {
                 d = d.help(format!("did you mean `{best}`?"));
             }
@@ -438,7 +438,7 @@ fn read_joint(
                                 "the axis of joint `{name}` has length {norm}, not 1 (within {AXIS_TOLERANCE:e})"
                             ),
                         )
-                        .at(Some(attribute_at(&a, "xyz")))
+                        .at(Some(cx.attribute_at(&a, "xyz")))
                         .help(help),
                     );
                 }
@@ -447,7 +447,7 @@ fn read_joint(
         },
     };
     let limits = limits(cx, node, &path, name, kind);
-    let mimic = child(node, "mimic").map(|m| element_at(&m));
+    let mimic = child(node, "mimic").map(|m| cx.element_at(&m));
     if cx.len() > before {
         return None;
     }
@@ -466,7 +466,7 @@ fn read_joint(
 
 /// `<parent link="...">` or `<child link="...">`: the index of a link that exists.
 fn link_ref(
-    cx: &mut Diagnostics,
+    cx: &mut Reader<'_>,
     node: &Node<'_, '_>,
     path: &str,
     joint: &str,
@@ -480,7 +480,7 @@ fn link_ref(
                 format!("{path}/{element}"),
                 format!("joint `{joint}` has no `<{element}>` element naming its {element} link"),
             )
-            .at(Some(element_at(node)))
+            .at(Some(cx.element_at(node)))
             .help("a joint names its parent and its child link"),
         );
         return None;
@@ -493,7 +493,7 @@ fn link_ref(
         format!("{path}/{element}@link"),
         format!("joint `{joint}` names {element} link `{name}`, which is not defined"),
     )
-    .at(Some(attribute_at(&e, "link")));
+    .at(Some(cx.attribute_at(&e, "link")));
     d = match did_you_mean(name, links.iter().map(|l| l.name.as_str())) {
         Some(best) => d.help(format!("did you mean `{best}`?")),
         None => d.help("every link a joint names needs its `<link name=\"...\">` element"),
@@ -506,7 +506,7 @@ fn link_ref(
 /// (`lower = upper`, as some writers put for "none", is dropped; `lower > upper` is an
 /// error); a velocity or effort of 0 is URDF's "not given".
 fn limits(
-    cx: &mut Diagnostics,
+    cx: &mut Reader<'_>,
     node: &Node<'_, '_>,
     path: &str,
     joint: &str,
@@ -531,7 +531,7 @@ fn limits(
                     format!("{lpath}@{name}"),
                     format!("the {name} limit of joint `{joint}` is negative"),
                 )
-                .at(Some(attribute_at(&l, name)))
+                .at(Some(cx.attribute_at(&l, name)))
                 .help("a limit on |qd| or |tau| is positive (0 means not given)"),
             );
             ok = false;
@@ -546,7 +546,7 @@ fn limits(
                     format!("{lpath}@lower"),
                     format!("the position limits of joint `{joint}` are reversed: lower {lo} > upper {hi}"),
                 )
-                .at(Some(attribute_at(&l, "lower")))
+                .at(Some(cx.attribute_at(&l, "lower")))
                 .help("write `lower` below `upper`"),
             );
             ok = false;
@@ -567,7 +567,7 @@ fn limits(
 /// URDF describes trees; a closed chain needs agebot's parallel parts).
 #[allow(clippy::type_complexity)]
 fn structure(
-    cx: &mut Diagnostics,
+    cx: &mut Reader<'_>,
     links: &[Link],
     joints: &[Joint],
 ) -> (Option<usize>, Vec<Option<usize>>, Vec<Vec<usize>>) {
