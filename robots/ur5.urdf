@@ -33,7 +33,7 @@
   by pi about z, massless) are left out: neither carries mass, and with tool0 the only link
   after the last joint, `agebot import` ends the chain at tool0 by default.
 
-  agebot reads it directly (`agebot eval robots/ur5.urdf --q ...`) or prints its YAML
+  agebot reads it directly (`agebot eval robots/ur5.urdf` with the joint values) or prints its YAML
   (`agebot import robots/ur5.urdf`). robots/ur5.yaml is the same arm in UR's standard DH with
   UR's centres of gravity (other frames, and other inertias).
 -->
