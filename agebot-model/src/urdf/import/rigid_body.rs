@@ -58,6 +58,15 @@ impl MassProperties {
     /// which does not depend on a point) add.
     #[must_use]
     pub fn combined(&self, other: &Self) -> Self {
+        // A body without mass or inertia (a frame link) changes nothing, exactly: through the
+        // formula, a point mass would gain an inertia of rounding (m c / m != c in the last
+        // bit), rank-deficient, which the description refuses as not positive definite.
+        if other.is_zero() {
+            return *self;
+        }
+        if self.is_zero() {
+            return *other;
+        }
         let mass = self.mass + other.mass;
         if mass == 0.0 {
             return Self {
@@ -82,6 +91,19 @@ impl MassProperties {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A frame link (no mass, no inertia) leaves a point mass exactly as it is: no inertia of
+    /// rounding appears.
+    #[test]
+    fn a_frame_link_leaves_a_point_mass_unchanged() {
+        let point = MassProperties {
+            mass: 326.571,
+            cg: Vector3::new(-0.013648000000000004, 0.175039, 0.0),
+            inertia: Matrix3::zeros(),
+        };
+        assert_eq!(MassProperties::zero().combined(&point), point);
+        assert_eq!(point.combined(&MassProperties::zero()), point);
+    }
 
     /// Two point masses 1 kg at x = ±1: about their centre, I = diag(0, 2, 2) (the textbook
     /// dumbbell, sum of m r² about y and z).
