@@ -32,6 +32,12 @@ pub struct Puma560Arm;
 #[robot(path = "robots/ur5.yaml", part = "arm")]
 pub struct Ur5Arm;
 
+/// The UR5 as ROS's ur_description describes it, `robots/ur5.urdf`, imported from its URDF at
+/// build time (base_link to tool0).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/ur5.urdf", tip = "tool0")]
+pub struct Ur5UrdfArm;
+
 /// The Franka Emika Panda of `robots/panda.yaml` (7 revolute joints, modified DH).
 #[derive(agebot_derive::Robot)]
 #[robot(path = "robots/panda.yaml", part = "arm")]
@@ -124,6 +130,12 @@ pub const COMPILED: &[Compiled] = &[
         part: Ur5Arm::PART,
         source_hash: Ur5Arm::SOURCE_HASH,
         backend: Constructor::Serial(|| Box::new(Ur5Arm)),
+    },
+    Compiled {
+        file: "robots/ur5.urdf",
+        part: Ur5UrdfArm::PART,
+        source_hash: Ur5UrdfArm::SOURCE_HASH,
+        backend: Constructor::Serial(|| Box::new(Ur5UrdfArm)),
     },
     Compiled {
         file: "robots/panda.yaml",

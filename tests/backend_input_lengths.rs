@@ -134,7 +134,7 @@ fn check_call(
 fn a_wrong_length_is_the_same_typed_error_from_both_backends() {
     let (mut serial_parts, mut parallel_parts, mut checked) = (0, 0, 0);
     for c in COMPILED {
-        let robot = Robot::from_path(repo_path(c.file)).unwrap_or_else(|e| panic!("{e}"));
+        let robot = common::load_bundled(c.file);
         match c.backend {
             Constructor::Serial(make) => {
                 let model = robot.serial_part(c.part).expect("the part");

@@ -30,6 +30,20 @@ pub fn arm() -> SerialModel {
     agebot().serial_part("arm").expect("the arm part").clone()
 }
 
+/// A bundled description by its path in the repository: YAML, or a URDF file imported with
+/// its default chain (as `agebot eval FILE.urdf` and `#[robot(path = "FILE.urdf")]` do).
+pub fn load_bundled(file: &str) -> Robot {
+    let path = repo_path(file);
+    if !agebot_model::urdf::import::is_urdf_path(&path) {
+        return Robot::from_path(&path).unwrap_or_else(|e| panic!("{e}"));
+    }
+    let text = std::fs::read_to_string(&path).unwrap();
+    let options = agebot_model::urdf::import::ImportOptions::default();
+    let yaml = agebot_model::urdf::import::to_yaml(file, &text, &options)
+        .unwrap_or_else(|e| panic!("{e}"));
+    Robot::from_str(&format!("{file} (imported)"), &yaml).unwrap_or_else(|e| panic!("{e}"))
+}
+
 /// One serial part compiled into `agebot::generated::COMPILED`: the tests that take their
 /// robots from here run on every bundled robot, with nothing specific to any of them.
 pub struct CompiledSerial {
@@ -48,8 +62,7 @@ pub fn compiled_serial_parts() -> Vec<CompiledSerial> {
         .filter_map(|c| match c.backend {
             agebot::generated::Constructor::Serial(make) => Some(CompiledSerial {
                 label: format!("{} part {}", c.file, c.part),
-                model: Robot::from_path(repo_path(c.file))
-                    .unwrap_or_else(|e| panic!("{e}"))
+                model: load_bundled(c.file)
                     .serial_part(c.part)
                     .unwrap_or_else(|| panic!("{} has no serial part {}", c.file, c.part))
                     .clone(),
