@@ -11,9 +11,7 @@ use agebot::generated::{COMPILED, Constructor};
 use agebot_model::backend::{
     InterpretedParallel, InterpretedSerial, ParallelBackend, SerialBackend,
 };
-use agebot_model::model::Robot;
 use agebot_model::runtime::KinematicsError;
-use common::repo_path;
 
 type SerialCall = fn(&mut dyn SerialBackend, &[&[f64]]) -> Option<KinematicsError>;
 type ParallelCall = fn(&mut dyn ParallelBackend, &[&[f64]]) -> Option<KinematicsError>;

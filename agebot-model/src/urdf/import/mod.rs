@@ -2,14 +2,14 @@
 //! with URDF-style joints (`convention: urdf`), which the loader then reads like any other.
 //!
 //! The stages, one file each:
-//! 1. [`tree`]: the XML (read with `roxmltree`, which keeps every node's position) into a
+//! 1. `tree.rs`: the XML (read with `roxmltree`, which keeps every node's position) into a
 //!    checked tree of links and joints, each with its line and column;
-//! 2. [`chain`]: the joints from the base link (the root, or `--base`) to the tip link
+//! 2. `chain.rs`: the joints from the base link (the root, or `--base`) to the tip link
 //!    (`--tip`, or the end of the only chain of moving joints);
-//! 3. [`fold`]: fixed joints into the next joint's origin or the tool frame, links fixed to
+//! 3. `fold.rs`: fixed joints into the next joint's origin or the tool frame, links fixed to
 //!    a moving link or hanging off the chain into that link's mass properties
 //!    ([`rigid_body`]: the parallel-axis theorem);
-//! 4. [`yaml`]: the description's text, with comments saying what was folded, locked, left
+//! 4. `yaml.rs`: the description's text, with comments saying what was folded, locked, left
 //!    out and ignored.
 //!
 //! Gravity: URDF has none; the description gets `[0, 0, -9.81]` in the root link's frame,
@@ -37,7 +37,7 @@ pub const DEFAULT_PART: &str = "arm";
 pub struct ImportOptions<'a> {
     /// The link the chain starts at (default: the URDF's root link).
     pub base: Option<&'a str>,
-    /// The link the chain ends at, whose frame is the tool frame (default: see [`chain`]).
+    /// The link the chain ends at, whose frame is the tool frame (default: see `chain.rs`).
     pub tip: Option<&'a str>,
     /// The serial part's name (default [`DEFAULT_PART`]).
     pub name: Option<&'a str>,
