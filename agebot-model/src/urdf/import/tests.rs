@@ -332,3 +332,29 @@ fn every_problem_of_a_file_is_reported_at_once() {
     assert_eq!(d.len(), 2, "{d:#?}");
     assert!(d[0].location < d[1].location);
 }
+
+/// `<inertial><origin rpy>` turns the inertia into the link's axes, `I = R D Rᵀ`: for
+/// `D = diag(1, 2, 3)` turned by 30° about z, `I_xy = (1 - 2) cos 30° sin 30° = -0.4330`
+/// (with `Rᵀ D R` by mistake it would be +0.4330), `I_xx = cos² + 2 sin² = 1.25`.
+#[test]
+fn the_inertial_rotation_turns_the_inertia_into_the_link_axes() {
+    let text = urdf(
+        "  <link name=\"a\"><inertial><origin xyz=\"0.1 0.2 0.3\" rpy=\"0 0 0.5235987755982988\"/><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"2\" iyz=\"0\" izz=\"3\"/></inertial></link>\n",
+    );
+    let tree = parse(&text).unwrap();
+    let b = tree.links[0].body;
+    let (s, c) = (0.5f64, 3f64.sqrt() / 2.0);
+    let expected = Matrix3::new(
+        c * c + 2.0 * s * s,
+        -c * s,
+        0.0,
+        -c * s,
+        s * s + 2.0 * c * c,
+        0.0,
+        0.0,
+        0.0,
+        3.0,
+    );
+    assert!((b.inertia - expected).abs().max() < 1e-15, "{}", b.inertia);
+    assert_eq!(b.cg, Vector3::new(0.1, 0.2, 0.3));
+}
