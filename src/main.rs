@@ -14,6 +14,7 @@ mod input;
 mod plot_line;
 mod report;
 mod simulate;
+mod sweep;
 mod urdf;
 mod vector_arg;
 
@@ -30,6 +31,7 @@ fn main() -> ExitCode {
         cli::Command::Urdf(args) => urdf::run(args),
         cli::Command::Compare(args) => compare::run(args),
         cli::Command::Import(args) => import::run(args),
+        cli::Command::Sweep(args) => sweep::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
