@@ -11,9 +11,7 @@ use agebot::generated::{COMPILED, Constructor};
 use agebot_model::backend::{
     InterpretedParallel, InterpretedSerial, ParallelBackend, SerialBackend,
 };
-use agebot_model::model::Robot;
 use agebot_model::runtime::KinematicsError;
-use common::repo_path;
 
 type SerialCall = fn(&mut dyn SerialBackend, &[&[f64]]) -> Option<KinematicsError>;
 type ParallelCall = fn(&mut dyn ParallelBackend, &[&[f64]]) -> Option<KinematicsError>;
@@ -134,7 +132,7 @@ fn check_call(
 fn a_wrong_length_is_the_same_typed_error_from_both_backends() {
     let (mut serial_parts, mut parallel_parts, mut checked) = (0, 0, 0);
     for c in COMPILED {
-        let robot = Robot::from_path(repo_path(c.file)).unwrap_or_else(|e| panic!("{e}"));
+        let robot = common::load_bundled(c.file);
         match c.backend {
             Constructor::Serial(make) => {
                 let model = robot.serial_part(c.part).expect("the part");
