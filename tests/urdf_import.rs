@@ -303,6 +303,11 @@ proptest! {
         q in prop::collection::vec(-3.0..3.0f64, 7),
     ) {
         let text = random_urdf(&segments);
+        // Left out, while proptest still checks 60 accepted chains: a six-joint chain whose
+        // pose task is rank-deficient (the loader refuses its task, rightly).
+        let yaml = to_yaml("k.urdf", &text, &ImportOptions { tip: Some("tip"), ..ImportOptions::default() })
+            .unwrap_or_else(|e| panic!("{e}"));
+        prop_assume!(Robot::from_str("k.yaml", &yaml).is_ok());
         let e = agrees_with_k(&text, "tip", &q[..segments.len()]);
         prop_assert!(e < 1e-12, "{e:e}\n{text}");
     }

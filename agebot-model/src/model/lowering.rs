@@ -111,7 +111,8 @@ fn next_frame(prev: &Frame<f64>, p: Vector3<f64>, z: Vector3<f64>) -> Frame<f64>
     let normal = z_prev.cross(&z);
     let r = p - o;
     if normal.norm() > TINY {
-        // Skew or intersecting axes: the closest points `o + s z_prev` and `p + t z`.
+        // Skew or intersecting axes: the closest points `o + s z_prev` and `p + t z`; the new
+        // origin is the latter, on the next axis.
         let b = z_prev.dot(&z);
         let (dp, dq) = (z_prev.dot(&r), z.dot(&r));
         let den = 1.0 - b * b;
@@ -119,12 +120,12 @@ fn next_frame(prev: &Frame<f64>, p: Vector3<f64>, z: Vector3<f64>) -> Frame<f64>
         let t = (b * dp - dq) / den;
         let foot = o + z_prev * s;
         let meet = p + z * t;
-        let gap = meet - foot;
-        let x = if gap.norm() > TINY {
-            gap.normalize()
-        } else {
-            normal.normalize()
-        };
+        // x along the common normal, from the cross product of the axes (normal to both to
+        // round-off, however close the axes pass: the difference of the closest points loses
+        // its direction to cancellation when they nearly meet), pointing from axis k to axis
+        // k + 1 so that `a >= 0`.
+        let n = normal.normalize();
+        let x = if (meet - foot).dot(&n) < 0.0 { -n } else { n };
         frame_from(z, x, meet)
     } else {
         // Parallel axes: the normal through the previous origin (d = 0), or, on a common
