@@ -3,16 +3,19 @@
 use crate::cli::CheckArgs;
 use crate::report::Failure;
 use agebot_model::model::JointKind;
+use std::fmt::Write as _;
 
 pub fn run(args: &CheckArgs) -> Result<(), Failure> {
     let loaded = crate::input::robot(&args.file, &args.chain)?;
     let robot = &loaded.robot;
+    let mut out = String::new();
     // Valid but implausible values (a unit slip): warnings only, on stderr; the summary and
     // the exit status are those of a valid file.
     for w in agebot_model::model::unit_warnings(robot) {
         eprintln!("warning: {}: {w}", loaded.source.shown);
     }
-    println!(
+    let _ = writeln!(
+        out,
         "{}: valid robot description `{}`",
         loaded.source.shown, robot.name
     );
@@ -30,7 +33,8 @@ pub fn run(args: &CheckArgs) -> Result<(), Failure> {
             })
             .collect();
         let task: Vec<&str> = part.task.iter().map(|t| t.name.as_str()).collect();
-        println!(
+        let _ = writeln!(
+            out,
             "  serial part `{}`: {} joints [{}], {} DoF, task [{}], moving mass {:.3} kg",
             part.name,
             part.nq(),
@@ -67,7 +71,8 @@ pub fn run(args: &CheckArgs) -> Result<(), Failure> {
                 format!("{} ({kinds})", c.name)
             })
             .collect();
-        println!(
+        let _ = writeln!(
+            out,
             "  parallel part `{}`: {} platform, {} DoF [{}], {} chains [{}] (actuated joints in capitals), moving mass {:.3} kg",
             part.name,
             part.motion.as_str(),
@@ -86,15 +91,20 @@ pub fn run(args: &CheckArgs) -> Result<(), Failure> {
         } else {
             ""
         };
-        println!(
+        let _ = writeln!(
+            out,
             "  part `{}` is mounted on `{site}`{replaces}",
             robot.part_name(m.part)
         );
     }
     if robot.composition.mounts.is_empty() {
-        println!("  total moving mass {total:.3} kg (links, payloads and platforms of all parts)");
+        let _ = writeln!(
+            out,
+            "  total moving mass {total:.3} kg (links, payloads and platforms of all parts)"
+        );
     } else {
-        println!(
+        let _ = writeln!(
+            out,
             "  whole robot: moving mass {:.3} kg (the parts as mounted; each part's own figure above is for its analysis alone), {} actuators [{}]",
             robot.moving_mass(),
             robot.actuated_names().len(),
@@ -107,9 +117,10 @@ pub fn run(args: &CheckArgs) -> Result<(), Failure> {
         .iter()
         .map(|g| format!("{} [{}]", g.name, g.names.join(", ")))
         .collect();
-    println!(
+    let _ = writeln!(
+        out,
         "  whole-robot task (agebot eval --part all --x): {}",
         groups.join("; ")
     );
-    Ok(())
+    crate::report::stdout(&out)
 }

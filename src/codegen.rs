@@ -55,8 +55,7 @@ pub fn run(args: &CodegenArgs) -> Result<(), Failure> {
         out.push_str(&prettyplease::unparse(&file));
         out.push('\n');
     }
-    print!("{out}");
-    Ok(())
+    crate::report::stdout(&out)
 }
 
 fn quote_struct(

@@ -11,6 +11,5 @@ pub fn run(args: &ImportArgs) -> Result<(), Failure> {
     // What is printed loads: a description the loader refuses (an importer's mistake, or a
     // combination the format cannot hold) is an error here, not a file that fails later.
     Robot::from_str(&format!("{} (imported)", source.shown), &yaml)?;
-    print!("{yaml}");
-    Ok(())
+    crate::report::stdout(&yaml)
 }

@@ -30,6 +30,24 @@ impl fmt::Display for Failure {
     }
 }
 
+/// Writes `text` to standard output. A reader that closes the pipe early (`agebot check FILE |
+/// head -1`) has had what it wanted: that ends the command quietly, never with a panic (which
+/// `print!` gives on a closed pipe).
+///
+/// # Errors
+/// Any other failure to write, as a request error.
+pub fn stdout(text: &str) -> Result<(), Failure> {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Failure::Request(format!(
+            "cannot write to standard output: {e}"
+        ))),
+    }
+}
+
 impl From<agebot_model::description::LoadError> for Failure {
     fn from(e: agebot_model::description::LoadError) -> Self {
         match e {

@@ -70,8 +70,7 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
             .map_err(Failure::Rejected)?;
         write(&format!("pareto/design-{i}.yaml"), text)?;
     }
-    print!("{}", summary(&sweep, &outcomes, &pareto, &args.file));
-    Ok(())
+    crate::report::stdout(&summary(&sweep, &outcomes, &pareto, &args.file))
 }
 
 /// The status of a design: `feasible`, `infeasible` (a constraint violated) or `failed`.

@@ -16,6 +16,5 @@ pub fn run(args: &UrdfArgs) -> Result<(), Failure> {
             "part `{name}` cannot be exported"
         )));
     };
-    print!("{text}");
-    Ok(())
+    crate::report::stdout(&text)
 }

@@ -219,3 +219,28 @@ fn standard_input_is_read_once() {
         "{stderr}"
     );
 }
+
+/// A reader that goes away before reading (`agebot codegen FILE | head -1`) ends the command
+/// quietly: no panic (which `print!` gives on a closed pipe), exit status 0. The generated
+/// code of the AGEBOT file is far larger than a pipe's buffer, so the write meets the closed
+/// pipe.
+#[test]
+fn a_reader_that_closes_the_pipe_early_is_not_a_panic() {
+    let mut checked = 0;
+    for args in [["codegen", "robots/agebot.yaml"], ["check", "robots/agebot.yaml"]] {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_agebot"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("panicked"), "agebot {args:?}: {err}");
+        assert!(out.status.success(), "agebot {args:?}: {:?} {err}", out.status);
+        checked += 1;
+    }
+    assert_eq!(checked, 2);
+}

@@ -155,12 +155,12 @@ pub fn run(args: &CompareArgs) -> Result<(), Failure> {
     std::fs::write(&written.markdown, report.markdown())
         .map_err(|e| io(&written.markdown, e.to_string()))?;
     std::fs::write(&written.html, report.html()).map_err(|e| io(&written.html, e.to_string()))?;
-    if args.json {
-        println!("{}", report.json_text());
+    let text = if args.json {
+        report.json_text()
     } else {
-        println!("{}", report.markdown());
-    }
-    Ok(())
+        report.markdown()
+    };
+    crate::report::stdout(&format!("{text}\n"))
 }
 
 /// Whether the group's first two coordinates are its frame's x and y in the world frame: what

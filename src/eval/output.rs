@@ -21,14 +21,15 @@ pub fn print(object: &Object, json: bool) -> Result<(), Failure> {
             "`{key}` is not a finite number at this configuration: the inputs are too large for double precision (a result overflows); give smaller values, or report it with the command line if they are not large"
         )));
     }
-    if json {
-        println!("{}", Value::Object(object.clone()));
+    let text = if json {
+        format!("{}\n", Value::Object(object.clone()))
     } else {
-        for (key, value) in object {
-            println!("{key}:{}", readable(value, 1));
-        }
-    }
-    Ok(())
+        object
+            .iter()
+            .map(|(key, value)| format!("{key}:{}\n", readable(value, 1)))
+            .collect()
+    };
+    crate::report::stdout(&text)
 }
 
 fn has_non_finite(v: &Value) -> bool {

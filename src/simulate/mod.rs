@@ -113,14 +113,14 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
         std::fs::write(&written.json, report.json_text())
             .map_err(|e| io(&written.json, e.to_string()))?;
         if !args.json {
-            println!("{}", report.markdown());
+            crate::report::stdout(&format!("{}\n", report.markdown()))?;
         }
         reports.push(report.json());
     }
     if args.json {
         let text = serde_json::to_string(&reports)
             .map_err(|e| Failure::Request(format!("cannot print the summary: {e}")))?;
-        println!("{text}");
+        crate::report::stdout(&format!("{text}\n"))?;
     }
     Ok(())
 }
