@@ -7,10 +7,12 @@
 //!
 //! Run: `cargo bench --bench generality`. Figures and the machine: docs/benchmarks.md.
 
-use agebot::generated::{AgebotWhole, Hexaglide, PandaArm, Puma560Arm, ScaraWhole};
+use agebot::generated::{AgebotWhole, Hexaglide, PandaArm, Puma560Arm, ScaraWhole, Ur5UrdfArm};
+use agebot_model::__private::SerialTick;
 use agebot_model::model::Robot;
 use agebot_model::runtime::parallel::{self as parallel, ParallelData};
 use agebot_model::runtime::{SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot};
+use agebot_model::urdf::import::{ImportOptions, to_yaml};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -19,29 +21,25 @@ fn robot(file: &str) -> Robot {
     Robot::from_path(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// The PUMA 560: the controller tick (pose, J, Jd, gravity) of the generated code and of the
-/// interpreter.
-fn bench_puma(c: &mut Criterion) {
-    let model = robot("robots/puma560.yaml").serial[0].clone();
+/// A serial arm's controller tick (pose, J, Jd, gravity): the generated code, the interpreter
+/// doing the same work with a reused workspace, and the floor of one bare `f64::sin_cos` per
+/// joint, in one group.
+fn bench_serial_tick<const N: usize>(
+    c: &mut Criterion,
+    group_name: &str,
+    robot: &Robot,
+    tick: fn(&[f64; N], &[f64; N]) -> SerialTick<N>,
+    q: [f64; N],
+    qd: [f64; N],
+) {
+    let model = robot.serial[0].clone();
     let mut data = SerialData::new(&model);
-    let q: [f64; 6] = [0.3, -0.5, 0.4, 0.7, -0.6, 0.9];
-    let qd: [f64; 6] = [0.2, -0.3, 0.5, 0.1, -0.4, 0.6];
-    let mut group = c.benchmark_group("puma560");
-    group.bench_function("sin_cos_x6", |b| {
-        b.iter(|| {
-            let q = black_box(&q);
-            (
-                q[0].sin_cos(),
-                q[1].sin_cos(),
-                q[2].sin_cos(),
-                q[3].sin_cos(),
-                q[4].sin_cos(),
-                q[5].sin_cos(),
-            )
-        });
+    let mut group = c.benchmark_group(group_name);
+    group.bench_function(format!("sin_cos_x{N}"), |b| {
+        b.iter(|| black_box(&q).map(f64::sin_cos));
     });
     group.bench_function("generated/tick", |b| {
-        b.iter(|| Puma560Arm::tick(black_box(&q), black_box(&qd)))
+        b.iter(|| tick(black_box(&q), black_box(&qd)))
     });
     group.bench_function("interpreted/tick", |b| {
         b.iter(|| {
@@ -55,41 +53,49 @@ fn bench_puma(c: &mut Criterion) {
     group.finish();
 }
 
-/// The Franka Panda (7 joints, written in modified DH: its generated code is a DH chain with a
-/// constant base and tool folded in): the tick, as the PUMA's.
+/// The PUMA 560 (6 R, standard DH).
+fn bench_puma(c: &mut Criterion) {
+    bench_serial_tick(
+        c,
+        "puma560",
+        &robot("robots/puma560.yaml"),
+        Puma560Arm::tick,
+        [0.3, -0.5, 0.4, 0.7, -0.6, 0.9],
+        [0.2, -0.3, 0.5, 0.1, -0.4, 0.6],
+    );
+}
+
+/// The Franka Panda (7 R, written in modified DH: its generated code is a DH chain with a
+/// constant base and tool folded in).
 fn bench_panda(c: &mut Criterion) {
-    let model = robot("robots/panda.yaml").serial[0].clone();
-    let mut data = SerialData::new(&model);
-    let q: [f64; 7] = [0.3, -0.5, 0.4, -1.7, -0.6, 1.9, 0.5];
-    let qd: [f64; 7] = [0.2, -0.3, 0.5, 0.1, -0.4, 0.6, 0.3];
-    let mut group = c.benchmark_group("panda");
-    group.bench_function("sin_cos_x7", |b| {
-        b.iter(|| {
-            let q = black_box(&q);
-            (
-                q[0].sin_cos(),
-                q[1].sin_cos(),
-                q[2].sin_cos(),
-                q[3].sin_cos(),
-                q[4].sin_cos(),
-                q[5].sin_cos(),
-                q[6].sin_cos(),
-            )
-        });
-    });
-    group.bench_function("generated/tick", |b| {
-        b.iter(|| PandaArm::tick(black_box(&q), black_box(&qd)))
-    });
-    group.bench_function("interpreted/tick", |b| {
-        b.iter(|| {
-            let q = black_box(&q);
-            let j = compute_jacobian(&model, &mut data, q)[(0, 1)];
-            let jd = compute_jacobian_dot(&model, &mut data, q, black_box(&qd))[(0, 1)];
-            let g = compute_gravity(&model, &mut data, q)[1];
-            j + jd + g
-        });
-    });
-    group.finish();
+    bench_serial_tick(
+        c,
+        "panda",
+        &robot("robots/panda.yaml"),
+        PandaArm::tick,
+        [0.3, -0.5, 0.4, -1.7, -0.6, 1.9, 0.5],
+        [0.2, -0.3, 0.5, 0.1, -0.4, 0.6, 0.3],
+    );
+}
+
+/// The UR5 as `robots/ur5.urdf` describes it (URDF-style joints, imported when compiled).
+fn bench_ur5_urdf(c: &mut Criterion) {
+    let path = format!("{}/../robots/ur5.urdf", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let options = ImportOptions {
+        tip: Some("tool0"),
+        ..ImportOptions::default()
+    };
+    let yaml = to_yaml("ur5.urdf", &text, &options).unwrap_or_else(|e| panic!("{e}"));
+    let robot = Robot::from_str("ur5.urdf", &yaml).unwrap_or_else(|e| panic!("{e}"));
+    bench_serial_tick(
+        c,
+        "ur5_urdf",
+        &robot,
+        Ur5UrdfArm::tick,
+        [0.3, -0.5, 0.4, 0.7, -0.6, 0.9],
+        [0.2, -0.3, 0.5, 0.1, -0.4, 0.6],
+    );
 }
 
 /// The hexaglide: the tick (IGM + IIGM velocities and accelerations + gravity) and the DGM
@@ -202,6 +208,7 @@ criterion_group!(
     benches,
     bench_puma,
     bench_panda,
+    bench_ur5_urdf,
     bench_hexaglide,
     bench_whole
 );

@@ -227,7 +227,10 @@ fn standard_input_is_read_once() {
 #[test]
 fn a_reader_that_closes_the_pipe_early_is_not_a_panic() {
     let mut checked = 0;
-    for args in [["codegen", "robots/agebot.yaml"], ["check", "robots/agebot.yaml"]] {
+    for args in [
+        ["codegen", "robots/agebot.yaml"],
+        ["check", "robots/agebot.yaml"],
+    ] {
         let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_agebot"))
             .args(args)
             .current_dir(env!("CARGO_MANIFEST_DIR"))
@@ -239,7 +242,11 @@ fn a_reader_that_closes_the_pipe_early_is_not_a_panic() {
         let out = child.wait_with_output().unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(!err.contains("panicked"), "agebot {args:?}: {err}");
-        assert!(out.status.success(), "agebot {args:?}: {:?} {err}", out.status);
+        assert!(
+            out.status.success(),
+            "agebot {args:?}: {:?} {err}",
+            out.status
+        );
         checked += 1;
     }
     assert_eq!(checked, 2);
