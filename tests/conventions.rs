@@ -109,6 +109,17 @@ fn fixed(j: &RandomJoint) -> (f64, f64) {
     }
 }
 
+/// A DH row's constant (`theta: ..` of a prismatic joint, `d: ..` of a revolute one) as
+/// YAML, and its variable's offset: the same in standard and modified DH.
+fn constant_and_offset(j: &RandomJoint) -> (String, f64) {
+    let (theta, d) = fixed(j);
+    if j.prismatic {
+        (format!("theta: {theta:?}"), d)
+    } else {
+        (format!("d: {d:?}"), theta)
+    }
+}
+
 fn standard(arm: &Arm) -> String {
     let mut y = format!(
         "name: std\nserial:\n  - name: arm\n    base: {}\n    gravity: {GRAVITY}\n    tool: {}\n    joints:\n",
@@ -116,13 +127,7 @@ fn standard(arm: &Arm) -> String {
         frame_yaml(&arm.tool)
     );
     for (i, j) in arm.joints.iter().enumerate() {
-        let (theta, d) = fixed(j);
-        let constant = if j.prismatic {
-            format!("theta: {theta:?}")
-        } else {
-            format!("d: {d:?}")
-        };
-        let offset = if j.prismatic { d } else { theta };
+        let (constant, offset) = constant_and_offset(j);
         y += &format!(
             "      - {{name: q{}, type: {}, {constant}, a: {:?}, alpha: {:?}, offset: {offset:?}, link: {}}}\n",
             i + 1,
@@ -170,13 +175,7 @@ fn modified(arm: &Arm) -> String {
         } else {
             (arm.joints[i - 1].alpha, arm.joints[i - 1].a)
         };
-        let (theta, d) = fixed(j);
-        let constant = if j.prismatic {
-            format!("theta: {theta:?}")
-        } else {
-            format!("d: {d:?}")
-        };
-        let offset = if j.prismatic { d } else { theta };
+        let (constant, offset) = constant_and_offset(j);
         y += &format!(
             "      - {{name: q{}, type: {}, {constant}, a: {a:?}, alpha: {alpha:?}, offset: {offset:?}, link: {}}}\n",
             i + 1,

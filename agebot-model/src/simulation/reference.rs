@@ -67,6 +67,18 @@ fn motion_at(scenario: &Scenario, t: f64) -> crate::trajectory::PathSample {
     motion
 }
 
+/// [`failed`] before the first step (the options refused).
+fn failed_at_start(scenario: &Scenario, source: KinematicsError) -> Box<SimulationError> {
+    failed(
+        scenario,
+        TrackingFailure {
+            sample: 0,
+            t: 0.0,
+            source,
+        },
+    )
+}
+
 fn failed(scenario: &Scenario, f: TrackingFailure) -> Box<SimulationError> {
     let segment = scenario.path.sample(f.t).segment;
     let name = |k: usize| scenario.point_names.get(k).cloned().unwrap_or_default();
@@ -100,16 +112,7 @@ pub fn simulate_tracking_serial(
     options: &TrackingOptions,
     progress: Progress<'_>,
 ) -> Result<Tracking, Box<SimulationError>> {
-    let fail0 = |source| {
-        failed(
-            scenario,
-            TrackingFailure {
-                sample: 0,
-                t: 0.0,
-                source,
-            },
-        )
-    };
+    let fail0 = |source| failed_at_start(scenario, source);
     check(options, model.nq()).map_err(fail0)?;
     let kinds: Vec<_> = model.joints.iter().map(|j| j.kind).collect();
     let mut plant = SerialPlant::new(plant, &kinds);
@@ -139,16 +142,7 @@ pub fn simulate_tracking_parallel(
     options: &TrackingOptions,
     progress: Progress<'_>,
 ) -> Result<Tracking, Box<SimulationError>> {
-    let fail0 = |source| {
-        failed(
-            scenario,
-            TrackingFailure {
-                sample: 0,
-                t: 0.0,
-                source,
-            },
-        )
-    };
+    let fail0 = |source| failed_at_start(scenario, source);
     check(options, model.dim()).map_err(fail0)?;
     let start = scenario.path.sample(0.0);
     let mut plant = ParallelPlant::new(model, &start.x);
