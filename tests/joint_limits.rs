@@ -213,28 +213,38 @@ fn bad_limits_are_located_errors() {
     }
 }
 
+/// A chain's actuated joint takes limits; a passive one's would be read and never checked, so
+/// it is refused with its joint named.
 #[test]
-fn limits_in_a_parallel_chain_are_refused_not_ignored() {
+fn limits_on_a_passive_chain_joint_are_refused_and_on_an_actuator_kept() {
     let text = std::fs::read_to_string(format!(
         "{}/robots/five-bar.yaml",
         env!("CARGO_MANIFEST_DIR")
     ))
     .unwrap();
-    let bad = text.replacen(
-        "type: revolute",
-        "type: revolute\n            limits: {effort: 5}",
-        1,
-    );
-    assert_ne!(bad, text);
-    match agebot_model::model::Robot::from_str("five-bar.yaml", &bad) {
+    let on = |joint: &str| {
+        let with = text.replacen(
+            &format!("name: {joint}\n            type: revolute"),
+            &format!("name: {joint}\n            type: revolute\n            limits: {{effort: 5, position: [-2, 2]}}"),
+            1,
+        );
+        assert_ne!(with, text, "the five-bar has a joint `{joint}`");
+        agebot_model::model::Robot::from_str("five-bar.yaml", &with)
+    };
+    match on("p1") {
         Err(agebot_model::description::LoadError::Invalid { diagnostics, .. }) => assert!(
             diagnostics
                 .iter()
-                .any(|d| d.message.contains("not supported in parallel chains")),
+                .any(|d| d.path.ends_with("chains[0].joints[1].limits")
+                    && d.message.contains("joint `p1` is passive")),
             "{diagnostics:?}"
         ),
         other => panic!("{other:?}"),
     }
+    let robot = on("q1").unwrap_or_else(|e| panic!("{e}"));
+    let q1 = robot.actuated_joints()[0];
+    assert_eq!((q1.name.as_str(), q1.limits.effort), ("q1", Some(5.0)));
+    assert_eq!(q1.limits.position, Some((-2.0, 2.0)));
 }
 
 /// `simulate` reports each actuator's peaks against its limits. The oracle is the simulation's
@@ -416,4 +426,40 @@ fn compare_reports_the_effort_margins_that_simulate_reports() {
         checked += 1;
     }
     assert_eq!(checked, 6);
+}
+
+/// The comparison's workspace keeps a platform pose only where its actuators are within their
+/// position limits: a tight limit on the left motor drops poses, a limit a turn wide (`[0, 7]`,
+/// which every wrapped angle reaches a turn up) and a wide one drop none.
+#[test]
+fn the_workspace_keeps_platform_poses_within_the_actuators_position_limits() {
+    let text = std::fs::read_to_string(format!(
+        "{}/robots/five-bar.yaml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let valid = |limits: Option<&str>| {
+        let described = limits.map_or_else(
+            || text.clone(),
+            |l| {
+                text.replacen(
+                    "name: q1\n            type: revolute",
+                    &format!("name: q1\n            type: revolute\n            limits: {{position: {l}}}"),
+                    1,
+                )
+            },
+        );
+        let robot = agebot_model::model::Robot::from_str("five-bar.yaml", &described)
+            .unwrap_or_else(|e| panic!("{e}"));
+        agebot_model::comparison::workspace(&robot, "five_bar", 3000)
+            .unwrap_or_else(|e| panic!("{e}"))
+            .valid
+    };
+    let free = valid(None);
+    assert!(free > 300, "{free} of 3000 poses assemble");
+    assert_eq!(valid(Some("[-10, 10]")), free);
+    assert_eq!(valid(Some("[0, 7]")), free);
+    // The left motor sits at 2.12 rad at home; poses around it need 1.5 to 2.7 rad and more.
+    let tight = valid(Some("[1.9, 2.3]"));
+    assert!(tight > 0 && tight < free * 9 / 10, "{tight} of {free} kept");
 }

@@ -32,8 +32,9 @@ pub struct Workspace2d {
 /// plane; planar platforms over their chains' reach around `home`; spherical ones within 45°
 /// of `home`), keeps those every part accepts (the parallel IGMs reach and are not singular),
 /// and counts the grid cells that the frame of group `group` falls in (a `GRID`-cell grid over
-/// the points' extent). Parallel chains take no limits yet, so for them this is the reach of
-/// the kinematics; the counted area converges from below as `draws` grows.
+/// the points' extent). A parallel part's configuration is kept only where its actuators are
+/// within their position limits (the samples are platform poses, so the limits filter them);
+/// the counted area converges from below as `draws` grows.
 ///
 /// # Errors
 /// An unknown group, or no valid configuration at all.
@@ -61,6 +62,20 @@ pub fn workspace(robot: &Robot, group: &str, draws: usize) -> Result<Workspace2d
         2.0 * u - 1.0
     };
     let mut ws = Workspace::new(robot);
+    // Per actuator (in `Workspace::actuators` order): its joint where it drives a platform.
+    let platform_actuators: Vec<Option<&crate::model::Joint>> = robot
+        .composition
+        .order
+        .iter()
+        .flat_map(|&id| match id {
+            PartId::Serial(i) => vec![None; robot.serial[i].nq()],
+            PartId::Parallel(i) => robot.parallel[i]
+                .chains
+                .iter()
+                .flat_map(|c| c.serial.joints[..c.actuated].iter().map(Some))
+                .collect(),
+        })
+        .collect();
     let mut points = Vec::new();
     for _ in 0..draws {
         let mut c = Configuration::reference(robot);
@@ -98,7 +113,19 @@ pub fn workspace(robot: &Robot, group: &str, draws: usize) -> Result<Workspace2d
                 *v += spread * unit();
             }
         }
-        if ws.place(robot, &c).is_ok() {
+        let within_limits = |ws: &Workspace| {
+            ws.actuators(robot)
+                .iter()
+                .zip(&platform_actuators)
+                // A revolute actuator's wrapped angle counts a turn up or down as the same.
+                .all(|(q, j)| {
+                    j.is_none_or(|j| {
+                        let l = &j.limits;
+                        l.admits_position(l.turned_into_limits(*q, j.kind))
+                    })
+                })
+        };
+        if ws.place(robot, &c).is_ok() && within_limits(&ws) {
             let f = frame_of(&ws);
             points.push([f.pos.x, f.pos.y]);
         }

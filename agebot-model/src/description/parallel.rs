@@ -19,7 +19,7 @@
 //!         igm: {method: prismatic_distance, branch: below, passive: positive}
 //! ```
 
-use super::{BodyDesc, JointDesc, Quantity, Spanned};
+use super::{BodyDesc, JointConvention, JointDesc, Quantity, Spanned};
 use serde::Deserialize;
 
 /// A parallel part: a platform carried by serial chains that close on it.
@@ -93,8 +93,17 @@ pub struct ChainDesc {
     pub twist: Option<Spanned<Quantity>>,
     /// The names of the actuated joints; they come first in `joints`.
     pub actuated: Spanned<Vec<Spanned<String>>>,
-    /// The DH rows from F_i0 to the attachment point D_i (the chain's flange origin).
+    /// How the joints are written: standard DH (the default), modified DH or URDF-style, as
+    /// in serial parts.
+    #[serde(default)]
+    pub convention: Option<Spanned<JointConvention>>,
+    /// The joints from F_i0 to the chain's last link, in the chain's `convention`.
     pub joints: Spanned<Vec<JointDesc>>,
+    /// The chain's end D_i (where it meets the platform) in its last link's frame, m.
+    /// Default: that frame's origin (a standard DH chain's flange origin, so DH chains need
+    /// none; a modified-DH or URDF-style chain's last frame sits on its last joint's axis).
+    #[serde(default)]
+    pub end: Option<Spanned<Vec<f64>>>,
     /// How the chain's IGM is solved (default: `numeric` from zeros).
     #[serde(default)]
     pub igm: Option<ChainIgmDesc>,

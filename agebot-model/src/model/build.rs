@@ -3,7 +3,7 @@
 //! One function per concept; each rule carries a comment with the rule and the YAML it rejects.
 //! Problems go into a [`Diagnostics`] accumulator, so one run reports all of a file's errors.
 
-use super::build_convention::{JointContext, check_fields, frame};
+use super::build_convention::{check_fields, frame};
 use super::task::{TaskAxis, TaskCoordinate};
 use super::{Body, Dh, IgmMethod, Joint, JointKind, Robot, SerialModel};
 use crate::description::{
@@ -150,7 +150,7 @@ fn serial_part(cx: &mut Diagnostics, path: &str, p: &SerialPartDesc) -> Option<S
     let mut axes = Vec::new();
     for (j, jd) in p.joints.value.iter().enumerate() {
         let jpath = format!("{path}.joints[{j}]");
-        check_fields(cx, &jpath, jd, JointContext::Serial(convention));
+        check_fields(cx, &jpath, jd, convention);
         if convention == JointConvention::Urdf {
             let joint = urdf_joint(cx, &jpath, jd);
             axes.extend(super::build_convention::axis_joint(cx, &jpath, jd));
@@ -419,7 +419,7 @@ pub(super) fn joint(cx: &mut Diagnostics, path: &str, j: &JointDesc) -> Joint {
 }
 
 /// A URDF-style joint's name, type and limits; its DH row is found when the chain is lowered.
-fn urdf_joint(cx: &mut Diagnostics, path: &str, j: &JointDesc) -> Joint {
+pub(super) fn urdf_joint(cx: &mut Diagnostics, path: &str, j: &JointDesc) -> Joint {
     let kind = match j.kind.value {
         JointKindDesc::Revolute => JointKind::Revolute,
         JointKindDesc::Prismatic => JointKind::Prismatic,
@@ -443,7 +443,7 @@ fn kind_name(kind: JointKind) -> &'static str {
 }
 
 /// Rules: mass is finite and `>= 0` (`mass: -3` is rejected); the centre of gravity is a
-/// 3-vector; the inertia, if given, is 3x3, finite, symmetric and positive definite
+/// 3-vector; the inertia, if given, is 3x3, finite, symmetric and positive semi-definite
 /// (`inertia: [[1, 2, 0], [0, 1, 0], [0, 0, 1]]` is rejected as non-symmetric).
 pub(super) fn body(cx: &mut Diagnostics, path: &str, b: &BodyDesc) -> Body {
     let mass_path = format!("{path}.mass");
@@ -515,13 +515,11 @@ fn inertia(cx: &mut Diagnostics, path: &str, i: &Spanned<Vec<Vec<f64>>>) -> Opti
         );
         return None;
     }
-    let eig = m.symmetric_eigen().eigenvalues;
-    let smallest = eig.min();
-    if smallest <= 0.0 {
+    if let Some(smallest) = super::body::negative_principal_moment(&m) {
         cx.push(
-            Diagnostic::new(path, format!("the inertia is not positive definite (smallest eigenvalue {smallest:e} kg m²)"))
+            Diagnostic::new(path, format!("the inertia is not positive semi-definite (smallest eigenvalue {smallest:e} kg m²)"))
                 .at(at(i))
-                .help("a physical body has positive principal moments; check signs of the products of inertia"),
+                .help("a physical body's principal moments are positive or zero (a thin rod's smallest is 0); check signs of the products of inertia"),
         );
         return None;
     }

@@ -18,22 +18,17 @@ fn name(c: JointConvention) -> &'static str {
     }
 }
 
-/// Where a joint is: a serial part (with its convention) or a parallel part's chain (always
-/// standard DH, so far).
-#[derive(Clone, Copy)]
-pub(super) enum JointContext {
-    /// A serial part's joint.
-    Serial(JointConvention),
-    /// A chain of a parallel part.
-    Chain,
-}
-
 /// Rule: a joint writes only its convention's fields: DH rows (`dh`, `modified_dh`) have
 /// `theta`, `d`, `a`, `alpha`, `offset` and no `origin` or `axis`; URDF-style joints the
-/// reverse (`convention: urdf` with `a: 0.4` is rejected, and so is `axis:` in a DH part, or in
-/// a parallel part's chain).
-pub(super) fn check_fields(cx: &mut Diagnostics, path: &str, j: &JointDesc, context: JointContext) {
-    let urdf = matches!(context, JointContext::Serial(JointConvention::Urdf));
+/// reverse (`convention: urdf` with `a: 0.4` is rejected, and so is `axis:` in a DH part or
+/// chain).
+pub(super) fn check_fields(
+    cx: &mut Diagnostics,
+    path: &str,
+    j: &JointDesc,
+    convention: JointConvention,
+) {
+    let urdf = convention == JointConvention::Urdf;
     let mut wrong = Vec::new();
     if urdf {
         let dh_fields = [
@@ -57,19 +52,21 @@ pub(super) fn check_fields(cx: &mut Diagnostics, path: &str, j: &JointDesc, cont
         }
     }
     for (field, location) in wrong {
-        let (message, help) = match context {
-            JointContext::Serial(c) if urdf => (
-                format!("`{field}` is a DH field; this part's joints are URDF-style (`convention: {}`)", name(c)),
-                "a URDF-style joint is `origin: {xyz, rpy}` then `axis: [x, y, z]`; or write the part in DH (drop `convention: urdf`)".to_string(),
-            ),
-            JointContext::Serial(c) => (
-                format!("`{field}` is a URDF-style joint field; this part's joints are DH rows (`convention: {}`)", name(c)),
-                "set `convention: urdf` on the part to write its joints as `origin` and `axis`".to_string(),
-            ),
-            JointContext::Chain => (
-                format!("`{field}` is a URDF-style joint field; a parallel part's chains are standard DH rows"),
-                "write the chain's joints as DH rows (theta, d, a, alpha); URDF-style joints and modified DH are for serial parts so far".to_string(),
-            ),
+        let (message, help) = if urdf {
+            (
+                format!(
+                    "`{field}` is a DH field; these joints are URDF-style (`convention: urdf`)"
+                ),
+                "a URDF-style joint is `origin: {xyz, rpy}` then `axis: [x, y, z]`; or write the joints in DH (drop `convention: urdf`)",
+            )
+        } else {
+            (
+                format!(
+                    "`{field}` is a URDF-style joint field; these joints are DH rows (`convention: {}`)",
+                    name(convention)
+                ),
+                "set `convention: urdf` on the part (or the chain) to write its joints as `origin` and `axis`",
+            )
         };
         cx.push(
             Diagnostic::new(format!("{path}.{field}"), message)
@@ -211,6 +208,66 @@ pub(super) fn to_dh(
         payload,
         base: (!lowering::is_identity(&base)).then_some(base),
         tool,
+        link_frames,
+    }
+}
+
+/// A parallel part's chain in standard DH, ending at its end point D_i.
+pub(super) struct DhClosingChain {
+    pub joints: Vec<Joint>,
+    pub links: Vec<Body>,
+    /// The DH base frame F_0 in the chain's base frame F_i0.
+    pub base: Frame<f64>,
+    pub link_frames: Vec<Frame<f64>>,
+}
+
+/// A chain's joints in standard DH, its flange origin at the chain's end `end` (in the last
+/// link's frame; `None`: that frame's origin): lowered as a serial part's ([`to_dh`]), then the
+/// last row re-placed so that the flange origin is the end ([`lowering::end_at`]), since the
+/// parallel algorithms close every chain on its flange origin.
+pub(super) fn chain_to_dh(
+    convention: JointConvention,
+    mut joints: Vec<Joint>,
+    links: Vec<Body>,
+    axes: &[AxisJoint],
+    end: Option<Vector3<f64>>,
+) -> DhClosingChain {
+    let lowered = to_dh(
+        convention,
+        joints.clone(),
+        links,
+        Body::massless(),
+        axes,
+        None,
+        None,
+    );
+    let base = lowered.base.unwrap_or_else(Frame::identity);
+    let mut links = lowered.links;
+    let n = links.len();
+    let mut link_frames = if lowered.link_frames.is_empty() {
+        vec![Frame::identity(); n]
+    } else {
+        lowered.link_frames
+    };
+    // The end in F_n: through the flange offset the lowering folded into the tool.
+    let flange = lowered.tool.unwrap_or_else(Frame::identity);
+    let end = flange.transform_point(&end.unwrap_or_else(Vector3::zeros));
+    joints = lowered.joints;
+    if let (Some(last), true) = (joints.last_mut(), end != Vector3::zeros()) {
+        let (row, old_in_new) = lowering::end_at(&last.dh, &end);
+        let limits = last.limits;
+        *last = Joint::new(last.name.clone(), last.kind, row);
+        last.limits = limits;
+        links[n - 1] = body_in(&links[n - 1], &old_in_new);
+        link_frames[n - 1] = old_in_new.compose(&link_frames[n - 1]);
+    }
+    if link_frames.iter().all(lowering::is_identity) {
+        link_frames.clear();
+    }
+    DhClosingChain {
+        joints,
+        links,
+        base,
         link_frames,
     }
 }

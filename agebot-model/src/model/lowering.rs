@@ -177,6 +177,40 @@ fn any_normal(z: &Vector3<f64>) -> Vector3<f64> {
     }
 }
 
+/// The last DH row placed so that the origin of F_n is the point `p` (given in F_n), and the
+/// pose of the former F_n in the new one.
+///
+/// A parallel chain closes on its flange origin, but the chain's end D_i can be any point of
+/// its last link (a modified-DH or URDF-style chain's last frame sits on its last joint's
+/// axis, the rod beyond it). Standard DH can put F_n's origin at any point of link n: with
+/// `T = Rz(theta) Tz(d) Tx(a) Rx(alpha)`, the point is `Rz(theta) Tz(d) w` with `w = Tx(a)
+/// Rx(alpha) p` constant, so the row `theta + phi, d + w_z, rho, 0` (`w_xy = rho (cos phi, sin
+/// phi)`) reaches it for every value of the joint, revolute or prismatic, and the joint's
+/// coordinate keeps its meaning.
+pub(super) fn end_at(row: &Dh, p: &Vector3<f64>) -> (Dh, Frame<f64>) {
+    let (sa, ca) = super::exact_sin_cos(row.alpha);
+    let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, ca, -sa, 0.0, sa, ca);
+    let old = Frame {
+        rot: rx,
+        pos: Vector3::new(row.a, 0.0, 0.0),
+    };
+    let w = old.transform_point(p);
+    let rho = w.x.hypot(w.y);
+    let phi = if rho < TINY { 0.0 } else { w.y.atan2(w.x) };
+    let (sp, cp) = super::exact_sin_cos(phi);
+    let new = Frame {
+        rot: Matrix3::new(cp, -sp, 0.0, sp, cp, 0.0, 0.0, 0.0, 1.0),
+        pos: Vector3::new(w.x, w.y, w.z),
+    };
+    let row = Dh {
+        theta: row.theta + phi,
+        d: row.d + w.z,
+        a: rho,
+        alpha: 0.0,
+    };
+    (row, snap_frame(&inverse(&new).compose(&old)))
+}
+
 /// The inverse of a rigid transform.
 fn inverse(f: &Frame<f64>) -> Frame<f64> {
     let rot = f.rot.transpose();
@@ -392,5 +426,137 @@ mod tests {
         );
         let moved = axis_chain(&[j], &[q])[0].to_homogeneous();
         assert!((moved - craig).abs().max() < 1e-15);
+    }
+
+    /// A parallel chain's end D_i, its bodies and its link frames, lowered with
+    /// [`super::super::build_convention::chain_to_dh`], move as the description says: random
+    /// chains in the three conventions, each at random joint values, against the description's
+    /// own transforms (Rodrigues' formula; DH rows multiplied out for `dh`).
+    #[test]
+    fn a_lowered_chain_keeps_its_end_bodies_and_frames_for_every_joint_value() {
+        use super::super::build_convention::chain_to_dh;
+        use super::super::{Body, Joint};
+        use crate::description::JointConvention;
+        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut rand = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut checked = 0;
+        for case in 0..60 {
+            let convention = [
+                JointConvention::Urdf,
+                JointConvention::ModifiedDh,
+                JointConvention::Dh,
+            ][case % 3];
+            let n = 2 + case % 3;
+            let mut kinds = Vec::new();
+            let mut rows = Vec::new();
+            let mut axes = Vec::new();
+            let mut links = Vec::new();
+            for _ in 0..n {
+                let kind = if rand() > 0.4 {
+                    JointKind::Prismatic
+                } else {
+                    JointKind::Revolute
+                };
+                let row = Dh {
+                    theta: rand() * 3.0,
+                    d: rand() * 0.3,
+                    a: rand() * 0.3,
+                    alpha: rand() * 3.0,
+                };
+                axes.push(match convention {
+                    JointConvention::Urdf => AxisJoint {
+                        origin: Frame {
+                            rot: rpy(rand() * 3.0, rand() * 1.5, rand() * 3.0),
+                            pos: Vector3::new(rand(), rand(), rand()) * 0.3,
+                        },
+                        axis: Vector3::new(rand(), rand(), rand()).normalize(),
+                    },
+                    _ => modified_dh(&row),
+                });
+                let turn = rpy(rand() * 3.0, rand() * 1.5, rand() * 3.0);
+                links.push(Body {
+                    mass: 1.0 + rand().abs(),
+                    cg: Vector3::new(rand(), rand(), rand()) * 0.2,
+                    inertia: turn
+                        * Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 2.5))
+                        * turn.transpose()
+                        * 1e-2,
+                });
+                kinds.push(kind);
+                rows.push(row);
+            }
+            let joints: Vec<Joint> = rows
+                .iter()
+                .zip(&kinds)
+                .enumerate()
+                .map(|(k, (row, kind))| Joint::new(format!("j{k}"), *kind, *row))
+                .collect();
+            let end = Vector3::new(rand(), rand(), rand()) * 0.3;
+            let dh = chain_to_dh(convention, joints, links.clone(), &axes, Some(end));
+            let lowered = Lowered {
+                base: dh.base,
+                rows: dh.joints.iter().map(|j| j.dh).collect(),
+                link_frames: if dh.link_frames.is_empty() {
+                    vec![Frame::identity(); n]
+                } else {
+                    dh.link_frames.clone()
+                },
+            };
+            for _ in 0..5 {
+                let q: Vec<f64> = (0..n).map(|_| rand() * 2.0).collect();
+                let described = match convention {
+                    JointConvention::Dh => {
+                        let plain = Lowered {
+                            base: Frame::identity(),
+                            rows: rows.clone(),
+                            link_frames: vec![Frame::identity(); n],
+                        };
+                        dh_chain(&plain, &kinds, &q)
+                    }
+                    _ => {
+                        let joints: Vec<(JointKind, AxisJoint)> =
+                            kinds.iter().copied().zip(axes.iter().copied()).collect();
+                        axis_chain(&joints, &q)
+                    }
+                };
+                // `dh_chain` gives each DH frame times its link frame: the described frames.
+                let as_described = dh_chain(&lowered, &kinds, &q);
+                assert_same(&as_described, &described, "link frames");
+                let mut flange = lowered.base;
+                for (k, (row, kind)) in lowered.rows.iter().zip(&kinds).enumerate() {
+                    let (theta, d) = match kind {
+                        JointKind::Revolute => (row.theta + q[k], row.d),
+                        JointKind::Prismatic => (row.theta, row.d + q[k]),
+                    };
+                    let (st, ct) = theta.sin_cos();
+                    let (sa, ca) = row.alpha.sin_cos();
+                    flange = flange.compose(&dh_transform(st, ct, d, row.a, sa, ca));
+                    let (body, link) = (&dh.links[k], &links[k]);
+                    let cg_error = (flange.transform_point(&body.cg)
+                        - described[k].transform_point(&link.cg))
+                    .norm();
+                    let inertia_error = (flange.rot * body.inertia * flange.rot.transpose()
+                        - described[k].rot * link.inertia * described[k].rot.transpose())
+                    .abs()
+                    .max();
+                    assert!(
+                        cg_error < 1e-12 && inertia_error < 1e-14,
+                        "case {case}, body {k}: cg {cg_error:e} m, inertia {inertia_error:e}"
+                    );
+                }
+                let end_error = (flange.pos - described[n - 1].transform_point(&end)).norm();
+                assert!(
+                    end_error < 1e-12,
+                    "case {case}: the end is {end_error:e} m off"
+                );
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 300);
     }
 }

@@ -1,12 +1,14 @@
 //! Validation of one chain description, and its expansion into copies (`repeat`).
 
+use super::super::build::urdf_joint;
 use super::super::build::{Dimension, at, body, check_unique_names, joint, scalar, vector3};
-use super::super::build_convention::{JointContext, check_fields};
+use super::super::build_convention::{axis_joint, chain_to_dh, check_fields};
+use super::super::lowering::AxisJoint;
 use super::super::{
     Body, Chain, IgmMethod, Joint, JointKind, PlatformMotion, SerialModel, TaskAxis, TaskCoordinate,
 };
 use super::chain_igm::igm;
-use crate::description::{ChainDesc, RepeatFramesDesc, Spanned};
+use crate::description::{ChainDesc, JointConvention, RepeatFramesDesc, Spanned};
 use crate::diagnostics::{Diagnostic, Diagnostics};
 use crate::math::Frame;
 use crate::runtime::parallel::euler_xyz;
@@ -41,11 +43,36 @@ pub(super) fn chains(
         d.twist.as_ref(),
         Dimension::Angle,
     );
-    let (joints, links) = joints(cx, path, d);
+    let convention = d
+        .convention
+        .as_ref()
+        .map_or(JointConvention::Dh, |c| c.value);
+    let (joints, links, axes) = joints(cx, path, d, convention);
+    let end = d
+        .end
+        .as_ref()
+        .and_then(|e| vector3(cx, &format!("{path}.end"), e, "a chain's end point (m)"));
     let actuated = actuated(cx, path, d, &joints);
+    check_passive_limits(cx, path, d, actuated);
     check_closure_size(cx, path, d, motion, &joints);
-    check_planar(cx, path, d, motion, &joints, &rotation, attach.as_ref());
-    let igm = igm(cx, path, d, motion, &joints);
+    // Lowered first, so that the structural rules below judge the DH chain the algorithms
+    // will solve; URDF-style joints with a bad `origin` or `axis` have none.
+    let lowered = (convention != JointConvention::Urdf || axes.len() == joints.len())
+        .then(|| chain_to_dh(convention, joints, links, &axes, end));
+    let Some(lowered) = lowered else {
+        return Vec::new();
+    };
+    let first_axes = rotation * lowered.base.rot;
+    check_planar(
+        cx,
+        path,
+        d,
+        motion,
+        &lowered.joints,
+        &first_axes,
+        attach.as_ref(),
+    );
+    let igm = igm(cx, path, d, motion, &lowered.joints);
     let copies = copies(cx, path, d);
     let (Some(base), Some(attach), Some(gravity)) = (base, attach, gravity) else {
         return Vec::new();
@@ -74,14 +101,20 @@ pub(super) fn chains(
             } else {
                 d.name.value.clone()
             };
+            // F_0 of the DH chain, in F_b: the chain's base frame, then the lowering's.
+            let base = Frame {
+                rot,
+                pos: turn * base,
+            }
+            .compose(&lowered.base);
             let serial = SerialModel {
                 name: name.clone(),
                 base: None,
-                link_frames: Vec::new(),
-                joints: joints.clone(),
-                links: links.clone(),
+                link_frames: lowered.link_frames.clone(),
+                joints: lowered.joints.clone(),
+                links: lowered.links.clone(),
                 payload: Body::massless(),
-                gravity: rot.transpose() * gravity,
+                gravity: base.rot.transpose() * gravity,
                 task: closure_task(motion),
                 igm: IgmMethod::Numeric,
                 tool: None,
@@ -89,10 +122,7 @@ pub(super) fn chains(
             Chain {
                 name,
                 serial,
-                base: Frame {
-                    rot,
-                    pos: turn * base,
-                },
+                base,
                 attach: turn * (twisted * attach),
                 actuated,
                 igm: igm.clone(),
@@ -141,7 +171,12 @@ fn rotation(
 
 /// Rules: a chain has joints with unique names (`joints: []` is rejected); each row is checked
 /// as in serial parts.
-fn joints(cx: &mut Diagnostics, path: &str, d: &ChainDesc) -> (Vec<Joint>, Vec<Body>) {
+fn joints(
+    cx: &mut Diagnostics,
+    path: &str,
+    d: &ChainDesc,
+    convention: JointConvention,
+) -> (Vec<Joint>, Vec<Body>, Vec<AxisJoint>) {
     if d.joints.value.is_empty() {
         cx.push(
             Diagnostic::new(format!("{path}.joints"), "the chain has no joints").at(at(&d.joints)),
@@ -156,42 +191,25 @@ fn joints(cx: &mut Diagnostics, path: &str, d: &ChainDesc) -> (Vec<Joint>, Vec<B
             .map(|(j, jd)| (format!("{path}.joints[{j}].name"), &jd.name)),
         "joint",
     );
-    d.joints
-        .value
-        .iter()
-        .enumerate()
-        .map(|(j, jd)| {
-            let jpath = format!("{path}.joints[{j}]");
-            // Rule: limits are for serial parts' joints for now (`limits:` in a chain is
-            // rejected): a parallel part's eval does not report them yet, and a limit that is
-            // read and then ignored would look checked.
-            if let Some(limits) = &jd.limits {
-                let located = limits
-                    .position
-                    .as_ref()
-                    .map(at)
-                    .or_else(|| limits.velocity.as_ref().map(at))
-                    .or_else(|| limits.acceleration.as_ref().map(at))
-                    .or_else(|| limits.effort.as_ref().map(at))
-                    .flatten()
-                    .or_else(|| at(&jd.name));
-                cx.push(
-                    Diagnostic::new(
-                        format!("{jpath}.limits"),
-                        "joint limits are not supported in parallel chains yet",
-                    )
-                    .at(located)
-                    .help("remove `limits:` here; serial parts' joints take them (docs/robot-format.md)"),
-                );
-            }
-            let link = jd
-                .link
-                .as_ref()
-                .map_or_else(Body::massless, |b| body(cx, &format!("{jpath}.link"), b));
-            check_fields(cx, &jpath, jd, JointContext::Chain);
-            (joint(cx, &jpath, jd), link)
-        })
-        .unzip()
+    let mut joints = Vec::new();
+    let mut links = Vec::new();
+    let mut axes = Vec::new();
+    for (j, jd) in d.joints.value.iter().enumerate() {
+        let jpath = format!("{path}.joints[{j}]");
+        let link = jd
+            .link
+            .as_ref()
+            .map_or_else(Body::massless, |b| body(cx, &format!("{jpath}.link"), b));
+        check_fields(cx, &jpath, jd, convention);
+        if convention == JointConvention::Urdf {
+            joints.push(urdf_joint(cx, &jpath, jd));
+            axes.extend(axis_joint(cx, &jpath, jd));
+        } else {
+            joints.push(joint(cx, &jpath, jd));
+        }
+        links.push(link);
+    }
+    (joints, links, axes)
 }
 
 /// Rules: `actuated` names joints of the chain, once each, and they come first
@@ -238,6 +256,32 @@ fn actuated(cx: &mut Diagnostics, path: &str, d: &ChainDesc, joints: &[Joint]) -
         );
     }
     n
+}
+
+/// Rule: limits are for actuated joints (`limits:` on a passive joint is rejected): the
+/// actuators' strokes, rates and forces are what `eval`, `simulate` and `compare` check, and a
+/// passive joint's range that is read and then ignored would look checked.
+fn check_passive_limits(cx: &mut Diagnostics, path: &str, d: &ChainDesc, actuated: usize) {
+    for (j, jd) in d.joints.value.iter().enumerate().skip(actuated) {
+        let Some(limits) = &jd.limits else { continue };
+        let located = limits
+            .position
+            .as_ref()
+            .map(at)
+            .or_else(|| limits.velocity.as_ref().map(at))
+            .or_else(|| limits.acceleration.as_ref().map(at))
+            .or_else(|| limits.effort.as_ref().map(at))
+            .flatten()
+            .or_else(|| at(&jd.name));
+        cx.push(
+            Diagnostic::new(
+                format!("{path}.joints[{j}].limits"),
+                format!("joint `{}` is passive: only a chain's actuated joints take limits", jd.name.value),
+            )
+            .at(located)
+            .help("move `limits:` to the chain's actuated joint (its stroke, rate and force), or remove it"),
+        );
+    }
 }
 
 /// Rule: a chain has exactly as many joints as the closure fixes coordinates of its flange
