@@ -125,7 +125,7 @@ fn non_symmetric_inertia_is_rejected() {
 fn non_positive_definite_inertia_is_rejected() {
     one_error(
         &VALID.replace("[0, 0, 1]]", "[0, 0, -1]]"),
-        "not positive definite",
+        "not positive semi-definite",
         "serial[0].joints[0].link.inertia",
         9,
     );

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- an inertia that is not positive definite -->
+<!-- an inertia with a negative principal moment -->
 <robot name="hostile">
   <link name="base"/>
   <link name="upper"><inertial><origin xyz="0 0 0.2"/><mass value="2"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.004"/></inertial></link>

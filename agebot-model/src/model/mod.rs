@@ -22,7 +22,7 @@ mod robot;
 mod serial;
 mod task;
 
-pub use body::Body;
+pub use body::{Body, negative_principal_moment};
 pub use composition::{Composition, Mount, PartId, Site, TaskGroup, TaskSource};
 pub use joint::{Dh, Joint, JointKind, exact_sin_cos};
 pub use limits::{JointLimits, LimitKind, LimitViolation};

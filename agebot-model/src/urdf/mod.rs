@@ -27,7 +27,7 @@ mod xml;
 
 use crate::math::{Frame, dh_transform};
 use crate::model::{Body, JointKind, ParallelModel, PlatformMotion, SerialModel};
-use nalgebra::{Rotation3, Vector3};
+use nalgebra::Vector3;
 use xml::Urdf;
 
 /// The URDF of a serial part, as a complete document; `robot` names the `<robot>`.
@@ -262,9 +262,11 @@ fn vector(v: &Vector3<f64>) -> String {
 }
 
 /// `(xyz, rpy)` of a frame, URDF's fixed-axis roll-pitch-yaw: `R = Rz(yaw) Ry(pitch) Rx(roll)`.
+/// The angles come from [`crate::runtime::rotation_to_rpy`], which reproduces the rotation to
+/// rounding at pitch ±90° too (nalgebra's `euler_angles` loses about 1e-8 there).
 fn origin(frame: &Frame<f64>) -> ([f64; 3], [f64; 3]) {
-    let (r, p, y) = Rotation3::from_matrix_unchecked(frame.rot).euler_angles();
-    ([frame.pos.x, frame.pos.y, frame.pos.z], [r, p, y])
+    let rpy = crate::runtime::rotation_to_rpy(&frame.rot);
+    ([frame.pos.x, frame.pos.y, frame.pos.z], rpy)
 }
 
 /// Mass properties as URDF writes them: the centre of gravity as the inertial origin, the
@@ -283,4 +285,41 @@ fn inertial(body: &Body) -> (f64, [f64; 3], [f64; 6]) {
             i[(2, 2)],
         ],
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::origin;
+    use crate::math::Frame;
+    use crate::runtime::rpy_to_rotation;
+    use nalgebra::{Rotation3, Vector3};
+
+    /// An exported origin's `rpy` gives back the frame's rotation to rounding, at and next to
+    /// pitch ±90° (the chart's singularity) as elsewhere.
+    #[test]
+    fn origins_keep_their_rotation_next_to_pitch_ninety_degrees() {
+        let mut checked = 0;
+        for pitch in [
+            std::f64::consts::FRAC_PI_2,
+            -std::f64::consts::FRAC_PI_2,
+            std::f64::consts::FRAC_PI_2 - 1e-9,
+            -std::f64::consts::FRAC_PI_2 + 3e-8,
+            0.3,
+        ] {
+            for (roll, yaw) in [(0.4, -1.1), (-2.9, 0.2), (0.0, 3.0)] {
+                let rot = *Rotation3::from_euler_angles(roll, pitch, yaw).matrix();
+                let (_, rpy) = origin(&Frame {
+                    rot,
+                    pos: Vector3::zeros(),
+                });
+                let error = (rpy_to_rotation(rpy) - rot).abs().max();
+                assert!(
+                    error < 1e-15,
+                    "pitch {pitch}: the rotation is {error:e} off"
+                );
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 15);
+    }
 }

@@ -60,7 +60,7 @@ impl MassProperties {
     pub fn combined(&self, other: &Self) -> Self {
         // A body without mass or inertia (a frame link) changes nothing, exactly: through the
         // formula, a point mass would gain an inertia of rounding (m c / m != c in the last
-        // bit), rank-deficient, which the description refuses as not positive definite.
+        // bit), slightly indefinite in rounding.
         if other.is_zero() {
             return *self;
         }

@@ -269,7 +269,7 @@ fn bad_axes_masses_and_inertias_are_refused_at_their_attribute() {
     refused(
         &indefinite,
         None,
-        "the inertia of link `l2` is not positive definite",
+        "the inertia of link `l2` is not positive semi-definite",
         Some(5),
     );
     let words = urdf(&ARM.replace("xyz=\"0 0 0.3\"", "xyz=\"0 0 high\""));

@@ -315,18 +315,15 @@ fn read_inertial(cx: &mut Reader<'_>, node: &Node<'_, '_>, path: &str) -> Option
                 return None;
             };
             let m = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
-            if m != Matrix3::zeros() {
-                let smallest = m.symmetric_eigen().eigenvalues.min();
-                if smallest.is_nan() || smallest <= 0.0 {
-                    cx.push(
-                        Diagnostic::new(
-                            ipath.clone(),
-                            format!("the inertia of link `{}` is not positive definite (smallest eigenvalue {smallest:e} kg m²)", path.trim_start_matches("link[").split(']').next().unwrap_or("")),
-                        )
-                        .at(Some(cx.element_at(&i)))
-                        .help("a body's principal moments are positive (all six zero for a point mass); check the signs of ixy, ixz, iyz"),
-                    );
-                }
+            if let Some(smallest) = crate::model::negative_principal_moment(&m) {
+                cx.push(
+                    Diagnostic::new(
+                        ipath.clone(),
+                        format!("the inertia of link `{}` is not positive semi-definite (smallest eigenvalue {smallest:e} kg m²)", path.trim_start_matches("link[").split(']').next().unwrap_or("")),
+                    )
+                    .at(Some(cx.element_at(&i)))
+                    .help("a body's principal moments are positive or zero (all six zero for a point mass); check the signs of ixy, ixz, iyz"),
+                );
             }
             m
         }
