@@ -7,7 +7,9 @@
 //!
 //! Run: `cargo bench --bench generality`. Figures and the machine: docs/benchmarks.md.
 
-use agebot::generated::{AgebotWhole, Hexaglide, PandaArm, Puma560Arm, ScaraWhole, Ur5UrdfArm};
+use agebot::generated::{
+    AgebotWhole, Hexaglide, PandaArm, Puma560Arm, ScaraWhole, Ur5Arm, Ur5UrdfArm,
+};
 use agebot_model::__private::SerialTick;
 use agebot_model::model::Robot;
 use agebot_model::runtime::parallel::{self as parallel, ParallelData};
@@ -75,6 +77,19 @@ fn bench_panda(c: &mut Criterion) {
         PandaArm::tick,
         [0.3, -0.5, 0.4, -1.7, -0.6, 1.9, 0.5],
         [0.2, -0.3, 0.5, 0.1, -0.4, 0.6, 0.3],
+    );
+}
+
+/// The UR5 in standard DH (`robots/ur5.yaml`), beside its URDF twin below: an imported arm
+/// must cost no more than the same arm's DH table.
+fn bench_ur5(c: &mut Criterion) {
+    bench_serial_tick(
+        c,
+        "ur5",
+        &robot("robots/ur5.yaml"),
+        Ur5Arm::tick,
+        [0.3, -0.5, 0.4, 0.7, -0.6, 0.9],
+        [0.2, -0.3, 0.5, 0.1, -0.4, 0.6],
     );
 }
 
@@ -208,6 +223,7 @@ criterion_group!(
     benches,
     bench_puma,
     bench_panda,
+    bench_ur5,
     bench_ur5_urdf,
     bench_hexaglide,
     bench_whole
