@@ -77,8 +77,10 @@ pub enum Command {
     ///
     /// Writes into --out: designs.csv (one row per design: parameters, status, objectives,
     /// constraint margins, the reason a design failed), pareto.csv (the feasible designs no
-    /// other feasible design dominates), summary.md, and pareto/design-N.yaml (each Pareto
-    /// design's description). Designs run in parallel, with a progress bar.
+    /// other feasible design dominates), summary.md and .html, front.svg/.png (the first two
+    /// objectives), scatter.svg/.png (objectives against parameters), pareto/design-N.yaml
+    /// (each Pareto design's description) and journal.jsonl (for --resume). Designs run in
+    /// parallel, with a progress bar.
     Sweep(SweepArgs),
 }
 
@@ -136,6 +138,10 @@ pub struct SweepArgs {
     /// Worker threads (default: one per core).
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// Go on with an interrupted sweep: the designs in --out's journal.jsonl are not run
+    /// again (refused if the sweep file, its robot or a scenario changed since).
+    #[arg(long)]
+    pub resume: bool,
 }
 
 #[derive(Debug, Args)]

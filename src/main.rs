@@ -9,6 +9,7 @@ mod cli;
 mod codegen;
 mod compare;
 mod eval;
+mod figure;
 mod import;
 mod input;
 mod plot_line;

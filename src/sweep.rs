@@ -9,9 +9,31 @@ use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::path::Path;
 
+mod figures;
+mod journal;
+
 pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     let sweep = Sweep::from_path(&args.file)?;
-    let bar = ProgressBar::new(sweep.designs.len() as u64);
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| Failure::Request(format!("cannot create `{}`: {e}", args.out.display())))?;
+    let fingerprint = journal::fingerprint(&args.file, &sweep)?;
+    let (journal, mut done) = if args.resume {
+        journal::Journal::resume(&args.out, &fingerprint, &sweep)?
+    } else {
+        let journal = journal::Journal::start(&args.out, &fingerprint, sweep.designs.len())?;
+        (journal, vec![None; sweep.designs.len()])
+    };
+    let todo: Vec<usize> = (0..done.len()).filter(|&i| done[i].is_none()).collect();
+    if args.resume {
+        eprintln!(
+            "resuming: {} of {} designs from `{}`, {} to run",
+            done.len() - todo.len(),
+            done.len(),
+            args.out.join(journal::FILE).display(),
+            todo.len()
+        );
+    }
+    let bar = ProgressBar::new(todo.len() as u64);
     bar.set_style(
         ProgressStyle::with_template(
             "designs [{bar:30}] {pos}/{len}, {elapsed} elapsed, about {eta} left",
@@ -23,21 +45,23 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         .num_threads(args.jobs.unwrap_or(0))
         .build()
         .map_err(|e| Failure::Request(format!("cannot start the worker threads: {e}")))?;
-    // Order is the sweep's: the results are collected by index, whatever finishes first.
-    let outcomes: Vec<Outcome> = pool.install(|| {
-        sweep
-            .designs
-            .par_iter()
-            .map(|values| {
-                let o = sweep.evaluate(values);
+    // Each outcome goes to the journal as it comes, whatever finishes first; the files below
+    // are written in the sweep's order.
+    let fresh: Vec<(usize, Outcome)> = pool.install(|| {
+        todo.par_iter()
+            .map(|&i| {
+                let o = sweep.evaluate(&sweep.designs[i]);
+                journal.record(i, &sweep.designs[i], &o)?;
                 bar.inc(1);
-                o
+                Ok((i, o))
             })
-            .collect()
-    });
+            .collect::<Result<_, Failure>>()
+    })?;
     bar.finish_and_clear();
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| Failure::Request(format!("cannot create `{}`: {e}", args.out.display())))?;
+    for (i, o) in fresh {
+        done[i] = Some(o);
+    }
+    let outcomes: Vec<Outcome> = done.into_iter().flatten().collect();
     let feasible: Vec<usize> = (0..outcomes.len())
         .filter(|&i| outcomes[i].feasible())
         .collect();
@@ -60,6 +84,11 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     write(
         "summary.md",
         summary(&sweep, &outcomes, &pareto, &args.file),
+    )?;
+    figures::write(&sweep, &outcomes, &pareto, &args.out)?;
+    write(
+        "summary.html",
+        figures::html(&summary(&sweep, &outcomes, &pareto, &args.file), &sweep),
     )?;
     let dir = args.out.join("pareto");
     std::fs::create_dir_all(&dir)

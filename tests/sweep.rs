@@ -78,6 +78,18 @@ fn a_sweep_is_deterministic_its_front_is_right_and_its_figures_are_compares() {
             "{name} differs between 1 and 2 threads"
         );
     }
+    resumed_sweeps_write_the_same_files(&file, &one, &dir.path().join("resumed"));
+    for figure in ["front", "scatter"] {
+        let png = std::fs::read(one.join(format!("{figure}.png"))).unwrap();
+        assert!(png.starts_with(b"\x89PNG"), "{figure}.png is a PNG");
+        let svg = std::fs::read_to_string(one.join(format!("{figure}.svg"))).unwrap();
+        assert!(
+            svg.contains("<svg") && svg.contains("moving_mass"),
+            "{figure}.svg"
+        );
+    }
+    let html = std::fs::read_to_string(one.join("summary.html")).unwrap();
+    assert!(html.contains("<table>") && html.contains("<img src=\"front.svg\""));
     let (head, rows) = table(&one.join("designs.csv"));
     assert_eq!(rows.len(), 2, "a 2 x 1 grid");
     let col = |name: &str| {
@@ -179,6 +191,74 @@ fn a_sweep_is_deterministic_its_front_is_right_and_its_figures_are_compares() {
             "{name}: the sweep says {got}, compare says {e}"
         );
     }
+}
+
+/// A sweep interrupted after its first design (the journal cut there, with half of the next
+/// line written) and resumed runs only the rest and writes the files of the whole sweep
+/// (`done`), byte for byte; a changed sweep file is refused.
+fn resumed_sweeps_write_the_same_files(file: &Path, done: &Path, out: &Path) {
+    std::fs::create_dir_all(out).unwrap();
+    let journal = std::fs::read_to_string(done.join("journal.jsonl")).unwrap();
+    let lines: Vec<&str> = journal.lines().collect();
+    assert_eq!(lines.len(), 3, "a header and two designs: {journal}");
+    let cut = format!(
+        "{}\n{}\n{}",
+        lines[0],
+        lines[1],
+        &lines[2][..lines[2].len() / 2]
+    );
+    std::fs::write(out.join("journal.jsonl"), cut).unwrap();
+    let resume = || {
+        run_agebot(&[
+            "sweep",
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--jobs",
+            "1",
+            "--resume",
+        ])
+    };
+    let o = resume();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stderr.contains("resuming: 1 of 2 designs"), "{stderr}");
+    let mut files = vec![
+        "designs.csv".to_string(),
+        "pareto.csv".into(),
+        "summary.md".into(),
+        "summary.html".into(),
+    ];
+    for entry in std::fs::read_dir(done.join("pareto")).unwrap() {
+        files.push(format!(
+            "pareto/{}",
+            entry.unwrap().file_name().to_string_lossy()
+        ));
+    }
+    for name in &files {
+        assert_eq!(
+            std::fs::read_to_string(done.join(name)).unwrap(),
+            std::fs::read_to_string(out.join(name)).unwrap(),
+            "{name}: the resumed sweep's differs"
+        );
+    }
+    // The journal is whole again: resuming now runs nothing.
+    let o = resume();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("resuming: 2 of 2 designs") && stderr.contains(", 0 to run"),
+        "{stderr}"
+    );
+    let original = std::fs::read_to_string(file).unwrap();
+    std::fs::write(file, format!("{original}# changed\n")).unwrap();
+    let o = resume();
+    std::fs::write(file, original).unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("is the journal of another sweep"),
+        "{stderr}"
+    );
 }
 
 #[test]
