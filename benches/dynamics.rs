@@ -1,0 +1,110 @@
+//! Criterion benchmarks of the serial dynamics (issue 17): the PUMA 560's and the Panda's
+//! generated `mass_matrix`, `nonlinear_effects`, `inverse_dynamics` and `forward_dynamics`
+//! against the interpreter doing the same work with a reused workspace (CRBA, RNEA with
+//! qdd = 0, RNEA, LDL^T of M), and against the floor of one bare `f64::sin_cos` per joint, in
+//! one run, read as ratios.
+//!
+//! Run: `cargo bench --bench dynamics`. Figures and the machine: docs/benchmarks.md.
+
+use agebot::generated::{PandaArm, Puma560Arm};
+use agebot_model::model::Robot;
+use agebot_model::runtime::{
+    SerialData, compute_inverse_dynamics, compute_mass_matrix, compute_nonlinear_effects,
+    forward_dynamics,
+};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+fn robot(file: &str) -> Robot {
+    let path = format!("{}/../{file}", env!("CARGO_MANIFEST_DIR"));
+    Robot::from_path(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Three joint vectors to one (`q, qd, qdd` or `q, qd, tau`).
+type Three<const N: usize, R> = fn(&[f64; N], &[f64; N], &[f64; N]) -> R;
+
+/// The generated functions of one arm, by their signatures.
+struct Generated<const N: usize> {
+    mass_matrix: fn(&[f64; N]) -> [[f64; N]; N],
+    nonlinear_effects: fn(&[f64; N], &[f64; N]) -> [f64; N],
+    inverse_dynamics: Three<N, [f64; N]>,
+    forward_dynamics: Three<N, Result<[f64; N], agebot_model::__private::KinematicsError>>,
+}
+
+fn bench_arm<const N: usize>(c: &mut Criterion, name: &str, file: &str, g: &Generated<N>) {
+    let model = robot(file).serial[0].clone();
+    let mut data = SerialData::new(&model);
+    let q: [f64; N] = std::array::from_fn(|k| 0.3 + 0.37 * k as f64 * (-1.0f64).powi(k as i32));
+    let qd: [f64; N] = std::array::from_fn(|k| 0.2 - 0.11 * k as f64);
+    let qdd: [f64; N] = std::array::from_fn(|k| 0.5 - 0.2 * k as f64);
+    let tau = (g.inverse_dynamics)(&q, &qd, &qdd);
+    let mut group = c.benchmark_group(format!("dynamics/{name}"));
+    group.bench_function(format!("sin_cos_x{N}"), |b| {
+        b.iter(|| black_box(&q).map(f64::sin_cos));
+    });
+    group.bench_function("generated/mass_matrix", |b| {
+        b.iter(|| (g.mass_matrix)(black_box(&q)))
+    });
+    group.bench_function("interpreted/mass_matrix", |b| {
+        b.iter(|| compute_mass_matrix(&model, &mut data, black_box(&q))[(0, 1)])
+    });
+    group.bench_function("generated/nonlinear_effects", |b| {
+        b.iter(|| (g.nonlinear_effects)(black_box(&q), black_box(&qd)))
+    });
+    group.bench_function("interpreted/nonlinear_effects", |b| {
+        b.iter(|| compute_nonlinear_effects(&model, &mut data, black_box(&q), black_box(&qd))[1])
+    });
+    group.bench_function("generated/inverse_dynamics", |b| {
+        b.iter(|| (g.inverse_dynamics)(black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    group.bench_function("interpreted/inverse_dynamics", |b| {
+        b.iter(|| {
+            compute_inverse_dynamics(
+                &model,
+                &mut data,
+                black_box(&q),
+                black_box(&qd),
+                black_box(&qdd),
+            )[1]
+        })
+    });
+    group.bench_function("generated/forward_dynamics", |b| {
+        b.iter(|| (g.forward_dynamics)(black_box(&q), black_box(&qd), black_box(&tau)))
+    });
+    group.bench_function("interpreted/forward_dynamics", |b| {
+        b.iter(|| {
+            forward_dynamics(
+                &model,
+                &mut data,
+                black_box(&q),
+                black_box(&qd),
+                black_box(&tau),
+            )
+            .map(|qdd| qdd[1])
+        })
+    });
+    group.finish();
+}
+
+fn bench_puma(c: &mut Criterion) {
+    let g = Generated {
+        mass_matrix: Puma560Arm::mass_matrix,
+        nonlinear_effects: Puma560Arm::nonlinear_effects,
+        inverse_dynamics: Puma560Arm::inverse_dynamics,
+        forward_dynamics: Puma560Arm::forward_dynamics,
+    };
+    bench_arm(c, "puma560", "robots/puma560.yaml", &g);
+}
+
+fn bench_panda(c: &mut Criterion) {
+    let g = Generated {
+        mass_matrix: PandaArm::mass_matrix,
+        nonlinear_effects: PandaArm::nonlinear_effects,
+        inverse_dynamics: PandaArm::inverse_dynamics,
+        forward_dynamics: PandaArm::forward_dynamics,
+    };
+    bench_arm(c, "panda", "robots/panda.yaml", &g);
+}
+
+criterion_group!(benches, bench_puma, bench_panda);
+criterion_main!(benches);
