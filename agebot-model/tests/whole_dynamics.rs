@@ -1,7 +1,7 @@
-//! The whole robot's inverse dynamics (virtual power over its rigid bodies): at rest it is the
-//! exact hybrid statics; for a robot of one part it is that part's recursive Newton–Euler
-//! (serial) or its eqs. 30–34 closure of the chains' RNEA (parallel), which are computed by a
-//! different algorithm.
+//! The whole robot's inverse dynamics along a task motion (virtual power over its rigid bodies,
+//! their motion propagated through the mounts): at rest it is the exact hybrid statics; for a
+//! robot of one part it is that part's recursive Newton–Euler (serial) or its eqs. 30–34
+//! closure of the chains' RNEA (parallel), which are computed by a different algorithm.
 
 use agebot_model::model::Robot;
 use agebot_model::runtime::parallel::{ParallelData, inverse_dynamics as parallel_id};
@@ -61,10 +61,10 @@ fn at_rest_the_dynamics_are_the_hybrid_statics() {
             Robot::from_path(format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap();
         let mut ws = Workspace::new(&robot);
         let x = vec![-0.5, 1.7, 0.2, 0.6, 0.2, -0.1, 0.3];
-        let still = |_: f64| x.clone();
-        let (tau, qd, _) = inverse_dynamics(&robot, &mut ws, &still, 0.0, None).unwrap();
+        let zero = vec![0.0; x.len()];
+        let (tau, qd, _) = inverse_dynamics(&robot, &mut ws, [&x, &zero, &zero], None).unwrap();
         igm(&robot, &mut ws, &x, None).unwrap();
-        close(&tau, &gravity(&robot, &mut ws), 1e-6, file);
+        close(&tau, &gravity(&robot, &mut ws), 1e-10, file);
         assert!(qd.iter().all(|v| v.abs() < 1e-9), "{qd:?}");
     }
 }
@@ -78,9 +78,8 @@ fn for_the_arm_alone_it_is_the_recursive_newton_euler() {
     let mut data = SerialData::new(&arm);
     for k in 0..20 {
         let t = 0.13 * f64::from(k);
-        let x_at = |s: f64| m(s)[0].clone();
-        let (tau, _, _) = inverse_dynamics(&robot, &mut ws, &x_at, t, None).unwrap();
         let [x, xd, xdd] = m(t);
+        let (tau, _, _) = inverse_dynamics(&robot, &mut ws, [&x, &xd, &xdd], None).unwrap();
         let q = serial_igm(&arm, &mut data, &x, None, None).unwrap();
         let qd: Vec<f64> = task_velocities(&arm, &mut data, &q, &xd)
             .unwrap()
@@ -96,7 +95,7 @@ fn for_the_arm_alone_it_is_the_recursive_newton_euler() {
             .iter()
             .copied()
             .collect();
-        close(&tau, &rnea, 1e-5, &format!("arm at t = {t}"));
+        close(&tau, &rnea, 1e-10, &format!("arm at t = {t}"));
     }
 }
 
@@ -109,11 +108,10 @@ fn for_the_wrist_alone_it_is_the_chains_newton_euler_closed_by_virtual_work() {
     let mut data = ParallelData::new(&wrist);
     for k in 0..20 {
         let t = 0.11 * f64::from(k);
-        let x_at = |s: f64| m(s)[0].clone();
-        let (tau, _, _) = inverse_dynamics(&robot, &mut ws, &x_at, t, None).unwrap();
         let [x, xd, xdd] = m(t);
+        let (tau, _, _) = inverse_dynamics(&robot, &mut ws, [&x, &xd, &xdd], None).unwrap();
         let reference = parallel_id(&wrist, &mut data, &x, &xd, &xdd).unwrap();
-        close(&tau, &reference, 1e-5, &format!("wrist at t = {t}"));
+        close(&tau, &reference, 1e-10, &format!("wrist at t = {t}"));
     }
 }
 
@@ -144,10 +142,10 @@ fn rus_wrist_shifted(shift_deg: f64) -> Robot {
     Robot::from_str("rus-wrist-shifted.yaml", &text).unwrap()
 }
 
-/// A revolute actuator whose coordinate crosses ±pi within the time step of the whole robot's
-/// inverse dynamics (and within its configuration step), where the IGM's wrapped angle jumps by
-/// a turn: the dynamics must not see the jump (they differentiate the actuator coordinates in
-/// time and over the configuration). The oracle is the part's own inverse dynamics (eqs. 30–34,
+/// A revolute actuator whose coordinate is next to ±pi, where the IGM's wrapped angle jumps by
+/// a turn: the dynamics must not see the jump (the replaced algorithm differentiated the
+/// actuator coordinates in time and over the configuration; the exact one differentiates
+/// nothing, and this keeps it so). The oracle is the part's own inverse dynamics (eqs. 30–34,
 /// no differences over the actuators): the same bodies, whatever the cranks' zero.
 #[test]
 fn revolute_actuators_crossing_the_wrap_keep_their_dynamics() {
@@ -168,8 +166,9 @@ fn revolute_actuators_crossing_the_wrap_keep_their_dynamics() {
         let wrist = robot.parallel[0].clone();
         let mut shifted_ws = Workspace::new(&robot);
         let mut data = ParallelData::new(&wrist);
-        let (tau, qd, _) = inverse_dynamics(&robot, &mut shifted_ws, &x_at, t, None).unwrap();
         let [x, xd, xdd] = m(t);
+        let (tau, qd, _) =
+            inverse_dynamics(&robot, &mut shifted_ws, [&x, &xd, &xdd], None).unwrap();
         let reference = parallel_id(&wrist, &mut data, &x, &xd, &xdd).unwrap();
         let crank = data.q()[0];
         assert!(
@@ -180,7 +179,7 @@ fn revolute_actuators_crossing_the_wrap_keep_their_dynamics() {
         close(
             &tau,
             &reference,
-            1e-5,
+            1e-10,
             &format!("crank at the wrap, t = {t}"),
         );
         assert!(qd.iter().all(|v| v.abs() < 10.0), "t = {t}: qd {qd:?}");

@@ -4,9 +4,12 @@ use super::Stiffness;
 use crate::math::Frame;
 use crate::model::{JointKind, PartId, Robot, TaskGroup};
 use crate::runtime::parallel::condition_number;
-use crate::runtime::whole::{Configuration, Workspace, gravity, inverse_dynamics, task_jacobian};
+use crate::runtime::whole::{
+    Configuration, Workspace, gravity, inverse_dynamics, rpy_derivatives, task_jacobian,
+};
 use crate::scenario::Scenario;
-use nalgebra::DMatrix;
+use crate::trajectory::PathSample;
+use nalgebra::{DMatrix, Vector3};
 
 /// The Jacobian-based figures (condition number, stiffness, singular values) are taken every
 /// this many samples (every 10 ms at 1 kHz): each needs a task Jacobian by differences, and the
@@ -21,7 +24,8 @@ pub struct SeriesPoint {
     /// Every actuator's static force (N or N m), the whole robot's order.
     pub static_forces: Vec<f64>,
     /// Every actuator's total force along the motion, gravity included (the whole robot's
-    /// inverse dynamics, [`crate::runtime::whole::inverse_dynamics`]).
+    /// exact inverse dynamics, [`crate::runtime::whole::inverse_dynamics`], from the path's
+    /// position, rate and acceleration).
     pub total_forces: Vec<f64>,
 }
 
@@ -65,6 +69,27 @@ pub struct PathFigures {
     pub carrier_names: Vec<(String, String)>,
 }
 
+/// The time derivatives of a sample's coordinates: a path with an orientation gives the
+/// angular velocity and acceleration in the chart's slots ([`PathSample`]), turned here into
+/// the roll-pitch-yaw rates the whole robot's task motion takes.
+fn chart_rates(
+    sample: &PathSample,
+    orientation: Option<[usize; 3]>,
+) -> Result<(Vec<f64>, Vec<f64>), String> {
+    let (mut xd, mut xdd) = (sample.xd.clone(), sample.xdd.clone());
+    if let Some(slots) = orientation {
+        let pick = |v: &[f64]| Vector3::new(v[slots[0]], v[slots[1]], v[slots[2]]);
+        let rpy = [sample.x[slots[0]], sample.x[slots[1]], sample.x[slots[2]]];
+        let (d1, d2) = rpy_derivatives(rpy, &pick(&sample.xd), &pick(&sample.xdd))
+            .ok_or("the roll-pitch-yaw chart is singular (pitch = ±90°)")?;
+        for (k, &s) in slots.iter().enumerate() {
+            xd[s] = d1[k];
+            xdd[s] = d2[k];
+        }
+    }
+    Ok((xd, xdd))
+}
+
 /// Runs `robot` along `scenario` (loaded for this robot): at each sample the whole IGM (from
 /// the previous sample's configuration) with every other task group at its `home`, the hybrid
 /// statics and the whole robot's inverse dynamics.
@@ -106,30 +131,45 @@ pub fn along_scenario(
         .collect();
     let mut carrier_frames = Vec::new();
     let mut carrier_names = Vec::new();
-    let whole_task = |xg: &[f64]| {
+    // The whole task: the moving group's values, every other group's `rest` (its home, or
+    // zero rates).
+    let whole_task = |xg: &[f64], rest: fn(&TaskGroup) -> Vec<f64>| {
         let mut x = Vec::new();
         for (gi, g) in groups.iter().enumerate() {
             if gi == moving {
                 x.extend_from_slice(xg);
             } else {
-                x.extend(g.home.iter().flatten());
+                x.extend(rest(g));
             }
         }
         x
     };
-    let x_at = |t: f64| whole_task(&scenario.path.sample(t).x);
+    let orientation = scenario.path.orientation();
     for (k, sample) in scenario.path.samples(scenario.sample_rate).enumerate() {
-        let (total, _, config) = inverse_dynamics(robot, &mut ws, &x_at, sample.t, seed.as_ref()).map_err(|e| {
+        let at = |e: String| {
             format!(
                 "robot `{}`, scenario `{}`: at t = {:.3} s (segment {} -> {}) no configuration reaches {:?}: {e}",
                 robot.name,
                 scenario.name,
                 sample.t,
-                scenario.point_names.get(sample.segment).map_or("?", String::as_str),
-                scenario.point_names.get(sample.segment + 1).map_or("?", String::as_str),
+                scenario
+                    .point_names
+                    .get(sample.segment)
+                    .map_or("?", String::as_str),
+                scenario
+                    .point_names
+                    .get(sample.segment + 1)
+                    .map_or("?", String::as_str),
                 sample.x
             )
-        })?;
+        };
+        let (xd, xdd) = chart_rates(&sample, orientation).map_err(at)?;
+        let zero = |g: &TaskGroup| vec![0.0; g.dim()];
+        let x = whole_task(&sample.x, |g| g.home.clone().unwrap_or_default());
+        let xd = whole_task(&xd, zero);
+        let xdd = whole_task(&xdd, zero);
+        let (total, _, config) = inverse_dynamics(robot, &mut ws, [&x, &xd, &xdd], seed.as_ref())
+            .map_err(|e| at(e.to_string()))?;
         series.push(SeriesPoint {
             t: sample.t,
             static_forces: gravity(robot, &mut ws),

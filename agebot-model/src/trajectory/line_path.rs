@@ -123,6 +123,13 @@ impl LinePath {
         &self.points
     }
 
+    /// The slots (roll, pitch, yaw) of the orientation chart whose rates the samples give as the
+    /// angular velocity and acceleration, when the path has an orientation.
+    #[must_use]
+    pub fn orientation(&self) -> Option<[usize; 3]> {
+        self.orientation
+    }
+
     /// The number of coordinates.
     #[must_use]
     pub fn dim(&self) -> usize {

@@ -1,72 +1,49 @@
 //! The whole robot's task Jacobian over its actuators.
 
-use super::igm::wrap_angle_small;
-use super::{Configuration, WholeError, Workspace, task_values};
-use crate::model::{PartId, Robot};
+use super::dynamics::task_jacobian_over_configuration;
+use super::{Configuration, WholeError, Workspace};
+use crate::model::Robot;
+use crate::runtime::SINGULAR_CONDITION;
+use crate::runtime::parallel::condition_number;
 use nalgebra::DMatrix;
 
-/// `dx/dq` of the whole task ([`task_values`], rows) over the actuators (columns, the order of
-/// [`Robot::actuated_names`]) at `config`, for kinetostatic figures: condition numbers and the
-/// Cartesian stiffness `K_x = J^-T K_q J^-1`.
+/// `dx/dq` of the whole task ([`super::task_values`], rows) over the actuators (columns, the
+/// order of [`Robot::actuated_names`]) at `config`, for kinetostatic figures: condition numbers
+/// and the Cartesian stiffness `K_x = J^-T K_q J^-1`.
 ///
-/// Both the task and the actuators are explicit functions of the configuration's coordinates
-/// `u` (serial joints, platform coordinates), so `J = (dx/du) (dq/du)^-1`, each factor by
-/// central differences (step `1e-6 (1 + |u|)`, relative error about 1e-10), which needs no
-/// DGM. Leaves `ws` placed at `config`.
+/// Both the task and the actuators move linearly with the configuration's rates `ud` (serial
+/// joint rates, platform coordinate rates), so `J = (dx/du) (dq/du)^-1`, each factor exact
+/// (no differences): one pass of the motion through the mounts per coordinate
+/// ([`super::motion`]), the task rates from the frames' twists ([`super::task_rates`]), the
+/// actuator rates from the parts' IIGMs. Which needs no DGM. Leaves `ws` placed at `config`.
 ///
 /// # Errors
-/// As [`Workspace::place`] at `config` or a probe next to it; [`WholeError::Input`] when the
-/// task is not square or `dq/du` is singular (an actuator singularity).
+/// As [`Workspace::place`] at `config`; [`WholeError::Input`] when the task is not square, a
+/// task coordinate has no rate (a chart singularity), or `dq/du` is singular (an actuator
+/// singularity).
 pub fn task_jacobian(
     robot: &Robot,
     ws: &mut Workspace,
     config: &Configuration,
 ) -> Result<DMatrix<f64>, WholeError> {
-    let probe =
-        |ws: &mut Workspace, c: &Configuration| -> Result<(Vec<f64>, Vec<f64>), WholeError> {
-            ws.place(robot, c)?;
-            Ok((task_values(robot, ws), ws.actuators(robot)))
-        };
-    let (x0, q0) = probe(ws, config)?;
-    let n = q0.len();
-    let coords: Vec<(PartId, usize)> = robot
-        .composition
-        .order
-        .iter()
-        .flat_map(|&p| (0..config.part(p).len()).map(move |k| (p, k)))
-        .collect();
-    if x0.len() != n || coords.len() != n {
+    let (dx, dq) = task_jacobian_over_configuration(robot, ws, config)?;
+    if dx.nrows() != dq.nrows() {
         return Err(WholeError::Input {
             reason: format!(
-                "the task has {} coordinates for {n} actuators and {} configuration coordinates: no square task Jacobian",
-                x0.len(),
-                coords.len()
+                "the task has {} coordinates for {} actuators: no square task Jacobian",
+                dx.nrows(),
+                dq.nrows()
             ),
         });
     }
-    let mut dx = DMatrix::zeros(n, n);
-    let mut dq = DMatrix::zeros(n, n);
-    for (col, &(part, k)) in coords.iter().enumerate() {
-        let h = 1e-6 * (1.0 + config.part(part)[k].abs());
-        let shifted = |delta: f64| {
-            let mut c = config.clone();
-            c.part_mut(part)[k] += delta;
-            c
-        };
-        let (xp, qp) = probe(ws, &shifted(h))?;
-        let (xm, qm) = probe(ws, &shifted(-h))?;
-        for r in 0..n {
-            dx[(r, col)] = wrap_angle_small(xp[r] - xm[r]) / (2.0 * h);
-            dq[(r, col)] = wrap_angle_small(qp[r] - qm[r]) / (2.0 * h);
-        }
-    }
-    ws.place(robot, config)?;
-    let Some(inverse) = dq.try_inverse() else {
-        return Err(WholeError::Input {
-            reason:
-                "the actuators do not determine the configuration here (an actuator singularity)"
-                    .into(),
-        });
+    let condition = condition_number(&dq);
+    let singular = || WholeError::Input {
+        reason: "the actuators do not determine the configuration here (an actuator singularity)"
+            .into(),
     };
+    if condition.is_nan() || condition > SINGULAR_CONDITION {
+        return Err(singular());
+    }
+    let inverse = dq.try_inverse().ok_or_else(singular)?;
     Ok(dx * inverse)
 }

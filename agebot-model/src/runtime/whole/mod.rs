@@ -16,7 +16,9 @@
 //!   algorithm is [`hybrid_gravity`], generic over the scalar, which the code generator traces
 //!   (`#[robot(part = "all")]`);
 //! - [`inverse_dynamics`]: the actuator forces along a motion, by virtual power over every
-//!   rigid body (a part on a moving mount included);
+//!   rigid body (a part on a moving mount included), exact: the bodies' motion propagated
+//!   through the mounts ([`motion`]); with it [`actuator_dynamics`] (`M_a`, `h_a` over every
+//!   actuator) and [`forward_dynamics`];
 //! - [`potential_energy`], the whole robot's V, whose gradient the statics are;
 //! - [`igm`] and [`dgm`]: task groups or actuators to a configuration;
 //! - [`task_jacobian`]: `dx/dq` of the whole task over all actuators.
@@ -35,14 +37,21 @@ mod energy;
 mod igm;
 #[cfg(feature = "numeric")]
 mod jacobian;
+#[cfg(feature = "numeric")]
+pub mod motion;
 mod statics;
+#[cfg(feature = "numeric")]
+mod task_rates;
 #[cfg(feature = "numeric")]
 mod workspace;
 
 #[cfg(feature = "numeric")]
 pub use dgm::dgm;
 #[cfg(feature = "numeric")]
-pub use dynamics::{TIME_STEP, inverse_dynamics};
+pub use dynamics::{
+    WholeDynamics, WholeForwardDynamics, actuator_dynamics, configuration_inverse_dynamics,
+    configuration_rates, forward_dynamics, inverse_dynamics, kinetic_energy, task_motion,
+};
 #[cfg(feature = "numeric")]
 pub use energy::potential_energy;
 #[cfg(feature = "numeric")]
@@ -52,6 +61,8 @@ pub use jacobian::task_jacobian;
 #[cfg(feature = "numeric")]
 pub use statics::gravity;
 pub use statics::{Coordinates, PartModels, hybrid_gravity};
+#[cfg(feature = "numeric")]
+pub use task_rates::rpy_derivatives;
 #[cfg(feature = "numeric")]
 pub use workspace::{Configuration, Workspace};
 
