@@ -841,12 +841,11 @@ fn eval_json_has_the_serial_dynamics_keys() {
     assert_eq!(checked, 4);
 }
 
-/// `--tau` is refused, with a "not yet" message and exit status 1 (never a panic), where the
-/// forward dynamics does not exist yet (the whole robot), and with the usual message for a
-/// wrong number of values (serial and parallel parts); a chain that moves no mass names the
-/// singular joint.
+/// `--tau` is refused with the usual message for a wrong number of values (serial and
+/// parallel parts, the whole robot), with exit status 1 (never a panic); a chain that moves no
+/// mass names the singular joint.
 #[test]
-fn eval_tau_is_refused_where_there_is_no_forward_dynamics_yet() {
+fn eval_tau_is_refused_where_there_is_no_forward_dynamics() {
     let (code, err) = refused(&[
         "eval",
         "robots/agebot.yaml",
@@ -871,11 +870,14 @@ fn eval_tau_is_refused_where_there_is_no_forward_dynamics_yet() {
         "--q",
         "0,0,0,0,0.1,0.1,0.1",
         "--tau",
-        "1,2,3,4,5,6,7",
+        "1,2,3,4,5,6",
         "--json",
     ]);
     assert_eq!(code, 1);
-    assert!(err.contains("not yet available for --part all"), "{err}");
+    assert!(
+        err.contains("--tau has 6 values, the part has 7 actuator forces"),
+        "{err}"
+    );
     let (code, err) = refused(&[
         "eval",
         "robots/agebot.yaml",

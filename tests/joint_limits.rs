@@ -343,8 +343,8 @@ fn the_whole_robot_reports_its_actuators_limits() {
 
 /// `compare` reports each actuator's peak total force against its effort limit, and agrees
 /// with `simulate`'s margin for the same motion (simulate takes the part's own recursive
-/// Newton-Euler, compare the whole robot's inverse dynamics by central differences in time:
-/// two codes, agreeing to their 1e-6 relative accuracy). A design without limits has no key.
+/// Newton-Euler, compare the whole robot's exact inverse dynamics through its mounts, from the
+/// path's roll-pitch-yaw rates: two codes, agreeing to their 1e-6 relative accuracy). A design without limits has no key.
 #[test]
 fn compare_reports_the_effort_margins_that_simulate_reports() {
     let dir = tempfile::tempdir().unwrap();

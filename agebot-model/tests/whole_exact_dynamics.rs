@@ -415,6 +415,55 @@ fn half_qd_m_qd_is_the_bodies_kinetic_energy_from_differenced_poses() {
     eprintln!("kinetic energy vs differenced poses: worst relative {worst:.1e}");
 }
 
+/// The inverse dynamics on random states with every part moving at once (the scenarios move
+/// one group at a time, so the cross terms between a moving mount and the part on it, such as
+/// the Coriolis force of a wrist leg sliding on a turning arm, appear only here): its power
+/// `tau . qd` is the rate of the energy `T + V` along `u(t) = u + t ud + t²/2 udd`, with `T`
+/// from differenced body poses and `V` the potential energy, differenced in time.
+#[test]
+fn the_power_of_the_inverse_dynamics_is_the_rate_of_the_energy_with_every_part_moving() {
+    let mut rng = Rng::new(29);
+    let mut worst = 0.0f64;
+    for file in WHOLE_ROBOTS {
+        let robot = robot(file);
+        let mut ws = Workspace::new(&robot);
+        let mut cases = 0;
+        while cases < 20 {
+            let Some(config) = random_configuration(&robot, &mut ws, &mut rng) else {
+                continue;
+            };
+            let n = coordinates(&robot, &config).len();
+            let (ud, udd) = (rng.units(n, 1.0), rng.units(n, 2.0));
+            let tau = configuration_inverse_dynamics(&robot, &mut ws, &config, &ud, &udd).unwrap();
+            let (_, qd) = fd_kinetic_energy(&robot, &mut ws, &config, &ud);
+            let power: f64 = tau.iter().zip(&qd).map(|(t, v)| t * v).sum();
+            let energy = |ws: &mut Workspace, t: f64| {
+                let c = moved(&robot, &moved(&robot, &config, &ud, t), &udd, 0.5 * t * t);
+                let rates: Vec<f64> = ud.iter().zip(&udd).map(|(v, a)| v + t * a).collect();
+                let (kinetic, _) = fd_kinetic_energy(&robot, ws, &c, &rates);
+                ws.place(&robot, &c).unwrap();
+                kinetic + potential_energy(&robot, ws)
+            };
+            let h = 1e-4;
+            let rate = (energy(&mut ws, h) - energy(&mut ws, -h)) / (2.0 * h);
+            let scale: f64 = tau
+                .iter()
+                .zip(&qd)
+                .map(|(t, v)| (t * v).abs())
+                .sum::<f64>()
+                .max(1.0);
+            let e = (power - rate).abs() / scale;
+            assert!(
+                e < 1e-6,
+                "{file}: tau . qd = {power} vs d(T + V)/dt = {rate}"
+            );
+            worst = worst.max(e);
+            cases += 1;
+        }
+    }
+    eprintln!("power balance with every part moving: worst relative {worst:.1e}");
+}
+
 /// `T + V` over a free motion (`tau = 0`) of the whole AGEBOT integrated by RK4 with step `dt`
 /// for `steps` steps from rest at a configuration near the tests' one: the largest drift of
 /// `T + V` and the largest `T`.

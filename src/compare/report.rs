@@ -45,7 +45,7 @@ impl Report {
                 "axis_stiffness_n_per_m": stiffness.prismatic,
                 "links": "rigid in every design; the five-bar's loop enters through its kinematics",
                 "statics": "exact whole-robot statics: every mounted part's real weight at its current configuration",
-                "dynamics": "totals from the whole robot's inverse dynamics (every link, payload and platform, by virtual power; accelerations by central differences in time, 1 ms), the wrist riding the arm; dynamic share = max |total - static| / max |static|",
+                "dynamics": "totals from the whole robot's inverse dynamics (every link, payload and platform, by virtual power; velocities and accelerations propagated exactly through the mounts from the path's), the wrist riding the arm; dynamic share = max |total - static| / max |static|",
                 "quality_stride": agebot_model::comparison::QUALITY_STRIDE,
                 "verdict_threshold": threshold,
             },

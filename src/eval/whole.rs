@@ -10,7 +10,8 @@ use crate::cli::{Backend, EvalArgs};
 use crate::report::Failure;
 use agebot_model::model::{JointKind, PartId, Robot, TaskSource};
 use agebot_model::runtime::whole::{
-    Workspace, dgm, gravity, igm, potential_energy, task_jacobian, task_values,
+    Workspace, actuator_dynamics, dgm, forward_dynamics, gravity, igm, potential_energy,
+    task_jacobian, task_motion, task_values,
 };
 use serde_json::Value;
 
@@ -39,6 +40,51 @@ fn task_angles(robot: &Robot) -> Vec<bool> {
         .collect()
 }
 
+/// The whole robot's dynamics over every actuator at the evaluated state (the configuration,
+/// moving with `--xd` when given, else at rest): `mass_matrix`, `nonlinear_effects`, and with
+/// `--tau` `forward_dynamics`. Where they are undefined (an actuator or Euler-angle
+/// singularity) the first two are left out, and `--tau` is refused.
+fn insert_dynamics(
+    robot: &Robot,
+    args: &EvalArgs,
+    ws: &mut Workspace,
+    config: &agebot_model::runtime::whole::Configuration,
+    out: &mut Object,
+) -> Result<(), Failure> {
+    let n = robot.actuated_names().len();
+    // `evaluate` checked --tau's length.
+    let ud = match (&args.x, &args.xd) {
+        // The configuration's rates for the task's: xdd does not enter them.
+        (Some(x), Some(xd)) => {
+            let zero = vec![0.0; xd.0.len()];
+            task_motion(robot, ws, [&x.0, &xd.0, &zero], Some(config)).map(|(_, ud, _)| ud)
+        }
+        _ => Ok(vec![0.0; n]),
+    };
+    let dynamics = ud.and_then(|ud| actuator_dynamics(robot, ws, config, &ud).map(|d| (ud, d)));
+    // Leave the workspace at the configuration for the keys after these.
+    ws.place(robot, config)
+        .map_err(|e| Failure::Request(e.to_string()))?;
+    if let Some(tau) = &args.tau {
+        let (ud, _) = dynamics
+            .as_ref()
+            .map_err(|e| Failure::Request(format!("no forward dynamics here: {e}")))?;
+        let f = forward_dynamics(robot, ws, config, ud, &tau.0)
+            .map_err(|e| Failure::Request(format!("no forward dynamics here: {e}")))?;
+        ws.place(robot, config)
+            .map_err(|e| Failure::Request(e.to_string()))?;
+        out.insert("forward_dynamics".into(), vector(f.qdd.iter()));
+    }
+    if let Ok((_, d)) = &dynamics {
+        out.insert("mass_matrix".into(), rows(&d.mass_matrix));
+        out.insert(
+            "nonlinear_effects".into(),
+            vector(d.nonlinear_effects.iter()),
+        );
+    }
+    Ok(())
+}
+
 /// The reserved `--part` value for the whole robot.
 pub const ALL: &str = "all";
 
@@ -47,11 +93,6 @@ pub fn evaluate(robot: &Robot, args: &EvalArgs) -> Result<Object, Failure> {
     if args.backend == Backend::Generated {
         return Err(Failure::Request(
             "the whole robot (--part all) is evaluated by the interpreter: generated code is per part; use --backend interpreted, or --part PART --backend generated".into(),
-        ));
-    }
-    if args.tau.is_some() {
-        return Err(Failure::Request(
-            "--tau (forward dynamics) is not yet available for --part all: only single parts (serial or parallel) have forward dynamics so far; choose a part with --part".into(),
         ));
     }
     for (flag, given) in [
@@ -64,11 +105,19 @@ pub fn evaluate(robot: &Robot, args: &EvalArgs) -> Result<Object, Failure> {
     ] {
         if given {
             return Err(Failure::Request(format!(
-                "--{flag} does not apply to --part all: the whole robot is evaluated at rest, from --x (its task, with --xd for the IIGM) or --q (its actuators)"
+                "--{flag} does not apply to --part all: the whole robot is evaluated from --x (its task, with --xd for the IIGM and the velocity terms) or --q (its actuators, at rest), with --tau for the forward dynamics"
             )));
         }
     }
     let actuated = robot.actuated_names();
+    if let Some(tau) = &args.tau {
+        expect_len(
+            "tau",
+            &tau.0,
+            actuated.len(),
+            "actuator forces (every part's)",
+        )?;
+    }
     let task_names: Vec<String> = robot
         .composition
         .task
@@ -144,6 +193,7 @@ pub fn evaluate(robot: &Robot, args: &EvalArgs) -> Result<Object, Failure> {
         out.insert("task_jacobian".into(), rows(&j));
         whole_qd = Some(qd.iter().copied().collect());
     }
+    insert_dynamics(robot, args, &mut ws, &config, &mut out)?;
     // At rest the actuator forces are the statics: the effort limits are checked against them.
     super::limits::insert_limit_report(
         &mut out,
