@@ -115,13 +115,10 @@ fn the_whole_robots_equations_of_motion_hold_in_the_json() {
         let m = matrix(&rest["mass_matrix"]);
         assert_eq!((m.len(), m[0].len()), (n, n));
         let scale = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
-        for i in 0..n {
-            assert!(m[i][i] > 0.0, "{file}: M[{i}][{i}] = {}", m[i][i]);
-            for j in 0..n {
-                assert!(
-                    (m[i][j] - m[j][i]).abs() < 1e-12 * scale,
-                    "{file}: M asymmetric"
-                );
+        for (i, row) in m.iter().enumerate() {
+            assert!(row[i] > 0.0, "{file}: M[{i}][{i}] = {}", row[i]);
+            for (j, v) in row.iter().enumerate() {
+                assert!((v - m[j][i]).abs() < 1e-12 * scale, "{file}: M asymmetric");
             }
         }
         let g = numbers(&rest["gravity"]);

@@ -30,7 +30,7 @@ use agebot_model::runtime::{SerialData, forward_kinematics, potential_energy};
 use agebot_model::scenario::Scenario;
 use agebot_model::simulation::{
     Controller, Gains, ParallelPlant, Plant, SerialPlant, Tracking, TrackingOptions, rk4_step,
-    simulate_tracking_parallel, simulate_tracking_serial,
+    simulate_tracking_parallel, simulate_tracking_serial, simulate_tracking_whole,
 };
 use common::repo_path;
 use nalgebra::Vector3;
@@ -620,27 +620,46 @@ fn pd_gravity_brings_a_set_point_error_to_zero_on_the_wrist() {
     );
 }
 
-/// The whole robot has no mass matrix over all its actuators yet: refused with that reason,
-/// before anything is written.
+/// The whole 2SCARA robot (carriage, five-bar, forearm and wrist, each riding its mount) under
+/// computed torque with the exact model: the error over all seven actuators follows the
+/// closed form, and from zero error the run stays on the reference, which ties the plant (the
+/// whole DGM and `M_a`, `h_a` through the mounts) to the reference (the whole IGM and the task
+/// motion), computed by other paths.
 #[test]
-fn the_whole_robot_is_refused_with_the_reason() {
-    let dir = tempfile::tempdir().unwrap();
-    let output = std::process::Command::new(env!("CARGO_BIN_EXE_agebot"))
-        .arg("simulate")
-        .arg(repo_path("robots/agebot-2scara.yaml"))
-        .arg(repo_path("scenarios/agebot-arm.yaml"))
-        .arg("--out")
-        .arg(dir.path().join("out"))
-        .args(["--controller", "computed-torque"])
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(1));
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(
-        stderr.contains("whole robot has no mass matrix"),
-        "{stderr}"
+fn computed_torque_error_follows_the_closed_form_on_the_whole_2scara() {
+    let robot = robot("robots/agebot-2scara.yaml");
+    // 0.1 of the arm's task from point A (0.63 s at the limits of 1).
+    let s = Scenario::from_str(
+        "short-arm.yaml",
+        "name: short-arm\npart: arm\nsample_rate: 1000\n\
+         limits: {velocity: 1, acceleration: 1}\npoints:\n\
+         \x20 - {name: A, at: [-0.12, 1.98, 0.00, 17deg]}\n\
+         \x20 - {name: B, at: [-0.18, 1.93, 0.03, 20deg]}\n",
+        &robot,
+    )
+    .unwrap();
+    let gains = Gains {
+        natural_frequency: 20.0,
+        damping_ratio: 1.0,
+    };
+    let e0 = vec![0.005, 0.003, -0.002, 0.004, 0.002, -0.001, 0.0015];
+    let run = |e0: Vec<f64>| {
+        simulate_tracking_whole(
+            &robot,
+            &s,
+            &options(Controller::ComputedTorque, gains, e0),
+            &mut |_, _| {},
+        )
+        .unwrap()
+    };
+    let (tracked, free) = (run(e0.clone()), run(vec![0.0; 7]));
+    let (worst, bound) = check_closed_form(&tracked, &free, &e0);
+    eprintln!(
+        "whole 2SCARA: {} steps, largest deviation {worst:e}, bound {bound:e}; zero-error run's \
+         largest error {:e}",
+        tracked.steps,
+        largest_error(&free)
     );
-    assert!(!dir.path().join("out").exists());
 }
 
 /// A step RK4 cannot take stably on the closed loop is refused, with the longest one it can.

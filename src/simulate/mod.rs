@@ -12,7 +12,8 @@ use crate::report::Failure;
 use agebot_model::model::Robot;
 use agebot_model::scenario::Scenario;
 use agebot_model::simulation::{
-    Simulation, Tracking, TrackingOptions, simulate_parallel, simulate_serial, summarize,
+    Simulation, Tracking, TrackingOptions, simulate_parallel, simulate_serial, simulate_whole,
+    summarize,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
@@ -146,6 +147,22 @@ fn simulate(
     } else if let Some(part) = robot.parallel_part(&scenario.part) {
         let mut backend = parallel_backend(part, args.backend, source)?;
         simulate_parallel(part, backend.as_mut(), scenario, &mut progress)
+    } else if robot
+        .composition
+        .task
+        .iter()
+        .any(|g| g.name == scenario.part)
+    {
+        // A task group of the whole robot: the interpreter, every part riding its mount.
+        if args.backend == crate::cli::Backend::Generated {
+            bar.finish_and_clear();
+            return Err(Failure::Request(format!(
+                "scenario `{}` moves task group `{}` of the whole robot, which the interpreter \
+                 evaluates (generated code is per part); use --backend interpreted",
+                scenario.name, scenario.part
+            )));
+        }
+        simulate_whole(robot, scenario, &mut progress)
     } else {
         // Scenario::from_path checked the part.
         return Err(Failure::Request(format!(

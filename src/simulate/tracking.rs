@@ -8,7 +8,7 @@ use agebot_model::model::Robot;
 use agebot_model::scenario::{MAX_SAMPLES, Scenario};
 use agebot_model::simulation::{
     Controller, Gains, Progress, Tracking, TrackingOptions, simulate_tracking_parallel,
-    simulate_tracking_serial,
+    simulate_tracking_serial, simulate_tracking_whole,
 };
 
 /// The controller's options of `args`, for a part with the actuators `names` (and whether each
@@ -99,10 +99,12 @@ fn check_stability(args: &SimulateArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The actuators of the scenario's part, `(name, revolute)`; the whole robot is refused.
+/// The actuators the scenario drives, `(name, revolute)`: its part's, or for a scenario of a
+/// task group of the whole robot every actuator (`part.joint`, the order of
+/// `actuated_names`).
 ///
 /// # Errors
-/// A scenario of the whole robot (a task group), which has no mass matrix yet.
+/// A scenario of neither a part nor a task group.
 pub fn actuators(robot: &Robot, scenario: &Scenario) -> Result<Vec<(String, bool)>, Failure> {
     use agebot_model::model::JointKind;
     if let Some(part) = robot.serial_part(&scenario.part) {
@@ -126,11 +128,22 @@ pub fn actuators(robot: &Robot, scenario: &Scenario) -> Result<Vec<(String, bool
             })
             .collect());
     }
+    if robot
+        .composition
+        .task
+        .iter()
+        .any(|g| g.name == scenario.part)
+    {
+        return Ok(robot
+            .actuated_names()
+            .into_iter()
+            .zip(robot.actuated_kinds())
+            .map(|(n, k)| (n, k == JointKind::Revolute))
+            .collect());
+    }
     Err(Failure::Request(format!(
-        "scenario `{}` moves `{}`, a task of the whole robot: --controller drives one serial or \
-         parallel part, because the whole robot has no mass matrix over all its actuators yet \
-         (issue 17 item 3); run the scenario without --controller, or move one part",
-        scenario.name, scenario.part
+        "robot has no part or task group `{}` (scenario `{}`)",
+        scenario.part, scenario.name
     )))
 }
 
@@ -187,11 +200,17 @@ pub fn run(
         let mut reference = parallel_backend(part, backend, source)?;
         simulate_tracking_parallel(part, reference.as_mut(), scenario, options, progress)
     } else {
-        // `actuators` refused the whole robot before.
-        return Err(Failure::Request(format!(
-            "robot has no part `{}`",
-            scenario.part
-        )));
+        // A task group of the whole robot (`actuators` refused anything else): every part
+        // riding its mount, the interpreter's dynamics over every actuator.
+        if backend == Backend::Generated {
+            return Err(Failure::Request(format!(
+                "--controller with --backend generated: scenario `{}` moves task group `{}` of \
+                 the whole robot, whose generated code has no dynamics (issue 17 item 4); use \
+                 --backend interpreted",
+                scenario.name, scenario.part
+            )));
+        }
+        simulate_tracking_whole(robot, scenario, options, progress)
     };
     result.map_err(|e| Failure::Rejected(format!("error: {e}")))
 }

@@ -20,7 +20,7 @@ mod path;
 mod workspace;
 
 pub use carriers::{Carrier, CarrierMotion, carriers, site_name};
-pub use path::{PathFigures, QUALITY_STRIDE, SeriesPoint, along_scenario};
+pub use path::{PathFigures, QUALITY_STRIDE, SeriesPoint, along_scenario, whole_task_motion};
 pub use workspace::{Workspace2d, workspace};
 
 /// Stated joint stiffnesses for the rigidity figure (links are rigid in every design).

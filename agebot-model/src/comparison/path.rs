@@ -90,6 +90,47 @@ fn chart_rates(
     Ok((xd, xdd))
 }
 
+/// The whole task's coordinates, rates and accelerations at a sample of `scenario` (the path
+/// of one task group, whose orientation slots [`chart_rates`] turns into chart rates), every
+/// other group at its `home` and at rest: the input of
+/// [`crate::runtime::whole::task_motion`].
+///
+/// # Errors
+/// A group without a `home`, a scenario of no group, or the chart's singularity.
+pub fn whole_task_motion(
+    robot: &Robot,
+    scenario: &Scenario,
+    sample: &PathSample,
+) -> Result<[Vec<f64>; 3], String> {
+    let groups = &robot.composition.task;
+    let Some(moving) = groups.iter().position(|g| g.name == scenario.part) else {
+        return Err(format!(
+            "robot `{}` has no task group `{}` for scenario `{}`",
+            robot.name, scenario.part, scenario.name
+        ));
+    };
+    let (xd, xdd) = chart_rates(sample, scenario.path.orientation())?;
+    let mut out = [Vec::new(), Vec::new(), Vec::new()];
+    for (gi, g) in groups.iter().enumerate() {
+        if gi == moving {
+            out[0].extend_from_slice(&sample.x);
+            out[1].extend_from_slice(&xd);
+            out[2].extend_from_slice(&xdd);
+        } else {
+            let Some(home) = &g.home else {
+                return Err(format!(
+                    "task group `{}` of robot `{}` has no `home` to rest at while `{}` moves",
+                    g.name, robot.name, scenario.part
+                ));
+            };
+            out[0].extend_from_slice(home);
+            out[1].extend(std::iter::repeat_n(0.0, g.dim()));
+            out[2].extend(std::iter::repeat_n(0.0, g.dim()));
+        }
+    }
+    Ok(out)
+}
+
 /// Runs `robot` along `scenario` (loaded for this robot): at each sample the whole IGM (from
 /// the previous sample's configuration) with every other task group at its `home`, the hybrid
 /// statics and the whole robot's inverse dynamics.
@@ -131,20 +172,6 @@ pub fn along_scenario(
         .collect();
     let mut carrier_frames = Vec::new();
     let mut carrier_names = Vec::new();
-    // The whole task: the moving group's values, every other group's `rest` (its home, or
-    // zero rates).
-    let whole_task = |xg: &[f64], rest: fn(&TaskGroup) -> Vec<f64>| {
-        let mut x = Vec::new();
-        for (gi, g) in groups.iter().enumerate() {
-            if gi == moving {
-                x.extend_from_slice(xg);
-            } else {
-                x.extend(rest(g));
-            }
-        }
-        x
-    };
-    let orientation = scenario.path.orientation();
     for (k, sample) in scenario.path.samples(scenario.sample_rate).enumerate() {
         let at = |e: String| {
             format!(
@@ -163,11 +190,7 @@ pub fn along_scenario(
                 sample.x
             )
         };
-        let (xd, xdd) = chart_rates(&sample, orientation).map_err(at)?;
-        let zero = |g: &TaskGroup| vec![0.0; g.dim()];
-        let x = whole_task(&sample.x, |g| g.home.clone().unwrap_or_default());
-        let xd = whole_task(&xd, zero);
-        let xdd = whole_task(&xdd, zero);
+        let [x, xd, xdd] = whole_task_motion(robot, scenario, &sample).map_err(at)?;
         let (total, _, config) = inverse_dynamics(robot, &mut ws, [&x, &xd, &xdd], seed.as_ref())
             .map_err(|e| at(e.to_string()))?;
         series.push(SeriesPoint {

@@ -32,7 +32,7 @@ mod inverse_dynamics;
 mod jacobian;
 mod jacobian_dot;
 mod kinematics;
-mod ldlt;
+pub(crate) mod ldlt;
 mod mass_matrix;
 mod nonlinear_effects;
 mod operational_space_inertia;

@@ -25,6 +25,8 @@ mod rk4;
 mod summary;
 mod tracking;
 mod tracking_summary;
+#[cfg(feature = "numeric")]
+mod whole_robot;
 
 pub use controller::{Controller, Gains, ModelTerms, ReferenceState, control_law};
 pub use plant::{ParallelPlant, Plant, SerialPlant};
@@ -38,6 +40,8 @@ pub use tracking::{
     simulate_tracking,
 };
 pub use tracking_summary::{TrackingSummary, summarize_tracking};
+#[cfg(feature = "numeric")]
+pub use whole_robot::{WholePlant, simulate_tracking_whole, simulate_whole, whole_reference};
 
 use crate::backend::{ParallelBackend, SerialBackend};
 use crate::model::{JointKind, JointLimits, ParallelModel, SerialModel};

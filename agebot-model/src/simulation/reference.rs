@@ -79,7 +79,7 @@ fn failed_at_start(scenario: &Scenario, source: KinematicsError) -> Box<Simulati
     )
 }
 
-fn failed(scenario: &Scenario, f: TrackingFailure) -> Box<SimulationError> {
+pub(super) fn failed(scenario: &Scenario, f: TrackingFailure) -> Box<SimulationError> {
     let segment = scenario.path.sample(f.t).segment;
     let name = |k: usize| scenario.point_names.get(k).cloned().unwrap_or_default();
     Box::new(SimulationError {
