@@ -91,7 +91,7 @@ fn chart_rates(
 }
 
 /// The whole task's coordinates, rates and accelerations at a sample of `scenario` (the path
-/// of one task group, whose orientation slots [`chart_rates`] turns into chart rates), every
+/// of one task group, whose orientation slots are turned into chart rates), every
 /// other group at its `home` and at rest: the input of
 /// [`crate::runtime::whole::task_motion`].
 ///

@@ -364,7 +364,7 @@ fn singular_actuator(robot: &Robot, joint: usize, ratio: f64) -> WholeError {
 /// the chart's rates, not the angular velocity: [`super::rpy_derivatives`] converts): the whole
 /// IGM from `seed`, then `ud = J_u^-1 xd` and
 /// `udd = J_u^-1 (xdd - xdd_0(ud))` with the analytic task Jacobian over the configuration
-/// `J_u` and the task acceleration at `udd = 0` ([`super::task_rates`]). Leaves `ws` placed.
+/// `J_u` and the task acceleration at `udd = 0` (`task_rates.rs`). Leaves `ws` placed.
 ///
 /// # Errors
 /// As [`igm`]; [`WholeError::Input`] for rates of the wrong length or non-finite, or where the

@@ -14,7 +14,7 @@ use nalgebra::DMatrix;
 /// Both the task and the actuators move linearly with the configuration's rates `ud` (serial
 /// joint rates, platform coordinate rates), so `J = (dx/du) (dq/du)^-1`, each factor exact
 /// (no differences): one pass of the motion through the mounts per coordinate
-/// ([`super::motion`]), the task rates from the frames' twists ([`super::task_rates`]), the
+/// ([`super::motion`]), the task rates from the frames' twists (`task_rates.rs`), the
 /// actuator rates from the parts' IIGMs. Which needs no DGM. Leaves `ws` placed at `config`.
 ///
 /// # Errors

@@ -82,7 +82,8 @@ pub(super) fn coordinate_rates(
 }
 
 /// `rpy'` and `rpy''` of a frame at the roll-pitch-yaw angles `rpy` turning with `w`, `w_dot`
-/// ([`coordinate_rates`]); `None` at the chart's singularity.
+/// (`R = Rz Ry Rx`, `w = E rpy'`): `rpy' = E^-1 w`, `rpy'' = E^-1 (w_dot - E' rpy')`; `None`
+/// at the chart's singularity (pitch = ±pi/2).
 #[must_use]
 pub fn rpy_derivatives(
     rpy: [f64; 3],
@@ -171,5 +172,37 @@ fn group_rates(
             let m = motion.site(*part, *site);
             coordinate_rates(coordinates, &frame, &m, rates, accelerations)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::runtime::rpy_to_rotation;
+
+    /// Along `rpy(t) = rpy0 + t r1 + t²/2 r2`, the rotation's angular velocity and acceleration
+    /// (central differences of `R(t) R(0)^T`, no chart code) give back `r1` and `r2`.
+    #[test]
+    fn rpy_derivatives_invert_the_chart_rates() {
+        let (rpy0, r1, r2) = ([0.3, -0.7, 1.1], [0.4, 0.9, -0.5], [-0.8, 0.3, 0.6]);
+        let at = |t: f64| {
+            rpy_to_rotation(std::array::from_fn(|k| {
+                rpy0[k] + t * r1[k] + 0.5 * t * t * r2[k]
+            }))
+        };
+        let vee = |m: Matrix3<f64>| {
+            let s = (m - m.transpose()) * 0.5;
+            Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)])
+        };
+        // w(t) = vee(R'(t) R(t)^T), by central differences, and w' from w(±h).
+        let h = 1e-4;
+        let w_at = |t: f64| {
+            let e = 1e-5;
+            vee((at(t + e) - at(t - e)) / (2.0 * e) * at(t).transpose())
+        };
+        let (w, w_dot) = (w_at(0.0), (w_at(h) - w_at(-h)) / (2.0 * h));
+        let (d1, d2) = rpy_derivatives(rpy0, &w, &w_dot).unwrap();
+        assert!((d1 - Vector3::from(r1)).norm() < 1e-8, "{d1} vs {r1:?}");
+        assert!((d2 - Vector3::from(r2)).norm() < 1e-6, "{d2} vs {r2:?}");
     }
 }
