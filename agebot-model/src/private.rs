@@ -72,7 +72,7 @@ pub use crate::runtime::parallel::{
     condition_of, newton_direction, solve_reduced, wrap_angle as wrap_chain_angle,
 };
 // The fallible solvers and reach checks with the generated functions' error.
-pub use agebot_rt::{planar_rr_root, prismatic_distance_root, solve_fixed};
+pub use agebot_rt::{planar_rr_root, prismatic_distance_root, revolute_distance_root, solve_fixed};
 
 /// The DGM's orientation update `R <- exp(S(w)) R` on rows
 /// ([`crate::runtime::parallel::retract_rotation`]).

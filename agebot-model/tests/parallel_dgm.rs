@@ -23,7 +23,9 @@ use std::f64::consts::{PI, TAU};
 fn same_pose(model: &ParallelModel, a: &[f64], b: &[f64], tol: f64) -> bool {
     match model.motion {
         PlatformMotion::Spherical { .. } => (rotation_xyz(a) - rotation_xyz(b)).amax() < tol,
-        PlatformMotion::Planar => a.iter().zip(b).all(|(u, v)| (u - v).abs() < tol),
+        PlatformMotion::Planar | PlatformMotion::Translational { .. } => {
+            a.iter().zip(b).all(|(u, v)| (u - v).abs() < tol)
+        }
         PlatformMotion::Spatial => {
             a[..3].iter().zip(&b[..3]).all(|(u, v)| (u - v).abs() < tol)
                 && (rotation_xyz(&a[3..]) - rotation_xyz(&b[3..])).amax() < tol

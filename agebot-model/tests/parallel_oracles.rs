@@ -144,6 +144,8 @@ fn check_jacobian_inverse(m: &Mechanism, u: &[f64]) {
             DMatrix::from_fn(3, 3, |r, c| e[(r, c)])
         }
         PlatformMotion::Planar => DMatrix::identity(2, 2),
+        // U = the origin's velocity: X's own rates.
+        PlatformMotion::Translational { .. } => DMatrix::identity(3, 3),
         // U = [v, omega]: the origin's rates, then E(X) of the Euler angles.
         PlatformMotion::Spatial => {
             let e = euler_matrix(&x[3..]);
@@ -201,6 +203,10 @@ fn check_virtual_work(m: &Mechanism, u: &[f64], v: &[f64], wrench: &[f64]) {
             )
         }
         PlatformMotion::Planar => (Vector3::new(dx[0], dx[1], 0.0), Vector3::zeros()),
+        // The platform does not turn: a moment does no work.
+        PlatformMotion::Translational { .. } => {
+            (Vector3::new(dx[0], dx[1], dx[2]), Vector3::zeros())
+        }
         PlatformMotion::Spatial => {
             let turn = |t: f64| rotation_xyz(&along(&x, &dx, &z, t)[3..]);
             let s = (turn(h) - turn(-h)) / (2.0 * h) * turn(0.0).transpose();

@@ -172,6 +172,16 @@ pub enum Reach {
         /// The rod length.
         rod: f64,
     },
+    /// A Delta arm's (R U S chain's) attachment point `near` to `far` m from the circle its
+    /// elbow turns on, a rod of length `rod` not in between.
+    Elbow {
+        /// The least distance from the point to the elbow's circle.
+        near: f64,
+        /// The greatest distance.
+        far: f64,
+        /// The rod length.
+        rod: f64,
+    },
 }
 
 /// `sqrt(f64::MAX)`, the least distance of an overflowing [`Reach::Rod`] (a constant: `core`
@@ -192,6 +202,10 @@ impl fmt::Display for Reach {
             Self::Rod { distance, rod } if distance.is_finite() => write!(
                 f,
                 "the point is {distance:.6} m from the slider axis, the rod {rod:.6} m long"
+            ),
+            Self::Elbow { near, far, rod } => write!(
+                f,
+                "the point is {near:.6} to {far:.6} m from the elbow's circle, the rod {rod:.6} m long"
             ),
             Self::Rod { rod, .. } => write!(
                 f,

@@ -67,6 +67,57 @@ pub fn planar_rr_root(
     })
 }
 
+/// The reach check of a Delta arm (the R U S chain): the root of its radicand `rho² - C²`
+/// (m², `runtime::parallel::revolute_distance`), or how far (m) the attachment point `target`
+/// (in the chain's base frame, the joint-1 offset `d1` removed) is out of reach of the upper
+/// arm `a1` (m) and the rod `rod` (m). A point on the actuator axis (`rho = 0`) leaves the arm
+/// angle undetermined: a chain singularity, reported with an infinite condition number.
+///
+/// # Errors
+/// [`KinematicsError::ChainUnreachableBy`] naming the chain, with the margin in m;
+/// [`KinematicsError::ChainSingular`] on the actuator axis.
+#[inline]
+pub fn revolute_distance_root(
+    chain: &'static str,
+    a1: f64,
+    rod: f64,
+    radicand: f64,
+    target: [f64; 3],
+) -> Result<f64, KinematicsError> {
+    let scale = (a1.abs() + rod.abs()) * (a1.abs() + rod.abs());
+    let root = boundary_root(radicand, scale).ok_or_else(|| {
+        let (figures, margin) = elbow_reach(a1, rod, target);
+        KinematicsError::ChainUnreachableBy {
+            chain,
+            figures,
+            margin,
+        }
+    })?;
+    if target[0] * target[0] + target[1] * target[1] <= 1e-24 * scale {
+        return Err(KinematicsError::ChainSingular {
+            chain,
+            condition: f64::INFINITY,
+        });
+    }
+    Ok(root)
+}
+
+/// The figures and the margin (m) of a Delta arm's attachment point `target` (m, in the
+/// chain's base frame, `d1` removed) out of reach of the upper arm `a1` and the rod `rod` (m):
+/// its distances to the elbow's circle (radius `|a1|` about z) are `hypot(rho -+ |a1|, z)`.
+#[must_use]
+pub fn elbow_reach(a1: f64, rod: f64, target: [f64; 3]) -> (Reach, f64) {
+    let (a1, rod) = (a1.abs(), rod.abs());
+    let rho = target[0].hypot(target[1]);
+    let near = (rho - a1).hypot(target[2]);
+    let far = (rho + a1).hypot(target[2]);
+    let margin = annulus_margin(rod, near, far);
+    (
+        Reach::Elbow { near, far, rod },
+        if margin.is_finite() { margin } else { f64::MAX },
+    )
+}
+
 /// The figures and the margin (m) of a planar R R chain's target out of reach.
 #[must_use]
 pub fn links_reach(a1: f64, a2: f64, target: [f64; 2]) -> (Reach, f64) {

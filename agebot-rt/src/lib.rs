@@ -41,8 +41,8 @@ pub use dgm::{
 };
 pub use error::{KinematicsError, Reach};
 pub use igm::{
-    PrismaticDistanceBranch, boundary_root, links_reach, planar_prrr_check_reach, planar_rr_root,
-    prismatic_distance_root, rod_reach,
+    PrismaticDistanceBranch, boundary_root, elbow_reach, links_reach, planar_prrr_check_reach,
+    planar_rr_root, prismatic_distance_root, revolute_distance_root, rod_reach,
 };
 pub use igm_numeric::{
     IGM_LIMIT, IGM_SEARCH_FAILED, IGM_STALLED, IgmSolution, IgmStarts, NUMERIC_IGM_MAX_ITERATIONS,

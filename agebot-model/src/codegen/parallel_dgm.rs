@@ -79,6 +79,11 @@ fn retract_body(model: &ParallelModel) -> TokenStream {
             next.position[0] += delta[0];
             next.position[1] += delta[1];
         },
+        PlatformMotion::Translational { .. } => quote! {
+            next.position[0] += delta[0];
+            next.position[1] += delta[1];
+            next.position[2] += delta[2];
+        },
         PlatformMotion::Spatial => quote! {
             next.position[0] += delta[0];
             next.position[1] += delta[1];
@@ -204,6 +209,9 @@ fn dgm_solve_fns(model: &ParallelModel, reduced: bool) -> Result<TokenStream, St
     let x = match model.motion {
         PlatformMotion::Spherical { .. } => quote! { #p::euler_coordinates(&state.rotation) },
         PlatformMotion::Planar => quote! { [state.position[0], state.position[1]] },
+        PlatformMotion::Translational { .. } => {
+            quote! { [state.position[0], state.position[1], state.position[2]] }
+        }
         PlatformMotion::Spatial => {
             quote! { #p::spatial_coordinates(&state.position, &state.rotation) }
         }

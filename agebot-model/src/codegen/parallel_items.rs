@@ -37,6 +37,12 @@ fn roots_block(model: &ParallelModel, stage1: &Body) -> Result<TokenStream, Stri
                 let r = &o[0];
                 quote! { #p::prismatic_distance_root(#name, #rod, #r)? }
             }
+            ChainIgm::RevoluteDistance { .. } => {
+                let a1 = Literal::f64_unsuffixed(chain.serial.joints[0].dh.a);
+                let rod = Literal::f64_unsuffixed(chain.serial.joints[2].dh.a);
+                let (r, wx, wy, wz) = (&o[0], &o[1], &o[2], &o[3]);
+                quote! { #p::revolute_distance_root(#name, #a1, #rod, #r, [#wx, #wy, #wz])? }
+            }
             ChainIgm::PlanarRr { .. } => {
                 let a1 = Literal::f64_unsuffixed(chain.serial.joints[0].dh.a);
                 let a2 = Literal::f64_unsuffixed(chain.serial.joints[1].dh.a);

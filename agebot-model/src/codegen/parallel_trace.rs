@@ -23,6 +23,7 @@ use crate::runtime::parallel::{
     has_rod_chains, inverse_small, loop_jacobian, loop_residual, planar_rr_radicand,
     planar_rr_with_root, platform_pose, potential_energy, prismatic_distance_radicand,
     prismatic_distance_with_root, reduced_condition_bound_squared, reduced_newton_step,
+    revolute_distance_offset, revolute_distance_radicand, revolute_distance_with_root,
     rod_accelerations,
 };
 use nalgebra::{Matrix3, Vector3};
@@ -148,13 +149,15 @@ pub fn has_closed_form_igm(model: &ParallelModel) -> bool {
         .all(|c| !matches!(c.igm, ChainIgm::Numeric { .. }))
 }
 
-/// The stage-1 outputs of chain `chain`'s IGM: `[radicand]` (eq. 11) or, planar R R,
-/// `[radicand, target_x, target_y]` (the target for the reach message); none if numeric.
+/// The stage-1 outputs of chain `chain`'s IGM: `[radicand]` (eq. 11), planar R R `[radicand,
+/// target_x, target_y]`, the Delta arm `[radicand, w_x, w_y, w_z]` (the target for the reach
+/// message and the actuator-axis check); none if numeric.
 #[must_use]
 pub fn radicand_outputs(igm: &ChainIgm) -> usize {
     match igm {
         ChainIgm::PrismaticDistance { .. } => 1,
         ChainIgm::PlanarRr { .. } => 3,
+        ChainIgm::RevoluteDistance { .. } => 4,
         ChainIgm::Numeric { .. } => 0,
     }
 }
@@ -172,6 +175,15 @@ fn radicands(model: &ParallelModel, data: &ParallelData<Sym>) -> Vec<Sym> {
                     planar_rr_radicand(&chain.serial, target),
                     target.x,
                     target.y,
+                ]);
+            }
+            ChainIgm::RevoluteDistance { .. } => {
+                let w = revolute_distance_offset(&chain.serial, target);
+                out.extend([
+                    revolute_distance_radicand(&chain.serial, target),
+                    w.x,
+                    w.y,
+                    w.z,
                 ]);
             }
             ChainIgm::Numeric { .. } => {}
@@ -204,6 +216,17 @@ fn chain_joints(model: &ParallelModel, data: &ParallelData<Sym>, roots: &[Sym]) 
                 ChainIgm::PlanarRr { elbow_positive } => {
                     planar_rr_with_root(&chain.serial, target, root, elbow_positive).to_vec()
                 }
+                ChainIgm::RevoluteDistance {
+                    knee_positive,
+                    passive_positive,
+                } => revolute_distance_with_root(
+                    &chain.serial,
+                    target,
+                    root,
+                    knee_positive,
+                    passive_positive,
+                )
+                .to_vec(),
                 // Not emitted: callers check `has_closed_form_igm`.
                 ChainIgm::Numeric { .. } => vec![Sym::from_f64(0.0); chain.nq()],
             }
@@ -489,6 +512,14 @@ pub fn loop_closure(model: &ParallelModel) -> ParallelTraced {
                     pos: Vector3::new(p[0], p[1], Sym::from_f64(0.0)),
                 }
             }
+            // The orientation is the constant of the description, not an input.
+            PlatformMotion::Translational { rotation } => {
+                let p = inputs.group("state.position", 3, None);
+                Frame {
+                    rot: rotation.map(Sym::from_f64),
+                    pos: Vector3::new(p[0], p[1], p[2]),
+                }
+            }
             PlatformMotion::Spatial => {
                 let r = inputs.group("state.rotation", 3, Some(3));
                 let p = inputs.group("state.position", 3, None);
@@ -551,7 +582,9 @@ fn reduced_frame(inputs: &mut Inputs, model: &ParallelModel) -> Frame<Sym> {
     let centre = match &model.motion {
         PlatformMotion::Spherical { centre } => *centre,
         // Not emitted: callers check `has_reduced_dgm`.
-        PlatformMotion::Planar | PlatformMotion::Spatial => Vector3::zeros(),
+        PlatformMotion::Planar | PlatformMotion::Spatial | PlatformMotion::Translational { .. } => {
+            Vector3::zeros()
+        }
     };
     rotation_frame(inputs, &centre, "rotation")
 }

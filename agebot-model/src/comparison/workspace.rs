@@ -78,7 +78,7 @@ pub fn workspace(robot: &Robot, group: &str, draws: usize) -> Result<Workspace2d
         }
         for (i, p) in robot.parallel.iter().enumerate() {
             let spread = match p.motion {
-                PlatformMotion::Planar => p
+                PlatformMotion::Planar | PlatformMotion::Translational { .. } => p
                     .chains
                     .iter()
                     .map(|ch| {

@@ -5,7 +5,7 @@
 //!   - name: wrist
 //!     gravity: [0, 0, -9.81]            # in the part's base frame F_b
 //!     platform:
-//!       motion: spherical               # spherical | planar
+//!       motion: spherical               # spherical | planar | spatial | translational
 //!       centre: [0, 0, 0.278]           # spherical: the fixed rotation centre O_e in F_b
 //!       body: {mass: 5, cg: [0, 0, 0]}  # in the platform frame F_e
 //!     chains:
@@ -51,17 +51,25 @@ pub enum PlatformMotionDesc {
     /// alpha, beta, gamma]`, the origin of F_e in F_b and `R_e^b = Rx(alpha) Ry(beta)
     /// Rz(gamma)`. The chains close with spherical joints.
     Spatial,
+    /// The platform translates without turning (a Delta robot); X = `[x, y, z]`, the origin of
+    /// F_e in F_b, `R_e^b` constant (`rotation`, default the identity). The chains close with
+    /// spherical joints.
+    Translational,
 }
 
 /// The platform.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlatformDesc {
-    /// `spherical`, `planar` or `spatial`.
+    /// `spherical`, `planar`, `spatial` or `translational`.
     pub motion: Spanned<PlatformMotionDesc>,
     /// Spherical platforms: the fixed rotation centre O_e (the origin of F_e) in F_b, m.
     #[serde(default)]
     pub centre: Option<Spanned<Vec<f64>>>,
+    /// Translational platforms: the constant orientation `R_e^b` as XYZ Euler angles
+    /// `[rx, ry, rz]` (`R = Rx(rx) Ry(ry) Rz(rz)`); default the identity.
+    #[serde(default)]
+    pub rotation: Option<Spanned<Vec<Spanned<Quantity>>>>,
     /// The reference pose X at which the description is checked (every chain must reach its
     /// attachment point there) and from which the DGM starts by default. Default zeros.
     #[serde(default)]
@@ -128,6 +136,9 @@ pub enum ChainIgmMethodDesc {
     /// Paper eq. 11 and 22: a prismatic joint, then a universal joint (two revolute joints
     /// with intersecting perpendicular axes) and a rod to D_i: the P U S leg.
     PrismaticDistance,
+    /// A revolute joint (the Delta's upper arm), then a universal joint at the elbow and a rod
+    /// to D_i: the R U S leg, `A cos(t) + B sin(t) = C` for the actuator.
+    RevoluteDistance,
     /// Two revolute joints with axes along z_b (a planar R R leg, the five-bar).
     PlanarRr,
     /// Newton on the chain's loop closure from `seed`.
@@ -142,9 +153,10 @@ pub enum BranchDesc {
     Below,
     /// `prismatic_distance`: the slider above its platform point.
     Above,
-    /// `planar_rr`: `sin(theta2) >= 0`.
+    /// `planar_rr`: `sin(theta2) >= 0`; `revolute_distance`: D_i on the positive side of the
+    /// upper arm about z_i0 (the Delta's knee out with x_i0 outward, y_i0 down).
     Positive,
-    /// `planar_rr`: `sin(theta2) < 0`.
+    /// `planar_rr`: `sin(theta2) < 0`; `revolute_distance`: the other side.
     Negative,
 }
 
@@ -162,12 +174,13 @@ pub enum PassiveBranchDesc {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ChainIgmDesc {
-    /// `prismatic_distance`, `planar_rr` or `numeric`.
+    /// `prismatic_distance`, `revolute_distance`, `planar_rr` or `numeric`.
     pub method: Spanned<ChainIgmMethodDesc>,
     /// The branch of the closed forms (default `below` / `positive`).
     #[serde(default)]
     pub branch: Option<Spanned<BranchDesc>>,
-    /// `prismatic_distance`: the passive-angle branch (default `positive`).
+    /// `prismatic_distance`, `revolute_distance`: the passive-angle branch (default
+    /// `positive`).
     #[serde(default)]
     pub passive: Option<Spanned<PassiveBranchDesc>>,
     /// `numeric`: the joint coordinates the solver starts from (default zeros); it selects

@@ -83,11 +83,26 @@ fn part(cx: &mut Diagnostics, path: &str, p: &ParallelPartDesc) -> Option<Parall
     (cx.len() == before).then_some(model)
 }
 
-/// Rules: a spherical platform gives its rotation centre, a planar or spatial one does not
-/// (`motion: spherical` without `centre:` is rejected; so is `centre:` with `motion: planar`
-/// or `spatial`, whose platform point is part of X).
+/// Rules: a spherical platform gives its rotation centre, a planar, spatial or translational
+/// one does not (`motion: spherical` without `centre:` is rejected; so is `centre:` with
+/// `motion: planar`, `spatial` or `translational`, whose platform point is part of X); only a
+/// translational platform states a constant `rotation` (`rotation:` with `motion: spatial` is
+/// rejected: its orientation is part of X).
 fn motion(cx: &mut Diagnostics, path: &str, p: &PlatformDesc) -> PlatformMotion {
-    match p.motion.value {
+    if let (Some(r), false) = (
+        &p.rotation,
+        p.motion.value == PlatformMotionDesc::Translational,
+    ) {
+        cx.push(
+            Diagnostic::new(
+                format!("{path}.rotation"),
+                "`rotation` only applies to translational platforms",
+            )
+            .at(at(r))
+            .help("a spherical or spatial platform's orientation is part of X, a planar one does not turn; remove `rotation:`"),
+        );
+    }
+    let (motion, help) = match p.motion.value {
         PlatformMotionDesc::Spherical => {
             let Some(c) = &p.centre else {
                 cx.push(
@@ -100,39 +115,41 @@ fn motion(cx: &mut Diagnostics, path: &str, p: &PlatformDesc) -> PlatformMotion 
                 };
             };
             let centre = vector3(cx, &format!("{path}.centre"), c, "the rotation centre (m)");
-            PlatformMotion::Spherical {
+            return PlatformMotion::Spherical {
                 centre: centre.unwrap_or_else(nalgebra::Vector3::zeros),
-            }
-        }
-        PlatformMotionDesc::Planar | PlatformMotionDesc::Spatial => {
-            let (motion, help) = if p.motion.value == PlatformMotionDesc::Planar {
-                (
-                    PlatformMotion::Planar,
-                    "a planar platform's coordinates X = [x, y] are its point in the base frame; remove `centre:`",
-                )
-            } else {
-                (
-                    PlatformMotion::Spatial,
-                    "a spatial platform's coordinates X = [x, y, z, alpha, beta, gamma] start with its origin in the base frame; remove `centre:`",
-                )
             };
-            if let Some(c) = &p.centre {
-                cx.push(
-                    Diagnostic::new(
-                        format!("{path}.centre"),
-                        "`centre` only applies to spherical platforms",
-                    )
-                    .at(at(c))
-                    .help(help),
-                );
-            }
-            motion
         }
+        PlatformMotionDesc::Planar => (
+            PlatformMotion::Planar,
+            "a planar platform's coordinates X = [x, y] are its point in the base frame; remove `centre:`",
+        ),
+        PlatformMotionDesc::Spatial => (
+            PlatformMotion::Spatial,
+            "a spatial platform's coordinates X = [x, y, z, alpha, beta, gamma] start with its origin in the base frame; remove `centre:`",
+        ),
+        PlatformMotionDesc::Translational => (
+            PlatformMotion::Translational {
+                rotation: chain::rotation(cx, &format!("{path}.rotation"), p.rotation.as_ref()),
+            },
+            "a translational platform's coordinates X = [x, y, z] are its origin in the base frame; remove `centre:`",
+        ),
+    };
+    if let Some(c) = &p.centre {
+        cx.push(
+            Diagnostic::new(
+                format!("{path}.centre"),
+                "`centre` only applies to spherical platforms",
+            )
+            .at(at(c))
+            .help(help),
+        );
     }
+    motion
 }
 
 /// Rules: `home` has one value per platform coordinate, angles for a spherical platform,
-/// lengths for a planar one, three lengths then three angles for a spatial one (`home: [0, 0]`
+/// lengths for a planar or translational one, three lengths then three angles for a spatial
+/// one (`home: [0, 0]`
 /// on a spherical platform and `home: [0.1m, 0]` are rejected). Default: zeros.
 fn home(cx: &mut Diagnostics, path: &str, p: &PlatformDesc, motion: &PlatformMotion) -> Vec<f64> {
     let Some(h) = &p.home else {
@@ -192,7 +209,7 @@ fn check_planar_platform_body(
 }
 
 /// Rule: the actuated joints of all chains number the platform's degrees of freedom: a
-/// spherical platform needs 3, a planar one 2, a spatial one 6 (a tripod with `actuated: [l, theta1]` in every
+/// spherical or translational platform needs 3, a planar one 2, a spatial one 6 (a tripod with `actuated: [l, theta1]` in every
 /// leg is rejected: 6 actuators for 3 rotations).
 fn check_actuated_count(
     cx: &mut Diagnostics,

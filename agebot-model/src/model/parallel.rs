@@ -8,7 +8,7 @@
 
 use super::{Body, SerialModel};
 use crate::math::Frame;
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 /// How the platform moves; fixes the generalized coordinates X.
 ///
@@ -33,6 +33,14 @@ pub enum PlatformMotion {
     /// `[v, omega_e^b]` (6): the velocity of O_e and the angular velocity, in F_b. The chains
     /// close with spherical joints.
     Spatial,
+    /// The platform translates without turning (a Delta robot, whose parallelograms hold its
+    /// orientation): X = `[x, y, z]`, the origin O_e of F_e in F_b, and `R_e^b = rotation`, a
+    /// constant. Its velocity coordinates are the velocity of O_e (3), in F_b. The chains
+    /// close with spherical joints.
+    Translational {
+        /// The platform's constant orientation `R_e^b` (the identity unless stated).
+        rotation: Matrix3<f64>,
+    },
 }
 
 impl PlatformMotion {
@@ -43,6 +51,7 @@ impl PlatformMotion {
             Self::Spherical { .. } => 3,
             Self::Planar => 2,
             Self::Spatial => 6,
+            Self::Translational { .. } => 3,
         }
     }
 
@@ -52,7 +61,7 @@ impl PlatformMotion {
     #[must_use]
     pub fn closure_dim(&self) -> usize {
         match self {
-            Self::Spherical { .. } | Self::Spatial => 3,
+            Self::Spherical { .. } | Self::Spatial | Self::Translational { .. } => 3,
             Self::Planar => 2,
         }
     }
@@ -62,7 +71,7 @@ impl PlatformMotion {
     pub fn is_angle(&self, k: usize) -> bool {
         match self {
             Self::Spherical { .. } => true,
-            Self::Planar => false,
+            Self::Planar | Self::Translational { .. } => false,
             Self::Spatial => k >= 3,
         }
     }
@@ -74,6 +83,7 @@ impl PlatformMotion {
             Self::Spherical { .. } => "spherical",
             Self::Planar => "planar",
             Self::Spatial => "spatial",
+            Self::Translational { .. } => "translational",
         }
     }
 
@@ -84,6 +94,7 @@ impl PlatformMotion {
             Self::Spherical { .. } => &["alpha", "beta", "gamma"],
             Self::Planar => &["x", "y"],
             Self::Spatial => &["x", "y", "z", "alpha", "beta", "gamma"],
+            Self::Translational { .. } => &["x", "y", "z"],
         }
     }
 }
@@ -103,6 +114,18 @@ pub enum ChainIgm {
     PlanarRr {
         /// `true`: `sin(theta2) >= 0`.
         elbow_positive: bool,
+    },
+    /// The Delta arm: revolute joint 1 (the actuated upper arm, length `a1`), then revolute
+    /// joints 2–3 whose axes meet at the elbow (`a2 = d2 = d3 = 0`, `alpha2 = ±90°`: a
+    /// universal joint) and the distal rod `a3` to D_i
+    /// ([`crate::runtime::parallel::revolute_distance`]).
+    RevoluteDistance {
+        /// `true`: D_i on the positive side of the upper arm about z_i0 (`(E x D_i) . z_i0 >=
+        /// 0`, E the elbow); with x_i0 radially outward and y_i0 down this is the Delta's
+        /// usual "knee out".
+        knee_positive: bool,
+        /// `true`: the rod's passive branch `cos(theta3) >= 0`, as [`Self::PrismaticDistance`].
+        passive_positive: bool,
     },
     /// Newton on the chain's closure from `seed` (nq joint coordinates); the seed selects
     /// the branch.

@@ -248,6 +248,42 @@ pub fn parallel_part(robot: &str, model: &ParallelModel) -> String {
                 model.name
             ));
         }
+        PlatformMotion::Translational { rotation } => {
+            // Three virtual slides along x, y, z of F_b in the order of X, then the constant
+            // orientation as a fixed joint (the parallelograms hold it).
+            let mut parent = base.clone();
+            for (k, name) in ["x", "y", "z"].iter().enumerate() {
+                let child = format!("{}_{name}_moved", model.name);
+                let mut axis = [0.0; 3];
+                axis[k] = 1.0;
+                u.link(&child, None);
+                u.joint(
+                    &format!("{}_{name}", model.name),
+                    "prismatic",
+                    &parent,
+                    &child,
+                    &Frame::identity(),
+                    Some(axis),
+                );
+                parent = child;
+            }
+            u.link(&platform, Some(&model.platform));
+            u.joint(
+                &format!("{}_orientation", model.name),
+                "fixed",
+                &parent,
+                &platform,
+                &Frame {
+                    rot: *rotation,
+                    pos: Vector3::zeros(),
+                },
+                None,
+            );
+            closures.insert(0, format!(
+                "platform: virtual prismatic joints {0}_x, {0}_y, {0}_z along x, y, z: O_e = (x, y, z), the part's X; the orientation is constant (fixed joint {0}_orientation: the parallelograms hold it)",
+                model.name
+            ));
+        }
     }
     u.comment_first(&format!(
         "Parallel part `{}`: the spanning tree of its closed loops (URDF describes trees).\n{}",

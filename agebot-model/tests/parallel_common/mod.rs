@@ -79,14 +79,35 @@ pub const SCARA_FIVE_BAR: Mechanism = Mechanism {
     q_span: 0.05,
 };
 
+/// The rotary Delta of `robots/delta.yaml` (a translational platform, closed-form R U S
+/// arms), over most of its working cylinder.
+pub const DELTA: Mechanism = Mechanism {
+    label: "rotary Delta",
+    file: "robots/delta.yaml",
+    part: "delta",
+    span: &[0.30, 0.30, 0.10],
+    q_span: 0.08,
+};
+
+/// The linear Delta of `robots/linear-delta.yaml` (a translational platform, P U S arms).
+pub const LINEAR_DELTA: Mechanism = Mechanism {
+    label: "linear Delta",
+    file: "robots/linear-delta.yaml",
+    part: "delta",
+    span: &[0.05, 0.05, 0.05],
+    q_span: 0.02,
+};
+
 /// The mechanisms every oracle runs on.
-pub const ORACLE_MECHANISMS: [&Mechanism; 6] = [
+pub const ORACLE_MECHANISMS: [&Mechanism; 8] = [
     &OFFCENTRE_WRIST,
     &PAPER_WRIST,
     &RUS_WRIST,
     &FIVE_BAR,
     &HEXAGLIDE,
     &SCARA_FIVE_BAR,
+    &DELTA,
+    &LINEAR_DELTA,
 ];
 
 /// The most platform coordinates of a mechanism under test: random `u` have this many.
@@ -294,6 +315,7 @@ pub fn body_poses(
         PlatformMotion::Spherical { centre } => (*centre, rotation_xyz(x)),
         PlatformMotion::Planar => (Vector3::new(x[0], x[1], 0.0), Matrix3::identity()),
         PlatformMotion::Spatial => (Vector3::new(x[0], x[1], x[2]), rotation_xyz(&x[3..])),
+        PlatformMotion::Translational { rotation } => (Vector3::new(x[0], x[1], x[2]), *rotation),
     };
     out.push((origin + rot * model.platform.cg, rot));
     out

@@ -114,7 +114,7 @@ fn closure_task(motion: &PlatformMotion) -> Vec<TaskCoordinate> {
 }
 
 /// Rule: `rotation` is three angles, XYZ Euler (`rotation: [90deg, 0]` is rejected).
-fn rotation(
+pub(super) fn rotation(
     cx: &mut Diagnostics,
     path: &str,
     r: Option<&Spanned<Vec<Spanned<crate::description::Quantity>>>>,

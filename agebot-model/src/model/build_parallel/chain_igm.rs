@@ -37,15 +37,22 @@ pub(super) fn igm(
     }
     if let (Some(p), false) = (
         &igm.passive,
-        igm.method.value == ChainIgmMethodDesc::PrismaticDistance,
+        matches!(
+            igm.method.value,
+            ChainIgmMethodDesc::PrismaticDistance | ChainIgmMethodDesc::RevoluteDistance
+        ),
     ) {
         reject(
             cx,
             "passive",
             at(p),
-            "`passive` only applies to `method: prismatic_distance`",
+            "`passive` only applies to `method: prismatic_distance` and `revolute_distance`",
         );
     }
+    let passive_positive = igm
+        .passive
+        .as_ref()
+        .is_none_or(|p| p.value == PassiveBranchDesc::Positive);
     let bad_branch = |cx: &mut Diagnostics, valid: &str| {
         if let Some(b) = &igm.branch {
             reject(
@@ -71,10 +78,24 @@ pub(super) fn igm(
             }
             ChainIgm::PrismaticDistance {
                 slider_below: branch != Some(BranchDesc::Above),
-                passive_positive: igm
-                    .passive
-                    .as_ref()
-                    .is_none_or(|p| p.value == PassiveBranchDesc::Positive),
+                passive_positive,
+            }
+        }
+        ChainIgmMethodDesc::RevoluteDistance => {
+            if let Some(why) = revolute_distance_mismatch(motion, joints) {
+                reject(
+                    cx,
+                    "method",
+                    at(&igm.method),
+                    &format!("the closed form `revolute_distance` does not apply: {why}"),
+                );
+            }
+            if matches!(branch, Some(BranchDesc::Below | BranchDesc::Above)) {
+                bad_branch(cx, "`positive` and `negative`");
+            }
+            ChainIgm::RevoluteDistance {
+                knee_positive: branch != Some(BranchDesc::Negative),
+                passive_positive,
             }
         }
         ChainIgmMethodDesc::PlanarRr => {
@@ -158,6 +179,27 @@ fn prismatic_distance_mismatch(motion: &PlatformMotion, joints: &[Joint]) -> Opt
         || joints[1].sin_cos_alpha.0.abs() != 1.0
     {
         Some("joint 2 needs `a: 0`, `d: 0` and `alpha: ±90deg` (a universal joint at the slider)")
+    } else if joints[2].dh.d != 0.0 || joints[2].dh.a == 0.0 {
+        Some("joint 3 needs `d: 0` and the rod length as `a`")
+    } else {
+        None
+    }
+}
+
+/// Why the R U S closed form (the Delta arm) does not fit, if it does not.
+fn revolute_distance_mismatch(motion: &PlatformMotion, joints: &[Joint]) -> Option<&'static str> {
+    let kinds: Vec<JointKind> = joints.iter().map(|j| j.kind).collect();
+    if motion.closure_dim() != 3 {
+        Some("it closes on a spherical joint, the platform is planar")
+    } else if kinds != [JointKind::Revolute; 3] {
+        Some("it needs three revolute joints")
+    } else if joints[0].dh.a == 0.0 {
+        Some("joint 1 needs the upper arm's length as `a`")
+    } else if joints[1].dh.a != 0.0
+        || joints[1].dh.d != 0.0
+        || joints[1].sin_cos_alpha.0.abs() != 1.0
+    {
+        Some("joint 2 needs `a: 0`, `d: 0` and `alpha: ±90deg` (a universal joint at the elbow)")
     } else if joints[2].dh.d != 0.0 || joints[2].dh.a == 0.0 {
         Some("joint 3 needs `d: 0` and the rod length as `a`")
     } else {

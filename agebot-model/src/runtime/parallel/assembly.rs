@@ -20,7 +20,9 @@ pub const MODE_CLOSURE_TOLERANCE: f64 = 1e-9;
 /// Seeds: spherical platforms, the home pose and the Euler-angle grid alpha, gamma in
 /// {±30°, ±90°, ±150°}, beta in {±20°, ±60°} (145 seeds over all of SO(3)); planar platforms,
 /// a 9 x 9 grid over the square that holds every chain's reach; spatial platforms, home and
-/// the 728 poses of a 3^6 grid about it (±half the longest link, ±30°). Singular or unconverged starts
+/// the 728 poses of a 3^6 grid about it (±half the longest link, ±30°); translational
+/// platforms, a 5^3 grid over the cube about the base points that holds every chain's reach.
+/// Singular or unconverged starts
 /// are dropped. The modes come sorted by x. A mode whose basin no seed hits can be missed:
 /// the enumeration is a search, not a proof.
 ///
@@ -61,7 +63,9 @@ pub fn assembly_modes(
 pub fn same_pose(motion: &PlatformMotion, a: &[f64], b: &[f64]) -> bool {
     match motion {
         PlatformMotion::Spherical { .. } => (euler_xyz(a) - euler_xyz(b)).norm() < 1e-6,
-        PlatformMotion::Planar => a.iter().zip(b).all(|(u, v)| (u - v).abs() < 1e-7),
+        PlatformMotion::Planar | PlatformMotion::Translational { .. } => {
+            a.iter().zip(b).all(|(u, v)| (u - v).abs() < 1e-7)
+        }
         PlatformMotion::Spatial => {
             a[..3]
                 .iter()
@@ -145,6 +149,42 @@ fn seeds(model: &ParallelModel) -> Vec<Vec<f64>> {
                     .map(|o| o.iter().zip(&model.home).map(|(d, h)| h + d).collect()),
             );
         }
+        // A 5 x 5 x 5 grid over the cube about the base points' centroid that holds every
+        // chain's reach: the Delta's two modes are mirror images through the base plane.
+        PlatformMotion::Translational { .. } => {
+            let n = model.chains.len() as f64;
+            let centre = model
+                .chains
+                .iter()
+                .fold(nalgebra::Vector3::zeros(), |c, chain| {
+                    c + chain.base.pos / n
+                });
+            let half = model
+                .chains
+                .iter()
+                .map(|c| {
+                    let reach: f64 = c
+                        .serial
+                        .joints
+                        .iter()
+                        .map(|j| j.dh.a.abs() + j.dh.d.abs())
+                        .sum();
+                    (c.base.pos - centre).norm() + reach
+                })
+                .fold(0.0, f64::max);
+            let steps = [-1.0, -0.5, 0.0, 0.5, 1.0];
+            for i in steps {
+                for j in steps {
+                    for k in steps {
+                        seeds.push(vec![
+                            centre.x + half * i,
+                            centre.y + half * j,
+                            centre.z + half * k,
+                        ]);
+                    }
+                }
+            }
+        }
     }
     seeds
 }
@@ -180,6 +220,14 @@ fn verify(
             } => [true, false]
                 .map(|slider_below| ChainIgm::PrismaticDistance {
                     slider_below,
+                    passive_positive,
+                })
+                .to_vec(),
+            ChainIgm::RevoluteDistance {
+                passive_positive, ..
+            } => [true, false]
+                .map(|knee_positive| ChainIgm::RevoluteDistance {
+                    knee_positive,
                     passive_positive,
                 })
                 .to_vec(),

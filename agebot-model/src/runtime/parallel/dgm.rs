@@ -152,13 +152,14 @@ pub(super) fn solve_from(
 /// The generalized coordinates of a platform pose: spherical, the XYZ Euler angles of
 /// `R = Rx(alpha) Ry(beta) Rz(gamma)` with `beta = asin(R[0][2])` in `[-pi/2, pi/2]`,
 /// `alpha = atan2(-R[1][2], R[2][2])`, `gamma = atan2(-R[0][1], R[0][0])`; planar, `(x, y)`;
-/// spatial, the origin then the same angles.
+/// spatial, the origin then the same angles; translational, the origin.
 #[must_use]
 pub fn platform_coordinates(motion: &PlatformMotion, platform: &Frame<f64>) -> Vec<f64> {
     match motion {
         PlatformMotion::Spherical { .. } => euler_coordinates(&platform.rot).to_vec(),
         PlatformMotion::Planar => vec![platform.pos.x, platform.pos.y],
         PlatformMotion::Spatial => spatial_coordinates(&platform.pos, &platform.rot).to_vec(),
+        PlatformMotion::Translational { .. } => platform.pos.as_slice().to_vec(),
     }
 }
 
@@ -217,6 +218,9 @@ impl Problem for LoopClosure<'_> {
                 next.platform.pos += Vector3::new(delta[0], delta[1], delta[2]);
                 let w = Vector3::new(delta[3], delta[4], delta[5]);
                 next.platform.rot = retract_rotation(&s.platform.rot, &w);
+            }
+            PlatformMotion::Translational { .. } => {
+                next.platform.pos += Vector3::new(delta[0], delta[1], delta[2]);
             }
         }
         let mut k = self.model.dim();

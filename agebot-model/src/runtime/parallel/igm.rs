@@ -2,7 +2,7 @@
 
 use super::linalg::wrap_angle;
 use super::newton::{self, Problem};
-use super::{ParallelData, compute_platform_pose, igm_closed};
+use super::{ParallelData, compute_platform_pose, igm_closed, igm_revolute};
 use crate::model::{Chain, ChainIgm, JointKind, ParallelModel};
 use crate::runtime::{KinematicsError, SerialData, compute_jacobian, forward_kinematics};
 use nalgebra::{DMatrix, DVector, Vector3};
@@ -81,6 +81,10 @@ pub fn chain_igm(
             slider_below,
             passive_positive,
         } => prismatic_distance_chain(chain, target, *slider_below, *passive_positive)?,
+        ChainIgm::RevoluteDistance {
+            knee_positive,
+            passive_positive,
+        } => revolute_distance_chain(chain, target, *knee_positive, *passive_positive)?,
         ChainIgm::PlanarRr { elbow_positive } => planar_rr_chain(chain, target, *elbow_positive)?,
         ChainIgm::Numeric { seed } => numeric_chain_igm(chain, data, target, seed)?,
     };
@@ -127,6 +131,58 @@ pub fn prismatic_distance_root(
 fn prismatic_distance_unreachable(chain: &str, rod: f64, radicand: f64) -> KinematicsError {
     let (figures, margin) = agebot_rt::rod_reach(rod, radicand);
     unreachable(chain, figures.to_string(), margin)
+}
+
+/// The Delta arm's closed form with the reach check ([`igm_revolute::revolute_distance`]).
+fn revolute_distance_chain(
+    chain: &Chain,
+    target: &Vector3<f64>,
+    knee_positive: bool,
+    passive_positive: bool,
+) -> Result<Vec<f64>, KinematicsError> {
+    let radicand = igm_revolute::revolute_distance_radicand(&chain.serial, target);
+    let w = igm_revolute::revolute_distance_offset(&chain.serial, target);
+    let (a1, rod) = (chain.serial.joints[0].dh.a, chain.serial.joints[2].dh.a);
+    let root = revolute_distance_root(&chain.name, a1, rod, radicand, [w.x, w.y, w.z])?;
+    let q = igm_revolute::revolute_distance_with_root(
+        &chain.serial,
+        target,
+        root,
+        knee_positive,
+        passive_positive,
+    );
+    Ok(q.to_vec())
+}
+
+/// The reach check of a Delta arm between the two straight-line stages: the square root of
+/// the radicand `rho² - C²` (m²) of chain `chain` with upper arm `a1` and rod `rod` (m), its
+/// target `w` (m, F_i0 less `d1`).
+///
+/// # Errors
+/// [`KinematicsError::ChainUnreachable`] naming the chain, with the margin in m;
+/// [`KinematicsError::ChainSingular`] (infinite condition number) for a point on the actuator
+/// axis, where the arm angle is undetermined.
+#[inline]
+pub fn revolute_distance_root(
+    chain: &str,
+    a1: f64,
+    rod: f64,
+    radicand: f64,
+    w: [f64; 3],
+) -> Result<f64, KinematicsError> {
+    // One rule with generated code; its error names a `'static` chain, so it is rebuilt here.
+    agebot_rt::revolute_distance_root("", a1, rod, radicand, w).map_err(|e| match e {
+        agebot_rt::KinematicsError::ChainSingular { condition, .. } => {
+            KinematicsError::ChainSingular {
+                chain: chain.to_owned(),
+                condition,
+            }
+        }
+        _ => {
+            let (figures, margin) = agebot_rt::elbow_reach(a1, rod, w);
+            unreachable(chain, figures.to_string(), margin)
+        }
+    })
 }
 
 /// The planar two-link solution with the reach check.

@@ -127,7 +127,9 @@ pub fn chain_rod<T: Real>(chain: &Chain, target: &Vector3<T>, root: T) -> Option
         ChainIgm::PrismaticDistance { slider_below, .. } => {
             Some(prismatic_distance_rod(&chain.serial, target, root, slider_below).1)
         }
-        ChainIgm::PlanarRr { .. } | ChainIgm::Numeric { .. } => None,
+        ChainIgm::RevoluteDistance { .. }
+        | ChainIgm::PlanarRr { .. }
+        | ChainIgm::Numeric { .. } => None,
     }
 }
 

@@ -13,7 +13,8 @@
 //! - F_b is the part's base frame, F_i0 the base frame of chain i (origin B_i), F_e the
 //!   platform frame (origin O_e); everything returned is in F_b unless said otherwise;
 //! - X: spherical platforms, XYZ Euler angles `R_e^b = Rx(alpha) Ry(beta) Rz(gamma)` (rad);
-//!   planar platforms, the platform point `(x, y)` in F_b (m);
+//!   planar platforms, the platform point `(x, y)` in F_b (m); translational ones (the
+//!   Delta), the platform origin `(x, y, z)` in F_b (m), its orientation constant;
 //! - the platform's velocity coordinates u: spherical, `omega_e^b = E(X) Xd` (rad/s);
 //!   planar, `(x_d, y_d)`; `(J_e^b)^-1` is m x m from u to the actuated velocities;
 //! - q: the actuated joint coordinates, chain by chain in model order;
@@ -50,6 +51,7 @@ mod evaluate;
 mod forward_dynamics;
 mod igm;
 mod igm_closed;
+mod igm_revolute;
 mod iigm;
 mod iigm_rods;
 mod inverse_dynamics;
@@ -81,12 +83,16 @@ pub use evaluate::{
 pub use forward_dynamics::{ParallelForwardDynamics, forward_dynamics};
 pub use igm::{
     CHAIN_IGM_MAX_ITERATIONS, CHAIN_IGM_TOLERANCE, boundary_root, chain_igm, compute_igm,
-    planar_rr_root, prismatic_distance_root,
+    planar_rr_root, prismatic_distance_root, revolute_distance_root,
 };
 pub use igm_closed::{
     ClosedForm, PrismaticDistanceBranch, planar_rr, planar_rr_radicand, planar_rr_with_root,
     prismatic_distance, prismatic_distance_branch, prismatic_distance_radicand,
     prismatic_distance_rod, prismatic_distance_with_root,
+};
+pub use igm_revolute::{
+    revolute_distance, revolute_distance_offset, revolute_distance_radicand,
+    revolute_distance_with_root,
 };
 pub use iigm::{
     closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,

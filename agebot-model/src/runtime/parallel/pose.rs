@@ -2,7 +2,8 @@
 //!
 //! The platform's velocity is written in its *velocity coordinates* u: the angular velocity
 //! `omega_e^b` for a spherical platform, `[v_x, v_y]` of the platform point for a planar one,
-//! `[v, omega_e^b]` (the velocity of O_e, then the angular velocity) for a spatial one.
+//! `[v, omega_e^b]` (the velocity of O_e, then the angular velocity) for a spatial one, the
+//! velocity of O_e for a translational one.
 //! `(J_e^b)^-1` maps u to the actuator velocities, and loads are projected on the same
 //! coordinates (a moment, an in-plane force, or the whole wrench at O_e).
 
@@ -60,7 +61,7 @@ pub fn euler_rate_matrix_dot<T: Real>(x: &[T], xd: &[T]) -> Matrix3<T> {
 
 /// The platform pose `t_b_e` for X: spherical, `R_e^b = Rx Ry Rz(X)` about the fixed centre;
 /// planar, the platform point at `(x, y, 0)` without rotation; spatial, O_e at `X[0..3]` and
-/// `R_e^b = Rx Ry Rz(X[3..6])`.
+/// `R_e^b = Rx Ry Rz(X[3..6])`; translational, O_e at X and `R_e^b` the constant `rotation`.
 #[must_use]
 pub fn platform_pose<T: Real>(motion: &PlatformMotion, x: &[T]) -> Frame<T> {
     match motion {
@@ -74,6 +75,10 @@ pub fn platform_pose<T: Real>(motion: &PlatformMotion, x: &[T]) -> Frame<T> {
         },
         PlatformMotion::Spatial => Frame {
             rot: euler_xyz(&x[3..6]),
+            pos: Vector3::new(x[0], x[1], x[2]),
+        },
+        PlatformMotion::Translational { rotation } => Frame {
+            rot: rotation.map(T::from_f64),
             pos: Vector3::new(x[0], x[1], x[2]),
         },
     }
@@ -137,6 +142,9 @@ pub fn platform_twist<T: Real>(
             let omega = euler_rate_matrix(&x[3..6]) * Vector3::new(xd[3], xd[4], xd[5]);
             (Vector3::new(xd[0], xd[1], xd[2]), omega)
         }
+        PlatformMotion::Translational { .. } => {
+            (Vector3::new(xd[0], xd[1], xd[2]), Vector3::zeros())
+        }
     }
 }
 
@@ -164,12 +172,15 @@ pub fn platform_twist_dot<T: Real>(
                 + euler_rate_matrix(angles) * Vector3::new(xdd[3], xdd[4], xdd[5]);
             (Vector3::new(xdd[0], xdd[1], xdd[2]), omega_dot)
         }
+        PlatformMotion::Translational { .. } => {
+            (Vector3::new(xdd[0], xdd[1], xdd[2]), Vector3::zeros())
+        }
     }
 }
 
 /// The velocity in F_b of a platform point at `r` from O_e per unit of each velocity
 /// coordinate (3 x m): spherical `omega x r = -S(r) omega` (paper eq. 26), planar `[e_x e_y]`,
-/// spatial `v + omega x r = [I, -S(r)] u`.
+/// spatial `v + omega x r = [I, -S(r)] u`, translational `v = I u` (every point moves with O_e).
 #[must_use]
 pub fn point_velocity_basis<T: Real>(motion: &PlatformMotion, r: &Vector3<T>) -> DMatrix<T> {
     match motion {
@@ -179,6 +190,9 @@ pub fn point_velocity_basis<T: Real>(motion: &PlatformMotion, r: &Vector3<T>) ->
         }
         PlatformMotion::Planar => {
             DMatrix::from_fn(3, 2, |i, j| if i == j { T::one() } else { T::zero() })
+        }
+        PlatformMotion::Translational { .. } => {
+            DMatrix::from_fn(3, 3, |i, j| if i == j { T::one() } else { T::zero() })
         }
         PlatformMotion::Spatial => {
             let s = -skew(r);
@@ -196,7 +210,11 @@ pub fn point_velocity_basis<T: Real>(motion: &PlatformMotion, r: &Vector3<T>) ->
 /// (the spherical joint carries the force), `[f_x, f_y]` for a planar one (the plane carries
 /// `f_z`, the revolute joint at the platform point carries no moment: validation puts every
 /// load of a planar platform at that point), the whole `[f, m]` for a spatial one (its power
-/// with u = `[v, omega]` is `f . v + m . omega`).
+/// with u = `[v, omega]` is `f . v + m . omega`), the force `f` for a translational one (the
+/// platform does not turn, so a moment does no work: the parallelograms carry it, not the
+/// actuators; for a Delta a moment only changes the axial forces of each parallelogram's two
+/// rods, which meet its elbow in a line along the actuator axis and so exert no torque about
+/// it).
 #[must_use]
 pub fn project_wrench<T: Real>(
     motion: &PlatformMotion,
@@ -207,6 +225,7 @@ pub fn project_wrench<T: Real>(
         PlatformMotion::Spherical { .. } => DVector::from_column_slice(m.as_slice()),
         PlatformMotion::Planar => DVector::from_column_slice(&[f.x, f.y]),
         PlatformMotion::Spatial => DVector::from_column_slice(&[f.x, f.y, f.z, m.x, m.y, m.z]),
+        PlatformMotion::Translational { .. } => DVector::from_column_slice(f.as_slice()),
     }
 }
 
