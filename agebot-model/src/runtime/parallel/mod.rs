@@ -7,7 +7,8 @@
 //! platform pose, the chain IGMs (eqs. 11, 22), the velocity of the attachment points (eq. 23),
 //! the IIGM (eqs. 24–25), `(J_e^b)^-1` (eq. 26), the five-step statics (eqs. 27–34), the
 //! inverse dynamics closed through the same Jacobians, its actuator-space mass matrix and
-//! forward dynamics, the energy, and the numeric DGM with its assembly modes.
+//! forward dynamics, the energy, and the numeric DGM with its assembly modes (and the Delta's
+//! closed-form DGM, three spheres).
 //!
 //! Frames, units, signs:
 //! - F_b is the part's base frame, F_i0 the base frame of chain i (origin B_i), F_e the
@@ -46,6 +47,7 @@ mod assembly;
 mod closure;
 mod dgm;
 mod dgm_reduced;
+mod dgm_spheres;
 mod energy;
 mod evaluate;
 mod forward_dynamics;
@@ -75,6 +77,7 @@ pub use dgm_reduced::{
     ReducedEquations, ReducedStart, cayley_retraction, reduced_condition_bound_squared,
     reduced_newton_step, solve_reduced,
 };
+pub use dgm_spheres::{dgm_three_spheres, has_three_sphere_dgm};
 pub use energy::potential_energy;
 pub use evaluate::{
     ParallelEvaluation, compute_configuration, evaluate, platform_forces, prepare_chains,
