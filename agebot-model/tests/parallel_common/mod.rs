@@ -94,7 +94,7 @@ pub const LINEAR_DELTA: Mechanism = Mechanism {
     label: "linear Delta",
     file: "robots/linear-delta.yaml",
     part: "delta",
-    span: &[0.05, 0.05, 0.05],
+    span: &[0.15, 0.15, 0.10],
     q_span: 0.02,
 };
 
