@@ -48,6 +48,16 @@ pub struct PandaArm;
 #[robot(path = "robots/hexaglide.yaml", part = "platform")]
 pub struct Hexaglide;
 
+/// The rotary Delta of `robots/delta.yaml` (a translational platform, R U S arms).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/delta.yaml", part = "delta")]
+pub struct Delta;
+
+/// The linear Delta of `robots/linear-delta.yaml` (a translational platform, P U S arms).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/linear-delta.yaml", part = "delta")]
+pub struct LinearDelta;
+
 /// The carriage of the 2SCARA design (`robots/agebot-2scara.yaml`).
 #[derive(agebot_derive::Robot)]
 #[robot(path = "robots/agebot-2scara.yaml", part = "carriage")]
@@ -148,6 +158,18 @@ pub const COMPILED: &[Compiled] = &[
         part: Hexaglide::PART,
         source_hash: Hexaglide::SOURCE_HASH,
         backend: Constructor::Parallel(|| Box::new(Hexaglide)),
+    },
+    Compiled {
+        file: "robots/delta.yaml",
+        part: Delta::PART,
+        source_hash: Delta::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(Delta)),
+    },
+    Compiled {
+        file: "robots/linear-delta.yaml",
+        part: LinearDelta::PART,
+        source_hash: LinearDelta::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(LinearDelta)),
     },
     Compiled {
         file: "robots/agebot-2scara.yaml",

@@ -2,8 +2,9 @@
 //! 10,000 random poses and motions per part: the AGEBOT wrist of `robots/agebot.yaml`, the
 //! same wrist with off-centre centres of gravity and tilted gravity (so its statics vary with
 //! the pose), the planar five-bar of `robots/five-bar.yaml`, the 2SCARA's five-bar of
-//! `robots/agebot-2scara.yaml` and the spatial hexaglide of `robots/hexaglide.yaml` (2,000: its
-//! code is large). The DGM (solve from a seed,
+//! `robots/agebot-2scara.yaml`, the spatial hexaglide of `robots/hexaglide.yaml` (2,000: its
+//! code is large) and the translational Deltas of `robots/delta.yaml` and
+//! `robots/linear-delta.yaml`. The DGM (solve from a seed,
 //! from the previous solution, single steps) must return the pose the IGM came from. The
 //! traced graphs are also checked without compiling anything (`graph_eval`).
 //!
@@ -17,7 +18,7 @@ mod common;
 #[path = "backends_agree_parallel/graph_eval.rs"]
 mod graph_eval;
 
-use agebot::generated::{AgebotWrist, FiveBar, Hexaglide, ScaraFiveBar};
+use agebot::generated::{AgebotWrist, Delta, FiveBar, Hexaglide, LinearDelta, ScaraFiveBar};
 use agebot_model::backend::{InterpretedParallel, ParallelBackend};
 use agebot_model::model::{ParallelModel, Robot};
 use agebot_model::runtime::KinematicsError;
@@ -73,6 +74,20 @@ pub const HEXAGLIDE: Mechanism = Mechanism {
     span: &[0.06, 0.06, 0.05, 0.15, 0.15, 0.25],
 };
 
+/// The rotary Delta over most of its working cylinder (robots/delta.yaml).
+pub const DELTA: Mechanism = Mechanism {
+    file: "robots/delta.yaml",
+    part: "delta",
+    span: &[0.30, 0.30, 0.10],
+};
+
+/// The linear Delta about its home.
+pub const LINEAR_DELTA: Mechanism = Mechanism {
+    file: "robots/linear-delta.yaml",
+    part: "delta",
+    span: &[0.15, 0.15, 0.10],
+};
+
 pub fn load(m: &Mechanism) -> ParallelModel {
     Robot::from_path(repo_path(m.file))
         .unwrap_or_else(|e| panic!("{e}"))
@@ -81,13 +96,15 @@ pub fn load(m: &Mechanism) -> ParallelModel {
         .clone()
 }
 
-static MODELS: LazyLock<[ParallelModel; 5]> = LazyLock::new(|| {
+static MODELS: LazyLock<[ParallelModel; 7]> = LazyLock::new(|| {
     [
         load(&WRIST),
         load(&OFFCENTRE),
         load(&FIVE_BAR),
         load(&SCARA),
         load(&HEXAGLIDE),
+        load(&DELTA),
+        load(&LINEAR_DELTA),
     ]
 });
 
@@ -491,6 +508,8 @@ agreement!(offcentre_agrees, OffcentreWrist, &MODELS[1], &OFFCENTRE);
 agreement!(five_bar_agrees, FiveBar, &MODELS[2], &FIVE_BAR);
 agreement!(scara_five_bar_agrees, ScaraFiveBar, &MODELS[3], &SCARA);
 agreement!(hexaglide_agrees, Hexaglide, &MODELS[4], &HEXAGLIDE);
+agreement!(delta_agrees, Delta, &MODELS[5], &DELTA);
+agreement!(linear_delta_agrees, LinearDelta, &MODELS[6], &LINEAR_DELTA);
 
 fn config() -> Config {
     Config {
@@ -637,6 +656,40 @@ fn hexaglide_generated_equals_interpreted() {
     );
 }
 
+#[test]
+fn delta_generated_equals_interpreted() {
+    run(
+        10_000,
+        (unit3(), unit3(), unit3(), unit3()),
+        |(u, v, w, e)| delta_agrees(&u, &v, &w, &e),
+    );
+    at_least(
+        "Delta",
+        &[
+            ("configuration", 10_000),
+            ("dgm", 9_900),
+            ("next tick", 9_900),
+        ],
+    );
+}
+
+#[test]
+fn linear_delta_generated_equals_interpreted() {
+    run(
+        10_000,
+        (unit3(), unit3(), unit3(), unit3()),
+        |(u, v, w, e)| linear_delta_agrees(&u, &v, &w, &e),
+    );
+    at_least(
+        "LinearDelta",
+        &[
+            ("configuration", 10_000),
+            ("dgm", 9_900),
+            ("next tick", 9_900),
+        ],
+    );
+}
+
 /// The error of `evaluate` / `tick` at `x`, checked to be the same for both backends.
 fn refusal<T: ParallelBackend>(model: &ParallelModel, generated: &mut T, x: &[f64]) -> String {
     let motion = [0.1, -0.2, 0.3][..x.len()].to_vec();
@@ -723,6 +776,25 @@ fn generated_code_refuses_where_the_interpreter_does() {
         refusal(wrist, &mut AgebotWrist, &singular_path(lo)),
         "Singular"
     );
+    // The rotary Delta: out of reach below and beside its working cylinder, a stretched arm
+    // (arm 1 pointing 100° down with its rod in line, robots/delta.yaml's 0.35 + 0.80 m) and
+    // a point on arm 1's motor axis.
+    let delta = &MODELS[5];
+    let mut outcomes = BTreeMap::<String, usize>::new();
+    for a in -8..=8 {
+        for b in -8..=8 {
+            let x = [f64::from(a) * 0.1, f64::from(b) * 0.1, -0.9];
+            *outcomes.entry(refusal(delta, &mut Delta, &x)).or_default() += 1;
+        }
+    }
+    let count = |k: &str| outcomes.get(k).copied().unwrap_or(0);
+    assert!(
+        count("ok") > 50 && count("ChainUnreachable") > 50,
+        "{outcomes:?}"
+    );
+    let t = (-0.2f64 / 1.15).acos();
+    let stretched = [0.2 + 1.15 * t.cos() - 0.05, 0.0, -1.15 * t.sin()];
+    assert_eq!(refusal(delta, &mut Delta, &stretched), "ChainSingular");
     let err = AgebotWrist::tick(&[f64::NAN, 0.0, 0.0], &[0.0; 3], &[0.0; 3]).unwrap_err();
     assert_eq!(
         KinematicsError::from(err),
