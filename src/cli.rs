@@ -144,7 +144,10 @@ pub struct CompareArgs {
     #[arg(required = true, num_args = 2..)]
     pub designs: Vec<PathBuf>,
     /// The scenarios to run on every design (each names a task group of every design).
-    #[arg(long, num_args = 1.., default_values = ["scenarios/agebot-arm.yaml", "scenarios/agebot-wrist.yaml"])]
+    /// Default: every `scenarios/*.yaml` (in name order) that every design runs: for the
+    /// bundled AGEBOT designs `agebot-arm.yaml` and `agebot-wrist.yaml`, for the bundled
+    /// Deltas `delta-pick-place.yaml` and `linear-delta-square.yaml`.
+    #[arg(long, num_args = 1..)]
     pub scenario: Vec<PathBuf>,
     /// The directory the report is written to (created if missing).
     #[arg(long, default_value = "agebot-out/compare")]
@@ -160,8 +163,10 @@ pub struct CompareArgs {
     pub axis_stiffness: f64,
     /// The task group whose frame's workspace is measured; its first two coordinates must be
     /// its frame's x and y in the world (the figure draws the scenarios' path in that plane).
-    #[arg(long, default_value = "arm")]
-    pub workspace_group: String,
+    /// Default: `arm` when every design has it (the bundled AGEBOT designs), else the first
+    /// task group of the first design that every design has (`delta` for the bundled Deltas).
+    #[arg(long)]
+    pub workspace_group: Option<String>,
     /// The smallest relative difference that decides a claim, as a fraction of the larger of
     /// the two values: closer than this, the verdict is "no difference". The default, 1 %,
     /// is far above numerical error (1e-10 between designs of the same kinematics) and below

@@ -45,11 +45,14 @@ pub fn run(args: &CompareArgs) -> Result<(), Failure> {
         .map(|path| crate::input::robot(path, &crate::cli::UrdfChain::default()).map(|l| l.robot))
         .collect::<Result<Vec<_>, _>>()?;
     // Each scenario is read once and checked against every design before anything runs.
-    let texts = args
-        .scenario
-        .iter()
-        .map(|path| crate::input::scenario_text(path))
-        .collect::<Result<Vec<_>, _>>()?;
+    let texts = if args.scenario.is_empty() {
+        default_scenarios(&robots)?
+    } else {
+        args.scenario
+            .iter()
+            .map(|path| crate::input::scenario_text(path))
+            .collect::<Result<Vec<_>, _>>()?
+    };
     let mut scenarios = Vec::new();
     for robot in &robots {
         let loaded = texts
@@ -58,7 +61,10 @@ pub fn run(args: &CompareArgs) -> Result<(), Failure> {
             .collect::<Result<Vec<_>, _>>()?;
         scenarios.push(loaded);
     }
-    let group = args.workspace_group.clone();
+    let group = args
+        .workspace_group
+        .clone()
+        .unwrap_or_else(|| default_workspace_group(&robots));
     for robot in &robots {
         let Some(g) = robot.composition.task.iter().find(|g| g.name == group) else {
             return Err(Failure::Request(format!(
@@ -185,6 +191,68 @@ fn measures_world_xy(robot: &Robot, g: &TaskGroup) -> bool {
 
 /// The x–y points of the scenario that moves the workspace's group, for the workspace figure
 /// (its first two coordinates: [`measures_world_xy`] checked them).
+/// The directory the default scenarios are read from (relative to the working directory, as
+/// the bundled paths always were).
+const SCENARIO_DIR: &str = "scenarios";
+
+/// Without `--scenario`: every `scenarios/*.yaml`, in name order, that loads against every
+/// design (for the bundled AGEBOT pair exactly `agebot-arm.yaml` and `agebot-wrist.yaml`, the
+/// default this replaced).
+fn default_scenarios(robots: &[Robot]) -> Result<Vec<crate::input::Text>, Failure> {
+    let dir = std::path::Path::new(SCENARIO_DIR);
+    let mut paths: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| {
+            Failure::Request(format!(
+                "no --scenario given and `{}` cannot be read: {e}",
+                dir.display()
+            ))
+        })?
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .collect();
+    paths.sort();
+    let mut texts = Vec::new();
+    for path in paths {
+        let text = crate::input::scenario_text(&path)?;
+        if robots
+            .iter()
+            .all(|robot| crate::input::scenario(&text, robot).is_ok())
+        {
+            texts.push(text);
+        }
+    }
+    if texts.is_empty() {
+        return Err(Failure::Request(format!(
+            "no scenario in `{}` runs on every design; name them with --scenario",
+            dir.display()
+        )));
+    }
+    Ok(texts)
+}
+
+/// Without `--workspace-group`: `arm` when every design has it, else the first task group of
+/// the first design that every design has (the check that it measures x and y follows).
+fn default_workspace_group(robots: &[Robot]) -> String {
+    let everywhere = |name: &str| {
+        robots
+            .iter()
+            .all(|r| r.composition.task.iter().any(|g| g.name == name))
+    };
+    if everywhere("arm") {
+        return "arm".into();
+    }
+    robots
+        .first()
+        .and_then(|r| {
+            r.composition
+                .task
+                .iter()
+                .map(|g| g.name.clone())
+                .find(|n| everywhere(n))
+        })
+        .unwrap_or_else(|| "arm".into())
+}
+
 fn arm_path(scenarios: &[Scenario], group: &str) -> Vec<(f64, f64)> {
     scenarios
         .iter()
