@@ -578,3 +578,52 @@ fn bundled_delta_reaches_its_working_cylinder() {
     }
     assert_eq!(checked, 6 * 37);
 }
+
+/// A stated constant orientation: the bundled Delta's plate turned by 30° about z
+/// (`rotation: [0, 0, 30deg]`) with its points turned back (`twist: -30deg`) is the same robot
+/// (its inertia is symmetric about z), so every output equals the bundled one's at random
+/// poses; the plate points' positions, and so the rotation's use, are checked by hand.
+#[test]
+fn a_constant_platform_rotation_is_applied() {
+    let text = std::fs::read_to_string(parallel_common::workspace_path("robots/delta.yaml"))
+        .expect("robots/delta.yaml");
+    let turned = text
+        .replace(
+            "      motion: translational\n",
+            "      motion: translational\n      rotation: [0, 0, 30deg]\n",
+        )
+        .replace(
+            "        attach: [0.05, 0, 0]\n",
+            "        attach: [0.05, 0, 0]\n        twist: -30deg\n",
+        );
+    assert_ne!(turned, text);
+    let (plain, turned) = (model(&DELTA), part(&turned));
+    let mut rng = Rng::new(0x30);
+    let (mut a, mut b) = (ParallelData::new(&plain), ParallelData::new(&turned));
+    let mut worst = 0.0f64;
+    for _ in 0..50 {
+        let x = pose(&DELTA, &plain, &rng.units(3));
+        let (xd, xdd) = (rng.units(3), rng.units(3));
+        let p = evaluate(&plain, &mut a, &x, &xd, &xdd).expect("plain");
+        let t = evaluate(&turned, &mut b, &x, &xd, &xdd).expect("turned");
+        for (u, v) in [
+            (&p.q, &t.q),
+            (&p.qdd, &t.qdd),
+            (&p.gravity, &t.gravity),
+            (&p.inverse_dynamics, &t.inverse_dynamics),
+        ] {
+            for (u, v) in u.iter().zip(v) {
+                worst = worst.max((u - v).abs() / u.abs().max(1.0));
+            }
+        }
+    }
+    assert!(worst < 1e-12, "{worst:e}");
+    // The plate point of chain 1 by hand: Rz(30°) (Rz(-30°) (0.05, 0, 0)) = (0.05, 0, 0).
+    let d = turned.chains[0].attach;
+    let r = match &turned.motion {
+        agebot_model::model::PlatformMotion::Translational { rotation } => *rotation,
+        other => panic!("{other:?}"),
+    };
+    assert!(((r * d) - Vector3::new(0.05, 0.0, 0.0)).norm() < 1e-15);
+    assert!((d - Vector3::new(0.05, 0.0, 0.0)).norm() > 0.01);
+}
