@@ -7,13 +7,15 @@
 //! platform pose, the chain IGMs (eqs. 11, 22), the velocity of the attachment points (eq. 23),
 //! the IIGM (eqs. 24–25), `(J_e^b)^-1` (eq. 26), the five-step statics (eqs. 27–34), the
 //! inverse dynamics closed through the same Jacobians, its actuator-space mass matrix and
-//! forward dynamics, the energy, and the numeric DGM with its assembly modes.
+//! forward dynamics, the energy, and the numeric DGM with its assembly modes (and the Delta's
+//! closed-form DGM, three spheres).
 //!
 //! Frames, units, signs:
 //! - F_b is the part's base frame, F_i0 the base frame of chain i (origin B_i), F_e the
 //!   platform frame (origin O_e); everything returned is in F_b unless said otherwise;
 //! - X: spherical platforms, XYZ Euler angles `R_e^b = Rx(alpha) Ry(beta) Rz(gamma)` (rad);
-//!   planar platforms, the platform point `(x, y)` in F_b (m);
+//!   planar platforms, the platform point `(x, y)` in F_b (m); translational ones (the
+//!   Delta), the platform origin `(x, y, z)` in F_b (m), its orientation constant;
 //! - the platform's velocity coordinates u: spherical, `omega_e^b = E(X) Xd` (rad/s);
 //!   planar, `(x_d, y_d)`; `(J_e^b)^-1` is m x m from u to the actuated velocities;
 //! - q: the actuated joint coordinates, chain by chain in model order;
@@ -45,11 +47,13 @@ mod assembly;
 mod closure;
 mod dgm;
 mod dgm_reduced;
+mod dgm_spheres;
 mod energy;
 mod evaluate;
 mod forward_dynamics;
 mod igm;
 mod igm_closed;
+mod igm_revolute;
 mod iigm;
 mod iigm_rods;
 mod inverse_dynamics;
@@ -73,6 +77,7 @@ pub use dgm_reduced::{
     ReducedEquations, ReducedStart, cayley_retraction, reduced_condition_bound_squared,
     reduced_newton_step, solve_reduced,
 };
+pub use dgm_spheres::{dgm_three_spheres, has_three_sphere_dgm};
 pub use energy::potential_energy;
 pub use evaluate::{
     ParallelEvaluation, compute_configuration, evaluate, platform_forces, prepare_chains,
@@ -81,12 +86,16 @@ pub use evaluate::{
 pub use forward_dynamics::{ParallelForwardDynamics, forward_dynamics};
 pub use igm::{
     CHAIN_IGM_MAX_ITERATIONS, CHAIN_IGM_TOLERANCE, boundary_root, chain_igm, compute_igm,
-    planar_rr_root, prismatic_distance_root,
+    planar_rr_root, prismatic_distance_root, revolute_distance_root,
 };
 pub use igm_closed::{
     ClosedForm, PrismaticDistanceBranch, planar_rr, planar_rr_radicand, planar_rr_with_root,
     prismatic_distance, prismatic_distance_branch, prismatic_distance_radicand,
     prismatic_distance_rod, prismatic_distance_with_root,
+};
+pub use igm_revolute::{
+    revolute_distance, revolute_distance_offset, revolute_distance_radicand,
+    revolute_distance_with_root,
 };
 pub use iigm::{
     closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,
