@@ -59,6 +59,17 @@ pub fn read(path: &Path, what: &str) -> Result<Text, Failure> {
 /// loaded like YAML. For a URDF, the source text is the imported YAML: its hash picks the
 /// generated code of that chain (the same URDF with another `--tip` is another model).
 pub fn robot(path: &Path, chain: &UrdfChain) -> Result<LoadedRobot, Failure> {
+    let robot = library_robot(path, chain)?;
+    let shown = robot.source_name();
+    let (robot, text) = robot.into_parts();
+    Ok(LoadedRobot {
+        robot,
+        source: Text { shown, text },
+    })
+}
+
+/// [`robot`] as the library's facade holds it (`agebot eval` evaluates through it).
+pub fn library_robot(path: &Path, chain: &UrdfChain) -> Result<agebot_model::Robot, Failure> {
     let source = read(path, "robot file")?;
     let is_urdf = agebot_model::urdf::import::is_urdf_path(path)
         || (is_stdin(path)
@@ -67,48 +78,48 @@ pub fn robot(path: &Path, chain: &UrdfChain) -> Result<LoadedRobot, Failure> {
                 .trim_start_matches('\u{feff}')
                 .trim_start()
                 .starts_with('<'));
-    if !is_urdf {
-        if let Some(flag) = chain.flag() {
-            return Err(Failure::Request(format!(
-                "{flag} applies to a URDF file; `{}` is read as YAML (a URDF file ends in `.urdf`)",
-                source.shown
-            )));
-        }
-        let robot = Robot::from_str(&source.shown, &source.text)?;
-        return Ok(LoadedRobot { robot, source });
+    if !is_urdf && let Some(flag) = chain.flag() {
+        return Err(Failure::Request(format!(
+            "{flag} applies to a URDF file; `{}` is read as YAML (a URDF file ends in `.urdf`)",
+            source.shown
+        )));
     }
-    let yaml = imported(&source, chain, None)?;
-    // A description the importer wrote and the loader refuses is shown as the YAML it is.
-    let shown = format!("{} (imported)", source.shown);
-    let robot = Robot::from_str(&shown, &yaml)?;
-    Ok(LoadedRobot {
-        robot,
-        source: Text { shown, text: yaml },
-    })
+    let mut links = agebot_model::UrdfChain::default();
+    links.base.clone_from(&chain.base);
+    links.tip.clone_from(&chain.tip);
+    links.gravity = gravity(chain)?;
+    Ok(agebot_model::Robot::from_source(
+        &source.shown,
+        &source.text,
+        is_urdf,
+        &links,
+    )?)
+}
+
+/// The `--gravity` of a URDF import, checked.
+fn gravity(chain: &UrdfChain) -> Result<Option<[f64; 3]>, Failure> {
+    match &chain.gravity {
+        None => Ok(None),
+        Some(g) => {
+            g.check_plain("gravity").map_err(Failure::Request)?;
+            match g.0[..] {
+                [x, y, z] => Ok(Some([x, y, z])),
+                _ => Err(Failure::Request(format!(
+                    "--gravity has {} values; it takes 3 (m/s² in the root link's frame)",
+                    g.0.len()
+                ))),
+            }
+        }
+    }
 }
 
 /// The YAML of the URDF `source`'s chain (`agebot import`).
 pub fn imported(source: &Text, chain: &UrdfChain, name: Option<&str>) -> Result<String, Failure> {
-    let gravity = match &chain.gravity {
-        None => None,
-        Some(g) => {
-            g.check_plain("gravity").map_err(Failure::Request)?;
-            match g.0[..] {
-                [x, y, z] => Some([x, y, z]),
-                _ => {
-                    return Err(Failure::Request(format!(
-                        "--gravity has {} values; it takes 3 (m/s² in the root link's frame)",
-                        g.0.len()
-                    )));
-                }
-            }
-        }
-    };
     let options = agebot_model::urdf::import::ImportOptions {
         base: chain.base.as_deref(),
         tip: chain.tip.as_deref(),
         name,
-        gravity,
+        gravity: gravity(chain)?,
     };
     Ok(agebot_model::urdf::import::to_yaml(
         &source.shown,

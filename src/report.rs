@@ -56,3 +56,14 @@ impl From<agebot_model::description::LoadError> for Failure {
         }
     }
 }
+
+impl From<agebot_model::Error> for Failure {
+    fn from(e: agebot_model::Error) -> Self {
+        match e {
+            agebot_model::Error::Load(e) => e.into(),
+            // The command names the file itself (`agebot eval` prefixes it).
+            agebot_model::Error::Request { message, .. } => Self::Request(message),
+            other => Self::Request(other.to_string()),
+        }
+    }
+}

@@ -1,5 +1,7 @@
 //! Robot descriptions, validation and the reference kineto-static models of agebot.
 //!
+//! - [`Robot`] (the [`facade`]): load a robot, pick a part, evaluate it, as `agebot eval` does
+//!   (docs/library.md);
 //! - [`description`]: the YAML as written (serde types), parsed with located errors;
 //! - [`model`]: the checked, immutable model ([`model::Robot`]);
 //! - [`runtime`]: the interpreter, the reference every other number is checked against;
@@ -39,6 +41,8 @@ pub mod codegen;
 pub mod comparison;
 pub mod description;
 pub mod diagnostics;
+#[cfg(feature = "numeric")]
+pub mod facade;
 pub mod math;
 pub mod model;
 pub mod runtime;
@@ -49,3 +53,9 @@ pub mod suggest;
 pub mod sweep;
 pub mod trajectory;
 pub mod urdf;
+
+#[cfg(feature = "numeric")]
+pub use facade::{
+    Elbow, Error, Evaluation, ParallelEvaluation, ParallelPart, Part, PartKind, Robot,
+    SerialEvaluation, SerialPart, State, UrdfChain,
+};

@@ -9,10 +9,11 @@ mod serial;
 mod whole;
 
 use crate::backends::{parallel_backend, serial_backend};
-use crate::cli::EvalArgs;
+use crate::cli::{Elbow, EvalArgs};
 use crate::report::Failure;
+use crate::vector_arg::Values;
 use agebot_model::model::Robot;
-use agebot_model::suggest::did_you_mean;
+use agebot_model::{Part, State};
 
 /// Runs `agebot eval`. A request error names the file it is about, like a description error.
 pub fn run(args: &EvalArgs) -> Result<(), Failure> {
@@ -39,7 +40,7 @@ fn run_unnamed(args: &EvalArgs) -> Result<(), Failure> {
             v.check_plain(flag).map_err(Failure::Request)?;
         }
     }
-    let crate::input::LoadedRobot { robot, source } = crate::input::robot(&args.file, &args.chain)?;
+    let library = crate::input::library_robot(&args.file, &args.chain)?;
     if args.part.as_deref() == Some(whole::ALL) {
         if args.all_solutions {
             return Err(Failure::Request(
@@ -47,24 +48,27 @@ fn run_unnamed(args: &EvalArgs) -> Result<(), Failure> {
                     .into(),
             ));
         }
-        return output::print(&whole::evaluate(&robot, args)?, args.json);
+        return output::print(&whole::evaluate(library.model(), args)?, args.json);
     }
-    let name = resolve_part(&robot, args.part.as_deref())?;
-    let object = if let Some(part) = robot.serial_part(name) {
-        let mut backend = serial_backend(part, args.backend, &source)?;
-        serial::evaluate(part, backend.as_mut(), args)?
-    } else if let Some(part) = robot.parallel_part(name) {
-        if args.all_solutions {
+    let name = resolve_part(library.model(), args.part.as_deref())?;
+    let source = crate::input::Text {
+        shown: library.source_name(),
+        text: library.source_text().to_string(),
+    };
+    let object = match library.part(name)? {
+        Part::Serial(part) => {
+            let backend = serial_backend(part.model(), args.backend, &source)?;
+            serial::evaluate(part.with_backend(backend), args)?
+        }
+        Part::Parallel(part) => {
+            let backend = parallel_backend(part.model(), args.backend, &source)?;
+            parallel::evaluate(part.with_backend(backend), args)?
+        }
+        _ => {
             return Err(Failure::Request(format!(
-                "--all-solutions lists a serial part's IGM solutions; `{name}` is a parallel part, whose IGM has one solution per branch set in the robot file"
+                "part `{name}` cannot be evaluated"
             )));
         }
-        let mut backend = parallel_backend(part, args.backend, &source)?;
-        parallel::evaluate(part, backend.as_mut(), args)?
-    } else {
-        return Err(Failure::Request(format!(
-            "part `{name}` cannot be evaluated"
-        )));
     };
     output::print(&object, args.json)
 }
@@ -75,37 +79,46 @@ pub(crate) fn resolve_part<'r>(
     requested: Option<&str>,
 ) -> Result<&'r str, Failure> {
     let names = robot.part_names();
-    let list = names
-        .iter()
-        .map(|n| format!("`{n}`"))
-        .collect::<Vec<_>>()
-        .join(", ");
     match requested {
-        Some(name) => names.iter().copied().find(|n| *n == name).ok_or_else(|| {
-            let hint = did_you_mean(name, names.iter().copied())
-                .map_or(String::new(), |s| format!("; did you mean `{s}`?"));
-            Failure::Request(format!(
-                "robot `{}` has no part `{name}` (its parts: {list}){hint}",
-                robot.name
-            ))
-        }),
+        Some(name) => names
+            .iter()
+            .copied()
+            .find(|n| *n == name)
+            .ok_or_else(|| Failure::Request(agebot_model::facade::unknown_part(robot, name))),
         None if names.len() == 1 => Ok(names[0]),
         None => Err(Failure::Request(format!(
-            "robot `{}` has several parts ({list}): choose one with --part",
-            robot.name
+            "robot `{}` has several parts ({}): choose one with --part",
+            robot.name,
+            agebot_model::facade::part_list(&names)
         ))),
     }
 }
 
-/// Checks the number of values of an input vector.
+/// Checks the number of values of an input vector (the library's message).
 fn expect_len(name: &str, values: &[f64], n: usize, what: &str) -> Result<(), Failure> {
-    if values.len() == n {
-        Ok(())
-    } else {
-        Err(Failure::Request(format!(
-            "--{name} has {} value{}, the part has {n} {what}",
-            values.len(),
-            if values.len() == 1 { "" } else { "s" }
-        )))
+    agebot_model::facade::expect_len(name, values, n, what).map_err(Failure::Request)
+}
+
+/// The request's flags as the library's state (SI values; angle units were checked against
+/// their coordinates by the part's module).
+fn state(args: &EvalArgs) -> State<'_> {
+    fn values(v: &Option<Values>) -> Option<&[f64]> {
+        v.as_ref().map(|v| v.0.as_slice())
     }
+    let mut state = State::default();
+    state.q = values(&args.q);
+    state.qd = values(&args.qd);
+    state.qdd = values(&args.qdd);
+    state.x = values(&args.x);
+    state.xd = values(&args.xd);
+    state.xdd = values(&args.xdd);
+    state.seed = values(&args.seed);
+    state.tau = values(&args.tau);
+    state.wrench = values(&args.wrench);
+    state.elbow = args.elbow.map(|e| match e {
+        Elbow::Positive => agebot_model::Elbow::Positive,
+        Elbow::Negative => agebot_model::Elbow::Negative,
+    });
+    state.all_solutions = args.all_solutions;
+    state
 }
