@@ -59,3 +59,8 @@ pub use facade::{
     Elbow, Error, Evaluation, ParallelEvaluation, ParallelPart, Part, PartKind, Robot,
     SerialEvaluation, SerialPart, State, UrdfChain,
 };
+
+/// docs/library.md's Rust quick start, run as a doctest.
+#[cfg(all(doctest, feature = "numeric"))]
+#[doc = include_str!("../../docs/library.md")]
+pub struct LibraryDoc;

@@ -1,0 +1,66 @@
+"""Type stubs of the agebot package (the Rust extension module `agebot._agebot`)."""
+
+from os import PathLike
+from typing import Any, Literal, Optional, Sequence, Union
+
+__version__: str
+
+class ModelError(ValueError):
+    """A robot file that cannot be loaded, or a request a part cannot answer; the message is
+    the command line's (file:line:column and field, or the file and the value)."""
+
+class Robot:
+    """A validated robot description (YAML, or a URDF chain)."""
+
+    @staticmethod
+    def from_path(
+        path: Union[str, PathLike[str]],
+        *,
+        base: Optional[str] = None,
+        tip: Optional[str] = None,
+        gravity: Optional[Sequence[float]] = None,
+    ) -> Robot: ...
+    @staticmethod
+    def from_str(
+        origin: str,
+        text: str,
+        *,
+        base: Optional[str] = None,
+        tip: Optional[str] = None,
+        gravity: Optional[Sequence[float]] = None,
+    ) -> Robot: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def parts(self) -> list[str]:
+        """The parts' names, as the description lists them."""
+    def part(self, name: str) -> Part:
+        """The part `name`; raises ModelError for a name the robot has no part of."""
+
+class Part:
+    """A part of a robot: serial or parallel."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def kind(self) -> Literal["serial", "parallel"]: ...
+    @property
+    def actuated_names(self) -> list[str]:
+        """The actuated joints in the order of q (a parallel part's as chain.joint)."""
+    def evaluate(
+        self,
+        *,
+        q: Optional[Sequence[float]] = None,
+        qd: Optional[Sequence[float]] = None,
+        qdd: Optional[Sequence[float]] = None,
+        x: Optional[Sequence[float]] = None,
+        xd: Optional[Sequence[float]] = None,
+        xdd: Optional[Sequence[float]] = None,
+        tau: Optional[Sequence[float]] = None,
+        wrench: Optional[Sequence[float]] = None,
+        seed: Optional[Sequence[float]] = None,
+        elbow: Optional[Literal["positive", "negative"]] = None,
+        all_solutions: bool = False,
+    ) -> dict[str, Any]:
+        """The keys of `agebot eval --json` (docs/eval-json.md): numpy float64 arrays for
+        vectors and matrices, Python scalars, strings and booleans as the JSON has them."""
