@@ -275,7 +275,18 @@ fn every_command_line_request_error_is_catalogued() {
             templates.push((name.clone(), t));
         }
     }
-    assert!(templates.len() > 8, "the extraction broke: {templates:?}");
+    // The request errors `agebot eval` reports through the library's facade (which the
+    // Python package reports alike).
+    for file in rust_files(&repo_path("agebot-model/src/facade")) {
+        let src = std::fs::read_to_string(&file).unwrap();
+        let name = file.file_name().unwrap().to_string_lossy().to_string();
+        for call in ["request(format!(", "Err(format!("] {
+            for t in call_literals(&src, call, Some(0)) {
+                templates.push((name.clone(), t));
+            }
+        }
+    }
+    assert!(templates.len() > 20, "the extraction broke: {templates:?}");
     assert_catalogued(&templates, "command-line errors");
 }
 
