@@ -7,7 +7,8 @@
 use agebot_model::backend::{InterpretedSerial, SerialBackend};
 use agebot_model::runtime::{self, SerialData};
 use agebot_model::{Robot, State};
-use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
 
 fn facade_vs_interpreter(c: &mut Criterion) {
     let robot = Robot::from_path(concat!(
