@@ -463,3 +463,54 @@ fn the_workspace_keeps_platform_poses_within_the_actuators_position_limits() {
     let tight = valid(Some("[1.9, 2.3]"));
     assert!(tight > 0 && tight < free * 9 / 10, "{tight} of {free} kept");
 }
+
+/// A parallel part's eval reports its actuators against their limits: the five-bar's left
+/// motor sits at 2.116 rad at home (x = 0.02, 0.38) and holds a torque there; with a position
+/// limit of [-2, 2] rad and an effort limit below that torque both are reported, each with the
+/// value `q` and `inverse_dynamics` give, and wide limits report nothing.
+#[test]
+fn a_parallel_part_reports_its_actuators_outside_their_limits() {
+    let text = std::fs::read_to_string(format!(
+        "{}/robots/five-bar.yaml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let eval_with = |limits: &str| -> Value {
+        let file = dir.path().join("five-bar.yaml");
+        let with = text.replacen(
+            "name: q1\n            type: revolute",
+            &format!("name: q1\n            type: revolute\n            limits: {limits}"),
+            1,
+        );
+        std::fs::write(&file, with).unwrap();
+        let out = agebot(&["eval", file.to_str().unwrap(), "--x", "0.02,0.38", "--json"]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let wide = eval_with("{position: [-3, 3], effort: 1000}");
+    assert_eq!(wide["within_limits"], true);
+    assert!(violations(&wide).is_empty());
+    let q1 = numbers(&wide["q"])[0];
+    let torque = numbers(&wide["inverse_dynamics"])[0].abs();
+    assert!(
+        (q1 - 2.116).abs() < 1e-3 && torque > 0.1,
+        "q1 {q1}, torque {torque}"
+    );
+    let tight = eval_with(&format!("{{position: [-2, 2], effort: {}}}", torque / 2.0));
+    assert_eq!(tight["within_limits"], false);
+    let found = violations(&tight);
+    assert!(
+        found.contains(&("left.q1".into(), "position_upper".into(), q1, 2.0)),
+        "{found:?}"
+    );
+    assert!(
+        found.contains(&("left.q1".into(), "effort".into(), torque, torque / 2.0)),
+        "{found:?}"
+    );
+    assert_eq!(found.len(), 2, "{found:?}");
+}

@@ -10,6 +10,7 @@
 //! no counterpart of yet.
 
 use super::json::{Object, names, vector, vector_rows};
+use super::limits::{LimitViolation, limit_violations};
 use super::request::expect_len;
 use super::{Error, State};
 use crate::backend::{InterpretedParallel, ParallelBackend};
@@ -83,6 +84,11 @@ pub struct ParallelEvaluation {
     pub actuated_names: Vec<String>,
     /// The platform coordinates' names.
     pub x_names: Vec<&'static str>,
+    /// No actuator value (`q`, `qd`, `qdd`, and `inverse_dynamics` against the effort limits)
+    /// is outside its joint's `limits:`.
+    pub within_limits: bool,
+    /// The values outside their limits, actuators named as in `actuated_names`.
+    pub limit_violations: Vec<LimitViolation>,
 }
 
 impl ParallelEvaluation {
@@ -129,6 +135,16 @@ impl ParallelEvaluation {
         out.insert("backend".into(), self.backend.into());
         out.insert("actuated_names".into(), names(&self.actuated_names));
         out.insert("x_names".into(), names(&self.x_names));
+        out.insert("within_limits".into(), self.within_limits.into());
+        out.insert(
+            "limit_violations".into(),
+            serde_json::Value::Array(
+                self.limit_violations
+                    .iter()
+                    .map(LimitViolation::to_json)
+                    .collect(),
+            ),
+        );
         out
     }
 }
@@ -262,7 +278,32 @@ impl<'r> ParallelPart<'r> {
             Some((iterations, modes)) => (Some(iterations), Some(modes)),
             None => (None, None),
         };
+        let actuated_names = part.actuated_names();
+        let actuators: Vec<&crate::model::Joint> = part
+            .chains
+            .iter()
+            .flat_map(|c| &c.serial.joints[..c.actuated])
+            .collect();
+        // A revolute actuator's wrapped angle is checked a turn up or down where that turn
+        // gets it within its limits: the same configuration.
+        let q_in_limits: Vec<f64> = actuators
+            .iter()
+            .zip(&e.q)
+            .map(|(j, &q)| j.limits.turned_into_limits(q, j.kind))
+            .collect();
+        let limit_violations = limit_violations(
+            &actuators,
+            &actuated_names,
+            [
+                Some(&q_in_limits),
+                Some(&e.qd),
+                Some(&e.qdd),
+                Some(&e.inverse_dynamics),
+            ],
+        );
         Ok(ParallelEvaluation {
+            within_limits: limit_violations.is_empty(),
+            limit_violations,
             part: part.name.clone(),
             xd: xd.to_vec(),
             xdd: xdd.to_vec(),
@@ -282,7 +323,7 @@ impl<'r> ParallelPart<'r> {
             forward_dynamics,
             forward_dynamics_xdd,
             backend: self.backend.backend_name(),
-            actuated_names: part.actuated_names(),
+            actuated_names,
             x_names: part.motion.coordinate_names().to_vec(),
         })
     }
