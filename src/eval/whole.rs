@@ -8,7 +8,7 @@ use super::expect_len;
 use super::output::{Object, rows, vector};
 use crate::cli::{Backend, EvalArgs};
 use crate::report::Failure;
-use agebot_model::model::{JointKind, PartId, Robot, TaskSource};
+use agebot_model::model::{JointKind, PartId, Robot};
 use agebot_model::runtime::whole::{
     Workspace, actuator_dynamics, dgm, forward_dynamics, gravity, igm, potential_energy,
     task_jacobian, task_motion, task_values,
@@ -21,22 +21,7 @@ fn task_angles(robot: &Robot) -> Vec<bool> {
         .composition
         .task
         .iter()
-        .flat_map(|g| -> Vec<bool> {
-            match &g.source {
-                TaskSource::Part(PartId::Serial(i)) => robot.serial[*i]
-                    .task
-                    .iter()
-                    .map(|t| t.axis.is_rotation())
-                    .collect(),
-                TaskSource::Part(PartId::Parallel(i)) => {
-                    let motion = &robot.parallel[*i].motion;
-                    (0..g.dim()).map(|k| motion.is_angle(k)).collect()
-                }
-                TaskSource::Frame { coordinates, .. } => {
-                    coordinates.iter().map(|t| t.axis.is_rotation()).collect()
-                }
-            }
-        })
+        .flat_map(|g| robot.task_angles(g))
         .collect()
 }
 

@@ -114,6 +114,26 @@ impl Robot {
         self.actuated_joints().iter().map(|j| j.kind).collect()
     }
 
+    /// Per coordinate of task group `group`, in order, whether it is an angle (rad; else a
+    /// length, m).
+    #[must_use]
+    pub fn task_angles(&self, group: &super::TaskGroup) -> Vec<bool> {
+        match &group.source {
+            super::TaskSource::Part(PartId::Serial(i)) => self.serial[*i]
+                .task
+                .iter()
+                .map(|t| t.axis.is_rotation())
+                .collect(),
+            super::TaskSource::Part(PartId::Parallel(i)) => {
+                let motion = &self.parallel[*i].motion;
+                (0..group.dim()).map(|k| motion.is_angle(k)).collect()
+            }
+            super::TaskSource::Frame { coordinates, .. } => {
+                coordinates.iter().map(|t| t.axis.is_rotation()).collect()
+            }
+        }
+    }
+
     /// The actuators' joints (their kinds, limits), in the order of [`Self::actuated_names`].
     #[must_use]
     pub fn actuated_joints(&self) -> Vec<&Joint> {

@@ -9,7 +9,7 @@ use super::plant::Plant;
 use super::tracking::{Tracking, TrackingFailure, TrackingOptions, simulate_tracking};
 use super::{Actuator, Progress, Sample, Simulation, SimulationError};
 use crate::comparison::whole_task_motion;
-use crate::model::{JointKind, PartId, Robot, TaskSource};
+use crate::model::{JointKind, Robot};
 use crate::runtime::KinematicsError;
 use crate::runtime::ldlt::{ldlt_factor, ldlt_solve};
 use crate::runtime::whole::{
@@ -232,20 +232,7 @@ fn group_coordinates(robot: &Robot, scenario: &Scenario) -> (Vec<String>, Vec<&'
     else {
         return (Vec::new(), Vec::new());
     };
-    let angles: Vec<bool> = match &g.source {
-        TaskSource::Part(PartId::Serial(i)) => robot.serial[*i]
-            .task
-            .iter()
-            .map(|t| t.axis.is_rotation())
-            .collect(),
-        TaskSource::Part(PartId::Parallel(i)) => {
-            let motion = &robot.parallel[*i].motion;
-            (0..g.dim()).map(|k| motion.is_angle(k)).collect()
-        }
-        TaskSource::Frame { coordinates, .. } => {
-            coordinates.iter().map(|t| t.axis.is_rotation()).collect()
-        }
-    };
+    let angles = robot.task_angles(g);
     let units = angles
         .iter()
         .map(|&a| if a { "rad" } else { "m" })
