@@ -535,7 +535,7 @@ fn free_motion_of_the_whole_agebot_conserves_its_energy() {
 
 /// The same over 2 s (long: run with `--ignored`).
 #[test]
-#[ignore = "long: 2 s of free motion"]
+#[ignore = "long (2 s of free motion): cargo test -p agebot-model --test whole_exact_dynamics -- --ignored"]
 fn free_motion_of_the_whole_agebot_conserves_its_energy_over_two_seconds() {
     let (drift, peak) = free_motion_drift(1e-3, 2000);
     eprintln!("free motion, 2 s: T reaches {peak:.3e} J, T + V drifts {drift:.2e} J");

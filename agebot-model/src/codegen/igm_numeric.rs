@@ -138,12 +138,7 @@ pub(super) fn igm_numeric_items(model: &SerialModel) -> TokenStream {
         .iter()
         .map(|j| matches!(j.kind, JointKind::Revolute));
     // The interpreter's span of the prismatic starts: the chain's size, at least 1 m.
-    let size = model
-        .joints
-        .iter()
-        .map(|j| j.dh.a.abs() + j.dh.d.abs())
-        .sum::<f64>()
-        .max(1.0);
+    let size = model.reach().max(1.0);
     let size = Literal::f64_unsuffixed(size);
     quote! {
         #[doc = "Which joints are revolute (their angles are wrapped to (-pi, pi]), for the numeric IGM."]

@@ -96,13 +96,7 @@ pub fn workspace(robot: &Robot, group: &str, draws: usize) -> Result<Workspace2d
                 PlatformMotion::Planar | PlatformMotion::Translational { .. } => p
                     .chains
                     .iter()
-                    .map(|ch| {
-                        ch.serial
-                            .joints
-                            .iter()
-                            .map(|j| j.dh.a.abs() + j.dh.d.abs())
-                            .sum::<f64>()
-                    })
+                    .map(|ch| ch.serial.reach())
                     .fold(0.0, f64::max),
                 PlatformMotion::Spherical { .. } => std::f64::consts::FRAC_PI_4,
                 // Metres and radians alike: a small box about home, where a Gough–Stewart

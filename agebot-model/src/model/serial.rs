@@ -62,6 +62,17 @@ impl SerialModel {
         self.joints.len()
     }
 
+    /// The sum of the DH rows' `|a| + |d|`, m: the chain's length from F_0 to the flange at
+    /// zero joint values, a bound on how far it reaches (the IGM's starts and the parallel
+    /// DGM's seed grids are spread over it).
+    #[must_use]
+    pub fn reach(&self) -> f64 {
+        self.joints
+            .iter()
+            .map(|j| j.dh.a.abs() + j.dh.d.abs())
+            .sum()
+    }
+
     /// The total mass of the moving links and the payload, kg.
     #[must_use]
     pub fn moving_mass(&self) -> f64 {

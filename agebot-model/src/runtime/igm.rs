@@ -290,12 +290,7 @@ fn sort_by_distance(model: &SerialModel, solutions: &mut [Vec<f64>], from: &[f64
 /// The deterministic starts beyond the seed: q = 0, then a xorshift sequence, angles uniform in
 /// (-pi, pi] and prismatic joints within the chain's size either way.
 fn starts(model: &SerialModel, extra: usize) -> impl Iterator<Item = Vec<f64>> + '_ {
-    let size: f64 = model
-        .joints
-        .iter()
-        .map(|j| j.dh.a.abs() + j.dh.d.abs())
-        .sum::<f64>()
-        .max(1.0);
+    let size = model.reach().max(1.0);
     let mut state = 0x9e37_79b9_7f4a_7c15_u64;
     std::iter::once(vec![0.0; model.nq()]).chain((0..extra).map(move |_| {
         model

@@ -97,12 +97,7 @@ fn seeds(model: &ParallelModel) -> Vec<Vec<f64>> {
                 .chains
                 .iter()
                 .map(|c| {
-                    let reach: f64 = c
-                        .serial
-                        .joints
-                        .iter()
-                        .map(|j| j.dh.a.abs() + j.dh.d.abs())
-                        .sum();
+                    let reach = c.serial.reach();
                     (c.base.pos.x - cx).hypot(c.base.pos.y - cy) + reach
                 })
                 .fold(0.0, f64::max);
@@ -163,12 +158,7 @@ fn seeds(model: &ParallelModel) -> Vec<Vec<f64>> {
                 .chains
                 .iter()
                 .map(|c| {
-                    let reach: f64 = c
-                        .serial
-                        .joints
-                        .iter()
-                        .map(|j| j.dh.a.abs() + j.dh.d.abs())
-                        .sum();
+                    let reach = c.serial.reach();
                     (c.base.pos - centre).norm() + reach
                 })
                 .fold(0.0, f64::max);
