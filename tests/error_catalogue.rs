@@ -49,6 +49,9 @@ fn example(name: &str) -> KinematicsError {
             joint: 1,
             ratio: 0.0,
         },
+        "OtherWorkingMode" => KinematicsError::OtherWorkingMode {
+            chains: "`right`".into(),
+        },
         "InputLength" => KinematicsError::InputLength {
             name: "q".into(),
             expected: 4,
@@ -66,6 +69,7 @@ fn example(name: &str) -> KinematicsError {
         | KinematicsError::ChainSingular { .. }
         | KinematicsError::NonFinite { .. }
         | KinematicsError::MassMatrixSingular { .. }
+        | KinematicsError::OtherWorkingMode { .. }
         | KinematicsError::InputLength { .. } => e,
     }
 }
@@ -89,7 +93,7 @@ fn every_kinematics_error_variant_is_catalogued_with_its_exact_message() {
     let variants = declared_variants();
     assert_eq!(
         variants.len(),
-        9,
+        10,
         "{variants:?}: update this test and docs/errors.md"
     );
     for v in &variants {

@@ -17,7 +17,8 @@ use crate::backend::{InterpretedParallel, ParallelBackend};
 use crate::model::ParallelModel;
 use crate::runtime::KinematicsError;
 use crate::runtime::parallel::{
-    ActuatorDynamics, ParallelData, actuator_dynamics, assembly_modes, forward_dynamics,
+    ActuatorDynamics, ParallelData, actuator_dynamics, assembly_modes, chains_off_working_mode,
+    dgm, forward_dynamics,
 };
 use nalgebra::{DMatrix, DVector};
 
@@ -225,7 +226,15 @@ impl<'r> ParallelPart<'r> {
             if let Some(seed) = state.seed {
                 self.expect("seed", seed, m, "platform coordinates")?;
             }
-            let solution = self.backend.dgm(q, state.seed).map_err(rejected)?;
+            let mut solution = self.backend.dgm(q, state.seed).map_err(rejected)?;
+            let mut data = ParallelData::new(part);
+            if !chains_off_working_mode(part, &mut data, q, &solution.x).is_empty() {
+                // Generated code's Newton (a controller's, warm-started, without the
+                // interpreter's search of the assembly modes) closed the loops with a chain on
+                // its other branch: the interpreter's DGM gives the assembly of the stated
+                // working mode, or says there is none.
+                solution = dgm(part, &mut data, q, state.seed).map_err(rejected)?;
+            }
             let modes = assembly_modes(part, q).map_err(rejected)?;
             (
                 solution.x,

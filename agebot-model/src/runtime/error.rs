@@ -63,6 +63,16 @@ pub enum KinematicsError {
         /// sigma_max / sigma_min of the chain's closure Jacobian (infinite when rank-deficient).
         condition: f64,
     },
+    /// The DGM closed the loops only with a chain on another branch than the one the robot
+    /// file states (another working mode of the mechanism), and no assembly of the stated
+    /// working mode was found for these actuator positions.
+    #[error(
+        "the actuator positions assemble the mechanism near the seed only with chain(s) {chains} on another branch than the robot file's `igm: {{branch: ...}}` (another working mode), and no assembly of the stated working mode was found; give a seed near one, or check the branches"
+    )]
+    OtherWorkingMode {
+        /// The chains off their branch, as `` `left`, `right` ``.
+        chains: String,
+    },
     /// An input is NaN or infinite.
     #[error("input `{name}` has a non-finite value")]
     NonFinite {

@@ -13,6 +13,7 @@
 use super::closure::{loop_jacobian, loop_residual};
 use super::linalg::{check_condition_lu, wrap_angle};
 use super::newton::{self, Problem};
+use super::working_mode::in_working_mode;
 use super::{ParallelData, compute_igm, igm::check_input, platform_pose};
 use crate::math::Frame;
 use crate::model::{ChainIgm, JointKind, ParallelModel, PlatformMotion};
@@ -42,14 +43,18 @@ pub struct DgmSolution {
 
 /// Solves the DGM for the actuated coordinates `q` (m values) by Newton from the pose `seed`
 /// (default the model's home pose). The passive coordinates start from the IGM at the seed.
+/// The solution is an assembly of the working mode the robot file states: where Newton closes
+/// the loops with a chain on its other branch, the assembly mode of the stated working mode
+/// nearest the seed is returned instead ([`super::chains_off_working_mode`]).
 ///
 /// # Errors
 /// [`KinematicsError::NoConvergence`] when the loops do not close within
 /// [`DGM_MAX_ITERATIONS`] steps or the residual stops decreasing (no assembly near the seed,
 /// or none at all for these actuator positions); [`KinematicsError::Singular`] when the
 /// solution reached is singular (condition number of the loop-closure Jacobian above
-/// [`super::SINGULAR_CONDITION`]); [`KinematicsError::Unsupported`] / [`KinematicsError::NonFinite`]
-/// for bad inputs.
+/// [`super::SINGULAR_CONDITION`]); [`KinematicsError::OtherWorkingMode`] when the loops close
+/// only with a chain off its stated branch; [`KinematicsError::Unsupported`] /
+/// [`KinematicsError::NonFinite`] for bad inputs.
 pub fn dgm(
     model: &ParallelModel,
     data: &mut ParallelData<f64>,
@@ -60,7 +65,9 @@ pub fn dgm(
     let seed = seed.unwrap_or(&model.home);
     check_input(model, "seed", seed)?;
     let start = initial_state(model, data, q, seed);
-    solve_from(model, data, start)
+    let found = solve_from(model, data, start)?;
+    // Newton may close the loops with a chain on its other branch (another working mode).
+    in_working_mode(model, data, q, seed, found)
 }
 
 /// The unknowns of the loop closure.

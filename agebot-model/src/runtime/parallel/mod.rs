@@ -66,6 +66,7 @@ mod parallel_data;
 mod point_loads;
 mod pose;
 mod statics;
+mod working_mode;
 
 pub use assembly::{MODE_CLOSURE_TOLERANCE, assembly_modes, same_pose};
 pub use closure::{loop_condition_bound_squared, loop_jacobian, loop_residual, loop_size};
@@ -120,3 +121,4 @@ pub use pose::{
     project_wrench,
 };
 pub use statics::{compute_gravity, compute_gravity_in, compute_platform_forces};
+pub use working_mode::{WORKING_MODE_TOLERANCE, chains_off_working_mode};
