@@ -99,6 +99,46 @@ def requests(binary):
                 yield sel + ["--x", csv(near), "--all-solutions", "--json"]
         yield [robot, "--part", "nosuch", "--q", "0", "--json"]
     yield ["robots/agebot.yaml", "--part", "all", "--q", "0,0,0,0,0.1,0.1,0.1", "--json"]
+    yield from whole_requests(binary)
+
+
+def whole_requests(binary):
+    """`--part all` on the two-part robots: by actuators, by task (with rates and forces), and
+    the requests it refuses."""
+    wrist = "0.1445921267793023,0.15169902474081073,0.14044034135595265"  # x = (0.05, 0.1, -0.1)
+    for robot, q in [("robots/agebot.yaml", "0.1,0.2,-0.3,0.4," + wrist),
+                     ("robots/agebot-2scara.yaml", "0.1,0.2,-0.3,0.4," + wrist),  # no assembly
+                     # the five-bar's point at (0.15, 0.9) m: its stated working mode
+                     ("robots/agebot-2scara.yaml",
+                      "0.1,0.5963816003377561,1.8591631724106303,0.4," + wrist),
+                     ("robots/five-bar.yaml", None)]:
+        sel = [robot, "--part", "all"]
+        yield sel + ["--json"]  # neither --x nor --q: the message lists both
+        if q is None:
+            # Its actuators' count from that message; each a little off zero.
+            message = run(binary, sel + ["--json"])["stderr"]
+            found = re.search(r"--q \((\d+) values", message)
+            if not found:
+                continue
+            q = csv([0.05 * (k + 1) for k in range(int(found.group(1)))])
+        yield sel + ["--q", q, "--json"]
+        yield sel + ["--q", q]
+        out = run(binary, sel + ["--q", q, "--json"])
+        if out["rc"] != 0:
+            continue
+        x = json.loads(out["stdout"])["x"]
+        n = len(x)
+        xd = csv([0.02 * (k + 1) * (-1) ** k for k in range(n)])
+        tau = csv([1.0 + 0.5 * k for k in range(n)])
+        yield sel + ["--x", csv(x), "--json"]
+        yield sel + ["--x", csv(x), "--xd", xd, "--json"]
+        yield sel + ["--x", csv(x), "--xd", xd, "--tau", tau, "--json"]
+        yield sel + ["--q", q, "--tau", tau, "--json"]
+        yield sel + ["--x", csv(x), "--xd", xd]
+        for bad in (["--q", q, "--qd", "0"], ["--xd", xd], ["--q", "0,1"], ["--x", "0"],
+                    ["--q", q, "--backend", "generated"], ["--q", q, "--all-solutions"],
+                    ["--q", q, "--tau", "1"], ["--x", csv(x), "--seed", "0"]):
+            yield sel + bad + ["--json"]
 
 
 def fnv1a64(data):

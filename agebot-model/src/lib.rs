@@ -57,7 +57,7 @@ pub mod urdf;
 #[cfg(feature = "numeric")]
 pub use facade::{
     Elbow, Error, Evaluation, ParallelEvaluation, ParallelPart, Part, PartKind, Robot,
-    SerialEvaluation, SerialPart, State, UrdfChain,
+    SerialEvaluation, SerialPart, State, UrdfChain, WholeEvaluation, WholePart,
 };
 
 /// docs/library.md's Rust quick start, run as a doctest.

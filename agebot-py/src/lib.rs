@@ -100,8 +100,9 @@ impl Robot {
         self.inner.parts().into_iter().map(String::from).collect()
     }
 
-    /// The part `name` (serial or parallel). Raises ModelError for a name the robot has no
-    /// part of, and for `"all"` (the whole robot is not in the library yet).
+    /// The part `name` (serial or parallel), or `"all"`: the whole robot, every part mounted
+    /// on its parent (`agebot eval --part all`). Raises ModelError for a name the robot has
+    /// no part of.
     fn part(&self, name: &str) -> PyResult<Part> {
         let part = self.inner.part(name).map_err(model_error)?;
         Ok(Part {
@@ -138,7 +139,7 @@ impl Part {
         self.name.clone()
     }
 
-    /// `"serial"` or `"parallel"`.
+    /// `"serial"`, `"parallel"` or `"robot"` (the whole robot, `part("all")`).
     #[getter]
     fn kind(&self) -> &'static str {
         self.kind.name()
@@ -158,7 +159,10 @@ impl Part {
     ///   the IGM; `tau` adds `forward_dynamics`, `wrench` adds `joint_forces`,
     ///   `all_solutions=True` (with `x`) adds `solutions`;
     /// - parallel: `x` (with `xd`, `xdd`), or `q` (with `seed`) through the DGM, which adds
-    ///   `converged_in` and `assembly_modes`; `tau` adds `forward_dynamics`.
+    ///   `converged_in` and `assembly_modes`; `tau` adds `forward_dynamics`;
+    /// - the whole robot (`"all"`): `x` (every task group's coordinates; with `xd` the
+    ///   whole IIGM and the velocity terms) or `q` (every actuator's, the whole DGM); `tau`
+    ///   adds `forward_dynamics` over every actuator.
     ///
     /// Returns a dict with the JSON contract's keys (docs/eval-json.md). Raises ModelError
     /// with the command line's message for a value of the wrong length, a value that does not

@@ -21,7 +21,12 @@ def assert_same(py, js, where):
     compared = 0
     for key, want in js.items():
         got = py[key]
-        if key in LIST_KEYS:
+        if isinstance(want, dict):  # the whole robot's `parts`
+            assert isinstance(got, dict), f"{where}: {key}"
+            for name in want:
+                compared += assert_same(got.get(name, {}), want[name], f"{where}: {key}.{name}")
+            assert list(got) == list(want), f"{where}: {key}: names differ"
+        elif key in LIST_KEYS:
             assert isinstance(got, list) and got == want, f"{where}: {key}"
             compared += 1
         elif isinstance(want, list) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in want):
@@ -101,3 +106,38 @@ def test_every_bundled_part_equals_the_cli():
     assert requests >= 49, requests
     assert values >= 6000, values
     print(f"{requests} requests, {values} values equal")
+
+
+def test_the_whole_robot_equals_the_cli():
+    """`robot.part("all")` is `agebot eval --part all`: by actuators (the whole DGM), by task
+    (the whole IGM, with xd the IIGM and the velocity terms, with tau the forward dynamics)."""
+    os.chdir(ROOT)
+    requests = values = 0
+    # The arm's actuators, then the wrist's leg lengths at platform angles (0.05, 0.1, -0.1);
+    # the 2SCARA's cranks put its five-bar's point at (0.15, 0.9) m.
+    wrist = [0.1445921267793023, 0.15169902474081073, 0.14044034135595265]
+    for robot_path, q in (
+        ("robots/agebot.yaml", [0.1, 0.2, -0.3, 0.4, *wrist]),
+        ("robots/agebot-2scara.yaml", [0.1, 0.5963816003377561, 1.8591631724106303, 0.4, *wrist]),
+    ):
+        whole = agebot.Robot.from_path(robot_path).part("all")
+        assert whole.kind == "robot" and whole.name == "all"
+        n = len(whole.actuated_names)
+        assert n == len(q)
+        at_q = whole.evaluate(q=q)
+        x = at_q["x"].tolist()
+        xd = [0.02 * (k + 1) * (-1) ** k for k in range(len(x))]
+        tau = [1.0 + 0.5 * k for k in range(n)]
+        for kwargs, flags in [
+            (dict(q=q), ["--q", csv(q)]),
+            (dict(x=x, xd=xd), ["--x", csv(x), "--xd", csv(xd)]),
+            (dict(x=x, xd=xd, tau=tau), ["--x", csv(x), "--xd", csv(xd), "--tau", csv(tau)]),
+        ]:
+            where = f"{robot_path} all {flags}"
+            want = cli_json([robot_path, "--part", "all", *flags])
+            assert "mass_matrix" in want and "parts" in want, where
+            values += assert_same(whole.evaluate(**kwargs), want, where)
+            requests += 1
+    assert requests == 6 and values >= 500, (requests, values)
+    with pytest.raises(agebot.ModelError, match="--qd does not apply to --part all"):
+        whole.evaluate(q=q, qd=q)

@@ -2,7 +2,6 @@
 //!
 //! Keys are never renamed or removed; new ones are only added.
 
-mod limits;
 mod output;
 mod parallel;
 mod serial;
@@ -41,14 +40,10 @@ fn run_unnamed(args: &EvalArgs) -> Result<(), Failure> {
         }
     }
     let library = crate::input::library_robot(&args.file, &args.chain)?;
-    if args.part.as_deref() == Some(whole::ALL) {
-        if args.all_solutions {
-            return Err(Failure::Request(
-                "--all-solutions lists a serial part's IGM solutions; choose the part with --part"
-                    .into(),
-            ));
-        }
-        return output::print(&whole::evaluate(library.model(), args)?, args.json);
+    if args.part.as_deref() == Some(agebot_model::facade::ALL)
+        && let Part::Whole(whole) = library.part(agebot_model::facade::ALL)?
+    {
+        return output::print(&whole::evaluate(whole, args)?, args.json);
     }
     let name = resolve_part(library.model(), args.part.as_deref())?;
     let source = crate::input::Text {
@@ -92,11 +87,6 @@ pub(crate) fn resolve_part<'r>(
             agebot_model::facade::part_list(&names)
         ))),
     }
-}
-
-/// Checks the number of values of an input vector (the library's message).
-fn expect_len(name: &str, values: &[f64], n: usize, what: &str) -> Result<(), Failure> {
-    agebot_model::facade::expect_len(name, values, n, what).map_err(Failure::Request)
 }
 
 /// The request's flags as the library's state (SI values; angle units were checked against

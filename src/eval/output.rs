@@ -55,5 +55,3 @@ fn fmt_number(x: f64) -> String {
         format!("{x:.6e}")
     }
 }
-
-pub use agebot_model::facade::json::{rows, vector};

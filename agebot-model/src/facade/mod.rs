@@ -1,6 +1,6 @@
 //! The library's front door: load a robot, pick a part, evaluate it at a state.
 //!
-//! One shape for every part, serial or parallel: [`Robot::from_path`] (YAML, or a URDF file
+//! One shape for every part, serial, parallel or the whole robot (`all`): [`Robot::from_path`] (YAML, or a URDF file
 //! imported as `agebot import` does), [`Robot::part`] giving a [`Part`] whose
 //! [`Part::evaluate`] takes a [`State`] and returns an [`Evaluation`] whose fields carry the
 //! names of the `agebot eval --json` contract's keys (docs/eval-json.md), and whose
@@ -35,6 +35,7 @@ mod request;
 mod robot;
 mod serial;
 mod state;
+mod whole;
 
 pub use error::Error;
 pub use limits::{LimitViolation, limit_violations};
@@ -44,3 +45,4 @@ pub use request::expect_len;
 pub use robot::{Robot, UrdfChain, part_list, unknown_part};
 pub use serial::{SerialEvaluation, SerialPart};
 pub use state::{Elbow, State};
+pub use whole::{ALL, PartPlacement, WholeEvaluation, WholePart};

@@ -1,9 +1,13 @@
-//! One handle for every part: serial or parallel.
+//! One handle for every part: serial, parallel, or the whole robot.
 
 use super::json::Object;
-use super::{Error, ParallelEvaluation, ParallelPart, SerialEvaluation, SerialPart, State};
+use super::{
+    Error, ParallelEvaluation, ParallelPart, SerialEvaluation, SerialPart, State, WholeEvaluation,
+    WholePart,
+};
 
-/// Whether a part is a serial chain or a parallel mechanism (`kind` in the JSON).
+/// Whether a part is a serial chain, a parallel mechanism, or the whole robot (`kind` in the
+/// JSON).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum PartKind {
@@ -11,15 +15,18 @@ pub enum PartKind {
     Serial,
     /// A parallel mechanism: `x` is its platform's pose, `q` its actuators'.
     Parallel,
+    /// The whole robot (`all`): `q` is every actuator's, `x` every task group's.
+    Robot,
 }
 
 impl PartKind {
-    /// `"serial"` or `"parallel"`, as the JSON's `kind`.
+    /// `"serial"`, `"parallel"` or `"robot"`, as the JSON's `kind`.
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Self::Serial => "serial",
             Self::Parallel => "parallel",
+            Self::Robot => "robot",
         }
     }
 }
@@ -33,6 +40,8 @@ pub enum Part<'r> {
     Serial(SerialPart<'r>),
     /// A parallel part.
     Parallel(ParallelPart<'r>),
+    /// The whole robot.
+    Whole(WholePart<'r>),
 }
 
 /// The quantities of one part at one state.
@@ -46,6 +55,8 @@ pub enum Evaluation {
     Serial(SerialEvaluation),
     /// A parallel part's.
     Parallel(ParallelEvaluation),
+    /// The whole robot's.
+    Whole(WholeEvaluation),
 }
 
 impl Part<'_> {
@@ -55,6 +66,7 @@ impl Part<'_> {
         match self {
             Self::Serial(p) => &p.model().name,
             Self::Parallel(p) => &p.model().name,
+            Self::Whole(_) => super::whole::ALL,
         }
     }
 
@@ -64,16 +76,18 @@ impl Part<'_> {
         match self {
             Self::Serial(_) => PartKind::Serial,
             Self::Parallel(_) => PartKind::Parallel,
+            Self::Whole(_) => PartKind::Robot,
         }
     }
 
     /// The actuated joints in the order of `q`: a serial part's joints (`theta1`), a parallel
-    /// part's actuated joints as `chain.joint`.
+    /// part's actuated joints as `chain.joint`, the whole robot's as `part.joint`.
     #[must_use]
     pub fn actuated_names(&self) -> Vec<String> {
         match self {
             Self::Serial(p) => p.joint_names(),
             Self::Parallel(p) => p.actuated_names(),
+            Self::Whole(p) => p.actuated_names(),
         }
     }
 
@@ -85,6 +99,7 @@ impl Part<'_> {
         Ok(match self {
             Self::Serial(p) => Evaluation::Serial(p.evaluate(state)?),
             Self::Parallel(p) => Evaluation::Parallel(p.evaluate(state)?),
+            Self::Whole(p) => Evaluation::Whole(p.evaluate(state)?),
         })
     }
 }
@@ -96,6 +111,7 @@ impl Evaluation {
         match self {
             Self::Serial(e) => e.to_json(),
             Self::Parallel(e) => e.to_json(),
+            Self::Whole(e) => e.to_json(),
         }
     }
 
@@ -104,7 +120,7 @@ impl Evaluation {
     pub fn serial(&self) -> Option<&SerialEvaluation> {
         match self {
             Self::Serial(e) => Some(e),
-            Self::Parallel(_) => None,
+            _ => None,
         }
     }
 
@@ -113,7 +129,16 @@ impl Evaluation {
     pub fn parallel(&self) -> Option<&ParallelEvaluation> {
         match self {
             Self::Parallel(e) => Some(e),
-            Self::Serial(_) => None,
+            _ => None,
+        }
+    }
+
+    /// The whole robot's evaluation, or `None`.
+    #[must_use]
+    pub fn whole(&self) -> Option<&WholeEvaluation> {
+        match self {
+            Self::Whole(e) => Some(e),
+            _ => None,
         }
     }
 }

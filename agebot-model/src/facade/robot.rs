@@ -1,14 +1,12 @@
 //! Loading a robot: a YAML description, or a URDF chain imported as `agebot import` does.
 
-use super::{Error, ParallelPart, Part, SerialPart};
+use super::whole::ALL;
+use super::{Error, ParallelPart, Part, SerialPart, WholePart};
 use crate::description::read_source;
 use crate::model;
 use crate::suggest::did_you_mean;
 use crate::urdf::import::{ImportOptions, is_urdf_path, to_yaml};
 use std::path::Path;
-
-/// The part name of the whole robot in `agebot eval --part all`.
-const ALL: &str = "all";
 
 /// Which chain of a URDF file to import (`agebot eval --base/--tip/--gravity`); ignored for
 /// YAML. The defaults are the importer's: the root link, the end of the only chain of moving
@@ -176,12 +174,12 @@ impl Robot {
         self.model.part_names()
     }
 
-    /// The part `name`, evaluated by the interpreter.
+    /// The part `name`, evaluated by the interpreter; `all` (a name no part may have) is the
+    /// whole robot, as `agebot eval --part all`.
     ///
     /// # Errors
     /// [`Error::Request`] for a name the robot has no part of (with the list of its parts and
-    /// the nearest name), and for `all` (the whole robot, `agebot eval --part all`), which the
-    /// facade does not evaluate yet.
+    /// the nearest name).
     pub fn part(&self, name: &str) -> Result<Part<'_>, Error> {
         if let Some(p) = self.model.serial_part(name) {
             return Ok(Part::Serial(SerialPart::new(p, &self.file)));
@@ -190,10 +188,7 @@ impl Robot {
             return Ok(Part::Parallel(ParallelPart::new(p, &self.file)));
         }
         if name == ALL {
-            return Err(Error::request(
-                &self.file,
-                "the whole robot (`all`) is not yet in the library's facade: evaluate it with `agebot eval --part all`",
-            ));
+            return Ok(Part::Whole(WholePart::new(&self.model, &self.file)));
         }
         Err(Error::request(&self.file, unknown_part(&self.model, name)))
     }

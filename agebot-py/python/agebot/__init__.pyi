@@ -35,18 +35,20 @@ class Robot:
     def parts(self) -> list[str]:
         """The parts' names, as the description lists them."""
     def part(self, name: str) -> Part:
-        """The part `name`; raises ModelError for a name the robot has no part of."""
+        """The part `name`, or `"all"` for the whole robot (every part mounted on its parent,
+        `agebot eval --part all`); raises ModelError for a name the robot has no part of."""
 
 class Part:
-    """A part of a robot: serial or parallel."""
+    """A part of a robot: serial, parallel, or the whole robot (`robot.part("all")`)."""
 
     @property
     def name(self) -> str: ...
     @property
-    def kind(self) -> Literal["serial", "parallel"]: ...
+    def kind(self) -> Literal["serial", "parallel", "robot"]: ...
     @property
     def actuated_names(self) -> list[str]:
-        """The actuated joints in the order of q (a parallel part's as chain.joint)."""
+        """The actuated joints in the order of q (a parallel part's as chain.joint, the whole
+        robot's as part.joint)."""
     def evaluate(
         self,
         *,
