@@ -2,6 +2,7 @@
 crash."""
 
 import math
+import os
 
 import pytest
 
@@ -80,10 +81,19 @@ def test_unknown_part():
     assert "its parts: `arm`, `wrist`" in str(e.value)
 
 
-def test_whole_robot_is_not_yet_in_the_package():
-    robot = agebot.Robot.from_path(str(ROOT / "robots/agebot.yaml"))
-    with pytest.raises(agebot.ModelError, match="not yet"):
-        robot.part("all")
+def test_whole_robot_errors_are_the_clis():
+    os.chdir(ROOT)  # the command line runs in the root: the messages name the same path
+    robot = agebot.Robot.from_path("robots/agebot.yaml")
+    whole = robot.part("all")
+    for kwargs, flags in [
+        (dict(q=[0.0] * 7, qdd=[0.0] * 7), ["--q", "0,0,0,0,0,0,0", "--qdd", "0,0,0,0,0,0,0"]),
+        (dict(q=[0.1, 0.2]), ["--q", "0.1,0.2"]),
+        (dict(xd=[0.0] * 7), ["--xd", "0,0,0,0,0,0,0"]),
+        (dict(q=[0.1, 0.2, -0.3, 0.4, 10.0, 10.0, 10.0]), ["--q", "0.1,0.2,-0.3,0.4,10,10,10"]),
+    ]:
+        with pytest.raises(agebot.ModelError) as e:
+            whole.evaluate(**kwargs)
+        assert str(e.value) == cli_message(["robots/agebot.yaml", "--part", "all", *flags, "--json"]), flags
 
 
 def test_non_finite_input_is_refused():
