@@ -1,5 +1,6 @@
 //! Criterion benchmarks of the generated code of the robots that show the framework is generic
-//! (the PUMA 560 and Panda arms and the hexaglide, and the whole-robot statics of the two AGEBOT designs),
+//! (the PUMA 560, Panda and UR5 arms, the hexaglide, the rotary Delta, and the whole-robot
+//! statics of the two AGEBOT designs),
 //! read as ratios within one run like the AGEBOT figures
 //! of `benches/kinematics.rs`: against a floor of bare `f64::sin_cos` calls measured in the same
 //! run (one per revolute joint of the arm, one per Euler angle of the platform), and against the
@@ -8,7 +9,7 @@
 //! Run: `cargo bench --bench generality`. Figures and the machine: docs/benchmarks.md.
 
 use agebot::generated::{
-    AgebotWhole, Hexaglide, PandaArm, Puma560Arm, ScaraWhole, Ur5Arm, Ur5UrdfArm,
+    AgebotWhole, Delta, Hexaglide, PandaArm, Puma560Arm, ScaraWhole, Ur5Arm, Ur5UrdfArm,
 };
 use agebot_model::__private::SerialTick;
 use agebot_model::model::Robot;
@@ -172,6 +173,71 @@ fn bench_hexaglide(c: &mut Criterion) {
     group.finish();
 }
 
+/// The rotary Delta (issue 18): the tick (IGM + IIGM + gravity), generated and interpreted;
+/// the DGM in closed form (three spheres, the interpreter's; every assembly mode) and by
+/// generated Newton from the previous tick along a 1 kHz pick-and-place-like motion; the floor
+/// is one `f64::sin_cos` per motor angle.
+fn bench_delta(c: &mut Criterion) {
+    let model = robot("robots/delta.yaml").parallel[0].clone();
+    let mut data = ParallelData::new(&model);
+    let x: [f64; 3] = [0.05, -0.08, -0.80];
+    let xd: [f64; 3] = [1.0, -0.5, 0.3];
+    let xdd: [f64; 3] = [10.0, -5.0, 20.0];
+    // 1 kHz along a motion of about 1 m/s in the plane and 0.5 m/s up and down.
+    let pose = |k: usize| {
+        let t = k as f64 * 1e-3;
+        [
+            0.15 * (6.0 * t).sin(),
+            0.10 * (6.0 * t).cos(),
+            -0.80 + 0.05 * (10.0 * t).sin(),
+        ]
+    };
+    let qs: Vec<[f64; 3]> = (0..1024)
+        .map(|k| Delta::igm(&pose(k)).expect("reachable").q)
+        .collect();
+    let states: Vec<_> = (0..1024)
+        .map(|k| Delta::dgm(&qs[k], &pose(k)).expect("converges").state)
+        .collect();
+    let q = Delta::igm(&x).expect("reachable").q;
+    let mut group = c.benchmark_group("delta");
+    group.bench_function("sin_cos_x3", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            (q[0].sin_cos(), q[1].sin_cos(), q[2].sin_cos())
+        });
+    });
+    group.bench_function("generated/tick", |b| {
+        b.iter(|| Delta::tick(black_box(&x), black_box(&xd), black_box(&xdd)))
+    });
+    group.bench_function("interpreted/tick", |b| {
+        b.iter(|| {
+            parallel::compute_configuration(&model, &mut data, black_box(&x)).expect("regular");
+            let qdd = parallel::compute_accelerations(
+                &model,
+                &mut data,
+                &x,
+                black_box(&xd),
+                black_box(&xdd),
+            )[0];
+            qdd + parallel::compute_gravity(&model, &mut data)[0]
+        });
+    });
+    group.bench_function("interpreted/dgm_three_spheres", |b| {
+        b.iter(|| {
+            parallel::dgm_three_spheres(&model, &mut data, black_box(&q))
+                .map(|modes| modes.len())
+        });
+    });
+    let mut k = 0;
+    group.bench_function("generated/dgm_from_previous_tick", |b| {
+        b.iter(|| {
+            k = (k + 1) % 1023;
+            Delta::dgm_from(black_box(&qs[k + 1]), &states[k], 10).map(|s| s.x[0])
+        });
+    });
+    group.finish();
+}
+
 /// The whole robots' hybrid statics (every part mounted on its parent): the generated
 /// `gravity(config)` against the interpreter's `hybrid_gravity` on the same configuration, for
 /// the standard AGEBOT and the 2SCARA design at the arm scenario's point A.
@@ -226,6 +292,7 @@ criterion_group!(
     bench_ur5,
     bench_ur5_urdf,
     bench_hexaglide,
+    bench_delta,
     bench_whole
 );
 criterion_main!(benches);
