@@ -224,8 +224,7 @@ fn bench_delta(c: &mut Criterion) {
     });
     group.bench_function("interpreted/dgm_three_spheres", |b| {
         b.iter(|| {
-            parallel::dgm_three_spheres(&model, &mut data, black_box(&q))
-                .map(|modes| modes.len())
+            parallel::dgm_three_spheres(&model, &mut data, black_box(&q)).map(|modes| modes.len())
         });
     });
     let mut k = 0;
