@@ -114,6 +114,20 @@ fn bench_ur5_urdf(c: &mut Criterion) {
     );
 }
 
+/// The interpreter's parallel tick, the work of a generated `tick`: the configuration (IGM and
+/// passive joints), the IIGM's accelerations, the gravity forces.
+fn interpreted_parallel_tick(
+    model: &agebot_model::model::ParallelModel,
+    data: &mut ParallelData<f64>,
+    x: &[f64],
+    xd: &[f64],
+    xdd: &[f64],
+) -> f64 {
+    parallel::compute_configuration(model, data, black_box(x)).expect("regular");
+    let qdd = parallel::compute_accelerations(model, data, x, black_box(xd), black_box(xdd))[0];
+    qdd + parallel::compute_gravity(model, data)[0]
+}
+
 /// The hexaglide: the tick (IGM + IIGM velocities and accelerations + gravity) and the DGM
 /// from the previous tick's solution along a 1 kHz motion.
 fn bench_hexaglide(c: &mut Criterion) {
@@ -151,17 +165,7 @@ fn bench_hexaglide(c: &mut Criterion) {
         b.iter(|| Hexaglide::tick(black_box(&x), black_box(&xd), black_box(&xdd)))
     });
     group.bench_function("interpreted/tick", |b| {
-        b.iter(|| {
-            parallel::compute_configuration(&model, &mut data, black_box(&x)).expect("regular");
-            let qdd = parallel::compute_accelerations(
-                &model,
-                &mut data,
-                &x,
-                black_box(&xd),
-                black_box(&xdd),
-            )[0];
-            qdd + parallel::compute_gravity(&model, &mut data)[0]
-        });
+        b.iter(|| interpreted_parallel_tick(&model, &mut data, &x, &xd, &xdd));
     });
     let mut k = 0;
     group.bench_function("generated/dgm_from_previous_tick", |b| {
@@ -210,17 +214,7 @@ fn bench_delta(c: &mut Criterion) {
         b.iter(|| Delta::tick(black_box(&x), black_box(&xd), black_box(&xdd)))
     });
     group.bench_function("interpreted/tick", |b| {
-        b.iter(|| {
-            parallel::compute_configuration(&model, &mut data, black_box(&x)).expect("regular");
-            let qdd = parallel::compute_accelerations(
-                &model,
-                &mut data,
-                &x,
-                black_box(&xd),
-                black_box(&xdd),
-            )[0];
-            qdd + parallel::compute_gravity(&model, &mut data)[0]
-        });
+        b.iter(|| interpreted_parallel_tick(&model, &mut data, &x, &xd, &xdd));
     });
     group.bench_function("interpreted/dgm_three_spheres", |b| {
         b.iter(|| {
