@@ -6,9 +6,9 @@ motion a rest-to-rest quintic over 1 s, sampled at 200 Hz. At each sample `evalu
 static forces (`gravity`: what holds the part still at that pose) and the total ones
 (`inverse_dynamics`: what moves it along x, xd, xdd, gravity included), per actuator.
 
-The package has no `simulate` yet (the command line's `agebot simulate` runs a scenario file):
-this script samples the motion itself and evaluates each sample, which is what a simulation of
-a prescribed motion does.
+This script samples the motion itself and evaluates each sample, which is what a simulation of
+a prescribed motion does; for a scenario file, `robot.simulate(path)` returns the same columns
+as `agebot simulate`'s CSV.
 
     python agebot-py/examples/plot_forces.py [--out forces.png]    # from the repository's root
 """

@@ -1,6 +1,7 @@
 //! The Python package `agebot`: the library's facade (agebot-model `facade`) for Python.
 //!
-//! `agebot.Robot.from_path(path)`, `robot.parts`, `robot.part(name)`, `part.kind`,
+//! `agebot.Robot.from_path(path)`, `robot.parts`, `robot.part(name)`, `robot.simulate(path)`,
+//! `part.kind`,
 //! `part.actuated_names` and `part.evaluate(...)`, which returns the object `agebot eval
 //! --json` prints as a dict: the same keys in the same order, vectors and matrices as numpy
 //! float64 arrays, the rest as Python scalars, strings, booleans, lists and dicts. The numbers
@@ -111,6 +112,56 @@ impl Robot {
             kind: part.kind(),
             actuated_names: part.actuated_names(),
         })
+    }
+
+    /// Runs the scenario file at `scenario` on this robot (the interpreter), as `agebot
+    /// simulate` does, and returns its samples as a dict: `scenario`, `part`, `coordinates`
+    /// and `coordinate_units` (the task's), `actuators`, `force_units`, `position_units`
+    /// (lists), `t` (n), `segment` (n), `x`, `xd`, `xdd` (n x task), `q`, `qd`, `qdd`,
+    /// `static_forces`, `total_forces` (n x actuators): numpy float64 arrays, SI units,
+    /// radians; the columns of the CSV `agebot simulate` writes. Raises ModelError for a
+    /// scenario that cannot be loaded or a sample that cannot be evaluated (with its time and
+    /// segment).
+    fn simulate<'py>(
+        &self,
+        py: Python<'py>,
+        scenario: std::path::PathBuf,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let sim = py
+            .detach(|| self.inner.simulate(&scenario))
+            .map_err(model_error)?;
+        let dict = PyDict::new(py);
+        dict.set_item("scenario", &sim.scenario)?;
+        dict.set_item("part", &sim.part)?;
+        dict.set_item("coordinates", &sim.coordinates)?;
+        dict.set_item("coordinate_units", &sim.coordinate_units)?;
+        let names: Vec<&str> = sim.actuators.iter().map(|a| a.name.as_str()).collect();
+        dict.set_item("actuators", names)?;
+        let units: Vec<&str> = sim.actuators.iter().map(|a| a.force_unit).collect();
+        dict.set_item("force_units", units)?;
+        let units: Vec<&str> = sim.actuators.iter().map(|a| a.position_unit).collect();
+        dict.set_item("position_units", units)?;
+        let t: Vec<f64> = sim.samples.iter().map(|s| s.motion.t).collect();
+        dict.set_item("t", PyArray1::from_vec(py, t))?;
+        let segment: Vec<usize> = sim.samples.iter().map(|s| s.motion.segment).collect();
+        dict.set_item("segment", PyArray1::from_vec(py, segment))?;
+        let columns: [(&str, fn(&agebot_model::simulation::Sample) -> &Vec<f64>); 8] = [
+            ("x", |s| &s.motion.x),
+            ("xd", |s| &s.motion.xd),
+            ("xdd", |s| &s.motion.xdd),
+            ("q", |s| &s.q),
+            ("qd", |s| &s.qd),
+            ("qdd", |s| &s.qdd),
+            ("static_forces", |s| &s.static_forces),
+            ("total_forces", |s| &s.total_forces),
+        ];
+        for (key, column) in columns {
+            let rows: Vec<Vec<f64>> = sim.samples.iter().map(|s| column(s).clone()).collect();
+            let array = PyArray2::from_vec2(py, &rows)
+                .map_err(|e| PyValueError::new_err(e.to_string()))?;
+            dict.set_item(key, array)?;
+        }
+        Ok(dict)
     }
 
     fn __repr__(&self) -> String {

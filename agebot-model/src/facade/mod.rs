@@ -34,6 +34,7 @@ mod part;
 mod request;
 mod robot;
 mod serial;
+mod simulate;
 mod state;
 mod whole;
 

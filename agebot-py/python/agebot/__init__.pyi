@@ -34,6 +34,11 @@ class Robot:
     @property
     def parts(self) -> list[str]:
         """The parts' names, as the description lists them."""
+    def simulate(self, scenario: Union[str, PathLike[str]]) -> dict[str, Any]:
+        """Runs a scenario file as `agebot simulate` does (the interpreter): `scenario`,
+        `part`, `coordinates`, `coordinate_units`, `actuators`, `force_units`,
+        `position_units` (lists), `t`, `segment` (n), `x`, `xd`, `xdd`, `q`, `qd`, `qdd`,
+        `static_forces`, `total_forces` (n x k numpy float64 arrays, SI units, radians)."""
     def part(self, name: str) -> Part:
         """The part `name`, or `"all"` for the whole robot (every part mounted on its parent,
         `agebot eval --part all`); raises ModelError for a name the robot has no part of."""
