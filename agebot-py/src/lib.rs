@@ -145,7 +145,7 @@ impl Robot {
         dict.set_item("t", PyArray1::from_vec(py, t))?;
         let segment: Vec<usize> = sim.samples.iter().map(|s| s.motion.segment).collect();
         dict.set_item("segment", PyArray1::from_vec(py, segment))?;
-        let columns: [(&str, fn(&agebot_model::simulation::Sample) -> &Vec<f64>); 8] = [
+        let columns: [(&str, SampleColumn); 8] = [
             ("x", |s| &s.motion.x),
             ("xd", |s| &s.motion.xd),
             ("xdd", |s| &s.motion.xdd),
@@ -172,6 +172,9 @@ impl Robot {
         )
     }
 }
+
+/// One per-sample vector of a simulation (`q`, `static_forces`, ...).
+type SampleColumn = fn(&agebot_model::simulation::Sample) -> &Vec<f64>;
 
 /// A part of a robot: `evaluate` gives every quantity of `agebot eval --json`.
 #[pyclass(module = "agebot", frozen)]
