@@ -82,6 +82,15 @@ pub enum Command {
     /// (each Pareto design's description) and journal.jsonl (for --resume). Designs run in
     /// parallel, with a progress bar.
     Sweep(SweepArgs),
+    /// Refine a sweep's best designs: Nelder-Mead on the weighted sum of the sweep file's
+    /// `optimise:` section (docs/sweep-format.md, "Optimising"), infeasible designs rejected,
+    /// parameters kept in their ranges.
+    ///
+    /// Starts from the best feasible designs of the sweep that ran in --out (its designs.csv),
+    /// or from the base description. Writes into --out: optimised.yaml (the best feasible
+    /// design; `check`, `eval`, `compare` read it), optimised.csv (each start and its optimum:
+    /// parameters, objectives, margins, weighted sum) and optimised.md.
+    Optimise(OptimiseArgs),
 }
 
 /// Which chain of a URDF file to import (the commands that read a description take a `.urdf`
@@ -142,6 +151,18 @@ pub struct SweepArgs {
     /// again (refused if the sweep file, its robot or a scenario changed since).
     #[arg(long)]
     pub resume: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct OptimiseArgs {
+    /// The sweep file, with an `optimise:` section (YAML, docs/sweep-format.md).
+    pub file: PathBuf,
+    /// The directory to start from (its designs.csv, if a sweep ran there) and write to.
+    #[arg(long, default_value = "agebot-out/sweep")]
+    pub out: PathBuf,
+    /// Worker threads, one start each (default: one per core).
+    #[arg(long)]
+    pub jobs: Option<usize>,
 }
 
 #[derive(Debug, Args)]

@@ -12,6 +12,7 @@ mod eval;
 mod figure;
 mod import;
 mod input;
+mod optimise;
 mod plot_line;
 mod report;
 mod simulate;
@@ -33,6 +34,7 @@ fn main() -> ExitCode {
         cli::Command::Compare(args) => compare::run(args),
         cli::Command::Import(args) => import::run(args),
         cli::Command::Sweep(args) => sweep::run(args),
+        cli::Command::Optimise(args) => optimise::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -24,6 +24,9 @@ pub struct SweepDesc {
     /// How designs are drawn (default: the full grid).
     #[serde(default)]
     pub sampler: Option<SamplerDesc>,
+    /// What `agebot optimise` minimises, and its budget.
+    #[serde(default)]
+    pub optimise: Option<super::optimise::OptimiseDesc>,
 }
 
 /// One varied parameter.

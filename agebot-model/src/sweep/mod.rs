@@ -10,6 +10,7 @@
 
 mod desc;
 mod objectives;
+mod optimise;
 mod pareto;
 mod path;
 mod sampler;
@@ -19,6 +20,9 @@ pub use desc::{
     TiedDesc,
 };
 pub use objectives::{OBJECTIVES, Objective};
+pub use optimise::{
+    MAX_ITERATIONS, MAX_STARTS, Optimise, OptimiseDesc, TermDesc, bounds, from_bounded, to_bounded,
+};
 pub use pareto::{dominates, front};
 pub use path::ParamPath;
 pub use sampler::{Values, grid, latin_hypercube};
@@ -90,6 +94,8 @@ pub struct Sweep {
     pub constraints: Vec<Constraint>,
     /// The designs' parameter values, in order.
     pub designs: Vec<Vec<f64>>,
+    /// The `optimise:` section, if the file has one (`agebot optimise`).
+    pub optimise: Option<Optimise>,
 }
 
 /// What one design gave.
@@ -193,6 +199,10 @@ impl Sweep {
         let parameters = parameters(&mut cx, &d, &tree, method);
         let objectives = objectives(&mut cx, &d, &robot);
         let constraints = constraints(&mut cx, &d, &robot);
+        let optimise = d
+            .optimise
+            .as_ref()
+            .and_then(|o| optimise::check(&mut cx, o, &objectives, &parameters));
         if !cx.is_empty() {
             return Err(invalid(cx.into_sorted()));
         }
@@ -209,6 +219,7 @@ impl Sweep {
             objectives,
             constraints,
             designs,
+            optimise,
         })
     }
 

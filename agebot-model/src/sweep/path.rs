@@ -117,6 +117,24 @@ impl ParamPath {
         }
     }
 
+    /// The number the path names in `tree`, in SI units (`90deg` read as radians); `None`
+    /// when the path does not resolve, names no number, or names a field the file leaves out.
+    #[must_use]
+    pub fn get(&self, tree: &Value) -> Option<f64> {
+        let mut copy = tree.clone();
+        let mut node = &mut copy;
+        let mut walked = String::new();
+        for step in &self.steps {
+            node = self.descend(node, step, &walked).ok()?;
+            push_step(&mut walked, step);
+        }
+        match node {
+            Value::Number(n) => n.as_f64(),
+            Value::String(s) => crate::description::Quantity::parse(s).map(|q| q.si()),
+            _ => None,
+        }
+    }
+
     fn descend<'v>(
         &self,
         node: &'v mut Value,
@@ -226,6 +244,11 @@ mod tests {
         assert_eq!(t["serial"][0]["joints"][1]["d"], 0.2);
         assert_eq!(t["serial"][0]["joints"][1]["alpha"], 1.0);
         assert_eq!(t["mounts"][0]["xyz"][2], 0.3);
+        let get = |p: &str| ParamPath::parse(p).unwrap().get(&tree());
+        assert_eq!(get("serial.arm.joints.t1.a"), Some(0.5));
+        assert_eq!(get("serial.arm.joints.t2.alpha"), Some(90f64.to_radians()));
+        assert_eq!(get("mounts.wrist.xyz[2]"), Some(0.1));
+        assert_eq!(get("serial.arm.joints.t2.d"), None);
     }
 
     #[test]
