@@ -63,6 +63,14 @@ pub struct PathFigures {
     /// the path: the first goes to zero at a serial (leg) singularity, the second to infinity
     /// at a parallel one.
     pub parallel_singular_values: Vec<(String, f64, f64)>,
+    /// Per parallel part, the largest condition number `sigma_max / sigma_min` of
+    /// `(J_e^b)^-1` at the sampled configurations (every [`QUALITY_STRIDE`]-th sample).
+    pub parallel_condition_max: Vec<f64>,
+    /// Per parallel part, the smallest distance of a chain from its full stretch along the
+    /// path, m: over its chains and every sample, `sum(|a| + |d|) - |o_n - o_0|` (the chain's
+    /// straight length less the distance from its first joint's frame to its end); `None`
+    /// when a chain has a prismatic joint (its length is a joint value, not a constant).
+    pub stretch_margin_min: Vec<Option<f64>>,
     /// The drive carriers' frames at the sampled configurations (see [`super::carriers`]).
     pub carrier_frames: Vec<Vec<Frame<f64>>>,
     /// Names and carrier bodies of the actuators.
@@ -172,6 +180,22 @@ pub fn along_scenario(
         .collect();
     let mut carrier_frames = Vec::new();
     let mut carrier_names = Vec::new();
+    let mut parallel_condition = vec![0.0_f64; robot.parallel.len()];
+    let mut stretch: Vec<Option<f64>> = robot
+        .parallel
+        .iter()
+        .map(|p| {
+            p.chains
+                .iter()
+                .all(|c| {
+                    c.serial
+                        .joints
+                        .iter()
+                        .all(|j| j.kind == JointKind::Revolute)
+                })
+                .then_some(f64::INFINITY)
+        })
+        .collect();
     for (k, sample) in scenario.path.samples(scenario.sample_rate).enumerate() {
         let at = |e: String| {
             format!(
@@ -198,11 +222,20 @@ pub fn along_scenario(
             static_forces: gravity(robot, &mut ws),
             total_forces: total,
         });
+        for (i, margin) in stretch.iter_mut().enumerate() {
+            let Some(m) = margin else { continue };
+            for (c, chain) in robot.parallel[i].chains.iter().enumerate() {
+                let n = chain.serial.joints.len();
+                let span = (ws.chain_frame(i, c, n).pos - ws.chain_frame(i, c, 0).pos).norm();
+                *m = m.min(chain.serial.reach() - span);
+            }
+        }
         if k % QUALITY_STRIDE == 0 {
             for (i, s) in singular.iter_mut().enumerate() {
                 let sv = ws.jacobian_inverse(i).clone().singular_values();
                 s.1 = s.1.min(sv.min());
                 s.2 = s.2.max(sv.max());
+                parallel_condition[i] = parallel_condition[i].max(sv.max() / sv.min());
             }
             let frames = super::carriers::carrier_frames(robot, &ws);
             carrier_names = frames
@@ -274,6 +307,8 @@ pub fn along_scenario(
         stiffness_min: stiffnesses.iter().copied().reduce(f64::min),
         stiffness_start: stiffnesses.first().copied(),
         parallel_singular_values: singular,
+        parallel_condition_max: parallel_condition,
+        stretch_margin_min: stretch,
         carrier_frames,
         carrier_names,
     })

@@ -475,12 +475,16 @@ fn objectives(cx: &mut Diagnostics, d: &SweepDesc, robot: &Robot) -> Vec<NamedOb
                         .at(at(name).or_else(|| at(&d.objectives))),
                     );
                 }
-                let default =
-                    if matches!(objective, Objective::StiffnessMin | Objective::PayloadRatio) {
-                        Goal::Max
-                    } else {
-                        Goal::Min
-                    };
+                let default = if matches!(
+                    objective,
+                    Objective::StiffnessMin
+                        | Objective::PayloadRatio
+                        | Objective::StretchMarginMin(_)
+                ) {
+                    Goal::Max
+                } else {
+                    Goal::Min
+                };
                 out.push(NamedObjective {
                     name: name.value.clone(),
                     objective,

@@ -32,6 +32,14 @@ pub const OBJECTIVES: &[(&str, &str)] = &[
         "stiffness_min",
         "N/m, the smallest translational flange stiffness along the scenarios",
     ),
+    (
+        "parallel_condition_max.PART",
+        "the largest condition number of parallel part PART's (J_e^b)^-1 along the scenarios",
+    ),
+    (
+        "stretch_margin_min.PART",
+        "m, the smallest distance of a chain of PART (revolute joints) from its full stretch",
+    ),
 ];
 
 /// An objective with its actuator resolved.
@@ -53,6 +61,10 @@ pub enum Objective {
     ConditionMax,
     /// `stiffness_min`.
     StiffnessMin,
+    /// `parallel_condition_max.PART`, by parallel part index.
+    ParallelConditionMax(usize),
+    /// `stretch_margin_min.PART`, by parallel part index.
+    StretchMarginMin(usize),
 }
 
 impl Objective {
@@ -71,6 +83,24 @@ impl Objective {
         let Some((figure, actuator)) = name.split_once('.') else {
             return Err(unknown(name));
         };
+        if let Some(make) = match figure {
+            "parallel_condition_max" => Some(Self::ParallelConditionMax as fn(usize) -> Self),
+            "stretch_margin_min" => Some(Self::StretchMarginMin as fn(usize) -> Self),
+            _ => None,
+        } {
+            let parts: Vec<&str> = robot.parallel.iter().map(|p| p.name.as_str()).collect();
+            return parts
+                .iter()
+                .position(|p| *p == actuator)
+                .map(make)
+                .ok_or_else(|| {
+                    format!(
+                        "robot `{}` has no parallel part `{actuator}`; its parallel parts: {}",
+                        robot.name,
+                        parts.join(", ")
+                    )
+                });
+        }
         let make: fn(usize) -> Self = match figure {
             "peak_static" => Self::PeakStatic,
             "rms_static" => Self::RmsStatic,
@@ -111,6 +141,14 @@ impl Objective {
                 .map(|p| p.condition.map(|c| c.0))
                 .try_fold(0.0, |acc: f64, c| c.map(|c| acc.max(c)))
                 .ok_or_else(|| "condition_max: a scenario's task block is not square".to_string()),
+            Self::ParallelConditionMax(i) => Ok(worst(&|p| p.parallel_condition_max[i])),
+            Self::StretchMarginMin(i) => paths
+                .iter()
+                .map(|p| p.stretch_margin_min[i])
+                .try_fold(f64::INFINITY, |acc: f64, m| m.map(|m| acc.min(m)))
+                .ok_or_else(|| {
+                    "stretch_margin_min: a chain of the part has a prismatic joint".to_string()
+                }),
             Self::StiffnessMin => paths
                 .iter()
                 .map(|p| p.stiffness_min)
