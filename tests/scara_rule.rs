@@ -145,3 +145,39 @@ fn the_bundled_scara_lengths_are_among_the_rules_optima_and_on_the_front() {
         "{pareto:?}"
     );
 }
+
+/// The parallel parts' figures name a parallel part, and the stretch margin one whose chains
+/// have revolute joints only (the AGEBOT wrist's legs are prismatic): located errors.
+#[test]
+fn parallel_figures_of_a_wrong_part_are_located_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        (
+            "stretch_margin_min.wrist",
+            "parallel part `wrist` has a chain with a prismatic joint",
+        ),
+        (
+            "parallel_condition_max.hand",
+            "has no parallel part `hand`; its parallel parts: wrist",
+        ),
+    ];
+    for (objective, fragment) in cases {
+        let text = format!(
+            "robot: {}\nscenarios: [{}]\nparameters:\n  - {{path: serial.arm.joints.theta1.a, values: [0.67]}}\nobjectives:\n  - moving_mass\n  - {objective}\n",
+            repo_path("robots/agebot.yaml").display(),
+            repo_path("scenarios/agebot-arm.yaml").display(),
+        );
+        let file = dir.path().join("sweep.yaml");
+        std::fs::write(&file, text).unwrap();
+        let o = run_agebot(&[
+            "sweep",
+            file.to_str().unwrap(),
+            "--out",
+            dir.path().join("out").to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(err.contains(fragment), "{err}");
+        assert!(err.contains("sweep.yaml:"), "not located: {err}");
+    }
+}

@@ -89,17 +89,26 @@ impl Objective {
             _ => None,
         } {
             let parts: Vec<&str> = robot.parallel.iter().map(|p| p.name.as_str()).collect();
-            return parts
-                .iter()
-                .position(|p| *p == actuator)
-                .map(make)
-                .ok_or_else(|| {
-                    format!(
-                        "robot `{}` has no parallel part `{actuator}`; its parallel parts: {}",
-                        robot.name,
-                        parts.join(", ")
-                    )
-                });
+            let i = parts.iter().position(|p| *p == actuator).ok_or_else(|| {
+                format!(
+                    "robot `{}` has no parallel part `{actuator}`; its parallel parts: {}",
+                    robot.name,
+                    parts.join(", ")
+                )
+            })?;
+            // Rule: a stretch margin needs chains of constant length (revolute joints only).
+            let prismatic = robot.parallel[i].chains.iter().any(|c| {
+                c.serial
+                    .joints
+                    .iter()
+                    .any(|j| j.kind == crate::model::JointKind::Prismatic)
+            });
+            if figure == "stretch_margin_min" && prismatic {
+                return Err(format!(
+                    "parallel part `{actuator}` has a chain with a prismatic joint: `stretch_margin_min` is for chains of revolute joints"
+                ));
+            }
+            return Ok(make(i));
         }
         let make: fn(usize) -> Self = match figure {
             "peak_static" => Self::PeakStatic,
