@@ -11,8 +11,8 @@
 #    outward (left leg sin(q) > 0, right leg < 0). Chosen by a grid search over base position,
 #    link lengths and working mode so that P (the joint-4 axis) reaches every point of
 #    scenarios/agebot-arm.yaml with the shortest links that keep, along the whole path, each
-#    leg at least 0.11 m from full stretch and the five-bar's condition number below 2.0
-#    (`agebot compare` reports both). The last link (L4 = 0.84) and the wrist are unchanged.
+#    leg at least 0.11 m from full stretch and the five-bar's condition number about 2.0
+#    (2.005 at its worst on the 1 kHz path; sweeps/agebot-2scara.yaml re-derives it). The last link (L4 = 0.84) and the wrist are unchanged.
 # 2. Masses. Each standard link (links 2 and 3) is split into a uniform tube and the drive at
 #    its distal joint, from its mass and centre of gravity: link 2 = 61.43 kg of tube + the
 #    joint-3 drive 44.57 kg; link 3 = 31.26 kg of tube + the joint-4 drive 20.74 kg; the tube
