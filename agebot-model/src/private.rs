@@ -87,6 +87,13 @@ pub fn retract_rotation(rotation: &[[f64; 3]; 3], w: [f64; 3]) -> [[f64; 3]; 3] 
 // (`crate::runtime::parallel::euler_coordinates` calls it).
 pub use agebot_rt::euler_coordinates;
 
+/// A rotating planar platform's coordinates `[x, y, phi]` from its origin and rotation (rows)
+/// ([`crate::runtime::parallel::planar_coordinates`]).
+#[must_use]
+pub fn planar_coordinates(position: &[f64; 3], rotation: &[[f64; 3]; 3]) -> [f64; 3] {
+    crate::runtime::parallel::planar_coordinates(&(*position).into(), &matrix(rotation))
+}
+
 /// A spatial platform's coordinates from its origin and rotation (rows)
 /// ([`crate::runtime::parallel::spatial_coordinates`]).
 #[must_use]

@@ -26,6 +26,10 @@ fn same_pose(model: &ParallelModel, a: &[f64], b: &[f64], tol: f64) -> bool {
         PlatformMotion::Planar | PlatformMotion::Translational { .. } => {
             a.iter().zip(b).all(|(u, v)| (u - v).abs() < tol)
         }
+        PlatformMotion::PlanarRotating => {
+            a[..2].iter().zip(&b[..2]).all(|(u, v)| (u - v).abs() < tol)
+                && wrapped(a[2] - b[2]).abs() < tol
+        }
         PlatformMotion::Spatial => {
             a[..3].iter().zip(&b[..3]).all(|(u, v)| (u - v).abs() < tol)
                 && (rotation_xyz(&a[3..]) - rotation_xyz(&b[3..])).amax() < tol

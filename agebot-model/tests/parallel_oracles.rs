@@ -146,6 +146,8 @@ fn check_jacobian_inverse(m: &Mechanism, u: &[f64]) {
         PlatformMotion::Planar => DMatrix::identity(2, 2),
         // U = the origin's velocity: X's own rates.
         PlatformMotion::Translational { .. } => DMatrix::identity(3, 3),
+        // U = [v_x, v_y, omega_z] = [x_d, y_d, phi_d].
+        PlatformMotion::PlanarRotating => DMatrix::identity(3, 3),
         // U = [v, omega]: the origin's rates, then E(X) of the Euler angles.
         PlatformMotion::Spatial => {
             let e = euler_matrix(&x[3..]);
@@ -207,6 +209,11 @@ fn check_virtual_work(m: &Mechanism, u: &[f64], v: &[f64], wrench: &[f64]) {
         PlatformMotion::Translational { .. } => {
             (Vector3::new(dx[0], dx[1], dx[2]), Vector3::zeros())
         }
+        // The point moves in the plane, the platform turns about z.
+        PlatformMotion::PlanarRotating => (
+            Vector3::new(dx[0], dx[1], 0.0),
+            Vector3::new(0.0, 0.0, dx[2]),
+        ),
         PlatformMotion::Spatial => {
             let turn = |t: f64| rotation_xyz(&along(&x, &dx, &z, t)[3..]);
             let s = (turn(h) - turn(-h)) / (2.0 * h) * turn(0.0).transpose();

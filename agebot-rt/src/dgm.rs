@@ -456,6 +456,14 @@ pub fn retract_rotation(rotation: &[[f64; 3]; 3], w: [f64; 3]) -> [[f64; 3]; 3] 
     crate::rows(&r)
 }
 
+/// The turn `phi` of a rotation about z given by rows, `R = Rz(phi)`: `atan2(R[1][0],
+/// R[0][0])` in `(-pi, pi]` (a rotating planar platform's third coordinate).
+#[must_use]
+#[inline]
+pub fn planar_angle(r: &[[f64; 3]; 3]) -> f64 {
+    atan2(r[1][0], r[0][0])
+}
+
 /// The XYZ Euler angles of a rotation given by rows, `R = Rx(alpha) Ry(beta) Rz(gamma)` with
 /// `beta = asin(R[0][2])` in `[-pi/2, pi/2]`, `alpha = atan2(-R[1][2], R[2][2])`,
 /// `gamma = atan2(-R[0][1], R[0][0])`.

@@ -37,7 +37,7 @@ pub use checks::{
 pub use dgm::{
     DGM_LIMIT, DGM_MAX_ITERATIONS, DGM_STALLED, DGM_TOLERANCE, FixedSolution, ReducedEquations,
     SLOW_WINDOW, SmallLu, cayley_retraction, check_condition_fixed, euler_coordinates,
-    newton_direction, residual_norm, retract_rotation, solve_fixed, solve_reduced,
+    newton_direction, planar_angle, residual_norm, retract_rotation, solve_fixed, solve_reduced,
 };
 pub use error::{KinematicsError, Reach};
 pub use igm::{

@@ -84,6 +84,11 @@ fn retract_body(model: &ParallelModel) -> TokenStream {
             next.position[1] += delta[1];
             next.position[2] += delta[2];
         },
+        PlatformMotion::PlanarRotating => quote! {
+            next.position[0] += delta[0];
+            next.position[1] += delta[1];
+            next.rotation = #p::retract_rotation(&state.rotation, [0.0, 0.0, delta[2]]);
+        },
         PlatformMotion::Spatial => quote! {
             next.position[0] += delta[0];
             next.position[1] += delta[1];
@@ -214,6 +219,9 @@ fn dgm_solve_fns(model: &ParallelModel, reduced: bool) -> Result<TokenStream, St
         }
         PlatformMotion::Spatial => {
             quote! { #p::spatial_coordinates(&state.position, &state.rotation) }
+        }
+        PlatformMotion::PlanarRotating => {
+            quote! { #p::planar_coordinates(&state.position, &state.rotation) }
         }
     };
     let chain_q = wrapped(model, &quote! { state.chain_q });

@@ -493,7 +493,8 @@ pub fn tick(model: &ParallelModel) -> ParallelTraced {
 }
 
 /// The DGM's loop closure: inputs `q` (M), the platform of the state (`state.rotation` for a
-/// spherical platform, `state.position` for a planar one, both for a spatial one) and
+/// spherical platform, `state.position` for a planar one, both for a spatial or a rotating
+/// planar one) and
 /// `state.chain_q` (its actuated
 /// entries are not read: `q` replaces them); outputs the residual (N = K C) and its Jacobian
 /// (N², row-major), traced together so they share the chains' forward kinematics.
@@ -526,6 +527,16 @@ pub fn loop_closure(model: &ParallelModel) -> ParallelTraced {
                 Frame {
                     rot: Matrix3::from_row_slice(&r),
                     pos: Vector3::new(p[0], p[1], p[2]),
+                }
+            }
+            // The rotation as the state holds it (a turn about z, retracted on the left);
+            // O_e stays in the plane.
+            PlatformMotion::PlanarRotating => {
+                let r = inputs.group("state.rotation", 3, Some(3));
+                let p = inputs.group("state.position", 3, None);
+                Frame {
+                    rot: Matrix3::from_row_slice(&r),
+                    pos: Vector3::new(p[0], p[1], Sym::from_f64(0.0)),
                 }
             }
         };
@@ -582,9 +593,10 @@ fn reduced_frame(inputs: &mut Inputs, model: &ParallelModel) -> Frame<Sym> {
     let centre = match &model.motion {
         PlatformMotion::Spherical { centre } => *centre,
         // Not emitted: callers check `has_reduced_dgm`.
-        PlatformMotion::Planar | PlatformMotion::Spatial | PlatformMotion::Translational { .. } => {
-            Vector3::zeros()
-        }
+        PlatformMotion::Planar
+        | PlatformMotion::PlanarRotating
+        | PlatformMotion::Spatial
+        | PlatformMotion::Translational { .. } => Vector3::zeros(),
     };
     rotation_frame(inputs, &centre, "rotation")
 }

@@ -340,11 +340,17 @@ fn position_rows(robot: &Robot, group: &TaskGroup) -> Vec<usize> {
             .map(|t| !t.axis.is_rotation())
             .collect(),
         crate::model::TaskSource::Part(PartId::Parallel(i)) => {
-            let planar = matches!(
-                robot.parallel[*i].motion,
-                crate::model::PlatformMotion::Planar
-            );
-            vec![planar; group.dim()]
+            let motion = &robot.parallel[*i].motion;
+            match motion {
+                // x, y are positions, phi is not.
+                crate::model::PlatformMotion::PlanarRotating => {
+                    (0..group.dim()).map(|k| !motion.is_angle(k)).collect()
+                }
+                _ => {
+                    let planar = matches!(motion, crate::model::PlatformMotion::Planar);
+                    vec![planar; group.dim()]
+                }
+            }
         }
         crate::model::TaskSource::Frame { coordinates, .. } => {
             coordinates.iter().map(|t| !t.axis.is_rotation()).collect()

@@ -102,8 +102,19 @@ pub fn workspace(robot: &Robot, group: &str, draws: usize) -> Result<Workspace2d
                 // Metres and radians alike: a small box about home, where a Gough–Stewart
                 // platform or a hexaglide still assembles.
                 PlatformMotion::Spatial => 0.05,
+                // The origin over the chains' reach, the turn below (radians, not metres).
+                PlatformMotion::PlanarRotating => p
+                    .chains
+                    .iter()
+                    .map(|ch| ch.serial.reach())
+                    .fold(0.0, f64::max),
             };
-            for v in &mut c.parallel[i] {
+            for (k, v) in c.parallel[i].iter_mut().enumerate() {
+                let spread = if matches!(p.motion, PlatformMotion::PlanarRotating) && k == 2 {
+                    std::f64::consts::FRAC_PI_4
+                } else {
+                    spread
+                };
                 *v += spread * unit();
             }
         }

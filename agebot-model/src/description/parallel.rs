@@ -5,7 +5,7 @@
 //!   - name: wrist
 //!     gravity: [0, 0, -9.81]            # in the part's base frame F_b
 //!     platform:
-//!       motion: spherical               # spherical | planar | spatial | translational
+//!       motion: spherical               # spherical | planar | planar_rotating | spatial | translational
 //!       centre: [0, 0, 0.278]           # spherical: the fixed rotation centre O_e in F_b
 //!       body: {mass: 5, cg: [0, 0, 0]}  # in the platform frame F_e
 //!     chains:
@@ -55,13 +55,18 @@ pub enum PlatformMotionDesc {
     /// F_e in F_b, `R_e^b` constant (`rotation`, default the identity). The chains close with
     /// spherical joints.
     Translational,
+    /// The platform moves in the base's x–y plane and turns about z_b (a 3-RRR); X = `[x, y,
+    /// phi]`, the origin of F_e in F_b and `R_e^b = Rz(phi)`. The chains close with revolute
+    /// joints whose axes are along z_b, at the platform points D_i.
+    #[serde(rename = "planar_rotating")]
+    PlanarRotating,
 }
 
 /// The platform.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlatformDesc {
-    /// `spherical`, `planar`, `spatial` or `translational`.
+    /// `spherical`, `planar`, `planar_rotating`, `spatial` or `translational`.
     pub motion: Spanned<PlatformMotionDesc>,
     /// Spherical platforms: the fixed rotation centre O_e (the origin of F_e) in F_b, m.
     #[serde(default)]

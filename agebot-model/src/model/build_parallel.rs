@@ -127,6 +127,10 @@ fn motion(cx: &mut Diagnostics, path: &str, p: &PlatformDesc) -> PlatformMotion 
             PlatformMotion::Spatial,
             "a spatial platform's coordinates X = [x, y, z, alpha, beta, gamma] start with its origin in the base frame; remove `centre:`",
         ),
+        PlatformMotionDesc::PlanarRotating => (
+            PlatformMotion::PlanarRotating,
+            "a rotating planar platform's coordinates X = [x, y, phi] are its origin in the base frame and its turn about z; remove `centre:`",
+        ),
         PlatformMotionDesc::Translational => (
             PlatformMotion::Translational {
                 rotation: chain::rotation(cx, &format!("{path}.rotation"), p.rotation.as_ref()),
@@ -149,7 +153,7 @@ fn motion(cx: &mut Diagnostics, path: &str, p: &PlatformDesc) -> PlatformMotion 
 
 /// Rules: `home` has one value per platform coordinate, angles for a spherical platform,
 /// lengths for a planar or translational one, three lengths then three angles for a spatial
-/// one (`home: [0, 0]`
+/// one, two lengths then an angle for a rotating planar one (`home: [0, 0]`
 /// on a spherical platform and `home: [0.1m, 0]` are rejected). Default: zeros.
 fn home(cx: &mut Diagnostics, path: &str, p: &PlatformDesc, motion: &PlatformMotion) -> Vec<f64> {
     let Some(h) = &p.home else {
@@ -209,7 +213,7 @@ fn check_planar_platform_body(
 }
 
 /// Rule: the actuated joints of all chains number the platform's degrees of freedom: a
-/// spherical or translational platform needs 3, a planar one 2, a spatial one 6 (a tripod with `actuated: [l, theta1]` in every
+/// spherical, translational or rotating planar platform needs 3, a planar one 2, a spatial one 6 (a tripod with `actuated: [l, theta1]` in every
 /// leg is rejected: 6 actuators for 3 rotations).
 fn check_actuated_count(
     cx: &mut Diagnostics,

@@ -4,7 +4,7 @@
 //! chain's flange origin), so its Jacobian, Jacobian derivative and gravity come from the
 //! serial algorithms unchanged (paper §II-C, §II-D). The chain's task coordinates are the
 //! closure components of the flange origin: `x, y, z` when the chain meets the platform in a
-//! spherical joint, `x, y` in the planar case.
+//! spherical joint, `x, y` in the planar cases (a point platform, or a rotating one).
 
 use super::{Body, SerialModel};
 use crate::math::Frame;
@@ -41,6 +41,12 @@ pub enum PlatformMotion {
         /// The platform's constant orientation `R_e^b` (the identity unless stated).
         rotation: Matrix3<f64>,
     },
+    /// The platform moves in the x–y plane of F_b and turns about z_b (the 3-RRR, the 3-PRR):
+    /// X = `[x, y, phi]`, `O_e = (x, y, 0)` in F_b and `R_e^b = Rz(phi)`. Its velocity
+    /// coordinates are `[v_x, v_y, omega_z]` (the velocity of O_e and the rate of turn, in F_b;
+    /// equal to Xd). The chains close with revolute joints about z_b at the platform points
+    /// D_i, so each fixes the 2 in-plane coordinates of its flange origin.
+    PlanarRotating,
 }
 
 impl PlatformMotion {
@@ -51,7 +57,7 @@ impl PlatformMotion {
             Self::Spherical { .. } => 3,
             Self::Planar => 2,
             Self::Spatial => 6,
-            Self::Translational { .. } => 3,
+            Self::Translational { .. } | Self::PlanarRotating => 3,
         }
     }
 
@@ -62,7 +68,7 @@ impl PlatformMotion {
     pub fn closure_dim(&self) -> usize {
         match self {
             Self::Spherical { .. } | Self::Spatial | Self::Translational { .. } => 3,
-            Self::Planar => 2,
+            Self::Planar | Self::PlanarRotating => 2,
         }
     }
 
@@ -73,6 +79,7 @@ impl PlatformMotion {
             Self::Spherical { .. } => true,
             Self::Planar | Self::Translational { .. } => false,
             Self::Spatial => k >= 3,
+            Self::PlanarRotating => k == 2,
         }
     }
 
@@ -84,6 +91,7 @@ impl PlatformMotion {
             Self::Planar => "planar",
             Self::Spatial => "spatial",
             Self::Translational { .. } => "translational",
+            Self::PlanarRotating => "planar_rotating",
         }
     }
 
@@ -95,6 +103,7 @@ impl PlatformMotion {
             Self::Planar => &["x", "y"],
             Self::Spatial => &["x", "y", "z", "alpha", "beta", "gamma"],
             Self::Translational { .. } => &["x", "y", "z"],
+            Self::PlanarRotating => &["x", "y", "phi"],
         }
     }
 }

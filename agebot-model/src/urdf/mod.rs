@@ -148,9 +148,16 @@ pub fn parallel_part(robot: &str, model: &ParallelModel) -> String {
             .iter()
             .map(|j| format!("{prefix}_{}", j.name))
             .collect();
+        // The joint at the platform: spherical, or in the planar cases a revolute about z.
+        let closing = match model.motion {
+            PlatformMotion::Planar | PlatformMotion::PlanarRotating => {
+                "a revolute joint about z, the in-plane position"
+            }
+            _ => "a spherical joint",
+        };
         closures.push(format!(
             "loop closure: the origin of link `{flange}` coincides with the platform point \
-             {} of link `{}_platform` (a spherical joint); actuated: {}",
+             {} of link `{}_platform` ({closing}); actuated: {}",
             vector(&chain_model.attach),
             model.name,
             actuated.join(", ")
@@ -216,6 +223,33 @@ pub fn parallel_part(robot: &str, model: &ParallelModel) -> String {
             );
             closures.insert(0, format!(
                 "platform: virtual prismatic joints {0}_x, {0}_y: the platform point (x, y, 0), the part's X",
+                model.name
+            ));
+        }
+        PlatformMotion::PlanarRotating => {
+            // Virtual slides along x, y of F_b, then a turn about z, in the order of X.
+            let mut parent = base.clone();
+            for (k, name) in ["x", "y", "phi"].iter().enumerate() {
+                let child = if k == 2 {
+                    platform.clone()
+                } else {
+                    format!("{}_{name}_moved", model.name)
+                };
+                let mut axis = [0.0; 3];
+                axis[k] = 1.0;
+                u.link(&child, (k == 2).then_some(&model.platform));
+                u.joint(
+                    &format!("{}_{name}", model.name),
+                    if k < 2 { "prismatic" } else { "continuous" },
+                    &parent,
+                    &child,
+                    &Frame::identity(),
+                    Some(axis),
+                );
+                parent = child;
+            }
+            closures.insert(0, format!(
+                "platform: virtual prismatic joints {0}_x, {0}_y along x, y and {0}_phi about z: O_e = (x, y, 0), R = Rz(phi), the part's X",
                 model.name
             ));
         }

@@ -98,8 +98,27 @@ pub const LINEAR_DELTA: Mechanism = Mechanism {
     q_span: 0.02,
 };
 
+/// The 3-RRR of `robots/3rrr.yaml` (a rotating planar platform, closed-form R R legs).
+pub const THREE_RRR: Mechanism = Mechanism {
+    label: "3-RRR",
+    file: "robots/3rrr.yaml",
+    part: "platform",
+    span: &[0.03, 0.03, 0.5],
+    q_span: 0.05,
+};
+
+/// A 3-RRR with off-centre centres of gravity (the platform's off its origin, so gravity
+/// loads the turn) and gravity tilted in and out of the plane.
+pub const THREE_RRR_OFFCENTRE: Mechanism = Mechanism {
+    label: "3-RRR (off-centre)",
+    file: "tests/fixtures/3rrr-offcentre.yaml",
+    part: "platform",
+    span: &[0.03, 0.03, 0.5],
+    q_span: 0.05,
+};
+
 /// The mechanisms every oracle runs on.
-pub const ORACLE_MECHANISMS: [&Mechanism; 8] = [
+pub const ORACLE_MECHANISMS: [&Mechanism; 10] = [
     &OFFCENTRE_WRIST,
     &PAPER_WRIST,
     &RUS_WRIST,
@@ -108,6 +127,8 @@ pub const ORACLE_MECHANISMS: [&Mechanism; 8] = [
     &SCARA_FIVE_BAR,
     &DELTA,
     &LINEAR_DELTA,
+    &THREE_RRR,
+    &THREE_RRR_OFFCENTRE,
 ];
 
 /// The most platform coordinates of a mechanism under test: random `u` have this many.
@@ -316,6 +337,10 @@ pub fn body_poses(
         PlatformMotion::Planar => (Vector3::new(x[0], x[1], 0.0), Matrix3::identity()),
         PlatformMotion::Spatial => (Vector3::new(x[0], x[1], x[2]), rotation_xyz(&x[3..])),
         PlatformMotion::Translational { rotation } => (Vector3::new(x[0], x[1], x[2]), *rotation),
+        PlatformMotion::PlanarRotating => (
+            Vector3::new(x[0], x[1], 0.0),
+            rotation_xyz(&[0.0, 0.0, x[2]]),
+        ),
     };
     out.push((origin + rot * model.platform.cg, rot));
     out

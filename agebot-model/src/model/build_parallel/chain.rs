@@ -308,9 +308,11 @@ fn check_closure_size(
     );
 }
 
-/// Rules for planar platforms: the chain's joints are revolute with axes along z_b (`alpha`
-/// 0 or 180°, a base `rotation` about z only), and the chains meet in the platform point
-/// (`attach: [0, 0, 0]`); `type: prismatic` or `alpha: 90deg` is rejected.
+/// Rules for planar platforms (point or rotating): the chain's joints are revolute with axes
+/// along z_b (`alpha` 0 or 180°, a base `rotation` about z only), and the chains of a point
+/// platform meet in its point (`attach: [0, 0, 0]`); `type: prismatic` or `alpha: 90deg` is
+/// rejected. A rotating platform's points D_i may sit at any height: the revolute joint there
+/// is along z, so only its in-plane position closes the loop.
 fn check_planar(
     cx: &mut Diagnostics,
     path: &str,
@@ -320,7 +322,10 @@ fn check_planar(
     rotation: &Matrix3<f64>,
     attach: Option<&Vector3<f64>>,
 ) {
-    if !matches!(motion, PlatformMotion::Planar) {
+    if !matches!(
+        motion,
+        PlatformMotion::Planar | PlatformMotion::PlanarRotating
+    ) {
         return;
     }
     for (j, (joint, jd)) in joints.iter().zip(&d.joints.value).enumerate() {
@@ -344,7 +349,9 @@ fn check_planar(
             .help("rotate the chain's base frame about z only: `rotation: [0, 0, angle]`"),
         );
     }
-    if attach.is_some_and(|a| a.norm() != 0.0) {
+    // A rotating platform's chains meet it at distinct points D_i: only the point platform
+    // has them all at its origin.
+    if matches!(motion, PlatformMotion::Planar) && attach.is_some_and(|a| a.norm() != 0.0) {
         cx.push(
             Diagnostic::new(
                 format!("{path}.attach"),

@@ -209,7 +209,10 @@ fn revolute_distance_mismatch(motion: &PlatformMotion, joints: &[Joint]) -> Opti
 
 /// Why the planar two-link closed form does not fit, if it does not.
 fn planar_rr_mismatch(motion: &PlatformMotion, joints: &[Joint]) -> Option<&'static str> {
-    if !matches!(motion, PlatformMotion::Planar) {
+    if !matches!(
+        motion,
+        PlatformMotion::Planar | PlatformMotion::PlanarRotating
+    ) {
         Some("it solves planar chains, the platform is not planar")
     } else if joints.len() != 2 || joints.iter().any(|j| j.kind != JointKind::Revolute) {
         Some("it needs two revolute joints")

@@ -19,7 +19,8 @@ pub const MODE_CLOSURE_TOLERANCE: f64 = 1e-9;
 ///
 /// Seeds: spherical platforms, the home pose and the Euler-angle grid alpha, gamma in
 /// {±30°, ±90°, ±150°}, beta in {±20°, ±60°} (145 seeds over all of SO(3)); planar platforms,
-/// a 9 x 9 grid over the square that holds every chain's reach; spatial platforms, home and
+/// a 9 x 9 grid over the square that holds every chain's reach; rotating planar platforms, a
+/// 7 x 7 grid over that square times eight turns 45° apart about home's; spatial platforms, home and
 /// the 728 poses of a 3^6 grid about it (±half the longest link, ±30°); translational
 /// platforms, a 5^3 grid over the cube about the base points that holds every chain's reach.
 /// Singular or unconverged starts
@@ -66,6 +67,13 @@ pub fn same_pose(motion: &PlatformMotion, a: &[f64], b: &[f64]) -> bool {
         PlatformMotion::Planar | PlatformMotion::Translational { .. } => {
             a.iter().zip(b).all(|(u, v)| (u - v).abs() < 1e-7)
         }
+        PlatformMotion::PlanarRotating => {
+            a[..2]
+                .iter()
+                .zip(&b[..2])
+                .all(|(u, v)| (u - v).abs() < 1e-7)
+                && super::linalg::wrap_angle(a[2] - b[2]).abs() < 1e-7
+        }
         PlatformMotion::Spatial => {
             a[..3]
                 .iter()
@@ -88,23 +96,14 @@ fn seeds(model: &ParallelModel) -> Vec<Vec<f64>> {
                 }
             }
         }
-        PlatformMotion::Planar => {
-            let n = model.chains.len() as f64;
-            let (cx, cy) = model.chains.iter().fold((0.0, 0.0), |(x, y), c| {
-                (x + c.base.pos.x / n, y + c.base.pos.y / n)
-            });
-            let half = model
-                .chains
-                .iter()
-                .map(|c| {
-                    let reach = c.serial.reach();
-                    (c.base.pos.x - cx).hypot(c.base.pos.y - cy) + reach
-                })
-                .fold(0.0, f64::max);
-            for i in 0..9 {
-                for j in 0..9 {
-                    let (u, v) = (f64::from(i) / 4.0 - 1.0, f64::from(j) / 4.0 - 1.0);
-                    seeds.push(vec![cx + half * u, cy + half * v]);
+        PlatformMotion::Planar => seeds.extend(planar_grid(model, 9)),
+        // The planar grid times eight turns: a 3-RRR has up to six modes for given actuators
+        // (Gosselin & Angeles 1988), among them platforms turned by about pi.
+        PlatformMotion::PlanarRotating => {
+            for p in planar_grid(model, 7) {
+                for k in 0..8 {
+                    let phi = (f64::from(k) - 3.5) * std::f64::consts::FRAC_PI_4;
+                    seeds.push(vec![p[0], p[1], model.home[2] + phi]);
                 }
             }
         }
@@ -177,6 +176,28 @@ fn seeds(model: &ParallelModel) -> Vec<Vec<f64>> {
         }
     }
     seeds
+}
+
+/// An `n x n` grid of platform origins over the square about the base points' centroid that
+/// holds every chain's reach (and, for a rotating platform, its attachment point's distance
+/// from O_e).
+fn planar_grid(model: &ParallelModel, n: u32) -> Vec<Vec<f64>> {
+    let count = model.chains.len() as f64;
+    let (cx, cy) = model.chains.iter().fold((0.0, 0.0), |(x, y), c| {
+        (x + c.base.pos.x / count, y + c.base.pos.y / count)
+    });
+    let half = model
+        .chains
+        .iter()
+        .map(|c| {
+            let reach = c.serial.reach() + c.attach.xy().norm();
+            (c.base.pos.x - cx).hypot(c.base.pos.y - cy) + reach
+        })
+        .fold(0.0, f64::max);
+    let step = |i: u32| f64::from(2 * i) / f64::from(n - 1) - 1.0;
+    (0..n)
+        .flat_map(|i| (0..n).map(move |j| vec![cx + half * step(i), cy + half * step(j)]))
+        .collect()
 }
 
 /// Independent check of a mode: every loop closes with fresh forward kinematics, and a

@@ -152,7 +152,8 @@ pub(super) fn solve_from(
 /// The generalized coordinates of a platform pose: spherical, the XYZ Euler angles of
 /// `R = Rx(alpha) Ry(beta) Rz(gamma)` with `beta = asin(R[0][2])` in `[-pi/2, pi/2]`,
 /// `alpha = atan2(-R[1][2], R[2][2])`, `gamma = atan2(-R[0][1], R[0][0])`; planar, `(x, y)`;
-/// spatial, the origin then the same angles; translational, the origin.
+/// spatial, the origin then the same angles; translational, the origin; rotating planar, `(x,
+/// y, phi)` with `phi = atan2(R[1][0], R[0][0])` in `(-pi, pi]`.
 #[must_use]
 pub fn platform_coordinates(motion: &PlatformMotion, platform: &Frame<f64>) -> Vec<f64> {
     match motion {
@@ -160,7 +161,22 @@ pub fn platform_coordinates(motion: &PlatformMotion, platform: &Frame<f64>) -> V
         PlatformMotion::Planar => vec![platform.pos.x, platform.pos.y],
         PlatformMotion::Spatial => spatial_coordinates(&platform.pos, &platform.rot).to_vec(),
         PlatformMotion::Translational { .. } => platform.pos.as_slice().to_vec(),
+        PlatformMotion::PlanarRotating => {
+            let [x, y, phi] = planar_coordinates(&platform.pos, &platform.rot);
+            vec![x, y, phi]
+        }
     }
+}
+
+/// The coordinates `[x, y, phi]` of a rotating planar platform's pose (shared with the
+/// generated DGM: [`agebot_rt::planar_angle`]).
+#[must_use]
+pub fn planar_coordinates(position: &Vector3<f64>, r: &Matrix3<f64>) -> [f64; 3] {
+    [
+        position.x,
+        position.y,
+        agebot_rt::planar_angle(&agebot_rt::rows(r)),
+    ]
 }
 
 /// The coordinates `[x, y, z, alpha, beta, gamma]` of a spatial platform's pose: its origin,
@@ -221,6 +237,12 @@ impl Problem for LoopClosure<'_> {
             }
             PlatformMotion::Translational { .. } => {
                 next.platform.pos += Vector3::new(delta[0], delta[1], delta[2]);
+            }
+            // The columns of u = [v_x, v_y, omega_z]: a turn about z_b on the left.
+            PlatformMotion::PlanarRotating => {
+                next.platform.pos += Vector3::new(delta[0], delta[1], 0.0);
+                let w = Vector3::new(0.0, 0.0, delta[2]);
+                next.platform.rot = retract_rotation(&s.platform.rot, &w);
             }
         }
         let mut k = self.model.dim();

@@ -15,9 +15,11 @@
 //!   platform frame (origin O_e); everything returned is in F_b unless said otherwise;
 //! - X: spherical platforms, XYZ Euler angles `R_e^b = Rx(alpha) Ry(beta) Rz(gamma)` (rad);
 //!   planar platforms, the platform point `(x, y)` in F_b (m); translational ones (the
-//!   Delta), the platform origin `(x, y, z)` in F_b (m), its orientation constant;
+//!   Delta), the platform origin `(x, y, z)` in F_b (m), its orientation constant; rotating
+//!   planar ones (the 3-RRR), `(x, y, phi)`: the origin in F_b's x–y plane (m) and the turn
+//!   about z_b (rad);
 //! - the platform's velocity coordinates u: spherical, `omega_e^b = E(X) Xd` (rad/s);
-//!   planar, `(x_d, y_d)`; `(J_e^b)^-1` is m x m from u to the actuated velocities;
+//!   planar, `(x_d, y_d)`; rotating planar, `(x_d, y_d, phi_d)`; `(J_e^b)^-1` is m x m from u to the actuated velocities;
 //! - q: the actuated joint coordinates, chain by chain in model order;
 //! - gravity compensation is what the actuators apply to hold still, `tau = dV/dq`; the
 //!   inverse dynamics is what they apply to move the part, `tau . qd = d(T + V)/dt`.
@@ -70,8 +72,8 @@ mod statics;
 pub use assembly::{MODE_CLOSURE_TOLERANCE, assembly_modes, same_pose};
 pub use closure::{loop_condition_bound_squared, loop_jacobian, loop_residual, loop_size};
 pub use dgm::{
-    DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, euler_coordinates, platform_coordinates,
-    retract_rotation, spatial_coordinates,
+    DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, euler_coordinates, planar_coordinates,
+    platform_coordinates, retract_rotation, spatial_coordinates,
 };
 pub use dgm_reduced::{
     ReducedEquations, ReducedStart, cayley_retraction, reduced_condition_bound_squared,

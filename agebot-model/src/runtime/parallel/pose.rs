@@ -3,7 +3,7 @@
 //! The platform's velocity is written in its *velocity coordinates* u: the angular velocity
 //! `omega_e^b` for a spherical platform, `[v_x, v_y]` of the platform point for a planar one,
 //! `[v, omega_e^b]` (the velocity of O_e, then the angular velocity) for a spatial one, the
-//! velocity of O_e for a translational one.
+//! velocity of O_e for a translational one, `[v_x, v_y, omega_z]` for a rotating planar one.
 //! `(J_e^b)^-1` maps u to the actuator velocities, and loads are projected on the same
 //! coordinates (a moment, an in-plane force, or the whole wrench at O_e).
 
@@ -61,7 +61,8 @@ pub fn euler_rate_matrix_dot<T: Real>(x: &[T], xd: &[T]) -> Matrix3<T> {
 
 /// The platform pose `t_b_e` for X: spherical, `R_e^b = Rx Ry Rz(X)` about the fixed centre;
 /// planar, the platform point at `(x, y, 0)` without rotation; spatial, O_e at `X[0..3]` and
-/// `R_e^b = Rx Ry Rz(X[3..6])`; translational, O_e at X and `R_e^b` the constant `rotation`.
+/// `R_e^b = Rx Ry Rz(X[3..6])`; translational, O_e at X and `R_e^b` the constant `rotation`;
+/// rotating planar, O_e at `(x, y, 0)` and `R_e^b = Rz(phi)`.
 #[must_use]
 pub fn platform_pose<T: Real>(motion: &PlatformMotion, x: &[T]) -> Frame<T> {
     match motion {
@@ -81,6 +82,14 @@ pub fn platform_pose<T: Real>(motion: &PlatformMotion, x: &[T]) -> Frame<T> {
             rot: rotation.map(T::from_f64),
             pos: Vector3::new(x[0], x[1], x[2]),
         },
+        PlatformMotion::PlanarRotating => {
+            let (s, c) = x[2].sin_cos();
+            let (o, z) = (T::one(), T::zero());
+            Frame {
+                rot: Matrix3::new(c, -s, z, s, c, z, z, z, o),
+                pos: Vector3::new(x[0], x[1], z),
+            }
+        }
     }
 }
 
@@ -145,6 +154,10 @@ pub fn platform_twist<T: Real>(
         PlatformMotion::Translational { .. } => {
             (Vector3::new(xd[0], xd[1], xd[2]), Vector3::zeros())
         }
+        PlatformMotion::PlanarRotating => (
+            Vector3::new(xd[0], xd[1], T::zero()),
+            Vector3::new(T::zero(), T::zero(), xd[2]),
+        ),
     }
 }
 
@@ -175,12 +188,18 @@ pub fn platform_twist_dot<T: Real>(
         PlatformMotion::Translational { .. } => {
             (Vector3::new(xdd[0], xdd[1], xdd[2]), Vector3::zeros())
         }
+        // The axis z_b is fixed, so omega_dot = phi_dd z_b.
+        PlatformMotion::PlanarRotating => (
+            Vector3::new(xdd[0], xdd[1], T::zero()),
+            Vector3::new(T::zero(), T::zero(), xdd[2]),
+        ),
     }
 }
 
 /// The velocity in F_b of a platform point at `r` from O_e per unit of each velocity
 /// coordinate (3 x m): spherical `omega x r = -S(r) omega` (paper eq. 26), planar `[e_x e_y]`,
-/// spatial `v + omega x r = [I, -S(r)] u`, translational `v = I u` (every point moves with O_e).
+/// spatial `v + omega x r = [I, -S(r)] u`, translational `v = I u` (every point moves with O_e),
+/// rotating planar `v + omega_z z_b x r = [e_x, e_y, (-r_y, r_x, 0)] u`.
 #[must_use]
 pub fn point_velocity_basis<T: Real>(motion: &PlatformMotion, r: &Vector3<T>) -> DMatrix<T> {
     match motion {
@@ -194,6 +213,12 @@ pub fn point_velocity_basis<T: Real>(motion: &PlatformMotion, r: &Vector3<T>) ->
         PlatformMotion::Translational { .. } => {
             DMatrix::from_fn(3, 3, |i, j| if i == j { T::one() } else { T::zero() })
         }
+        PlatformMotion::PlanarRotating => DMatrix::from_fn(3, 3, |i, j| match (i, j) {
+            (0, 0) | (1, 1) => T::one(),
+            (0, 2) => -r.y,
+            (1, 2) => r.x,
+            _ => T::zero(),
+        }),
         PlatformMotion::Spatial => {
             let s = -skew(r);
             DMatrix::from_fn(3, 6, |i, j| match j {
@@ -214,7 +239,8 @@ pub fn point_velocity_basis<T: Real>(motion: &PlatformMotion, r: &Vector3<T>) ->
 /// platform does not turn, so a moment does no work: the parallelograms carry it, not the
 /// actuators; for a Delta a moment only changes the axial forces of each parallelogram's two
 /// rods, which meet its elbow in a line along the actuator axis and so exert no torque about
-/// it).
+/// it); `[f_x, f_y, m_z]` for a rotating planar one (its power with u = `[v_x, v_y, omega_z]`;
+/// the plane carries `f_z`, `m_x` and `m_y`).
 #[must_use]
 pub fn project_wrench<T: Real>(
     motion: &PlatformMotion,
@@ -226,6 +252,7 @@ pub fn project_wrench<T: Real>(
         PlatformMotion::Planar => DVector::from_column_slice(&[f.x, f.y]),
         PlatformMotion::Spatial => DVector::from_column_slice(&[f.x, f.y, f.z, m.x, m.y, m.z]),
         PlatformMotion::Translational { .. } => DVector::from_column_slice(f.as_slice()),
+        PlatformMotion::PlanarRotating => DVector::from_column_slice(&[f.x, f.y, m.z]),
     }
 }
 
