@@ -58,6 +58,11 @@ pub struct Delta;
 #[robot(path = "robots/linear-delta.yaml", part = "delta")]
 pub struct LinearDelta;
 
+/// The 3-RRR of `robots/3rrr.yaml` (a rotating planar platform, R R legs).
+#[derive(agebot_derive::Robot)]
+#[robot(path = "robots/3rrr.yaml", part = "platform")]
+pub struct ThreeRrr;
+
 /// The carriage of the 2SCARA design (`robots/agebot-2scara.yaml`).
 #[derive(agebot_derive::Robot)]
 #[robot(path = "robots/agebot-2scara.yaml", part = "carriage")]
@@ -170,6 +175,12 @@ pub const COMPILED: &[Compiled] = &[
         part: LinearDelta::PART,
         source_hash: LinearDelta::SOURCE_HASH,
         backend: Constructor::Parallel(|| Box::new(LinearDelta)),
+    },
+    Compiled {
+        file: "robots/3rrr.yaml",
+        part: ThreeRrr::PART,
+        source_hash: ThreeRrr::SOURCE_HASH,
+        backend: Constructor::Parallel(|| Box::new(ThreeRrr)),
     },
     Compiled {
         file: "robots/agebot-2scara.yaml",

@@ -4,7 +4,7 @@
 //! the pose), the planar five-bar of `robots/five-bar.yaml`, the 2SCARA's five-bar of
 //! `robots/agebot-2scara.yaml`, the spatial hexaglide of `robots/hexaglide.yaml` (2,000: its
 //! code is large) and the translational Deltas of `robots/delta.yaml` and
-//! `robots/linear-delta.yaml`. The DGM (solve from a seed,
+//! `robots/linear-delta.yaml`, and the rotating planar 3-RRR of `robots/3rrr.yaml`. The DGM (solve from a seed,
 //! from the previous solution, single steps) must return the pose the IGM came from. The
 //! traced graphs are also checked without compiling anything (`graph_eval`).
 //!
@@ -18,7 +18,9 @@ mod common;
 #[path = "backends_agree_parallel/graph_eval.rs"]
 mod graph_eval;
 
-use agebot::generated::{AgebotWrist, Delta, FiveBar, Hexaglide, LinearDelta, ScaraFiveBar};
+use agebot::generated::{
+    AgebotWrist, Delta, FiveBar, Hexaglide, LinearDelta, ScaraFiveBar, ThreeRrr,
+};
 use agebot_model::backend::{InterpretedParallel, ParallelBackend};
 use agebot_model::model::{ParallelModel, Robot};
 use agebot_model::runtime::KinematicsError;
@@ -88,6 +90,13 @@ pub const LINEAR_DELTA: Mechanism = Mechanism {
     span: &[0.15, 0.15, 0.10],
 };
 
+/// The 3-RRR about its home, turned by up to ±0.5 rad (robots/3rrr.yaml).
+pub const THREE_RRR: Mechanism = Mechanism {
+    file: "robots/3rrr.yaml",
+    part: "platform",
+    span: &[0.03, 0.03, 0.5],
+};
+
 pub fn load(m: &Mechanism) -> ParallelModel {
     Robot::from_path(repo_path(m.file))
         .unwrap_or_else(|e| panic!("{e}"))
@@ -96,7 +105,7 @@ pub fn load(m: &Mechanism) -> ParallelModel {
         .clone()
 }
 
-static MODELS: LazyLock<[ParallelModel; 7]> = LazyLock::new(|| {
+static MODELS: LazyLock<[ParallelModel; 8]> = LazyLock::new(|| {
     [
         load(&WRIST),
         load(&OFFCENTRE),
@@ -105,6 +114,7 @@ static MODELS: LazyLock<[ParallelModel; 7]> = LazyLock::new(|| {
         load(&HEXAGLIDE),
         load(&DELTA),
         load(&LINEAR_DELTA),
+        load(&THREE_RRR),
     ]
 });
 
@@ -510,6 +520,7 @@ agreement!(scara_five_bar_agrees, ScaraFiveBar, &MODELS[3], &SCARA);
 agreement!(hexaglide_agrees, Hexaglide, &MODELS[4], &HEXAGLIDE);
 agreement!(delta_agrees, Delta, &MODELS[5], &DELTA);
 agreement!(linear_delta_agrees, LinearDelta, &MODELS[6], &LINEAR_DELTA);
+agreement!(three_rrr_agrees, ThreeRrr, &MODELS[7], &THREE_RRR);
 
 fn config() -> Config {
     Config {
@@ -687,6 +698,57 @@ fn linear_delta_generated_equals_interpreted() {
             ("dgm", 9_900),
             ("next tick", 9_900),
         ],
+    );
+}
+
+#[test]
+fn three_rrr_generated_equals_interpreted() {
+    run(
+        10_000,
+        (unit3(), unit3(), unit3(), unit3()),
+        |(u, v, w, e)| three_rrr_agrees(&u, &v, &w, &e),
+    );
+    at_least(
+        "ThreeRrr",
+        &[
+            ("configuration", 10_000),
+            ("dgm", 9_900),
+            ("next tick", 9_900),
+        ],
+    );
+}
+
+/// The 3-RRR's refusals are the interpreter's: out of reach, a stretched leg (leg 1 along -x
+/// from its motor at (0.30, 0), 0.40 m long, phi = 0) and the three distal links concurrent
+/// (O_e = 0 turned by `phi` with `cos phi = (0.30² + 0.28² - 0.20²) / (2 0.30 0.28)`, by hand:
+/// every elbow on the ray through its platform point).
+#[test]
+fn three_rrr_refuses_where_the_interpreter_does() {
+    let model = &MODELS[7];
+    let mut outcomes = BTreeMap::<String, usize>::new();
+    for a in -6..=6 {
+        for b in -6..=6 {
+            let x = [f64::from(a) * 0.05, f64::from(b) * 0.05, 0.2];
+            *outcomes
+                .entry(refusal(model, &mut ThreeRrr, &x))
+                .or_default() += 1;
+        }
+    }
+    let count = |k: &str| outcomes.get(k).copied().unwrap_or(0);
+    assert!(
+        count("ok") > 20 && count("ChainUnreachable") > 50,
+        "{outcomes:?}"
+    );
+    let stretched = [0.30 - 0.40 - 0.08, 0.0, 0.0];
+    assert_eq!(refusal(model, &mut ThreeRrr, &stretched), "ChainSingular");
+    let phi = ((0.30f64 * 0.30 + 0.28 * 0.28 - 0.20 * 0.20) / (2.0 * 0.30 * 0.28)).acos();
+    let refusals: Vec<String> = [phi, -phi]
+        .iter()
+        .map(|p| refusal(model, &mut ThreeRrr, &[0.0, 0.0, *p]))
+        .collect();
+    assert!(
+        refusals.iter().any(|r| r == "Singular"),
+        "concurrent links: {refusals:?}"
     );
 }
 
