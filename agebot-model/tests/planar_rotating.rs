@@ -569,3 +569,114 @@ fn concurrent_distal_links_are_a_platform_singularity() {
         }
     }
 }
+
+/// Every assembly mode of the bundled 3-RRR by an independent search: with the actuators
+/// fixed the elbows E_i are fixed, and for each turn phi the first two legs put O_e on the
+/// intersection of two circles (centres `E_i - Rz(phi) D_i^e`, radius the distal link), one
+/// point per branch; the modes are the roots of the third leg's distance error
+/// `|O_e + Rz(phi) D_3^e - E_3| - l2` over phi, found by a scan of 7,200 steps and bisection
+/// (Gosselin & Angeles' univariate formulation, written out here). The numeric search finds
+/// the same modes, every one.
+fn scanned_modes(model: &ParallelModel, q: &[f64]) -> Vec<[f64; 3]> {
+    let elbows: Vec<Vector3<f64>> = model
+        .chains
+        .iter()
+        .zip(q)
+        .map(|(c, q)| {
+            let a1 = c.serial.joints[0].dh.a;
+            c.base.pos + c.base.rot * Vector3::new(a1 * q.cos(), a1 * q.sin(), 0.0)
+        })
+        .collect();
+    let l2 = model.chains[0].serial.joints[1].dh.a;
+    let origin = |phi: f64, branch: f64| -> Option<Vector3<f64>> {
+        let c1 = elbows[0] - turn(phi, &model.chains[0].attach);
+        let c2 = elbows[1] - turn(phi, &model.chains[1].attach);
+        let d = (c2 - c1).xy().norm();
+        if d == 0.0 || d >= 2.0 * l2 {
+            return None;
+        }
+        let h = (l2 * l2 - d * d / 4.0).sqrt();
+        let perp = Vector3::new(-(c2 - c1).y, (c2 - c1).x, 0.0) / d;
+        Some((c1 + c2) / 2.0 + branch * h * perp)
+    };
+    let error = |phi: f64, branch: f64| {
+        origin(phi, branch).map(|o| {
+            (o + turn(phi, &model.chains[2].attach) - elbows[2])
+                .xy()
+                .norm()
+                - l2
+        })
+    };
+    let n = 7200;
+    let mut roots = Vec::new();
+    for branch in [1.0, -1.0] {
+        for k in 0..n {
+            let (a, b) = (
+                -PI + TAU * f64::from(k) / f64::from(n),
+                -PI + TAU * f64::from(k + 1) / f64::from(n),
+            );
+            let (Some(fa), Some(fb)) = (error(a, branch), error(b, branch)) else {
+                continue;
+            };
+            if fa.signum() == fb.signum() {
+                continue;
+            }
+            let (mut lo, mut hi, mut flo) = (a, b, fa);
+            for _ in 0..80 {
+                let mid = 0.5 * (lo + hi);
+                let Some(fm) = error(mid, branch) else { break };
+                if fm.signum() == flo.signum() {
+                    (lo, flo) = (mid, fm);
+                } else {
+                    hi = mid;
+                }
+            }
+            let phi = 0.5 * (lo + hi);
+            let o = origin(phi, branch).expect("inside the bracket");
+            roots.push([o.x, o.y, phi]);
+        }
+    }
+    roots.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    roots
+}
+
+#[test]
+fn assembly_modes_are_every_root_of_the_univariate_scan() {
+    let model = model(&THREE_RRR);
+    let mut data = ParallelData::new(&model);
+    let mut rng = Rng::new(0x3A0D);
+    let (mut cases, mut modes_seen) = (0, 0);
+    for k in 0..25 {
+        let x = if k == 0 {
+            model.home.clone()
+        } else {
+            pose(&THREE_RRR, &model, &rng.units(3))
+        };
+        let q = igm(&model, &mut data, &x);
+        let scanned = scanned_modes(&model, q.as_slice());
+        let found = assembly_modes(&model, q.as_slice()).expect("valid q");
+        assert_eq!(
+            scanned.len(),
+            found.len(),
+            "q = {q:?}: scan {scanned:?} vs search {:?}",
+            found.iter().map(|m| m.x.clone()).collect::<Vec<_>>()
+        );
+        for s in &scanned {
+            let nearest = found
+                .iter()
+                .map(|m| {
+                    (m.x[0] - s[0])
+                        .abs()
+                        .max((m.x[1] - s[1]).abs())
+                        .max(wrapped(m.x[2] - s[2]).abs())
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(nearest < 1e-9, "scan root {s:?} not found: {nearest:e}");
+        }
+        cases += 1;
+        modes_seen += found.len();
+    }
+    println!("3-RRR: {cases} actuator settings, {modes_seen} modes, search = scan");
+    assert_eq!(cases, 25);
+    assert!(modes_seen >= 2 * cases, "{modes_seen}");
+}
