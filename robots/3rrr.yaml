@@ -8,9 +8,10 @@
 #
 # Where the numbers come from. The proportions are those of the symmetric designs studied
 # there (base and platform equilateral triangles, equal proximal and distal links): base
-# circle 0.30 m, platform circle 0.08 m, proximal and distal links 0.20 m, so that a disc about
-# 60 mm across the centre is reachable with the platform turned by up to ±30° (tests check the
-# scenario's path). The masses were chosen for aluminium links of a bench-top mechanism: a
+# circle 0.30 m, platform circle 0.08 m, proximal and distal links 0.20 m, so that the square
+# ±30 mm about the centre is reachable and regular with the platform turned by up to ±0.5 rad
+# (about ±29°; tests/backends_agree_parallel.rs reaches every one of 10,000 poses there, and
+# the scenario stays inside it). The masses were chosen for aluminium links of a bench-top mechanism: a
 # 0.5 kg proximal link (motor hub and tube), a 0.3 kg distal link, slender-rod inertias
 # m l² / 12 about their middles; a 0.6 kg triangular plate, I_zz = m r² / 2. The motors' rotor
 # inertia is not modelled.
