@@ -64,6 +64,33 @@ pub fn solve_mass_matrix<const N: usize>(
     Ok(x)
 }
 
+/// Judges the pivots of a mass matrix's `L D L^T` computed elsewhere (generated
+/// `forward_dynamics` factors `M` in straight-line code and calls this before it returns):
+/// the rule of [`solve_mass_matrix`], `M_jj > 0` and `d_j > MASS_MATRIX_PIVOT * M_jj` for
+/// every joint in order, so both refuse the same matrices and name the same joint.
+///
+/// # Errors
+/// [`KinematicsError::MassMatrixSingular`] naming the first failing joint (1-based), with the
+/// ratio `d_j / M_jj` (0 when `M_jj <= 0`).
+pub fn check_mass_pivots<const N: usize>(
+    diagonal: &[f64; N],
+    pivots: &[f64; N],
+) -> Result<(), KinematicsError> {
+    for j in 0..N {
+        let (m_jj, d) = (diagonal[j], pivots[j]);
+        // Both comparisons are false for NaN: refused too.
+        let regular = m_jj > 0.0 && d > MASS_MATRIX_PIVOT * m_jj;
+        if !regular {
+            let ratio = if m_jj > 0.0 { d / m_jj } else { 0.0 };
+            return Err(KinematicsError::MassMatrixSingular {
+                joint: j + 1,
+                ratio,
+            });
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::solve_mass_matrix;

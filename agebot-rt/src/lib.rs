@@ -48,7 +48,7 @@ pub use igm_numeric::{
     IGM_LIMIT, IGM_SEARCH_FAILED, IGM_STALLED, IgmSolution, IgmStarts, NUMERIC_IGM_MAX_ITERATIONS,
     NUMERIC_IGM_STARTS, NUMERIC_IGM_TOLERANCE, search_igm, solve_igm,
 };
-pub use ldlt::solve_mass_matrix;
+pub use ldlt::{check_mass_pivots, solve_mass_matrix};
 pub use math::atan2;
 pub use nalgebra;
 pub use so3::{rotation_error, rpy_rotation, so3_log};

@@ -9,16 +9,24 @@
 //! interpreter's (`agebot eval` prints that one for either backend).
 
 use super::emit::Body;
-use super::items::{Inputs, lit, rows};
+use super::items::{Inputs, indexed, lit, rows};
 use super::trace;
 use crate::model::SerialModel;
 use proc_macro2::TokenStream;
 use quote::quote;
 
-/// The inherent functions: `mass_matrix`, `nonlinear_effects` (traced from the interpreter's
-/// algorithms, so straight-line code without loops) and `forward_dynamics`,
-/// which solves `M qdd = tau - h` with `agebot_rt`'s fixed-size `L D L^T` (the interpreter's
-/// factorisation), so that it allocates nothing and builds for `no_std`.
+/// The inherent functions: `mass_matrix`, `nonlinear_effects` and `forward_dynamics`, traced
+/// from the link-frame formulation of the CRBA and the RNEA
+/// ([`crate::runtime::local_mass_matrix`], [`crate::runtime::local_inverse_dynamics`], equal to
+/// the interpreter's base-frame algorithms to rounding), so straight-line code without loops.
+///
+/// `forward_dynamics` is `M`, `h` and the `L D L^T` solve of `M qdd = tau - h` on one graph
+/// ([`crate::runtime::ldlt_factor_solve`]: the interpreter's factorisation, unrolled), rather
+/// than the articulated body algorithm: for nq <= 7 the factorisation is a few dozen
+/// products of straight-line code that shares `M`'s subexpressions, and its pivots say when
+/// `M` is singular and at which joint, which the ABA would meet as a division by zero. The
+/// pivots are judged (`check_mass_pivots`, the interpreter's rule) before `qdd` is returned,
+/// so a singular `M` is `MassMatrixSingular` naming the joint, never NaN.
 pub(super) fn dynamics_items(model: &SerialModel) -> TokenStream {
     let n = model.nq();
     let nl = lit(n);
@@ -35,6 +43,16 @@ pub(super) fn dynamics_items(model: &SerialModel) -> TokenStream {
         statements: h_statements,
         outputs: h_outputs,
     } = plain.body(&trace::nonlinear_effects(model));
+    let Body {
+        statements: f_statements,
+        outputs: f_outputs,
+    } = Inputs {
+        model,
+        extras: indexed("tau", n),
+    }
+    .body(&trace::forward_dynamics(model));
+    let (f_qdd, rest) = f_outputs.split_at(n);
+    let (f_pivots, f_diagonal) = rest.split_at(n);
     quote! {
         #[doc = "The joint-space mass matrix `M(q)` (composite rigid body algorithm, Featherstone RBDA §6.2), rows: symmetric positive definite for a chain that moves mass at every joint; kg, kg m or kg m² by joint kinds. The interpreter's `compute_mass_matrix`."]
         #[inline]
@@ -46,7 +64,7 @@ pub(super) fn dynamics_items(model: &SerialModel) -> TokenStream {
         #[must_use]
         pub fn nonlinear_effects(q: &[f64; #nl], qd: &[f64; #nl]) -> [f64; #nl] { #(#h_statements)* [#(#h_outputs),*] }
 
-        #[doc = "Forward dynamics `qdd = M(q)^-1 (tau - h(q, qd))` (rad/s², m/s²) for joint forces `tau` (N, N m), by the `L D L^T` factorisation of `M`."]
+        #[doc = "Forward dynamics `qdd = M(q)^-1 (tau - h(q, qd))` (rad/s², m/s²) for joint forces `tau` (N, N m), by the `L D L^T` factorisation of `M`, unrolled."]
         #[doc = ""]
         #[doc = "# Errors"]
         #[doc = "`NonFinite` for a NaN or infinite input (`q`, `qd`, `tau` in that order); `MassMatrixSingular` naming the first joint that moves no inertia of its own."]
@@ -54,9 +72,9 @@ pub(super) fn dynamics_items(model: &SerialModel) -> TokenStream {
             ::agebot_model::__private::check_finite("q", q)?;
             ::agebot_model::__private::check_finite("qd", qd)?;
             ::agebot_model::__private::check_finite("tau", tau)?;
-            let m = Self::mass_matrix(q);
-            let h = Self::nonlinear_effects(q, qd);
-            ::agebot_model::__private::solve_mass_matrix(&m, &::core::array::from_fn(|i| tau[i] - h[i]))
+            #(#f_statements)*
+            ::agebot_model::__private::check_mass_pivots(&[#(#f_diagonal),*], &[#(#f_pivots),*])?;
+            Ok([#(#f_qdd),*])
         }
     }
 }

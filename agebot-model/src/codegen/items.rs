@@ -141,7 +141,7 @@ impl Inputs<'_> {
     }
 }
 
-fn indexed(name: &str, count: usize) -> Vec<TokenStream> {
+pub(super) fn indexed(name: &str, count: usize) -> Vec<TokenStream> {
     let ident = Ident::new(name, Span::call_site());
     (0..count)
         .map(|k| {

@@ -9,8 +9,8 @@ use super::sym::{Sym, trace};
 use crate::math::Real;
 use crate::model::SerialModel;
 use crate::runtime::{
-    SerialData, compute_gravity, compute_inverse_dynamics, compute_jacobian, compute_jacobian_dot,
-    compute_joint_forces, compute_mass_matrix, compute_nonlinear_effects, forward_kinematics,
+    SerialData, compute_gravity, compute_jacobian, compute_jacobian_dot, compute_joint_forces,
+    forward_kinematics, ldlt_factor_solve, local_inverse_dynamics, local_mass_matrix,
     planar_prrr_joints, planar_prrr_wrist, potential_energy, task_coordinates, tool_frame,
 };
 
@@ -138,7 +138,8 @@ pub fn gravity(model: &SerialModel) -> Traced {
     })
 }
 
-/// Inverse dynamics: n outputs; inputs q, qd, then qdd at 2n.
+/// Inverse dynamics: n outputs; inputs q, qd, then qdd at 2n. Traced from the link-frame
+/// recursive Newton–Euler algorithm ([`local_inverse_dynamics`]), whose constants fold.
 #[must_use]
 pub fn inverse_dynamics(model: &SerialModel) -> Traced {
     traced(|| {
@@ -147,35 +148,55 @@ pub fn inverse_dynamics(model: &SerialModel) -> Traced {
             qd_inputs(model),
             extra_inputs(model, model.nq()),
         );
-        let mut data = SerialData::<Sym>::new(model);
-        compute_inverse_dynamics(model, &mut data, &q, &qd, &qdd)
+        local_inverse_dynamics(model, &q, &qd, &qdd)
             .iter()
             .copied()
             .collect()
     })
 }
 
-/// The mass matrix (composite rigid body algorithm): n² outputs, row-major.
+/// The mass matrix (composite rigid body algorithm in link frames, [`local_mass_matrix`]):
+/// n² outputs, row-major.
 #[must_use]
 pub fn mass_matrix(model: &SerialModel) -> Traced {
     traced(|| {
         let q = q_inputs(model);
-        let mut data = SerialData::<Sym>::new(model);
-        let m = compute_mass_matrix(model, &mut data, &q);
-        square_rows(m)
+        square_rows(&local_mass_matrix(model, &q))
     })
 }
 
-/// The nonlinear effects `h = C qd + g`: n outputs; inputs q, qd.
+/// The nonlinear effects `h = C qd + g` (the link-frame RNEA with `qdd = 0`, whose zeros
+/// fold): n outputs; inputs q, qd.
 #[must_use]
 pub fn nonlinear_effects(model: &SerialModel) -> Traced {
     traced(|| {
         let (q, qd) = (q_inputs(model), qd_inputs(model));
-        let mut data = SerialData::<Sym>::new(model);
-        compute_nonlinear_effects(model, &mut data, &q, &qd)
+        let zeros = vec![Sym::from_f64(0.0); model.nq()];
+        local_inverse_dynamics(model, &q, &qd, &zeros)
             .iter()
             .copied()
             .collect()
+    })
+}
+
+/// Forward dynamics on one graph: `M` and `h` in link frames, then `M qdd = tau - h` by the
+/// unrolled `L D L^T` ([`ldlt_factor_solve`]). Inputs q, qd, then tau at 2n; 3n outputs: `qdd`,
+/// the pivots `d_j`, the diagonal `M_jj` (the generated function tests the pivots before it
+/// returns `qdd`).
+#[must_use]
+pub fn forward_dynamics(model: &SerialModel) -> Traced {
+    traced(|| {
+        let n = model.nq();
+        let (q, qd, tau) = (q_inputs(model), qd_inputs(model), extra_inputs(model, n));
+        let m = local_mass_matrix(model, &q);
+        let zeros = vec![Sym::from_f64(0.0); n];
+        let h = local_inverse_dynamics(model, &q, &qd, &zeros);
+        let rhs: Vec<Sym> = tau.iter().zip(h.iter()).map(|(t, h)| *t - *h).collect();
+        let solve = ldlt_factor_solve(&m, &rhs);
+        let mut out = solve.x;
+        out.extend(solve.pivots);
+        out.extend(solve.diagonal);
+        out
     })
 }
 

@@ -19,6 +19,7 @@
 //! - the potential energy is `V = -sum m_i g . p_cg,i`, zero with every mass at the base origin.
 
 mod coriolis_matrix;
+mod dynamics_local;
 mod energy;
 mod error;
 mod forward_dynamics;
@@ -47,6 +48,7 @@ pub mod whole;
 mod wrench;
 
 pub use coriolis_matrix::compute_coriolis_matrix;
+pub use dynamics_local::{local_inverse_dynamics, local_mass_matrix};
 pub use energy::potential_energy;
 pub use error::{KinematicsError, MASS_MATRIX_PIVOT, SINGULAR_CONDITION};
 pub use forward_dynamics::forward_dynamics;
@@ -66,6 +68,7 @@ pub use inverse_dynamics::compute_inverse_dynamics;
 pub use jacobian::compute_jacobian;
 pub use jacobian_dot::compute_jacobian_dot;
 pub use kinematics::forward_kinematics;
+pub use ldlt::{UncheckedSolve, ldlt_factor_solve};
 pub use mass_matrix::compute_mass_matrix;
 pub use nonlinear_effects::compute_nonlinear_effects;
 pub use operational_space_inertia::compute_operational_space_inertia;
