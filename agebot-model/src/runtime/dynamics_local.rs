@@ -73,12 +73,19 @@ impl<T: Real> Sym3<T> {
     /// the rows and columns `p`, `q` change.
     fn rotated(&self, (p, q, t): (usize, usize, usize), s: T, c: T) -> Self {
         let (app, aqq, apq) = (self.at(p, p), self.at(q, q), self.at(p, q));
-        let (cc, ss, cs) = (c * c, s * s, c * s);
-        let two_cs_apq = cs * apq * T::from_f64(2.0);
         let mut b = self.0;
-        b[Self::slot(p, p)] = cc * app + ss * aqq - two_cs_apq;
-        b[Self::slot(q, q)] = ss * app + cc * aqq + two_cs_apq;
-        b[Self::slot(p, q)] = cs * (app - aqq) + (cc - ss) * apq;
+        // A block `a 1` in the plane (a body symmetric about the axis t, as many links and
+        // payloads are given) is unchanged by the rotation, since `c² + s² = 1`, which a
+        // trace cannot see. The test is node identity for `Sym`, exact equality for `f64`:
+        // either way the block is exactly `a 1`, and skipping the formula changes only the
+        // rounding.
+        if !(apq == T::zero() && app == aqq) {
+            let (cc, ss, cs) = (c * c, s * s, c * s);
+            let two_cs_apq = cs * apq * T::from_f64(2.0);
+            b[Self::slot(p, p)] = cc * app + ss * aqq - two_cs_apq;
+            b[Self::slot(q, q)] = ss * app + cc * aqq + two_cs_apq;
+            b[Self::slot(p, q)] = cs * (app - aqq) + (cc - ss) * apq;
+        }
         let (apt, aqt) = (self.at(p, t), self.at(q, t));
         b[Self::slot(p, t)] = c * apt - s * aqt;
         b[Self::slot(q, t)] = s * apt + c * aqt;
