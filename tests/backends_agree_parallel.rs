@@ -23,7 +23,7 @@ use agebot_model::backend::{InterpretedParallel, ParallelBackend};
 use agebot_model::model::{ParallelModel, Robot};
 use agebot_model::runtime::KinematicsError;
 use agebot_model::runtime::parallel::{
-    ParallelData, compute_chain_jacobians, compute_closure_inverses, compute_igm,
+    self as rt, ParallelData, compute_chain_jacobians, compute_closure_inverses, compute_igm,
     compute_jacobian_inverse,
 };
 use common::{angle_diff, repo_path};
@@ -332,6 +332,36 @@ macro_rules! agreement {
                 &$ty::inverse_dynamics(&x, &chain_q, &xd, &xdd),
                 |a, b| close("inverse_dynamics", b, a.as_slice()),
             )?;
+            // The actuator-space dynamics (issue 17 item 4): M_a, h_a and qdd against
+            // `runtime::parallel`'s. Tolerances: both build M_a from m + 1 inverse dynamics
+            // through A^-1, so the generated expressions' few ulps are amplified by cond(A)
+            // and by the cancellation of the rest torques (gravity) in each column: 1e-10 of
+            // the scale, and 1e-9 for qdd (one more solve, as the serial forward dynamics).
+            {
+                let mut data = ParallelData::new(model);
+                let tau: [f64; M] = std::array::from_fn(|k| 20.0 * e[k]);
+                let interpreted_m = rt::mass_matrix(model, &mut data, &x);
+                both("mass_matrix", &interpreted_m, &$ty::mass_matrix(&x), |a, b| {
+                    let a: Vec<f64> = a.transpose().as_slice().to_vec();
+                    agree("mass_matrix", relative(&flat(b), &a, false), 1e-10)
+                })?;
+                both(
+                    "nonlinear_effects",
+                    &rt::nonlinear_effects(model, &mut data, &x, &xd),
+                    &$ty::nonlinear_effects(&x, &xd),
+                    |a, b| agree("nonlinear_effects", relative(b, a.as_slice(), false), 1e-10),
+                )?;
+                let reference = rt::forward_dynamics(model, &mut data, &x, &xd, &tau);
+                both(
+                    "forward_dynamics",
+                    &reference,
+                    &$ty::forward_dynamics(&x, &xd, &tau),
+                    |a, b| agree("forward_dynamics", relative(b, a.qdd.as_slice(), false), 1e-9),
+                )?;
+                if interpreted_m.is_ok() && reference.is_ok() {
+                    reached("dynamics");
+                }
+            }
             close(
                 "energy at a configuration",
                 &[$ty::potential_energy(&x, &chain_q)],
@@ -552,6 +582,7 @@ fn agebot_wrist_generated_equals_interpreted() {
         "AgebotWrist",
         &[
             ("configuration", 10_000),
+            ("dynamics", 9_900),
             ("dgm", 9_900),
             ("next tick", 9_900),
         ],
@@ -569,6 +600,7 @@ fn offcentre_wrist_generated_equals_interpreted() {
         "OffcentreWrist",
         &[
             ("configuration", 10_000),
+            ("dynamics", 9_900),
             ("dgm", 9_900),
             ("next tick", 9_900),
         ],
@@ -616,6 +648,7 @@ fn five_bar_generated_equals_interpreted() {
         "FiveBar",
         &[
             ("configuration", 10_000),
+            ("dynamics", 9_900),
             ("dgm", 9_900),
             ("next tick", 9_900),
         ],
@@ -633,6 +666,7 @@ fn scara_five_bar_generated_equals_interpreted() {
         "ScaraFiveBar",
         &[
             ("configuration", 10_000),
+            ("dynamics", 9_900),
             ("dgm", 9_900),
             ("next tick", 9_900),
         ],
@@ -650,6 +684,7 @@ fn hexaglide_generated_equals_interpreted() {
         "Hexaglide",
         &[
             ("configuration", 2_000),
+            ("dynamics", 1_980),
             ("dgm", 1_980),
             ("next tick", 1_980),
         ],
@@ -667,6 +702,7 @@ fn delta_generated_equals_interpreted() {
         "Delta",
         &[
             ("configuration", 10_000),
+            ("dynamics", 9_900),
             ("dgm", 9_900),
             ("next tick", 9_900),
         ],
@@ -684,6 +720,7 @@ fn linear_delta_generated_equals_interpreted() {
         "LinearDelta",
         &[
             ("configuration", 10_000),
+            ("dynamics", 9_900),
             ("dgm", 9_900),
             ("next tick", 9_900),
         ],

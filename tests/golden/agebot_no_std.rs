@@ -225,117 +225,60 @@ const _: () = {
             qdd: &[f64; 4],
         ) -> [f64; 4] {
             let (s_theta1, c_theta1) = q[1].sin_cos();
-            let t1 = c_theta1 * 0.67;
-            let t2 = s_theta1 * 0.67;
-            let t3 = 0.26 + t1;
-            let t4 = s_theta1 * -0.19414 + c_theta1 * 0.000097;
-            let t5 = c_theta1 * -0.19414 - s_theta1 * 0.000097;
             let (s_theta2, c_theta2) = q[2].sin_cos();
-            let t6 = c_theta2 * 0.44;
-            let t7 = s_theta2 * 0.44;
-            let t8 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
-            let t9 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
-            let t10 = s_theta1 * t6 + c_theta1 * t7;
-            let t11 = c_theta1 * t6 - s_theta1 * t7;
-            let t12 = t2 + t10;
-            let t13 = t3 + t11;
-            let t14 = t8 * -0.13227 + t9 * 0.00001;
-            let t15 = t9 * -0.13227 - t8 * 0.00001;
             let (s_theta3, c_theta3) = q[3].sin_cos();
-            let t16 = c_theta3 * 0.84;
-            let t17 = s_theta3 * 0.84;
-            let t18 = t8 * c_theta3 + t9 * s_theta3;
-            let t19 = t9 * c_theta3 - t8 * s_theta3;
-            let t20 = t8 * t16 + t9 * t17;
-            let t21 = t9 * t16 - t8 * t17;
-            let t22 = t12 + t20;
-            let t23 = t13 + t21;
-            let t24 = t18 * -0.51987 + t19 * 0.003837;
-            let t25 = t19 * -0.51987 - t18 * 0.003837;
-            let t26 = qdd[1] * t1 - qd[1] * qd[1] * t2;
-            let t27 = 9.81 - (qdd[1] * t2 + qd[1] * qd[1] * t1);
-            let t28 = qdd[1] + qdd[2];
-            let t29 = qd[1] + qd[2];
-            let t30 = t26 + t11 * t28 - t29 * t10 * t29;
-            let t31 = t27 - (t10 * t28 + t29 * t11 * t29);
-            let t32 = qdd[3] + t28;
-            let t33 = qd[3] + t29;
-            let t34 = t30 + t21 * t32 - t33 * t20 * t33;
-            let t35 = t31 - (t20 * t32 + t33 * t21 * t33);
-            let t36 = t34 * 15.0;
-            let t37 = t35 * 15.0;
-            let t38 = (t34 + t25 * t32 - t33 * t24 * t33) * 84.0;
-            let t39 = (t35 - t24 * t32 - t33 * t25 * t33) * 84.0;
-            let t40 = t36 + t38;
-            let t41 = t37 + t39;
-            let t42 = t22 * t37 - t23 * t36
-                - (t32 * 10.4 - ((t22 + t24) * t39 - (t23 + t25) * t38));
-            let t43 = -(t42 - (t12 * t41 - t13 * t40));
-            let t44 = (t30 + t15 * t28 - t29 * t14 * t29) * 52.0;
-            let t45 = (t31 - t14 * t28 - t29 * t15 * t29) * 52.0;
-            let t46 = t40 + t44;
-            let t47 = t42 - (t28 * 1.77 - ((t12 + t14) * t45 - (t13 + t15) * t44));
-            let t48 = -(t47 - (t2 * (t41 + t45) - t3 * t46));
-            let t49 = (t26 + qdd[1] * t5 - qd[1] * qd[1] * t4) * 106.0;
-            let t50 = -(t47
-                - (qdd[1] * 8.06
-                    - ((t2 + t4) * (t27 - qdd[1] * t4 - qd[1] * qd[1] * t5) * 106.0
-                        - (t3 + t5) * t49)) + 0.26 * (t46 + t49));
-            let t51 = qdd[0] * 539.0;
-            [t51, t50, t48, t43]
+            let t1 = s_theta1 * 9.81 - qdd[1] * 0.67;
+            let t2 = c_theta1 * 9.81 - qd[1] * qd[1] * 0.67;
+            let t3 = qd[1] + qd[2];
+            let t4 = qdd[1] + qdd[2];
+            let t5 = c_theta2 * t1 + s_theta2 * t2 - 0.44 * t4;
+            let t6 = c_theta2 * t2 - s_theta2 * t1 - t3 * 0.44 * t3;
+            let t7 = qd[3] + t3;
+            let t8 = qdd[3] + t4;
+            let t9 = c_theta3 * t5 + s_theta3 * t6 - 0.84 * t8;
+            let t10 = c_theta3 * t6 - s_theta3 * t5 - t7 * 0.84 * t7;
+            let t11 = 99.0 * t10 - 0.32230800000000004 * t8
+                - t7 * -43.66908000000001 * t7;
+            let t12 = 99.0 * t9 - -43.66908000000001 * t8
+                + t7 * 0.32230800000000004 * t7;
+            let t13 = 33.103481315396 * t8
+                - (-43.66908000000001 * t9 + 0.32230800000000004 * t10) - 0.84 * t12;
+            let t14 = 52.0 * t5 - -6.87804 * t4 + t3 * 0.0005200000000000001 * t3
+                - (s_theta3 * t11 - c_theta3 * t12);
+            let t15 = 2.6797583560000002 * t4
+                - (-6.87804 * t5 + 0.0005200000000000001 * t6) + t13 - 0.44 * t14;
+            let t16 = qdd[1] * 12.055176994954001 - (-20.57884 * t1 + 0.010282 * t2)
+                + t15
+                - 0.67
+                    * (106.0 * t1 - qdd[1] * -20.57884 + qd[1] * qd[1] * 0.010282
+                        - (s_theta2
+                            * (52.0 * t6 - 0.0005200000000000001 * t4
+                                - t3 * -6.87804 * t3 + c_theta3 * t11 + s_theta3 * t12)
+                            - c_theta2 * t14));
+            let t17 = qdd[0] * 539.0;
+            [t17, t16, t15, t13]
         }
         ///The joint-space mass matrix `M(q)` (composite rigid body algorithm, Featherstone RBDA §6.2), rows: symmetric positive definite for a chain that moves mass at every joint; kg, kg m or kg m² by joint kinds. The interpreter's `compute_mass_matrix`.
         #[inline]
         #[must_use]
         pub fn mass_matrix(q: &[f64; 4]) -> [[f64; 4]; 4] {
-            let (s_theta1, c_theta1) = q[1].sin_cos();
-            let t1 = s_theta1 * 0.67;
-            let t2 = 0.26 + c_theta1 * 0.67;
-            let t3 = t1 + s_theta1 * -0.19414 + c_theta1 * 0.000097;
-            let t4 = t2 + c_theta1 * -0.19414 - s_theta1 * 0.000097;
             let (s_theta2, c_theta2) = q[2].sin_cos();
-            let t5 = c_theta2 * 0.44;
-            let t6 = s_theta2 * 0.44;
-            let t7 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
-            let t8 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
-            let t9 = t1 + s_theta1 * t5 + c_theta1 * t6;
-            let t10 = t2 + c_theta1 * t5 - s_theta1 * t6;
-            let t11 = t9 + t7 * -0.13227 + t8 * 0.00001;
-            let t12 = t10 + t8 * -0.13227 - t7 * 0.00001;
             let (s_theta3, c_theta3) = q[3].sin_cos();
-            let t13 = c_theta3 * 0.84;
-            let t14 = s_theta3 * 0.84;
-            let t15 = t7 * c_theta3 + t8 * s_theta3;
-            let t16 = t8 * c_theta3 - t7 * s_theta3;
-            let t17 = t9 + t7 * t13 + t8 * t14;
-            let t18 = t10 + t8 * t13 - t7 * t14;
-            let t19 = t17 + t15 * -0.51987 + t16 * 0.003837;
-            let t20 = t18 + t16 * -0.51987 - t15 * 0.003837;
-            let t21 = t17 * 15.0 + t19 * 84.0;
-            let t22 = t18 * 15.0 + t20 * 84.0;
-            let t23 = (t18 * t18 + t17 * t17) * -15.0
-                - (10.4 - (t20 * t20 + t19 * t19) * -84.0);
-            let t24 = t22 - t10 * 99.0;
-            let t25 = t21 - t9 * 99.0;
-            let t26 = t23 + t9 * t21 + t10 * t22;
-            let t27 = -(t26 + 0.26 * t24);
-            let t28 = -(t26 + t1 * t25 + t2 * t24);
-            let t29 = -(t26 + t9 * t25 + t10 * t24);
-            let t30 = t21 + t11 * 52.0;
-            let t31 = t22 + t12 * 52.0;
-            let t32 = t23 - (1.77 - (t12 * t12 + t11 * t11) * -52.0);
-            let t33 = t31 - t2 * 151.0;
-            let t34 = t32 + t1 * t30 + t2 * t31;
-            let t35 = -(t34 + 0.26 * t33);
-            let t36 = -(t34 + t1 * (t30 - s_theta1 * 101.17) + t2 * t33);
-            let t37 = t31 + t4 * 106.0;
-            let t38 = -(t32 - (8.06 - (t4 * t4 + t3 * t3) * -106.0) + 0.26 * t37
-                + 0.26 * (t37 - 66.82000000000001));
+            let t1 = c_theta3 * 39.49091999999999 - s_theta3 * 0.32230800000000004;
+            let t2 = s_theta3 * 39.49091999999999 + c_theta3 * 0.32230800000000004;
+            let t3 = 29.593826915395972 + 0.44 * t1;
+            let t4 = t3 - 0.67 * (s_theta2 * t2 - c_theta2 * t1);
+            let t5 = -6.87804 + t1;
+            let t6 = 32.27358527139597 + t5 * 0.88 + 29.2336;
+            let t7 = c_theta2 * (t5 + 66.44) - s_theta2 * (0.0005200000000000001 + t2);
+            let t8 = t6 + 0.67 * t7;
+            let t9 = 12.055176994954001 + t6 + (-20.57884 + t7) * 1.34
+                + 115.36730000000001;
             [
                 [539.0, 0.0, 0.0, 0.0],
-                [0.0, t38, t35, t27],
-                [0.0, t35, t36, t28],
-                [0.0, t27, t28, t29],
+                [0.0, t9, t8, t4],
+                [0.0, t8, t6, t3],
+                [0.0, t4, t3, 29.593826915395972],
             ]
         }
         ///The nonlinear effects `h(q, qd) = C(q, qd) qd + g(q)` (recursive Newton–Euler with `qdd = 0`): N or N m. `M qdd + h` is `inverse_dynamics`.
@@ -343,60 +286,33 @@ const _: () = {
         #[must_use]
         pub fn nonlinear_effects(q: &[f64; 4], qd: &[f64; 4]) -> [f64; 4] {
             let (s_theta1, c_theta1) = q[1].sin_cos();
-            let t1 = c_theta1 * 0.67;
-            let t2 = s_theta1 * 0.67;
-            let t3 = 0.26 + t1;
-            let t4 = s_theta1 * -0.19414 + c_theta1 * 0.000097;
-            let t5 = c_theta1 * -0.19414 - s_theta1 * 0.000097;
             let (s_theta2, c_theta2) = q[2].sin_cos();
-            let t6 = c_theta2 * 0.44;
-            let t7 = s_theta2 * 0.44;
-            let t8 = s_theta1 * c_theta2 + c_theta1 * s_theta2;
-            let t9 = c_theta1 * c_theta2 - s_theta1 * s_theta2;
-            let t10 = s_theta1 * t6 + c_theta1 * t7;
-            let t11 = c_theta1 * t6 - s_theta1 * t7;
-            let t12 = t2 + t10;
-            let t13 = t3 + t11;
-            let t14 = t8 * -0.13227 + t9 * 0.00001;
-            let t15 = t9 * -0.13227 - t8 * 0.00001;
             let (s_theta3, c_theta3) = q[3].sin_cos();
-            let t16 = c_theta3 * 0.84;
-            let t17 = s_theta3 * 0.84;
-            let t18 = t8 * c_theta3 + t9 * s_theta3;
-            let t19 = t9 * c_theta3 - t8 * s_theta3;
-            let t20 = t8 * t16 + t9 * t17;
-            let t21 = t9 * t16 - t8 * t17;
-            let t22 = t12 + t20;
-            let t23 = t13 + t21;
-            let t24 = t18 * -0.51987 + t19 * 0.003837;
-            let t25 = t19 * -0.51987 - t18 * 0.003837;
-            let t26 = qd[1] * qd[1] * t2;
-            let t27 = 9.81 - qd[1] * qd[1] * t1;
-            let t28 = qd[1] + qd[2];
-            let t29 = t26 + t28 * t10 * t28;
-            let t30 = t27 - t28 * t11 * t28;
-            let t31 = qd[3] + t28;
-            let t32 = t29 + t31 * t20 * t31;
-            let t33 = t30 - t31 * t21 * t31;
-            let t34 = t32 * 15.0;
-            let t35 = t33 * 15.0;
-            let t36 = (t32 + t31 * t24 * t31) * 84.0;
-            let t37 = (t33 - t31 * t25 * t31) * 84.0;
-            let t38 = t34 + t36;
-            let t39 = t35 + t37;
-            let t40 = t22 * t35 + t23 * t34 + (t22 + t24) * t37 + (t23 + t25) * t36;
-            let t41 = -(t40 - (t12 * t39 + t13 * t38));
-            let t42 = (t29 + t28 * t14 * t28) * 52.0;
-            let t43 = (t30 - t28 * t15 * t28) * 52.0;
-            let t44 = t38 + t42;
-            let t45 = t40 + (t12 + t14) * t43 + (t13 + t15) * t42;
-            let t46 = -(t45 - (t2 * (t39 + t43) + t3 * t44));
-            let t47 = (t26 + qd[1] * qd[1] * t4) * 106.0;
-            let t48 = -(t45 + (t2 + t4) * (t27 - qd[1] * qd[1] * t5) * 106.0
-                + (t3 + t5) * t47 - 0.26 * (t44 + t47));
-            [0.0, t48, t46, t41]
+            let t1 = s_theta1 * 9.81;
+            let t2 = c_theta1 * 9.81 - qd[1] * qd[1] * 0.67;
+            let t3 = c_theta2 * t1 + s_theta2 * t2;
+            let t4 = qd[1] + qd[2];
+            let t5 = c_theta2 * t2 - s_theta2 * t1 - t4 * 0.44 * t4;
+            let t6 = c_theta3 * t3 + s_theta3 * t5;
+            let t7 = qd[3] + t4;
+            let t8 = c_theta3 * t5 - s_theta3 * t3 - t7 * 0.84 * t7;
+            let t9 = 99.0 * t8 - t7 * -43.66908000000001 * t7;
+            let t10 = 99.0 * t6 + t7 * 0.32230800000000004 * t7;
+            let t11 = -43.66908000000001 * t6 + 0.32230800000000004 * t8 + 0.84 * t10;
+            let t12 = -t11;
+            let t13 = 52.0 * t3 + t4 * 0.0005200000000000001 * t4
+                - (s_theta3 * t9 - c_theta3 * t10);
+            let t14 = -6.87804 * t3 + 0.0005200000000000001 * t5 + t11 + 0.44 * t13;
+            let t15 = -t14;
+            let t16 = -(s_theta1 * -201.8784204 + 0.010282 * t2 + t14
+                + 0.67
+                    * (s_theta1 * 1039.8600000000001 + qd[1] * qd[1] * 0.010282
+                        - (s_theta2
+                            * (52.0 * t5 - t4 * -6.87804 * t4 + c_theta3 * t9
+                                + s_theta3 * t10) - c_theta2 * t13)));
+            [0.0, t16, t15, t12]
         }
-        ///Forward dynamics `qdd = M(q)^-1 (tau - h(q, qd))` (rad/s², m/s²) for joint forces `tau` (N, N m), by the `L D L^T` factorisation of `M`.
+        ///Forward dynamics `qdd = M(q)^-1 (tau - h(q, qd))` (rad/s², m/s²) for joint forces `tau` (N, N m), by the `L D L^T` factorisation of `M`, unrolled.
         ///
         ///# Errors
         ///`NonFinite` for a NaN or infinite input (`q`, `qd`, `tau` in that order); `MassMatrixSingular` naming the first joint that moves no inertia of its own.
@@ -408,12 +324,57 @@ const _: () = {
             ::agebot_rt::check_finite("q", q)?;
             ::agebot_rt::check_finite("qd", qd)?;
             ::agebot_rt::check_finite("tau", tau)?;
-            let m = Self::mass_matrix(q);
-            let h = Self::nonlinear_effects(q, qd);
-            ::agebot_rt::solve_mass_matrix(
-                &m,
-                &::core::array::from_fn(|i| tau[i] - h[i]),
-            )
+            let (s_theta1, c_theta1) = q[1].sin_cos();
+            let (s_theta2, c_theta2) = q[2].sin_cos();
+            let (s_theta3, c_theta3) = q[3].sin_cos();
+            let t1 = c_theta3 * 39.49091999999999 - s_theta3 * 0.32230800000000004;
+            let t2 = s_theta3 * 39.49091999999999 + c_theta3 * 0.32230800000000004;
+            let t3 = 29.593826915395972 + 0.44 * t1;
+            let t4 = t3 - 0.67 * (s_theta2 * t2 - c_theta2 * t1);
+            let t5 = -6.87804 + t1;
+            let t6 = 32.27358527139597 + t5 * 0.88 + 29.2336;
+            let t7 = c_theta2 * (t5 + 66.44) - s_theta2 * (0.0005200000000000001 + t2);
+            let t8 = t6 + 0.67 * t7;
+            let t9 = 12.055176994954001 + t6 + (-20.57884 + t7) * 1.34
+                + 115.36730000000001;
+            let t10 = s_theta1 * 9.81;
+            let t11 = c_theta1 * 9.81 - qd[1] * qd[1] * 0.67;
+            let t12 = c_theta2 * t10 + s_theta2 * t11;
+            let t13 = qd[1] + qd[2];
+            let t14 = c_theta2 * t11 - s_theta2 * t10 - t13 * 0.44 * t13;
+            let t15 = c_theta3 * t12 + s_theta3 * t14;
+            let t16 = qd[3] + t13;
+            let t17 = c_theta3 * t14 - s_theta3 * t12 - t16 * 0.84 * t16;
+            let t18 = 99.0 * t17 - t16 * -43.66908000000001 * t16;
+            let t19 = 99.0 * t15 + t16 * 0.32230800000000004 * t16;
+            let t20 = -43.66908000000001 * t15 + 0.32230800000000004 * t17 + 0.84 * t19;
+            let t21 = 52.0 * t12 + t13 * 0.0005200000000000001 * t13
+                - (s_theta3 * t18 - c_theta3 * t19);
+            let t22 = -6.87804 * t12 + 0.0005200000000000001 * t14 + t20 + 0.44 * t21;
+            let t23 = tau[1] + s_theta1 * -201.8784204 + 0.010282 * t11 + t22
+                + 0.67
+                    * (s_theta1 * 1039.8600000000001 + qd[1] * qd[1] * 0.010282
+                        - (s_theta2
+                            * (52.0 * t14 - t13 * -6.87804 * t13 + c_theta3 * t18
+                                + s_theta3 * t19) - c_theta2 * t21));
+            let t24 = 1.0 / t9;
+            let t25 = t8 * t24;
+            let t26 = t4 * t24;
+            let t27 = t6 - t8 * t25;
+            let t28 = 1.0 / t27;
+            let t29 = t3 - t8 * t26;
+            let t30 = t28 * t29;
+            let t31 = 29.593826915395972 - t4 * t26 - t29 * t30;
+            let t32 = tau[2] + t22 - t23 * t25;
+            let t33 = tau[0] * 0.0018552875695732839;
+            let t34 = 1.0 / t31 * (tau[3] + t20 - t23 * t26 - t30 * t32);
+            let t35 = t28 * t32 - t30 * t34;
+            let t36 = t23 * t24 - t25 * t35 - t26 * t34;
+            ::agebot_rt::check_mass_pivots(
+                &[539.0, t9, t6, 29.593826915395972],
+                &[539.0, t9, t27, t31],
+            )?;
+            Ok([t33, t36, t35, t34])
         }
         ///One controller tick at joint positions `q` (rad, m) and velocities `qd` (rad/s, m/s): the flange pose in F_0 (as `pose`), the 6 x NQ Jacobian and its time derivative (as `jacobian` and `jacobian_dot`, rows `[v_x, v_y, v_z, w_x, w_y, w_z]`) and gravity compensation (N, N m), computed together so they share their subexpressions.
         #[inline]
@@ -1991,6 +1952,127 @@ const _: () = {
                 )?;
             }
             Ok([t334, t335, t336])
+        }
+        ///`(M_a, h_a)` at `(x, xd)`: the construction of the interpreter's `actuator_dynamics` (see `mass_matrix`).
+        #[inline]
+        fn actuator_dynamics(
+            x: &[f64; 3],
+            xd: &[f64; 3],
+        ) -> Result<([[f64; 3]; 3], [f64; 3]), ::agebot_rt::KinematicsError> {
+            let chain_q = Self::igm(x)?.chain_q;
+            let zero = [0.0; 3];
+            let a_column_0 = Self::accelerations(x, &chain_q, &zero, &[1.0, 0.0, 0.0])?;
+            let a_column_1 = Self::accelerations(x, &chain_q, &zero, &[0.0, 1.0, 0.0])?;
+            let a_column_2 = Self::accelerations(x, &chain_q, &zero, &[0.0, 0.0, 1.0])?;
+            let a = ::agebot_rt::matrix(
+                &[
+                    [a_column_0[0], a_column_1[0], a_column_2[0]],
+                    [a_column_0[1], a_column_1[1], a_column_2[1]],
+                    [a_column_0[2], a_column_1[2], a_column_2[2]],
+                ],
+            );
+            let condition = ::agebot_rt::condition_of(&a);
+            if condition.is_nan() || condition > ::agebot_rt::SINGULAR_CONDITION {
+                return Err(::agebot_rt::KinematicsError::Singular {
+                    condition,
+                });
+            }
+            let a_inv = a
+                .try_inverse()
+                .ok_or(::agebot_rt::KinematicsError::Singular {
+                    condition,
+                })?;
+            let rest = Self::inverse_dynamics(x, &chain_q, &zero, &zero)?;
+            let tau_0 = Self::inverse_dynamics(
+                x,
+                &chain_q,
+                &zero,
+                &[a_inv[(0, 0)], a_inv[(1, 0)], a_inv[(2, 0)]],
+            )?;
+            let tau_1 = Self::inverse_dynamics(
+                x,
+                &chain_q,
+                &zero,
+                &[a_inv[(0, 1)], a_inv[(1, 1)], a_inv[(2, 1)]],
+            )?;
+            let tau_2 = Self::inverse_dynamics(
+                x,
+                &chain_q,
+                &zero,
+                &[a_inv[(0, 2)], a_inv[(1, 2)], a_inv[(2, 2)]],
+            )?;
+            let mass = [
+                [tau_0[0] - rest[0], tau_1[0] - rest[0], tau_2[0] - rest[0]],
+                [tau_0[1] - rest[1], tau_1[1] - rest[1], tau_2[1] - rest[1]],
+                [tau_0[2] - rest[2], tau_1[2] - rest[2], tau_2[2] - rest[2]],
+            ];
+            let qdd_0 = Self::accelerations(x, &chain_q, xd, &zero)?;
+            let offset = [
+                -(a_inv[(0, 0)] * qdd_0[0] + a_inv[(0, 1)] * qdd_0[1]
+                    + a_inv[(0, 2)] * qdd_0[2]),
+                -(a_inv[(1, 0)] * qdd_0[0] + a_inv[(1, 1)] * qdd_0[1]
+                    + a_inv[(1, 2)] * qdd_0[2]),
+                -(a_inv[(2, 0)] * qdd_0[0] + a_inv[(2, 1)] * qdd_0[1]
+                    + a_inv[(2, 2)] * qdd_0[2]),
+            ];
+            let h = Self::inverse_dynamics(x, &chain_q, xd, &offset)?;
+            Ok((mass, h))
+        }
+        ///The actuator-space mass matrix `M_a(x)` (m x m, rows; kg, kg m or kg m² by actuator kinds), so that `tau = M_a qdd + h_a` equals `inverse_dynamics` and the kinetic energy is `½ qd^T M_a qd` (virtual power through the closure): the interpreter's `runtime::parallel::mass_matrix`, as computed (symmetric to rounding).
+        ///
+        ///# Errors
+        ///As `igm` and `inverse_dynamics`; `Singular` with the condition number of `A = d qdd / d xdd` when it exceeds 1e8 (the Euler angles cannot represent every angular acceleration).
+        #[inline]
+        pub fn mass_matrix(
+            x: &[f64; 3],
+        ) -> Result<[[f64; 3]; 3], ::agebot_rt::KinematicsError> {
+            Ok(Self::actuator_dynamics(x, &[0.0; 3])?.0)
+        }
+        ///The actuator-space nonlinear effects `h_a(x, xd)` (N or N m): the actuator forces at zero actuator acceleration, gravity, centrifugal and Coriolis terms of chains and platform, the `Jdot qd` terms of the closure included. The interpreter's `runtime::parallel::nonlinear_effects`.
+        ///
+        ///# Errors
+        ///`NonFinite` for a NaN or infinite `xd`; then as `mass_matrix`.
+        #[inline]
+        pub fn nonlinear_effects(
+            x: &[f64; 3],
+            xd: &[f64; 3],
+        ) -> Result<[f64; 3], ::agebot_rt::KinematicsError> {
+            ::agebot_rt::check_finite("xd", xd)?;
+            Ok(Self::actuator_dynamics(x, xd)?.1)
+        }
+        ///Forward dynamics: the actuator accelerations `qdd = M_a^-1 (tau - h_a)` (m/s² or rad/s²) for the actuator forces `tau` (N or N m), by the `L D L^T` of the symmetric part of `M_a` (the interpreter's `runtime::parallel::forward_dynamics`). The platform accelerations that go with them are `accelerations`' inverse; `inverse_dynamics` of them gives `tau` back.
+        ///
+        ///# Errors
+        ///`NonFinite` for a NaN or infinite `tau` or `xd`; as `nonlinear_effects`; `MassMatrixSingular` naming the first actuator (1-based, order of q) whose pivot fails.
+        pub fn forward_dynamics(
+            x: &[f64; 3],
+            xd: &[f64; 3],
+            tau: &[f64; 3],
+        ) -> Result<[f64; 3], ::agebot_rt::KinematicsError> {
+            ::agebot_rt::check_finite("tau", tau)?;
+            ::agebot_rt::check_finite("xd", xd)?;
+            let (mass, h) = Self::actuator_dynamics(x, xd)?;
+            let symmetric = [
+                [
+                    mass[0][0],
+                    (mass[0][1] + mass[1][0]) * 0.5,
+                    (mass[0][2] + mass[2][0]) * 0.5,
+                ],
+                [
+                    (mass[1][0] + mass[0][1]) * 0.5,
+                    mass[1][1],
+                    (mass[1][2] + mass[2][1]) * 0.5,
+                ],
+                [
+                    (mass[2][0] + mass[0][2]) * 0.5,
+                    (mass[2][1] + mass[1][2]) * 0.5,
+                    mass[2][2],
+                ],
+            ];
+            ::agebot_rt::solve_mass_matrix(
+                &symmetric,
+                &[tau[0] - h[0], tau[1] - h[1], tau[2] - h[2]],
+            )
         }
         ///One controller tick at the platform pose `x` moving with rates `xd` and accelerations `xdd`: the actuated coordinates of the IGM (eq. 11), the IIGM velocities and accelerations (eqs. 23–25), `(J_e^b)^-1` (eq. 26) and gravity compensation (eqs. 27–34), computed together so they share their subexpressions. The passive joint angles are not computed (only their sines and cosines): `igm` gives them.
         ///

@@ -32,6 +32,7 @@ pub(super) fn parallel_items(
     let hash = Literal::u64_unsuffixed(hash);
     let igm = igm_fn(model)?;
     let configuration = configuration_fns(model)?;
+    let dynamics = super::parallel_dynamics_items::parallel_dynamics_fns(model);
     let tick = tick_fn(model)?;
     let dgm = dgm_fns(model)?;
     let lints = super::items::generated_lints();
@@ -61,6 +62,7 @@ pub(super) fn parallel_items(
             pub const SOURCE_HASH: u64 = #hash;
             #igm
             #configuration
+            #dynamics
             #tick
             #dgm
         }
