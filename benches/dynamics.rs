@@ -1,13 +1,15 @@
-//! Criterion benchmarks of the serial dynamics (issue 17): the PUMA 560's and the Panda's
-//! generated `mass_matrix`, `nonlinear_effects`, `inverse_dynamics` and `forward_dynamics`
-//! against the interpreter doing the same work with a reused workspace (CRBA, RNEA with
-//! qdd = 0, RNEA, LDL^T of M), and against the floor of one bare `f64::sin_cos` per joint, in
-//! one run, read as ratios.
+//! Criterion benchmarks of the dynamics (issue 17): the PUMA 560's and the Panda's generated
+//! `mass_matrix`, `nonlinear_effects`, `inverse_dynamics` and `forward_dynamics` against the
+//! interpreter doing the same work with a reused workspace (CRBA, RNEA with qdd = 0, RNEA,
+//! LDL^T of M), and against the floor of one bare `f64::sin_cos` per joint; the AGEBOT
+//! wrist's actuator-space `mass_matrix` and its inverse dynamics from the pose (IGM, IIGM,
+//! closure statics) likewise, against three `sin_cos`. In one run, read as ratios.
 //!
 //! Run: `cargo bench --bench dynamics`. Figures and the machine: docs/benchmarks.md.
 
-use agebot::generated::{PandaArm, Puma560Arm};
+use agebot::generated::{AgebotWrist, PandaArm, Puma560Arm};
 use agebot_model::model::Robot;
+use agebot_model::runtime::parallel::{self as parallel, ParallelData};
 use agebot_model::runtime::{
     SerialData, compute_inverse_dynamics, compute_mass_matrix, compute_nonlinear_effects,
     forward_dynamics,
@@ -106,5 +108,48 @@ fn bench_panda(c: &mut Criterion) {
     bench_arm(c, "panda", "robots/panda.yaml", &g);
 }
 
-criterion_group!(benches, bench_puma, bench_panda);
+/// The wrist: `M_a(x)` (m + 1 IIGMs and m + 1 inverse dynamics through the closure) and the
+/// inverse dynamics from the pose (the generated `igm` then `inverse_dynamics`; the
+/// interpreter computes its configuration inside).
+fn bench_wrist(c: &mut Criterion) {
+    let model = robot("robots/agebot.yaml")
+        .parallel_part("wrist")
+        .expect("the wrist")
+        .clone();
+    let mut data = ParallelData::new(&model);
+    let (x, xd, xdd): ([f64; 3], [f64; 3], [f64; 3]) =
+        ([0.1, -0.2, 0.3], [0.5, 0.2, -0.1], [1.0, 2.0, 3.0]);
+    let mut group = c.benchmark_group("dynamics/wrist");
+    group.bench_function("sin_cos_x3", |b| {
+        b.iter(|| black_box(&x).map(f64::sin_cos));
+    });
+    group.bench_function("generated/mass_matrix", |b| {
+        b.iter(|| AgebotWrist::mass_matrix(black_box(&x)).map(|m| m[0][1]))
+    });
+    group.bench_function("interpreted/mass_matrix", |b| {
+        b.iter(|| parallel::mass_matrix(&model, &mut data, black_box(&x)).map(|m| m[(0, 1)]))
+    });
+    group.bench_function("generated/inverse_dynamics", |b| {
+        b.iter(|| {
+            let x = black_box(&x);
+            AgebotWrist::igm(x).and_then(|ik| {
+                AgebotWrist::inverse_dynamics(x, &ik.chain_q, black_box(&xd), black_box(&xdd))
+            })
+        })
+    });
+    group.bench_function("interpreted/inverse_dynamics", |b| {
+        b.iter(|| {
+            parallel::compute_inverse_dynamics(
+                &model,
+                &mut data,
+                black_box(&x),
+                black_box(&xd),
+                black_box(&xdd),
+            )[1]
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_puma, bench_panda, bench_wrist);
 criterion_main!(benches);

@@ -341,10 +341,15 @@ macro_rules! agreement {
                 let mut data = ParallelData::new(model);
                 let tau: [f64; M] = std::array::from_fn(|k| 20.0 * e[k]);
                 let interpreted_m = rt::mass_matrix(model, &mut data, &x);
-                both("mass_matrix", &interpreted_m, &$ty::mass_matrix(&x), |a, b| {
-                    let a: Vec<f64> = a.transpose().as_slice().to_vec();
-                    agree("mass_matrix", relative(&flat(b), &a, false), 1e-10)
-                })?;
+                both(
+                    "mass_matrix",
+                    &interpreted_m,
+                    &$ty::mass_matrix(&x),
+                    |a, b| {
+                        let a: Vec<f64> = a.transpose().as_slice().to_vec();
+                        agree("mass_matrix", relative(&flat(b), &a, false), 1e-10)
+                    },
+                )?;
                 both(
                     "nonlinear_effects",
                     &rt::nonlinear_effects(model, &mut data, &x, &xd),
@@ -356,7 +361,13 @@ macro_rules! agreement {
                     "forward_dynamics",
                     &reference,
                     &$ty::forward_dynamics(&x, &xd, &tau),
-                    |a, b| agree("forward_dynamics", relative(b, a.qdd.as_slice(), false), 1e-9),
+                    |a, b| {
+                        agree(
+                            "forward_dynamics",
+                            relative(b, a.qdd.as_slice(), false),
+                            1e-9,
+                        )
+                    },
                 )?;
                 if interpreted_m.is_ok() && reference.is_ok() {
                     reached("dynamics");

@@ -59,9 +59,9 @@ pub use agebot_rt::{check_chain, check_finite, check_platform, planar_prrr_check
 
 // The serial numeric IGM: the interpreter's damped least squares on fixed sizes, and the
 // orientation error it iterates on (one definition for generated code of both kinds).
+pub use agebot_rt::{IgmSolution, rotation_error, rpy_rotation, search_igm, solve_igm};
 /// The forward dynamics' `L D L^T` solve, shared with `no_std` generated code.
 pub use agebot_rt::{check_mass_pivots, solve_mass_matrix};
-pub use agebot_rt::{IgmSolution, rotation_error, rpy_rotation, search_igm, solve_igm};
 
 // Parallel parts.
 

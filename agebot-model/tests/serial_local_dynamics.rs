@@ -173,7 +173,10 @@ fn link_frame_mass_matrix_and_inverse_dynamics_equal_the_base_frame_ones() {
             let tau_local = local_inverse_dynamics(model, &q, &qd, &qdd);
             let scale = max_abs(tau_base.as_slice()).max(1.0);
             let e = max_abs_diff(tau_local.as_slice(), tau_base.as_slice()) / scale;
-            assert!(e <= 1e-12, "{label}: tau relative error {e:e} at q = {q:?}, qd = {qd:?}");
+            assert!(
+                e <= 1e-12,
+                "{label}: tau relative error {e:e} at q = {q:?}, qd = {qd:?}"
+            );
             worst_tau = worst_tau.max(e);
             let h_base = compute_nonlinear_effects(model, &mut data, &q, &qd).clone();
             let h_local = local_inverse_dynamics(model, &q, &qd, &vec![0.0; n]);

@@ -47,7 +47,13 @@ pub(super) fn parallel_dynamics_fns(model: &ParallelModel) -> TokenStream {
     // Straight-line code, index by index (generated code has no loops).
     let a_columns = (0..m).map(|j| {
         let column = ident("a_column_", j);
-        let unit = (0..m).map(|k| if k == j { quote! { 1.0 } } else { quote! { 0.0 } });
+        let unit = (0..m).map(|k| {
+            if k == j {
+                quote! { 1.0 }
+            } else {
+                quote! { 0.0 }
+            }
+        });
         quote! { let #column = Self::accelerations(x, &chain_q, &zero, &[#(#unit),*])?; }
     });
     let a_rows = (0..m).map(|i| {

@@ -63,9 +63,7 @@ impl<T: Real> Sym3<T> {
     }
 
     fn mul_vec(&self, v: &Vector3<T>) -> Vector3<T> {
-        Vector3::from_fn(|i, _| {
-            self.at(i, 0) * v[0] + self.at(i, 1) * v[1] + self.at(i, 2) * v[2]
-        })
+        Vector3::from_fn(|i, _| self.at(i, 0) * v[0] + self.at(i, 1) * v[1] + self.at(i, 2) * v[2])
     }
 
     /// `B = P A P^T` for the rotation `P` by the angle `(s, c)` in the plane of axes `(p, q)`
@@ -218,7 +216,10 @@ impl<T: Real> Step<T> {
         Inertia {
             m: shifted.m,
             h: self.to_parent(&shifted.h),
-            i_o: shifted.i_o.rotated((1, 2, 0), sa, ca).rotated((0, 1, 2), st, ct),
+            i_o: shifted
+                .i_o
+                .rotated((1, 2, 0), sa, ca)
+                .rotated((0, 1, 2), st, ct),
         }
     }
 }
@@ -366,8 +367,7 @@ pub fn local_inverse_dynamics<T: Real>(
         }
         let body = &links[k];
         let force = a * body.m + dw.cross(&body.h) + w.cross(&w.cross(&body.h));
-        let moment =
-            body.i_o.mul_vec(&dw) + w.cross(&body.i_o.mul_vec(&w)) + body.h.cross(&a);
+        let moment = body.i_o.mul_vec(&dw) + w.cross(&body.i_o.mul_vec(&w)) + body.h.cross(&a);
         body_forces.push((moment, force));
     }
     let mut tau = DVector::from_element(n, T::zero());
