@@ -192,7 +192,20 @@ pub fn forward_dynamics(model: &SerialModel) -> Traced {
         let zeros = vec![Sym::from_f64(0.0); n];
         let h = local_inverse_dynamics(model, &q, &qd, &zeros);
         let rhs: Vec<Sym> = tau.iter().zip(h.iter()).map(|(t, h)| *t - *h).collect();
-        let solve = ldlt_factor_solve(&m, &rhs);
+        let mut solve = ldlt_factor_solve(&m, &rhs);
+        // A chain that moves no inertia at some joint for every q (a massless link) has a
+        // pivot that folds to the constant 0: its inverse, and everything after it, would be
+        // infinite constants, which have no literal. The generated check refuses such a `M`
+        // at that joint or before, so the later pivots and `qdd` are never read: zeros.
+        let always_singular = solve
+            .pivots
+            .iter()
+            .position(|d| d.as_constant().is_some_and(|v| !(v > 0.0 && v.is_finite())));
+        if let Some(j) = always_singular {
+            let zero = Sym::from_f64(0.0);
+            solve.x.fill(zero);
+            solve.pivots[j + 1..].fill(zero);
+        }
         let mut out = solve.x;
         out.extend(solve.pivots);
         out.extend(solve.diagonal);

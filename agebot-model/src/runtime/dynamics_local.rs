@@ -6,7 +6,7 @@
 //! configuration-dependent vectors. Traced, that is straight-line code with about as many
 //! products as the loops, so unrolling bought little. Here, as in Pinocchio and RobCoGen
 //! (Featherstone, *Rigid Body Dynamics Algorithms*, §5.3 and §6.2 with link-fixed coordinates,
-//! §2.8 and §2.13 for the transforms), every body quantity stays in its own DH frame F_k, where
+//! and chapter 2 for the spatial transforms of motions, forces and inertias), every body quantity stays in its own DH frame F_k, where
 //! it is a model constant:
 //!
 //! - a body's spatial inertia about the origin O_k of its frame (mass `m`, first moment
@@ -92,7 +92,7 @@ impl<T: Real> Sym3<T> {
 }
 
 /// The spatial inertia of a rigid body (or a composite of bodies) about the origin of the
-/// frame it is expressed in (RBDA §2.13): mass, first moment `h = m c`, rotational inertia
+/// frame it is expressed in (RBDA chapter 2): mass, first moment `h = m c`, rotational inertia
 /// about the origin.
 #[derive(Clone, Copy)]
 struct Inertia<T> {
@@ -129,7 +129,8 @@ impl<T: Real> Inertia<T> {
 
     /// The same inertia about a point at `-r` (so the body's points are at `x + r` from it),
     /// axes unchanged: `h' = h + m r`,
-    /// `I' = I + 2 (h . r) 1 - (h r^T + r h^T) + m (|r|² 1 - r r^T)` (RBDA eq. 2.63 expanded).
+    /// `I' = I + 2 (h . r) 1 - (h r^T + r h^T) + m (|r|² 1 - r r^T)` (the parallel-axis theorem
+    /// for a shift `r`, expanded).
     /// `r` is a model constant for a revolute joint, mostly zeros, so most terms fold.
     fn shifted(&self, r: &Vector3<T>) -> Self {
         let two = T::from_f64(2.0);
@@ -202,7 +203,8 @@ impl<T: Real> Step<T> {
     }
 
     /// A force `(n, f)` on the bodies from F_k on, moment about O_k, in F_k: the same force
-    /// about O_{k-1} in F_{k-1} (RBDA eq. 2.22 with `X^*`): `f' = R f`,
+    /// about O_{k-1} in F_{k-1} (the force transform `X^*` of RBDA chapter 2):
+    /// `f' = R f`,
     /// `n' = R (n + r x f)`.
     fn force_to_parent(&self, n: &Vector3<T>, f: &Vector3<T>) -> (Vector3<T>, Vector3<T>) {
         (self.to_parent(&(n + self.r.cross(f))), self.to_parent(f))
@@ -250,9 +252,9 @@ fn link_inertias<T: Real>(model: &SerialModel) -> Vec<Inertia<T>> {
 
 /// The joint-space mass matrix `M(q)` (nq x nq) by the composite rigid body algorithm in link
 /// frames (RBDA §6.2, Table 6.2): the composite of bodies `j..` is carried from F_{j+1} to F_j
-/// (`I^c_{j-1} = I_{j-1} + X^* I^c_j X`, eq. 6.20), where joint `j`'s motion is the unit twist
+/// (`I^c_{j-1} = I_{j-1} + X^* I^c_j X`), where joint `j`'s motion is the unit twist
 /// about `z_j` through `O_j`; its momentum `F = I^c S_j` gives `M_jj = S_j . F`, and carried
-/// inward frame by frame, `M_ij = S_i . F` (eq. 6.21), which in F_i is one component of `F`.
+/// inward frame by frame, `M_ij = S_i . F`, which in F_i is one component of `F`.
 /// Equal to [`super::compute_mass_matrix`] to rounding; exactly symmetric.
 ///
 /// Units as there (kg, kg m, kg m²). `q`: nq entries (rad, m).
@@ -308,12 +310,12 @@ pub fn local_mass_matrix<T: Real>(model: &SerialModel, q: &[T]) -> DMatrix<T> {
 
 /// Inverse dynamics `tau = M(q) qdd + C(q, qd) qd + g(q)` by the recursive Newton–Euler
 /// algorithm in link frames (RBDA §5.3, Table 5.1, with the classical accelerations of the
-/// frame origins as in Craig's outward recursion, eqs. 6.45–6.47, and gravity as the base's
+/// frame origins as in Craig's iterative Newton–Euler formulation, *Introduction to Robotics* §6.5, and gravity as the base's
 /// acceleration `-g`): outward, the angular velocity and acceleration and the origin's
 /// acceleration are rotated into each F_k and the joint's motion added along the constant
 /// axis; each body needs the force `f = m a + dw x h + w x (w x h)` and the moment about its
 /// origin `n = I_o dw + w x (I_o w) + h x a` (the Newton–Euler equations about a point of the
-/// body, RBDA eq. 2.67); inward, the forces are carried to the parent frame and `tau_k` is the
+/// body, not its centre of gravity); inward, the forces are carried to the parent frame and `tau_k` is the
 /// component along the joint's axis. Equal to [`super::compute_inverse_dynamics`] to
 /// rounding; with `qdd = 0` it is the nonlinear effects `h(q, qd)`.
 ///
