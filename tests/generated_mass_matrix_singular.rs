@@ -26,11 +26,6 @@ struct MasslessTip;
 )]
 struct TwinSliders;
 
-fn interpreted(part: &str) -> InterpretedSerial {
-    let robot = Robot::from_path(repo_path("tests/fixtures/singular-mass-matrix.yaml")).unwrap();
-    InterpretedSerial::new(robot.serial_part(part).unwrap())
-}
-
 fn joint_of(e: &KinematicsError) -> usize {
     match e {
         KinematicsError::MassMatrixSingular { joint, ratio } => {
@@ -44,8 +39,9 @@ fn joint_of(e: &KinematicsError) -> usize {
 #[test]
 fn generated_forward_dynamics_names_the_joint_of_a_singular_mass_matrix() {
     let mut cases = 0;
-    let mut tip = interpreted("massless_tip");
-    let mut sliders = interpreted("twin_sliders");
+    let robot = Robot::from_path(repo_path("tests/fixtures/singular-mass-matrix.yaml")).unwrap();
+    let mut tip = InterpretedSerial::new(robot.serial_part("massless_tip").unwrap());
+    let mut sliders = InterpretedSerial::new(robot.serial_part("twin_sliders").unwrap());
     for k in 0..50 {
         let t = f64::from(k) * 0.13 - 3.0;
         let (q, qd, tau) = ([t, 0.5 - t, 2.0 * t], [0.3, -t, 0.1], [1.0, t, -2.0]);
