@@ -1,28 +1,28 @@
 //! The serial dynamics in link frames: the formulation the code generator traces.
 //!
-//! The interpreter's [`super::compute_mass_matrix`] and [`super::compute_inverse_dynamics`]
-//! take every quantity in the base frame: each body's inertia is rotated into F_0 at every
-//! call (`R I R^T`, a full 3 x 3 product), and the lever arms `O_j x z_j` are full
-//! configuration-dependent vectors. Traced, that is straight-line code with about as many
-//! products as the loops, so unrolling bought little. Here, as in Pinocchio and RobCoGen
-//! (Featherstone, *Rigid Body Dynamics Algorithms*, §5.3 and §6.2 with link-fixed coordinates,
-//! and chapter 2 for the spatial transforms of motions, forces and inertias), every body quantity stays in its own DH frame F_k, where
-//! it is a model constant:
+//! The interpreter's [`super::compute_mass_matrix`] and [`super::compute_inverse_dynamics`] take
+//! every quantity in the base frame: each body's inertia is rotated into F_0 at every call (`R I
+//! R^T`, a full 3 x 3 product), and the lever arms `O_j x z_j` are full configuration-dependent
+//! vectors. Traced, that is straight-line code with about as many products as the loops, so
+//! unrolling bought little. Here, as in Pinocchio and RobCoGen (Featherstone, *Rigid Body Dynamics
+//! Algorithms*, §5.3 and §6.2 with link-fixed coordinates, and chapter 2 for the spatial transforms
+//! of motions, forces and inertias), every body quantity stays in its own DH frame F_k, where it is
+//! a model constant:
 //!
-//! - a body's spatial inertia about the origin O_k of its frame (mass `m`, first moment
-//!   `h = m c`, rotational inertia `I_o = I_c - m [c]x²`) is folded to numbers;
-//! - joint `k`'s axis `z_{k-1}`, seen from F_k, is the constant `(0, sin alpha, cos alpha)`,
-//!   and the offset `O_k - O_{k-1}` in F_k is `(a, d sin alpha, d cos alpha)`, constant for a
-//!   revolute joint;
-//! - the only configuration-dependent step between neighbouring frames is the rotation
-//!   `R = Rz(theta) Rx(alpha)`, applied as two plane rotations: `Rz(theta)` costs four
-//!   products on a vector, `Rx(alpha)` is a constant (a signed permutation for the usual
-//!   right angles, which the graph folds).
+//! - a body's spatial inertia about the origin O_k of its frame (mass `m`, first moment `h = m c`,
+//!   rotational inertia `I_o = I_c - m [c]x²`) is folded to numbers;
+//! - joint `k`'s axis `z_{k-1}`, seen from F_k, is the constant `(0, sin alpha, cos alpha)`, and
+//!   the offset `O_k - O_{k-1}` in F_k is `(a, d sin alpha, d cos alpha)`, constant for a revolute
+//!   joint;
+//! - the only configuration-dependent step between neighbouring frames is the rotation `R =
+//!   Rz(theta) Rx(alpha)`, applied as two plane rotations: `Rz(theta)` costs four products on a
+//!   vector, `Rx(alpha)` is a constant (a signed permutation for the usual right angles, which the
+//!   graph folds).
 //!
-//! So a trace has a few products per joint where the base-frame one has dozens. The results
-//! equal the base-frame algorithms' to rounding (tests compare them on every bundled part and
-//! on random chains); the interpreter keeps the base-frame ones, which are the oracle. These
-//! functions allocate their results (`DMatrix`, `DVector`): they exist to be traced.
+//! So a trace has a few products per joint where the base-frame one has dozens. The results equal
+//! the base-frame algorithms' to rounding (tests compare them on every bundled part and on random
+//! chains); the interpreter keeps the base-frame ones, which are the oracle. These functions
+//! allocate their results (`DMatrix`, `DVector`): they exist to be traced.
 
 use crate::math::Real;
 use crate::model::{Body, Joint, JointKind, SerialModel};
@@ -308,21 +308,20 @@ pub fn local_mass_matrix<T: Real>(model: &SerialModel, q: &[T]) -> DMatrix<T> {
     m
 }
 
-/// Inverse dynamics `tau = M(q) qdd + C(q, qd) qd + g(q)` by the recursive Newton–Euler
-/// algorithm in link frames (RBDA §5.3, Table 5.1, with the classical accelerations of the
-/// frame origins as in Craig's iterative Newton–Euler formulation, *Introduction to Robotics* §6.5, and gravity as the base's
-/// acceleration `-g`): outward, the angular velocity and acceleration and the origin's
-/// acceleration are rotated into each F_k and the joint's motion added along the constant
-/// axis; each body needs the force `f = m a + dw x h + w x (w x h)` and the moment about its
-/// origin `n = I_o dw + w x (I_o w) + h x a` (the Newton–Euler equations about a point of the
-/// body, not its centre of gravity); inward, the forces are carried to the parent frame and `tau_k` is the
-/// component along the joint's axis. Equal to [`super::compute_inverse_dynamics`] to
-/// rounding; with `qdd = 0` it is the nonlinear effects `h(q, qd)`.
+/// Inverse dynamics `tau = M(q) qdd + C(q, qd) qd + g(q)` by the recursive Newton–Euler algorithm
+/// in link frames (RBDA §5.3, Table 5.1, with the classical accelerations of the frame origins as
+/// in Craig's iterative Newton–Euler formulation, *Introduction to Robotics* §6.5, and gravity as
+/// the base's acceleration `-g`): outward, the angular velocity and acceleration and the origin's
+/// acceleration are rotated into each F_k and the joint's motion added along the constant axis;
+/// each body needs the force `f = m a + dw x h + w x (w x h)` and the moment about its origin `n =
+/// I_o dw + w x (I_o w) + h x a` (the Newton–Euler equations about a point of the body, not its
+/// centre of gravity); inward, the forces are carried to the parent frame and `tau_k` is the
+/// component along the joint's axis. Equal to [`super::compute_inverse_dynamics`] to rounding; with
+/// `qdd = 0` it is the nonlinear effects `h(q, qd)`.
 ///
 /// Units: N or N m by joint kind. `q`, `qd`, `qdd`: nq entries.
 ///
-/// # Panics
-/// If a slice has other than nq entries.
+/// # Panics If a slice has other than nq entries.
 #[must_use]
 pub fn local_inverse_dynamics<T: Real>(
     model: &SerialModel,

@@ -64,7 +64,7 @@ pub fn ldlt_solve(factor: &DMatrix<f64>, b: &mut [f64]) {
 
 /// The factors of [`ldlt_factor_solve`], for straight-line code: `x` the solution, `pivots`
 /// the `d_j` and `diagonal` the `M_jj` that generated code judges (`agebot_rt::check_mass_pivots`,
-/// the rule of [`ldlt_factor`]).
+/// the rule of `ldlt_factor`).
 pub struct UncheckedSolve<T> {
     /// The solution of `M x = b`; meaningless unless every pivot passes.
     pub x: Vec<T>,
@@ -74,18 +74,18 @@ pub struct UncheckedSolve<T> {
     pub diagonal: Vec<T>,
 }
 
-/// Factors the symmetric `m` as `L D L^T` and solves `M x = b`, without testing the pivots:
-/// the same algorithm as [`ldlt_factor`] and [`ldlt_solve`] (Golub & Van Loan Algorithm
+/// Factors the symmetric `m` as `L D L^T` and solves `M x = b`, without testing the pivots: the
+/// same algorithm as the interpreter's `ldlt_factor` and `ldlt_solve` (Golub & Van Loan Algorithm
 /// 4.1.2), generic over [`crate::math::Real`] so that the code generator traces it into
-/// straight-line code, which cannot branch; the generated function judges the returned pivots
-/// with `agebot_rt::check_mass_pivots` before it returns `x` (a failed pivot leaves `x` infinite or NaN).
+/// straight-line code, which cannot branch; the generated function judges the returned pivots with
+/// `agebot_rt::check_mass_pivots` before it returns `x` (a failed pivot leaves `x` infinite or
+/// NaN).
 ///
-/// Two savings over the textbook loops, which change the rounding by a few ulps: the
-/// unscaled column `w_ij = L_ij d_j` is kept, so `d_j = M_jj - sum_k L_jk w_jk` needs one
-/// product per term rather than two, and each pivot is inverted once and multiplied.
+/// Two savings over the textbook loops, which change the rounding by a few ulps: the unscaled
+/// column `w_ij = L_ij d_j` is kept, so `d_j = M_jj - sum_k L_jk w_jk` needs one product per term
+/// rather than two, and each pivot is inverted once and multiplied.
 ///
-/// # Panics
-/// If `b` has other than `m.nrows()` entries.
+/// # Panics If `b` has other than `m.nrows()` entries.
 #[must_use]
 pub fn ldlt_factor_solve<T: crate::math::Real>(m: &DMatrix<T>, b: &[T]) -> UncheckedSolve<T> {
     let n = m.nrows();
