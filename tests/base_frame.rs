@@ -167,9 +167,11 @@ fn a_mount_transform_and_the_same_base_give_the_same_whole_robot() {
     std::fs::write(&a, on_mount).unwrap();
     std::fs::write(&b, on_base).unwrap();
     let mut compared = 0;
+    // The five-bar's cranks put its point at (0.15, 0.9) and (0.05, 0.95) m: assemblies of
+    // its stated working mode (others are refused, docs/errors.md `OtherWorkingMode`).
     for q in [
-        "0.2,0.3,-0.4,0.5,0.15,0.14,0.16",
-        "-0.1,0.5,0.9,-0.3,0.12,0.18,0.15",
+        "0.2,0.5963816003377561,1.8591631724106303,0.5,0.15,0.14,0.16",
+        "-0.1,0.7762772271120737,1.970524306777958,-0.3,0.12,0.18,0.15",
     ] {
         let (x, y) = (whole_numbers(&a, q), whole_numbers(&b, q));
         assert_eq!(x.len(), y.len());
@@ -192,8 +194,14 @@ fn a_mount_transform_and_the_same_base_give_the_same_whole_robot() {
     let plain = dir.path().join("plain.yaml");
     std::fs::write(&plain, &text).unwrap();
     let (x, p) = (
-        whole_numbers(&a, "0.2,0.3,-0.4,0.5,0.15,0.14,0.16"),
-        whole_numbers(&plain, "0.2,0.3,-0.4,0.5,0.15,0.14,0.16"),
+        whole_numbers(
+            &a,
+            "0.2,0.5963816003377561,1.8591631724106303,0.5,0.15,0.14,0.16",
+        ),
+        whole_numbers(
+            &plain,
+            "0.2,0.5963816003377561,1.8591631724106303,0.5,0.15,0.14,0.16",
+        ),
     );
     assert!(
         x.iter()

@@ -251,6 +251,48 @@ fn load(text: &str) -> agebot_model::model::SerialModel {
         .clone()
 }
 
+/// A bound of the terms `m_i |g| |p_i|` the potential energy sums (J): every body's mass, the
+/// payload's, times gravity, times a bound of every point's distance from the world origin
+/// (the base offset, every link's `|a| + |d|` and centre of gravity, the prismatic joints'
+/// travel, the tool). The energy's rounding error scales with these, not with the sum, which
+/// they can cancel to almost nothing.
+fn potential_energy_terms(arm: &Arm, q: &[f64]) -> f64 {
+    let mass: f64 = arm.joints.iter().map(|j| j.mass).sum::<f64>() + 1.5;
+    let reach: f64 = arm.base.translation.vector.norm()
+        + arm.tool.translation.vector.norm()
+        + arm
+            .joints
+            .iter()
+            .zip(q)
+            .map(|(j, q)| {
+                j.a.abs()
+                    + j.d.abs()
+                    + Vector3::from(j.cg).norm()
+                    + if j.prismatic {
+                        q.abs() + j.offset.abs()
+                    } else {
+                        0.0
+                    }
+            })
+            .sum::<f64>();
+    mass * 9.77 * (1.0 + reach)
+}
+
+/// `|a - b| <= 1e-12 (1 + scale)`, entry by entry.
+fn assert_close_to_scale(
+    what: &str,
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    convention: &str,
+    scale: f64,
+) {
+    let err = (a - b).abs().max();
+    assert!(
+        err <= 1e-12 * (1.0 + scale),
+        "{what} of the {convention} arm differs from the standard-DH arm's by {err:e} (scale {scale:e})"
+    );
+}
+
 /// `|a - b| <= 1e-12 (1 + max |a|)`, entry by entry.
 fn assert_close(what: &str, a: &DMatrix<f64>, b: &DMatrix<f64>, convention: &str) {
     let scale = 1.0 + a.abs().max();
@@ -339,10 +381,15 @@ proptest! {
         let models = [("standard DH", load(&standard(&arm))), ("modified DH", load(&modified(&arm))), ("URDF-style", load(&urdf_style(&arm)))];
         let mut reference = InterpretedSerial::new(&models[0].1);
         let expected = quantities(&mut reference, &q, &qd, &qdd);
+        let energy_scale = potential_energy_terms(&arm, &q);
         for (name, model) in &models[1..] {
             let mut b = InterpretedSerial::new(model);
             for ((what, a), (_, b)) in expected.iter().zip(quantities(&mut b, &q, &qd, &qdd)) {
-                assert_close(what, a, &b, name);
+                if *what == "potential_energy" {
+                    assert_close_to_scale(what, a, &b, name, energy_scale);
+                } else {
+                    assert_close(what, a, &b, name);
+                }
             }
         }
     }
