@@ -6,7 +6,6 @@
 use crate::cli::OptimiseArgs;
 use crate::report::Failure;
 use agebot_model::sweep::{Optimise, Outcome, Sweep};
-use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use search::{Refined, Tried};
 use std::fmt::Write as _;
@@ -26,18 +25,11 @@ pub fn run(args: &OptimiseArgs) -> Result<(), Failure> {
         .map_err(|e| Failure::Request(format!("cannot create `{}`: {e}", args.out.display())))?;
     let (starts, note) = starts::choose(&sweep, &plan, &args.out)?;
     eprintln!("{note}");
-    let bar = ProgressBar::new(starts.len() as u64 * u64::from(plan.iterations));
-    bar.set_style(
-        ProgressStyle::with_template(
-            "iterations [{bar:30}] {pos}/{len}, {elapsed} elapsed, about {eta} left",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> "),
+    let bar = crate::sweep::progress_bar(
+        "iterations",
+        starts.len() as u64 * u64::from(plan.iterations),
     );
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
-        .build()
-        .map_err(|e| Failure::Request(format!("cannot start the worker threads: {e}")))?;
+    let pool = crate::sweep::worker_pool(args.jobs)?;
     let runs: Vec<Refined> = pool
         .install(|| {
             starts

@@ -33,18 +33,8 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
             todo.len()
         );
     }
-    let bar = ProgressBar::new(todo.len() as u64);
-    bar.set_style(
-        ProgressStyle::with_template(
-            "designs [{bar:30}] {pos}/{len}, {elapsed} elapsed, about {eta} left",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> "),
-    );
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
-        .build()
-        .map_err(|e| Failure::Request(format!("cannot start the worker threads: {e}")))?;
+    let bar = progress_bar("designs", todo.len() as u64);
+    let pool = worker_pool(args.jobs)?;
     // Each outcome goes to the journal as it comes, whatever finishes first; the files below
     // are written in the sweep's order.
     let fresh: Vec<(usize, Outcome)> = pool.install(|| {
@@ -103,6 +93,28 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
 }
 
 /// The status of a design: `feasible`, `infeasible` (a constraint violated) or `failed`.
+/// A progress bar of `len` steps named `what`, with the time elapsed and left (sweep and
+/// optimise).
+pub(crate) fn progress_bar(what: &str, len: u64) -> ProgressBar {
+    let bar = ProgressBar::new(len);
+    bar.set_style(
+        ProgressStyle::with_template(&format!(
+            "{what} [{{bar:30}}] {{pos}}/{{len}}, {{elapsed}} elapsed, about {{eta}} left"
+        ))
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    bar
+}
+
+/// The worker threads of `--jobs` (0 or none: one per core).
+pub(crate) fn worker_pool(jobs: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| Failure::Request(format!("cannot start the worker threads: {e}")))
+}
+
 fn status(o: &Outcome) -> &'static str {
     match o {
         _ if o.feasible() => "feasible",

@@ -202,25 +202,8 @@ pub fn parallel_part(robot: &str, model: &ParallelModel) -> String {
             ));
         }
         PlatformMotion::Planar => {
-            let moved = format!("{}_x_moved", model.name);
-            u.link(&moved, None);
-            u.joint(
-                &format!("{}_x", model.name),
-                "prismatic",
-                &base,
-                &moved,
-                &Frame::identity(),
-                Some([1.0, 0.0, 0.0]),
-            );
-            u.link(&platform, Some(&model.platform));
-            u.joint(
-                &format!("{}_y", model.name),
-                "prismatic",
-                &moved,
-                &platform,
-                &Frame::identity(),
-                Some([0.0, 1.0, 0.0]),
-            );
+            let joints = [("x", "prismatic", 0), ("y", "prismatic", 1)];
+            virtual_joints(&mut u, model, &base, Some(&platform), &joints);
             closures.insert(0, format!(
                 "platform: virtual prismatic joints {0}_x, {0}_y: the platform point (x, y, 0), the part's X",
                 model.name
@@ -228,26 +211,12 @@ pub fn parallel_part(robot: &str, model: &ParallelModel) -> String {
         }
         PlatformMotion::PlanarRotating => {
             // Virtual slides along x, y of F_b, then a turn about z, in the order of X.
-            let mut parent = base.clone();
-            for (k, name) in ["x", "y", "phi"].iter().enumerate() {
-                let child = if k == 2 {
-                    platform.clone()
-                } else {
-                    format!("{}_{name}_moved", model.name)
-                };
-                let mut axis = [0.0; 3];
-                axis[k] = 1.0;
-                u.link(&child, (k == 2).then_some(&model.platform));
-                u.joint(
-                    &format!("{}_{name}", model.name),
-                    if k < 2 { "prismatic" } else { "continuous" },
-                    &parent,
-                    &child,
-                    &Frame::identity(),
-                    Some(axis),
-                );
-                parent = child;
-            }
+            let joints = [
+                ("x", "prismatic", 0),
+                ("y", "prismatic", 1),
+                ("phi", "continuous", 2),
+            ];
+            virtual_joints(&mut u, model, &base, Some(&platform), &joints);
             closures.insert(0, format!(
                 "platform: virtual prismatic joints {0}_x, {0}_y along x, y and {0}_phi about z: O_e = (x, y, 0), R = Rz(phi), the part's X",
                 model.name
@@ -256,27 +225,15 @@ pub fn parallel_part(robot: &str, model: &ParallelModel) -> String {
         PlatformMotion::Spatial => {
             // Six virtual joints in the order of X: slides along x, y, z of F_b, then turns
             // about x, y, z (R = Rx(alpha) Ry(beta) Rz(gamma)); the last child is the platform.
-            let names = ["x", "y", "z", "alpha", "beta", "gamma"];
-            let mut parent = base.clone();
-            for (k, name) in names.iter().enumerate() {
-                let child = if k == 5 {
-                    platform.clone()
-                } else {
-                    format!("{}_{name}_moved", model.name)
-                };
-                let mut axis = [0.0; 3];
-                axis[k % 3] = 1.0;
-                u.link(&child, (k == 5).then_some(&model.platform));
-                u.joint(
-                    &format!("{}_{name}", model.name),
-                    if k < 3 { "prismatic" } else { "continuous" },
-                    &parent,
-                    &child,
-                    &Frame::identity(),
-                    Some(axis),
-                );
-                parent = child;
-            }
+            let joints = [
+                ("x", "prismatic", 0),
+                ("y", "prismatic", 1),
+                ("z", "prismatic", 2),
+                ("alpha", "continuous", 0),
+                ("beta", "continuous", 1),
+                ("gamma", "continuous", 2),
+            ];
+            virtual_joints(&mut u, model, &base, Some(&platform), &joints);
             closures.insert(0, format!(
                 "platform: virtual joints {0}_x, {0}_y, {0}_z along and {0}_alpha, {0}_beta, {0}_gamma about x, y, z: O_e = (x, y, z), R = Rx(alpha) Ry(beta) Rz(gamma), the part's X",
                 model.name
@@ -285,22 +242,12 @@ pub fn parallel_part(robot: &str, model: &ParallelModel) -> String {
         PlatformMotion::Translational { rotation } => {
             // Three virtual slides along x, y, z of F_b in the order of X, then the constant
             // orientation as a fixed joint (the parallelograms hold it).
-            let mut parent = base.clone();
-            for (k, name) in ["x", "y", "z"].iter().enumerate() {
-                let child = format!("{}_{name}_moved", model.name);
-                let mut axis = [0.0; 3];
-                axis[k] = 1.0;
-                u.link(&child, None);
-                u.joint(
-                    &format!("{}_{name}", model.name),
-                    "prismatic",
-                    &parent,
-                    &child,
-                    &Frame::identity(),
-                    Some(axis),
-                );
-                parent = child;
-            }
+            let joints = [
+                ("x", "prismatic", 0),
+                ("y", "prismatic", 1),
+                ("z", "prismatic", 2),
+            ];
+            let parent = virtual_joints(&mut u, model, &base, None, &joints);
             u.link(&platform, Some(&model.platform));
             u.joint(
                 &format!("{}_orientation", model.name),
@@ -355,6 +302,40 @@ fn inertial(body: &Body) -> (f64, [f64; 3], [f64; 6]) {
             i[(2, 2)],
         ],
     )
+}
+
+/// The virtual joints that give a platform its coordinates X in URDF: `(name, type, axis)`
+/// in the order of X, each about or along an axis of F_b (0, 1, 2: x, y, z), from `base`; each
+/// child is a massless `<part>_<name>_moved` link but the last, which is `platform` (with the
+/// platform's body) when given. Returns the last child.
+fn virtual_joints(
+    u: &mut Urdf,
+    model: &ParallelModel,
+    base: &str,
+    platform: Option<&str>,
+    joints: &[(&str, &str, usize)],
+) -> String {
+    let mut parent = base.to_string();
+    for (k, &(name, kind, axis_index)) in joints.iter().enumerate() {
+        let last = k + 1 == joints.len();
+        let (child, body) = match platform {
+            Some(p) if last => (p.to_string(), Some(&model.platform)),
+            _ => (format!("{}_{name}_moved", model.name), None),
+        };
+        let mut axis = [0.0; 3];
+        axis[axis_index] = 1.0;
+        u.link(&child, body);
+        u.joint(
+            &format!("{}_{name}", model.name),
+            kind,
+            &parent,
+            &child,
+            &Frame::identity(),
+            Some(axis),
+        );
+        parent = child;
+    }
+    parent
 }
 
 #[cfg(test)]
