@@ -10,7 +10,9 @@ import json, re, subprocess, sys
 
 ROBOTS = ["robots/agebot.yaml", "robots/agebot-2scara.yaml", "robots/five-bar.yaml",
           "robots/hexaglide.yaml", "robots/panda.yaml", "robots/puma560.yaml",
-          "robots/rus-wrist.yaml", "robots/ur5.yaml", "robots/ur5.urdf"]
+          "robots/rus-wrist.yaml", "robots/ur5.yaml", "robots/ur5.urdf",
+          # Added after the facade (recorded with the binary of their time, not of before it):
+          "robots/delta.yaml", "robots/linear-delta.yaml", "robots/3rrr.yaml"]
 
 
 def run(binary, args):
