@@ -31,13 +31,10 @@ use agebot_model::runtime::parallel::{
 use agebot_model::runtime::{KinematicsError, SerialData, forward_kinematics};
 use nalgebra::{DMatrix, DVector, Vector3};
 use parallel_common::{
-    DELTA, LINEAR_DELTA, Rng, bodies, body_poses, fd_jacobian, igm, model, pose, relative_error,
+    DELTA, LINEAR_DELTA, Rng, draw, fd_jacobian, igm, kinetic, model, pose, potential,
+    relative_error, wrapped,
 };
-use std::f64::consts::{PI, TAU};
-
-fn wrapped(d: f64) -> f64 {
-    (d + PI).rem_euclid(TAU) - PI
-}
+use std::f64::consts::TAU;
 
 /// The rotary Delta's YAML with the given dimensions (m) and masses (kg): the bundled file's
 /// structure, written here so that variants need no file.
@@ -136,10 +133,6 @@ impl LinearRanges {
     const MASS: (f64, f64) = (0.01, 0.5);
 }
 
-fn draw(rng: &mut Rng, (lo, hi): (f64, f64)) -> f64 {
-    lo + (hi - lo) * 0.5 * (rng.unit() + 1.0)
-}
-
 fn rotary_variant(rng: &mut Rng) -> ParallelModel {
     let r = RotaryRanges::MASS;
     let (base, plate) = (
@@ -200,40 +193,6 @@ fn closure_error(model: &ParallelModel, data: &mut ParallelData<f64>, x: &[f64])
             (d - (o + chain.attach)).norm()
         })
         .fold(0.0, f64::max)
-}
-
-/// The potential energy from the body poses (independent of the statics).
-fn potential(model: &ParallelModel, data: &mut ParallelData<f64>, x: &[f64]) -> f64 {
-    let poses = body_poses(model, data, x);
-    bodies(model)
-        .iter()
-        .zip(&poses)
-        .map(|(b, (p, _))| -b.mass * model.gravity.dot(p))
-        .sum()
-}
-
-/// The kinetic energy at `x` moving with `xd`, from central differences of the body poses.
-fn kinetic(model: &ParallelModel, data: &mut ParallelData<f64>, x: &[f64], xd: &[f64]) -> f64 {
-    let h = 1e-5;
-    let at = |s: f64| -> Vec<f64> { x.iter().zip(xd).map(|(a, v)| a + s * h * v).collect() };
-    let plus = body_poses(model, data, &at(1.0));
-    let minus = body_poses(model, data, &at(-1.0));
-    let now = body_poses(model, data, x);
-    bodies(model)
-        .into_iter()
-        .enumerate()
-        .map(|(k, body)| {
-            let v = (plus[k].0 - minus[k].0) / (2.0 * h);
-            let s = (plus[k].1 - minus[k].1) / (2.0 * h) * now[k].1.transpose();
-            let w = Vector3::new(
-                s[(2, 1)] - s[(1, 2)],
-                s[(0, 2)] - s[(2, 0)],
-                s[(1, 0)] - s[(0, 1)],
-            ) * 0.5;
-            let inertia = now[k].1 * body.inertia * now[k].1.transpose();
-            0.5 * body.mass * v.norm_squared() + 0.5 * w.dot(&(inertia * w))
-        })
-        .sum()
 }
 
 /// The oracles on one mechanism at one pose (the errors, each relative): IIGM velocities vs

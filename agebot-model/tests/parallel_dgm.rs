@@ -13,10 +13,10 @@ use agebot_model::runtime::{KinematicsError, SerialData};
 use nalgebra::{Vector2, Vector3};
 use parallel_common::{
     FIVE_BAR, MAX_DIM, Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, PAPER_WRIST, RUS_WRIST, Rng,
-    agebot, config, igm, model, pose, rotation_xyz,
+    agebot, config, igm, model, pose, rotation_xyz, wrapped,
 };
 use proptest::prelude::*;
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::PI;
 
 /// Whether two platform coordinate vectors are the same pose (rotation matrices from
 /// AGEBOT.md's `Rx Ry Rz`, or points).
@@ -35,10 +35,6 @@ fn same_pose(model: &ParallelModel, a: &[f64], b: &[f64], tol: f64) -> bool {
                 && (rotation_xyz(&a[3..]) - rotation_xyz(&b[3..])).amax() < tol
         }
     }
-}
-
-fn wrapped(d: f64) -> f64 {
-    (d + PI).rem_euclid(TAU) - PI
 }
 
 fn check_dgm_of_igm(m: &Mechanism, u: &[f64]) {

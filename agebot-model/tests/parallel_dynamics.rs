@@ -17,45 +17,12 @@ mod parallel_common;
 
 use agebot_model::model::ParallelModel;
 use agebot_model::runtime::parallel::{ParallelData, compute_igm, evaluate, inverse_dynamics};
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{DMatrix, DVector};
 use parallel_common::{
-    FIVE_BAR, MAX_DIM, Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, PAPER_WRIST, Rng, bodies,
-    body_poses, config, fd_jacobian, model, pose,
+    FIVE_BAR, MAX_DIM, Mechanism, OFFCENTRE_WRIST, ORACLE_MECHANISMS, PAPER_WRIST, Rng, config,
+    fd_jacobian, kinetic, model, pose, potential,
 };
 use proptest::prelude::*;
-
-/// The potential energy `V = -sum m g . p_cg` at `x`.
-fn potential(model: &ParallelModel, data: &mut ParallelData<f64>, x: &[f64]) -> f64 {
-    let poses = body_poses(model, data, x);
-    bodies(model)
-        .iter()
-        .zip(&poses)
-        .map(|(b, (p, _))| -b.mass * model.gravity.dot(p))
-        .sum()
-}
-
-/// The kinetic energy `T = sum 1/2 m |v_cg|² + 1/2 w . I w` at `x` moving with rates `xd`,
-/// with `v_cg` and `w` from central differences of the body poses along `xd`.
-fn kinetic(model: &ParallelModel, data: &mut ParallelData<f64>, x: &[f64], xd: &[f64]) -> f64 {
-    let h = 1e-5;
-    let shifted = |s: f64| -> Vec<f64> { x.iter().zip(xd).map(|(a, v)| a + s * h * v).collect() };
-    let plus = body_poses(model, data, &shifted(1.0));
-    let minus = body_poses(model, data, &shifted(-1.0));
-    let now = body_poses(model, data, x);
-    let mut t = 0.0;
-    for (k, body) in bodies(model).into_iter().enumerate() {
-        let v = (plus[k].0 - minus[k].0) / (2.0 * h);
-        let s = (plus[k].1 - minus[k].1) / (2.0 * h) * now[k].1.transpose();
-        let w = Vector3::new(
-            s[(2, 1)] - s[(1, 2)],
-            s[(0, 2)] - s[(2, 0)],
-            s[(1, 0)] - s[(0, 1)],
-        ) * 0.5;
-        let inertia = now[k].1 * body.inertia * now[k].1.transpose();
-        t += 0.5 * body.mass * v.norm_squared() + 0.5 * w.dot(&(inertia * w));
-    }
-    t
-}
 
 /// The actuated coordinates of the IGM at `x`.
 fn actuated(model: &ParallelModel, data: &mut ParallelData<f64>, x: &[f64]) -> DVector<f64> {

@@ -15,7 +15,7 @@ use agebot_model::runtime::KinematicsError;
 use agebot_model::runtime::parallel::{
     ParallelData, assembly_modes, chains_off_working_mode, compute_igm, dgm,
 };
-use parallel_common::{Rng, robot};
+use parallel_common::{Rng, robot, wrapped};
 use std::f64::consts::{PI, TAU};
 
 /// (file, part, half-width of the sampled box per platform coordinate, m or rad).
@@ -34,10 +34,6 @@ const PARTS: [(&str, &str, &[f64]); 7] = [
 ];
 
 const SAMPLES: usize = 60;
-
-fn wrapped(d: f64) -> f64 {
-    (d + PI).rem_euclid(TAU) - PI
-}
 
 #[test]
 fn the_dgm_gives_back_the_actuator_positions_it_was_asked_for() {

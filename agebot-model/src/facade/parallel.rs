@@ -227,12 +227,15 @@ impl<'r> ParallelPart<'r> {
                 self.expect("seed", seed, m, "platform coordinates")?;
             }
             let mut solution = self.backend.dgm(q, state.seed).map_err(rejected)?;
+            // The interpreter's DGM returns only assemblies of the stated working mode;
+            // generated code's Newton (a controller's, warm-started, without the search of the
+            // assembly modes) may close the loops with a chain on its other branch: then the
+            // interpreter's DGM gives the assembly of the stated working mode, or says there
+            // is none.
             let mut data = ParallelData::new(part);
-            if !chains_off_working_mode(part, &mut data, q, &solution.x).is_empty() {
-                // Generated code's Newton (a controller's, warm-started, without the
-                // interpreter's search of the assembly modes) closed the loops with a chain on
-                // its other branch: the interpreter's DGM gives the assembly of the stated
-                // working mode, or says there is none.
+            if self.backend.backend_name() != "interpreted"
+                && !chains_off_working_mode(part, &mut data, q, &solution.x).is_empty()
+            {
                 solution = dgm(part, &mut data, q, state.seed).map_err(rejected)?;
             }
             let modes = assembly_modes(part, q).map_err(rejected)?;

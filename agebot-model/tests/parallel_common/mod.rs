@@ -345,3 +345,48 @@ pub fn body_poses(
     out.push((origin + rot * model.platform.cg, rot));
     out
 }
+
+/// An angle difference wrapped to `[-pi, pi)`.
+pub fn wrapped(d: f64) -> f64 {
+    (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+}
+
+/// A number drawn uniformly from `[lo, hi]`.
+pub fn draw(rng: &mut Rng, (lo, hi): (f64, f64)) -> f64 {
+    lo + (hi - lo) * 0.5 * (rng.unit() + 1.0)
+}
+
+/// The potential energy `V = -sum m g . p_cg` at `x`, from the body poses (independent of the
+/// statics).
+pub fn potential(model: &ParallelModel, data: &mut ParallelData<f64>, x: &[f64]) -> f64 {
+    let poses = body_poses(model, data, x);
+    bodies(model)
+        .iter()
+        .zip(&poses)
+        .map(|(b, (p, _))| -b.mass * model.gravity.dot(p))
+        .sum()
+}
+
+/// The kinetic energy `T = sum 1/2 m |v_cg|² + 1/2 w . I w` at `x` moving with rates `xd`,
+/// with `v_cg` and `w` from central differences of the body poses along `xd` (no inverse
+/// dynamics or mass matrix code).
+pub fn kinetic(model: &ParallelModel, data: &mut ParallelData<f64>, x: &[f64], xd: &[f64]) -> f64 {
+    let h = 1e-5;
+    let shifted = |s: f64| -> Vec<f64> { x.iter().zip(xd).map(|(a, v)| a + s * h * v).collect() };
+    let plus = body_poses(model, data, &shifted(1.0));
+    let minus = body_poses(model, data, &shifted(-1.0));
+    let now = body_poses(model, data, x);
+    let mut t = 0.0;
+    for (k, body) in bodies(model).into_iter().enumerate() {
+        let v = (plus[k].0 - minus[k].0) / (2.0 * h);
+        let s = (plus[k].1 - minus[k].1) / (2.0 * h) * now[k].1.transpose();
+        let w = Vector3::new(
+            s[(2, 1)] - s[(1, 2)],
+            s[(0, 2)] - s[(2, 0)],
+            s[(1, 0)] - s[(0, 1)],
+        ) * 0.5;
+        let inertia = now[k].1 * body.inertia * now[k].1.transpose();
+        t += 0.5 * body.mass * v.norm_squared() + 0.5 * w.dot(&(inertia * w));
+    }
+    t
+}
