@@ -115,6 +115,23 @@ fn bench_arm(c: &mut Criterion) {
             j + jd + g
         });
     });
+    // The facade's tick (issue 19: at most 1.2 x the interpreter's tick it wraps): the same
+    // three calls, plus its length and finiteness checks and the tool frame's pose.
+    let facade = agebot_model::facade::Robot::from_path(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../robots/agebot.yaml"
+    ))
+    .expect("robots/agebot.yaml is valid");
+    let mut handle = facade.part("arm").expect("the AGEBOT has an arm");
+    let facade_arm = handle.as_serial_mut().expect("the arm is serial");
+    group.bench_function("facade/tick", |b| {
+        b.iter(|| {
+            let t = facade_arm
+                .tick(black_box(&Q), black_box(&QD))
+                .expect("a valid state");
+            t.jacobian[(0, 1)] + t.jacobian_dot[(0, 1)] + t.gravity[1]
+        });
+    });
     group.bench_function("k/fk_jacobian", |b| {
         b.iter(|| k_jacobian(&chain, black_box(&Q))[(0, 1)])
     });

@@ -56,8 +56,8 @@ pub mod urdf;
 
 #[cfg(feature = "numeric")]
 pub use facade::{
-    Elbow, Error, Evaluation, ParallelEvaluation, ParallelPart, Part, PartKind, Robot,
-    SerialEvaluation, SerialPart, State, UrdfChain, WholeEvaluation, WholePart,
+    Elbow, Error, Evaluation, ParallelEvaluation, ParallelPart, ParallelTick, Part, PartKind,
+    Robot, SerialEvaluation, SerialPart, SerialTick, State, UrdfChain, WholeEvaluation, WholePart,
 };
 
 /// docs/library.md's Rust quick start, run as a doctest.

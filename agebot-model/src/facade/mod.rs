@@ -22,9 +22,11 @@
 //! ```
 //!
 //! A part handle keeps its backend's workspace (the interpreter's `SerialData`, as
-//! Pinocchio's `Data`) from one evaluation to the next; an evaluation still allocates its
-//! result (vectors and matrices the size of the part), because the [`crate::backend`] traits
-//! return owned values (see docs/library.md).
+//! Pinocchio's `Data`) from one evaluation to the next. [`Part::evaluate`] returns every key of
+//! the contract as owned values (vectors and matrices the size of the part, the joints' names),
+//! so it allocates; a controller's loop calls [`SerialPart::tick`] or [`ParallelPart::tick`]
+//! instead, which lend the tick's quantities from the workspace and allocate nothing after the
+//! handle is made (see docs/library.md).
 
 mod error;
 pub mod json;
@@ -36,6 +38,7 @@ mod robot;
 mod serial;
 mod simulate;
 mod state;
+mod tick;
 mod whole;
 
 pub use error::Error;
@@ -46,4 +49,5 @@ pub use request::expect_len;
 pub use robot::{Robot, UrdfChain, part_list, unknown_part};
 pub use serial::{SerialEvaluation, SerialPart};
 pub use state::{Elbow, State};
+pub use tick::{ParallelTick, SerialTick};
 pub use whole::{ALL, PartPlacement, WholeEvaluation, WholePart};

@@ -24,9 +24,12 @@ use nalgebra::{DMatrix, DVector};
 
 /// A parallel part and its backend (the interpreter unless [`ParallelPart::with_backend`]).
 pub struct ParallelPart<'r> {
-    model: &'r ParallelModel,
-    file: &'r str,
+    pub(super) model: &'r ParallelModel,
+    pub(super) file: &'r str,
     backend: Box<dyn ParallelBackend + 'r>,
+    /// The interpreter's workspace for [`ParallelPart::tick`] (boxed: it is most of the
+    /// handle's size).
+    pub(super) workspace: Box<ParallelData<f64>>,
 }
 
 impl std::fmt::Debug for ParallelPart<'_> {
@@ -157,6 +160,7 @@ impl<'r> ParallelPart<'r> {
             model,
             file,
             backend: Box::new(InterpretedParallel::new(model)),
+            workspace: Box::new(ParallelData::new(model)),
         }
     }
 

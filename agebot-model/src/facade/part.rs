@@ -59,6 +59,28 @@ pub enum Evaluation {
     Whole(WholeEvaluation),
 }
 
+impl<'r> Part<'r> {
+    /// The serial part's handle, for its allocation-free [`SerialPart::tick`]; `None` for
+    /// another kind of part.
+    #[must_use]
+    pub fn as_serial_mut(&mut self) -> Option<&mut SerialPart<'r>> {
+        match self {
+            Self::Serial(p) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// The parallel part's handle, for its allocation-free [`ParallelPart::tick`]; `None`
+    /// for another kind of part.
+    #[must_use]
+    pub fn as_parallel_mut(&mut self) -> Option<&mut ParallelPart<'r>> {
+        match self {
+            Self::Parallel(p) => Some(p),
+            _ => None,
+        }
+    }
+}
+
 impl Part<'_> {
     /// The part's name.
     #[must_use]

@@ -15,12 +15,12 @@ use serde_json::Value;
 /// A serial part and its backend (the interpreter unless [`SerialPart::with_backend`]), with
 /// the workspace it keeps from one evaluation to the next.
 pub struct SerialPart<'r> {
-    model: &'r SerialModel,
-    file: &'r str,
+    pub(super) model: &'r SerialModel,
+    pub(super) file: &'r str,
     backend: Box<dyn SerialBackend + 'r>,
-    /// The interpreter's workspace for the Coriolis matrix, which generated code has not
-    /// (boxed: it is most of the handle's size).
-    coriolis: Box<SerialData<f64>>,
+    /// The interpreter's workspace: for the Coriolis matrix, which generated code has not, and
+    /// for [`SerialPart::tick`] (boxed: it is most of the handle's size).
+    pub(super) workspace: Box<SerialData<f64>>,
 }
 
 impl std::fmt::Debug for SerialPart<'_> {
@@ -170,7 +170,7 @@ impl<'r> SerialPart<'r> {
             model,
             file,
             backend: Box::new(InterpretedSerial::new(model)),
-            coriolis: Box::new(SerialData::new(model)),
+            workspace: Box::new(SerialData::new(model)),
         }
     }
 
@@ -369,7 +369,7 @@ impl<'r> SerialPart<'r> {
         // The interpreter's for either backend, as `assembly_modes` of a parallel part:
         // generated code has no Coriolis matrix (its size grows with the cube of the joints).
         let coriolis_matrix =
-            runtime::compute_coriolis_matrix(part, &mut self.coriolis, &q, &qd).clone();
+            runtime::compute_coriolis_matrix(part, &mut self.workspace, &q, &qd).clone();
         let b = &mut self.backend;
         let forward_dynamics = match state.tau {
             None => None,
