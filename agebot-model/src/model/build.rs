@@ -821,26 +821,7 @@ fn igm(
             IgmMethod::Numeric
         }
         IgmMethodDesc::PlanarPrrr => {
-            let kinds: Vec<JointKind> = joints.iter().map(|j| j.kind).collect();
-            let structure_ok = kinds
-                == [
-                    JointKind::Prismatic,
-                    JointKind::Revolute,
-                    JointKind::Revolute,
-                    JointKind::Revolute,
-                ];
-            let parallel = joints.iter().all(|j| j.sin_cos_alpha == (0.0, 1.0));
-            let mut axes: Vec<&str> = task.iter().map(|t| t.axis.as_str()).collect();
-            axes.sort_unstable();
-            let task_ok = axes == ["rz", "x", "y", "z"];
-            if !(structure_ok && parallel && task_ok) {
-                let why = if !structure_ok {
-                    "it needs joints prismatic, revolute, revolute, revolute"
-                } else if !parallel {
-                    "it needs every `alpha` to be zero (all joint axes parallel)"
-                } else {
-                    "it needs the task coordinates x, y, z and rz"
-                };
+            if let Some(why) = super::serial::planar_prrr_misfit(joints, task) {
                 cx.push(
                     Diagnostic::new(
                         mpath,

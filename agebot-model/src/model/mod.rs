@@ -29,5 +29,5 @@ pub use limits::{JointLimits, LimitKind, LimitViolation};
 pub use parallel::{Chain, ChainIgm, ParallelModel, PlatformMotion};
 pub use plausibility::{GRAVITY_BAND, LENGTH_WARNING_M, MASS_WARNING_KG, unit_warnings};
 pub use robot::{MAX_FILE_BYTES, Robot};
-pub use serial::{IgmMethod, SerialModel};
+pub use serial::{IgmMethod, SerialModel, planar_prrr_misfit};
 pub use task::{TaskAxis, TaskCoordinate};

@@ -6,6 +6,7 @@ use nalgebra::Vector3;
 
 /// How the IGM of a serial part is solved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum IgmMethod {
     /// The closed form of paper eqs. 5–8 for a prismatic joint followed by three revolute
     /// joints with parallel axes; `elbow_positive` selects `sin(theta2) >= 0` by default.
@@ -53,6 +54,33 @@ pub struct SerialModel {
     /// the mounts on `PART.JOINT`), in the DH frame F_{k+1}; empty when they are the DH
     /// frames (standard DH).
     pub link_frames: Vec<Frame<f64>>,
+}
+
+/// Why the closed-form IGM `planar_prrr` (paper eqs. 5–8) cannot solve a chain of `joints`
+/// with task coordinates `task`, or `None` when it can: joints prismatic, revolute, revolute,
+/// revolute, every `alpha` zero (all axes parallel), and the task `[x, y, z, rz]`. The
+/// loader's rule and the IGM's own guard, so a model edited after loading is refused with this
+/// reason instead of reaching the closed form with a chain it does not fit.
+#[must_use]
+pub fn planar_prrr_misfit(joints: &[Joint], task: &[TaskCoordinate]) -> Option<&'static str> {
+    let structure_ok = joints.iter().map(|j| j.kind).eq([
+        super::JointKind::Prismatic,
+        super::JointKind::Revolute,
+        super::JointKind::Revolute,
+        super::JointKind::Revolute,
+    ]);
+    let parallel = joints.iter().all(|j| j.sin_cos_alpha == (0.0, 1.0));
+    let mut axes: Vec<&str> = task.iter().map(|t| t.axis.as_str()).collect();
+    axes.sort_unstable();
+    if !structure_ok {
+        Some("it needs joints prismatic, revolute, revolute, revolute")
+    } else if !parallel {
+        Some("it needs every `alpha` to be zero (all joint axes parallel)")
+    } else if axes != ["rz", "x", "y", "z"] {
+        Some("it needs the task coordinates x, y, z and rz")
+    } else {
+        None
+    }
 }
 
 impl SerialModel {

@@ -26,19 +26,29 @@ pub fn wrap(angle: f64) -> f64 {
 ///
 /// # Errors
 /// [`KinematicsError::Unreachable`] when the wrist point is farther than `L2 + L3` or nearer
-/// than `|L2 - L3|` from joint 2, with the margin in metres.
-///
-/// # Panics
-/// If the model's IGM method is not `PlanarPrrr` (validation guarantees the structure).
+/// than `|L2 - L3|` from joint 2, with the margin in metres;
+/// [`KinematicsError::Unsupported`] when the model's IGM is not `planar_prrr` or its chain does
+/// not fit it ([`crate::model::planar_prrr_misfit`]: loading guarantees it, a model edited
+/// afterwards may not), [`KinematicsError::InputLength`] unless `x` has 4 values.
 pub fn igm_planar_prrr(
     model: &SerialModel,
     x: &[f64],
     elbow_positive: bool,
 ) -> Result<[f64; 4], KinematicsError> {
-    assert!(
-        matches!(model.igm, IgmMethod::PlanarPrrr { .. }),
-        "the part's IGM is not planar_prrr"
-    );
+    let misfit = if matches!(model.igm, IgmMethod::PlanarPrrr { .. }) {
+        crate::model::planar_prrr_misfit(&model.joints, &model.task)
+    } else {
+        Some("its IGM method is not `planar_prrr`")
+    };
+    if let Some(why) = misfit {
+        return Err(KinematicsError::Unsupported {
+            reason: format!(
+                "the closed-form IGM `planar_prrr` does not apply to part `{}`: {why}",
+                model.name
+            ),
+        });
+    }
+    KinematicsError::check_length("x", x, 4)?;
     let wrist = planar_prrr_wrist(model, x);
     let c2 = planar_prrr_check_reach(model, &wrist)?;
     let s2 = (1.0 - c2 * c2).sqrt() * if elbow_positive { 1.0 } else { -1.0 };
