@@ -53,6 +53,8 @@ impl From<agebot_model::description::LoadError> for Failure {
         match e {
             agebot_model::description::LoadError::Io { .. } => Self::Request(e.to_string()),
             agebot_model::description::LoadError::Invalid { .. } => Self::Rejected(e.to_string()),
+            // A kind of failure a later library adds: reported, as a file that cannot be read.
+            _ => Self::Request(e.to_string()),
         }
     }
 }

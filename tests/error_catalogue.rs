@@ -60,7 +60,8 @@ fn example(name: &str) -> KinematicsError {
         },
         other => panic!("no example for `{other}`"),
     };
-    // The compiler checks that this match names every variant.
+    // Every variant by name (the enum is `#[non_exhaustive]`, so outside its crate the compiler
+    // no longer checks this match: `declared_variants` below counts them from the source).
     match &e {
         KinematicsError::Unreachable { .. }
         | KinematicsError::Singular { .. }
@@ -72,6 +73,7 @@ fn example(name: &str) -> KinematicsError {
         | KinematicsError::MassMatrixSingular { .. }
         | KinematicsError::OtherWorkingMode { .. }
         | KinematicsError::InputLength { .. } => e,
+        other => panic!("a variant without an example: {other:?}"),
     }
 }
 

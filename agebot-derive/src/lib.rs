@@ -117,7 +117,8 @@ fn description_errors(
                     .to_string()
             })
             .collect(),
-        LoadError::Io { .. } => vec![e.to_string()],
+        // Unreadable files, and any kind of failure a later version adds: its own message.
+        _ => vec![e.to_string()],
     };
     let mut errors = messages.into_iter().map(|m| syn::Error::new(span, m));
     let mut first = errors

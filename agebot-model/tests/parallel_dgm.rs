@@ -21,7 +21,7 @@ use std::f64::consts::PI;
 /// Whether two platform coordinate vectors are the same pose (rotation matrices from
 /// AGEBOT.md's `Rx Ry Rz`, or points).
 fn same_pose(model: &ParallelModel, a: &[f64], b: &[f64], tol: f64) -> bool {
-    match model.motion {
+    match &model.motion {
         PlatformMotion::Spherical { .. } => (rotation_xyz(a) - rotation_xyz(b)).amax() < tol,
         PlatformMotion::Planar | PlatformMotion::Translational { .. } => {
             a.iter().zip(b).all(|(u, v)| (u - v).abs() < tol)
@@ -34,6 +34,7 @@ fn same_pose(model: &ParallelModel, a: &[f64], b: &[f64], tol: f64) -> bool {
             a[..3].iter().zip(&b[..3]).all(|(u, v)| (u - v).abs() < tol)
                 && (rotation_xyz(&a[3..]) - rotation_xyz(&b[3..])).amax() < tol
         }
+        other => unimplemented!("a new platform motion needs its pose comparison: {other:?}"),
     }
 }
 

@@ -88,6 +88,7 @@ fn check_unguarded(text: &str) -> Result<BTreeSet<String>, String> {
             }
         }
         Err(e @ LoadError::Io { .. }) => return Err(format!("from_str gave an I/O error: {e}")),
+        Err(e) => return Err(format!("from_str gave an error of a new kind: {e}")),
     }
     Ok(signatures)
 }

@@ -20,6 +20,7 @@ pub type NodeId = u32;
 
 /// One operation of the graph. Constants are stored by their bits so nodes can be hashed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Node {
     /// A constant (`f64::to_bits`).
     Const(u64),

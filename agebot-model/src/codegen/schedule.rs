@@ -6,6 +6,7 @@ use std::collections::{HashMap, HashSet};
 
 /// How a node appears in the emitted code.
 #[derive(Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Binding {
     /// Written in place inside its single consumer (constants, inputs, single-use nodes).
     Inline,

@@ -6,6 +6,7 @@ use crate::runtime::whole::Workspace;
 
 /// How the body that carries a drive moves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum CarrierMotion {
     /// It is the ground (a root part's base).
     Ground,

@@ -7,6 +7,7 @@ use std::cell::RefCell;
 
 /// Why a robot file could not be loaded.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum LoadError {
     /// The file could not be read.
     #[error("cannot read `{path}`: {reason}")]

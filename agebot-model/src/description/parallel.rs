@@ -40,6 +40,7 @@ pub struct ParallelPartDesc {
 /// [`crate::model::PlatformMotion`] per kind of motion).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[non_exhaustive]
 pub enum PlatformMotionDesc {
     /// Three rotations about a fixed centre; X = XYZ Euler angles `[alpha, beta, gamma]`,
     /// `R_e^b = Rx(alpha) Ry(beta) Rz(gamma)`. The chains close with spherical joints.
@@ -135,6 +136,7 @@ pub struct RepeatDesc {
 /// The base frames of repeated chains.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[non_exhaustive]
 pub enum RepeatFramesDesc {
     /// Every copy's F_i0 keeps the axes of the first (the paper's `R_e^i0 = R_e^b`); only the
     /// base and attachment points turn.
@@ -146,6 +148,7 @@ pub enum RepeatFramesDesc {
 /// The IGM solver of a chain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum ChainIgmMethodDesc {
     /// Paper eq. 11 and 22: a prismatic joint, then a universal joint (two revolute joints
     /// with intersecting perpendicular axes) and a rod to D_i: the P U S leg.
@@ -162,6 +165,7 @@ pub enum ChainIgmMethodDesc {
 /// The IGM branch of a closed-form chain solver.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[non_exhaustive]
 pub enum BranchDesc {
     /// `prismatic_distance`: the slider below its platform point (the minus sign of eq. 11).
     Below,
@@ -177,6 +181,7 @@ pub enum BranchDesc {
 /// The branch of the passive angles of eq. 22 (the sign of `c_i2`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[non_exhaustive]
 pub enum PassiveBranchDesc {
     /// `c_i2 >= 0` (AGEBOT.md).
     Positive,

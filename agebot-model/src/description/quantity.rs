@@ -5,6 +5,7 @@ use std::fmt;
 
 /// The unit written after a number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Unit {
     /// `deg` (or `°`): degrees, converted to radians by the model.
     Degree,

@@ -39,6 +39,7 @@ pub struct SerialPartDesc {
 /// How a part's joints are written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum JointConvention {
     /// Standard (distal) DH rows, `T = Rz(theta) Tz(d) Tx(a) Rx(alpha)`.
     Dh,
@@ -69,6 +70,7 @@ pub type ToolDesc = FrameDesc;
 /// The type of a DH joint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[non_exhaustive]
 pub enum JointKindDesc {
     /// Rotation about the joint axis z_{i-1}; the variable is `theta`.
     Revolute,
@@ -156,6 +158,7 @@ pub struct BodyDesc {
 /// A component of the flange's motion that the IIGM controls.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[non_exhaustive]
 pub enum TaskAxis {
     /// x of the flange origin in F_0.
     X,
@@ -176,6 +179,7 @@ pub enum TaskAxis {
 /// The chart of an `orientation` task entry.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[non_exhaustive]
 pub enum OrientationConvention {
     /// URDF/ROS roll-pitch-yaw: `R = Rz(yaw) Ry(pitch) Rx(roll)`.
     Rpy,
@@ -204,6 +208,7 @@ pub struct TaskCoordinateDesc {
 /// The IGM solver of a serial part.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum IgmMethodDesc {
     /// The closed form of the paper's eqs. 5–8: a prismatic joint followed by three revolute
     /// joints whose axes are parallel to it (the AGEBOT arm).
@@ -215,6 +220,7 @@ pub enum IgmMethodDesc {
 /// The sign of `sin(theta2)` that selects the elbow branch of the closed-form IGM.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[non_exhaustive]
 pub enum Elbow {
     /// `sin(theta2) >= 0`.
     Positive,

@@ -2,6 +2,7 @@
 
 /// The branch of a closed-form IGM (`--elbow`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Elbow {
     /// The positive branch.
     Positive,

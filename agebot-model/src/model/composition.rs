@@ -10,6 +10,8 @@ use super::TaskCoordinate;
 use crate::math::Frame;
 
 /// A part of the robot: an index into [`super::Robot::serial`] or [`super::Robot::parallel`].
+///
+/// Exhaustive on purpose: a part is one of the two kinds the model stores.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum PartId {
     /// `robot.serial[i]`.
@@ -20,6 +22,7 @@ pub enum PartId {
 
 /// A frame of a part that another part can be mounted on (or a task group can measure).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Site {
     /// Frame `F_k` of a serial part (`1..=nq`; `nq` is the flange): the frame of the link that
     /// joint `k` moves.

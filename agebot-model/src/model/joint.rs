@@ -3,6 +3,10 @@
 use super::JointLimits;
 
 /// The type of a joint.
+///
+/// Exhaustive on purpose, unlike the crate's other public enums: a DH joint is revolute or
+/// prismatic, and every unit, limit and algorithm branches on which; a new kind of joint would
+/// have to be handled everywhere a match names these two.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JointKind {
     /// The variable is the DH `theta` (rad).

@@ -23,6 +23,7 @@ pub struct JointLimits {
 
 /// Which limit a value exceeds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum LimitKind {
     /// Below the lower position limit.
     PositionLower,

@@ -16,6 +16,7 @@ use nalgebra::{Matrix3, Vector3};
 /// `(J_e^b)^-1` maps to actuator velocities, and the loads the actuators carry
 /// (`runtime::parallel::pose`); the chain algorithms are the same for all.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum PlatformMotion {
     /// Three rotations about the fixed centre `centre` (the origin of F_e, in F_b):
     /// X = `[alpha, beta, gamma]`, `R_e^b = Rx(alpha) Ry(beta) Rz(gamma)` (AGEBOT.md). Its
@@ -110,6 +111,7 @@ impl PlatformMotion {
 
 /// How one chain's IGM is solved.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum ChainIgm {
     /// Paper eq. 11 and 22: prismatic joint 1, then revolute joints 2–3 whose axes meet at the
     /// origin of F_1 (`a2 = d2 = d3 = 0`, `alpha2 = ±90°`) and a rod `a3` to D_i.

@@ -2,6 +2,7 @@
 
 /// A component of the flange motion, expressed in the part's base frame F_0.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum TaskAxis {
     /// x of the flange origin.
     X,

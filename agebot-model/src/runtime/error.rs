@@ -11,6 +11,7 @@ pub use agebot_rt::MASS_MATRIX_PIVOT;
 
 /// A request that the model cannot answer at this configuration. Never NaN: an error instead.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum KinematicsError {
     /// The target pose is out of the chain's reach.
     #[error("the target is out of reach: {reason} ({margin:.6} m beyond the reachable boundary)")]

@@ -20,6 +20,7 @@ use nalgebra::{DMatrix, DVector};
 
 /// The control law.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Controller {
     /// `tau = M(q) (qdd_ref + Kd e_d + Kp e) + h(q, qd)`.
     ComputedTorque,
@@ -74,6 +75,7 @@ pub struct ReferenceState {
 }
 
 /// The model terms a law needs at the current state.
+#[non_exhaustive]
 pub enum ModelTerms<'a> {
     /// `M(q)` and `h(q, qd)`, for computed torque.
     Dynamics {

@@ -68,6 +68,7 @@ pub struct TiedDesc {
 /// An objective: its name, or its name and goal.
 #[derive(Debug, Deserialize)]
 #[serde(untagged)]
+#[non_exhaustive]
 pub enum ObjectiveDesc {
     /// `moving_mass`: minimised, or maximised for the figures where more is better.
     Name(Spanned<String>),
@@ -83,6 +84,7 @@ pub enum ObjectiveDesc {
 /// Whether an objective is to be made small or large.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
+#[non_exhaustive]
 pub enum Goal {
     /// Smaller is better.
     Min,
@@ -121,6 +123,7 @@ pub struct SamplerDesc {
 /// A sampler.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum SamplerMethod {
     /// Every combination of the parameters' values.
     Grid,

@@ -99,6 +99,9 @@ pub struct Sweep {
 }
 
 /// What one design gave.
+///
+/// Exhaustive on purpose: a design was evaluated or it failed, and a row of `designs.csv` is
+/// written for either.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Outcome {
     /// Evaluated: the objectives (in the sweep's order), and per constraint its margin

@@ -44,6 +44,7 @@ pub const OBJECTIVES: &[(&str, &str)] = &[
 
 /// An objective with its actuator resolved.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum Objective {
     /// `moving_mass`.
     MovingMass,

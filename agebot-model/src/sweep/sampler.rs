@@ -2,6 +2,7 @@
 
 /// A parameter's values: a grid (a list, or `steps` values over a range) or an interval.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum Values {
     /// Every one of these values (the grid's axis).
     List(Vec<f64>),

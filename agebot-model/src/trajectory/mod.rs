@@ -27,6 +27,7 @@ pub use profile::{BangBang, Limits};
 
 /// Why a motion cannot be built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum TrajectoryError {
     /// A limit is not a positive, finite number.
     #[error("the {which} limit must be a positive, finite number, found {value}")]

@@ -341,6 +341,7 @@ pub fn body_poses(
             Vector3::new(x[0], x[1], 0.0),
             rotation_xyz(&[0.0, 0.0, x[2]]),
         ),
+        other => unimplemented!("a new platform motion needs its poses here: {other:?}"),
     };
     out.push((origin + rot * model.platform.cg, rot));
     out

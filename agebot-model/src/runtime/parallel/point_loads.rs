@@ -10,6 +10,7 @@ use nalgebra::{DVector, Vector3};
 
 /// Where a point load acts on a parallel part.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum LoadBody {
     /// The platform.
     Platform,

@@ -72,6 +72,7 @@ use super::KinematicsError;
 #[cfg(feature = "numeric")]
 /// Why a whole-robot request has no answer.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum WholeError {
     /// A part's own algorithm failed.
     #[error("part `{part}`: {source}")]

@@ -27,6 +27,7 @@ const NODES_LIMIT: u32 = 4_000_000;
 
 /// A joint's type, as URDF names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum JointType {
     /// A rotation about the axis, with position limits.
     Revolute,
