@@ -25,7 +25,11 @@ fn the_closed_form_igm_refuses_a_chain_it_does_not_fit() {
     // Six revolute joints with twisted axes.
     let mut puma = robot("puma560.yaml").serial[0].clone();
     puma.igm = closed_form;
-    cases.push((puma, vec![0.4, 0.1, 0.3, 0.0, 0.0, 0.0], "prismatic, revolute"));
+    cases.push((
+        puma,
+        vec![0.4, 0.1, 0.3, 0.0, 0.0, 0.0],
+        "prismatic, revolute",
+    ));
     // The AGEBOT arm with one joint axis tilted.
     let mut tilted = robot("agebot.yaml").serial[0].clone();
     tilted.joints[2].sin_cos_alpha = (0.5f64.sin(), 0.5f64.cos());
@@ -33,14 +37,21 @@ fn the_closed_form_igm_refuses_a_chain_it_does_not_fit() {
     // The AGEBOT arm with its task cut to three coordinates.
     let mut short_task = robot("agebot.yaml").serial[0].clone();
     short_task.task.truncate(3);
-    cases.push((short_task, vec![0.5, 1.2, 0.3], "task coordinates x, y, z and rz"));
+    cases.push((
+        short_task,
+        vec![0.5, 1.2, 0.3],
+        "task coordinates x, y, z and rz",
+    ));
     for (model, x, why) in &cases {
         let mut data = SerialData::new(model);
         let one = igm(model, &mut data, x, None, None).unwrap_err();
         let all = igm_all_solutions(model, &mut data, x, None).unwrap_err();
         for e in [&one, &all] {
             let reason = refused(e);
-            assert!(reason.contains("does not apply") && reason.contains(why), "{reason}");
+            assert!(
+                reason.contains("does not apply") && reason.contains(why),
+                "{reason}"
+            );
         }
     }
     assert_eq!(cases.len(), 3);

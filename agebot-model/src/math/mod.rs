@@ -5,9 +5,11 @@
 //! records the operations instead of performing them. Algorithms therefore never branch on
 //! values of type `T`: they branch only on the structure of the model.
 
+mod euler;
 mod frame;
 mod real;
 
+pub use euler::euler_xyz;
 pub use frame::{Frame, dh_transform, skew};
 pub use real::Real;
 

@@ -11,7 +11,7 @@ use super::chain_igm::igm;
 use crate::description::{ChainDesc, JointConvention, RepeatFramesDesc, Spanned};
 use crate::diagnostics::{Diagnostic, Diagnostics};
 use crate::math::Frame;
-use crate::runtime::parallel::euler_xyz;
+use crate::math::euler_xyz;
 use crate::suggest::did_you_mean;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::f64::consts::TAU;

@@ -12,18 +12,9 @@ use crate::math::{Frame, Real, skew};
 use crate::model::{ParallelModel, PlatformMotion};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
-/// `R = Rx(alpha) Ry(beta) Rz(gamma)` for XYZ Euler angles `x = [alpha, beta, gamma]` (rad).
-#[must_use]
-pub fn euler_xyz<T: Real>(x: &[T]) -> Matrix3<T> {
-    let (sa, ca) = x[0].sin_cos();
-    let (sb, cb) = x[1].sin_cos();
-    let (sg, cg) = x[2].sin_cos();
-    let (o, z) = (T::one(), T::zero());
-    let rx = Matrix3::new(o, z, z, z, ca, -sa, z, sa, ca);
-    let ry = Matrix3::new(cb, z, sb, z, o, z, -sb, z, cb);
-    let rz = Matrix3::new(cg, -sg, z, sg, cg, z, z, z, o);
-    rx * ry * rz
-}
+/// The platform's rotation from its Euler angles: defined with the other rotation helpers in
+/// [`crate::math`], which the model's loader uses too.
+pub use crate::math::euler_xyz;
 
 /// The Euler kinematic equation for XYZ angles (paper §II-C): `omega_e^b = E(X) Xd` with
 /// `E = [[1, 0, s_beta], [0, c_alpha, -s_alpha c_beta], [0, s_alpha, c_alpha c_beta]]`.
