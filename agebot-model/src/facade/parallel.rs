@@ -18,7 +18,7 @@ use crate::model::ParallelModel;
 use crate::runtime::KinematicsError;
 use crate::runtime::parallel::{
     ActuatorDynamics, ParallelData, actuator_dynamics, assembly_modes, chains_off_working_mode,
-    dgm, forward_dynamics,
+    coriolis_matrix, dgm, forward_dynamics,
 };
 use nalgebra::{DMatrix, DVector};
 
@@ -75,6 +75,9 @@ pub struct ParallelEvaluation {
     pub mass_matrix: Option<DMatrix<f64>>,
     /// `h_a(x, xd)`; `None` as `mass_matrix`.
     pub nonlinear_effects: Option<DVector<f64>>,
+    /// `C_a(x, xd)`, m x m, the Christoffel-symbol Coriolis matrix in the actuators
+    /// ([`coriolis_matrix`]); `None` as `mass_matrix`.
+    pub coriolis_matrix: Option<DMatrix<f64>>,
     /// With [`State::tau`]: `M_a^-1 (tau - h_a)`.
     pub forward_dynamics: Option<DVector<f64>>,
     /// With [`State::tau`]: the platform accelerations that go with `forward_dynamics`.
@@ -125,6 +128,10 @@ impl ParallelEvaluation {
         }
         if let Some(h) = &self.nonlinear_effects {
             out.insert("nonlinear_effects".into(), vector(h.iter()));
+        }
+        if let Some(c) = &self.coriolis_matrix {
+            let rows: Vec<Vec<f64>> = c.row_iter().map(|r| r.iter().copied().collect()).collect();
+            out.insert("coriolis_matrix".into(), vector_rows(&rows));
         }
         if let Some(qdd) = &self.forward_dynamics {
             out.insert("forward_dynamics".into(), vector(qdd.iter()));
@@ -282,6 +289,10 @@ impl<'r> ParallelPart<'r> {
             }) => (Some(mass_matrix), Some(nonlinear_effects)),
             None => (None, None),
         };
+        // Issue 17: where M_a is defined, so is C_a (the same checks).
+        let coriolis_matrix = mass_matrix
+            .as_ref()
+            .and_then(|_| coriolis_matrix(part, &mut data, &x, xd).ok());
         let (forward_dynamics, forward_dynamics_xdd) = match forward {
             Some((qdd, xdd)) => (Some(qdd), Some(xdd)),
             None => (None, None),
@@ -332,6 +343,7 @@ impl<'r> ParallelPart<'r> {
             inverse_dynamics: e.inverse_dynamics,
             mass_matrix,
             nonlinear_effects,
+            coriolis_matrix,
             forward_dynamics,
             forward_dynamics_xdd,
             backend: self.backend.backend_name(),

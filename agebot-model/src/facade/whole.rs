@@ -10,8 +10,8 @@ use super::request::expect_len;
 use super::{Error, State};
 use crate::model::{PartId, Robot};
 use crate::runtime::whole::{
-    Configuration, WholeError, Workspace, actuator_dynamics, dgm, forward_dynamics, gravity, igm,
-    potential_energy, task_jacobian, task_motion, task_values,
+    Configuration, WholeError, Workspace, actuator_dynamics, coriolis_matrix, dgm,
+    forward_dynamics, gravity, igm, potential_energy, task_jacobian, task_motion, task_values,
 };
 use nalgebra::{DMatrix, DVector, Matrix4, Vector3};
 use serde_json::Value;
@@ -82,6 +82,9 @@ pub struct WholeEvaluation {
     /// The velocity and gravity terms over every actuator (at rest without `xd`); `None` as
     /// `mass_matrix`.
     pub nonlinear_effects: Option<DVector<f64>>,
+    /// The Christoffel-symbol Coriolis matrix over every actuator ([`coriolis_matrix`]);
+    /// `None` as `mass_matrix`.
+    pub coriolis_matrix: Option<DMatrix<f64>>,
     /// No actuator value (`q`, `qd`, and `gravity` against the effort limits) is outside its
     /// joint's `limits:`.
     pub within_limits: bool,
@@ -119,6 +122,9 @@ impl WholeEvaluation {
         if let (Some(m), Some(h)) = (&self.mass_matrix, &self.nonlinear_effects) {
             out.insert("mass_matrix".into(), rows(m));
             out.insert("nonlinear_effects".into(), vector(h.iter()));
+        }
+        if let Some(c) = &self.coriolis_matrix {
+            out.insert("coriolis_matrix".into(), rows(c));
         }
         out.insert("within_limits".into(), self.within_limits.into());
         out.insert(
@@ -299,7 +305,10 @@ impl<'r> WholePart<'r> {
                 gravity_in_base: ws.part_gravity(id),
             })
             .collect();
-        let (mass_matrix, nonlinear_effects) = dynamics.unzip();
+        let (mass_matrix, nonlinear_effects, coriolis_matrix) = match dynamics {
+            Some((m, h, c)) => (Some(m), Some(h), c),
+            None => (None, None, None),
+        };
         Ok(WholeEvaluation {
             actuated_names: actuated,
             q,
@@ -312,6 +321,7 @@ impl<'r> WholePart<'r> {
             forward_dynamics: forward,
             mass_matrix,
             nonlinear_effects,
+            coriolis_matrix,
             within_limits: limit_violations.is_empty(),
             limit_violations,
             potential_energy,
@@ -321,7 +331,7 @@ impl<'r> WholePart<'r> {
     }
 
     /// The whole robot's dynamics over every actuator at `config` (moving with `xd` when
-    /// given, else at rest): the forward dynamics with `tau`, and `(M, h)` where they are
+    /// given, else at rest): the forward dynamics with `tau`, and `(M, h, C)` where they are
     /// defined (not at an actuator or Euler-angle singularity; `tau` is refused there).
     /// Leaves the workspace placed at `config`.
     #[allow(clippy::type_complexity)]
@@ -331,7 +341,13 @@ impl<'r> WholePart<'r> {
         config: &Configuration,
         state: &State<'_>,
         file: &str,
-    ) -> Result<(Option<DVector<f64>>, Option<(DMatrix<f64>, DVector<f64>)>), Error> {
+    ) -> Result<
+        (
+            Option<DVector<f64>>,
+            Option<(DMatrix<f64>, DVector<f64>, Option<DMatrix<f64>>)>,
+        ),
+        Error,
+    > {
         let n = robot.actuated_names().len();
         let ud = match (state.x, state.xd) {
             // The configuration's rates for the task's: xdd does not enter them.
@@ -356,9 +372,11 @@ impl<'r> WholePart<'r> {
             placed(ws)?;
             forward = Some(f.qdd);
         }
-        let matrices = dynamics
-            .ok()
-            .map(|(_, d)| (d.mass_matrix, d.nonlinear_effects));
+        // C_a places the workspace at config again.
+        let matrices = dynamics.ok().map(|(ud, d)| {
+            let c = coriolis_matrix(robot, ws, config, &ud).ok();
+            (d.mass_matrix, d.nonlinear_effects, c)
+        });
         Ok((forward, matrices))
     }
 

@@ -18,6 +18,7 @@
 //! - gravity compensation is what the actuators apply to hold the part still, `tau = dV/dq`;
 //! - the potential energy is `V = -sum m_i g . p_cg,i`, zero with every mass at the base origin.
 
+pub(crate) mod christoffel_coriolis;
 mod coriolis_matrix;
 mod dynamics_local;
 mod energy;

@@ -47,6 +47,7 @@
 
 mod assembly;
 mod closure;
+mod coriolis_matrix;
 mod dgm;
 mod dgm_reduced;
 mod dgm_spheres;
@@ -72,6 +73,7 @@ mod working_mode;
 
 pub use assembly::{MODE_CLOSURE_TOLERANCE, assembly_modes, same_pose};
 pub use closure::{loop_condition_bound_squared, loop_jacobian, loop_residual, loop_size};
+pub use coriolis_matrix::coriolis_matrix;
 pub use dgm::{
     DGM_MAX_ITERATIONS, DGM_TOLERANCE, DgmSolution, dgm, euler_coordinates, planar_coordinates,
     platform_coordinates, retract_rotation, spatial_coordinates,

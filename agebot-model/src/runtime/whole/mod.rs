@@ -18,7 +18,7 @@
 //! - [`inverse_dynamics`]: the actuator forces along a motion, by virtual power over every
 //!   rigid body (a part on a moving mount included), exact: the bodies' motion propagated
 //!   through the mounts ([`motion`]); with it [`actuator_dynamics`] (`M_a`, `h_a` over every
-//!   actuator) and [`forward_dynamics`];
+//!   actuator), [`coriolis_matrix`] and [`forward_dynamics`];
 //! - [`potential_energy`], the whole robot's V, whose gradient the statics are;
 //! - [`igm`] and [`dgm`]: task groups or actuators to a configuration;
 //! - [`task_jacobian`]: `dx/dq` of the whole task over all actuators.
@@ -27,6 +27,8 @@
 //! arm's `payload` standing for the wrist); the whole robot drops a payload that a mounted part
 //! replaces (`replaces_payload`).
 
+#[cfg(feature = "numeric")]
+mod coriolis_matrix;
 #[cfg(feature = "numeric")]
 mod dgm;
 #[cfg(feature = "numeric")]
@@ -45,6 +47,8 @@ mod task_rates;
 #[cfg(feature = "numeric")]
 mod workspace;
 
+#[cfg(feature = "numeric")]
+pub use coriolis_matrix::coriolis_matrix;
 #[cfg(feature = "numeric")]
 pub use dgm::dgm;
 #[cfg(feature = "numeric")]
