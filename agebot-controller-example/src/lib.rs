@@ -48,6 +48,14 @@ pub struct Arm;
 #[robot(path = "../robots/agebot.yaml", part = "wrist", no_std)]
 pub struct Wrist;
 
+/// The whole AGEBOT (the wrist mounted on the arm), generated for `no_std`: `Whole::gravity`
+/// and its exact dynamics over every actuator, `Whole::inverse_dynamics`,
+/// `Whole::mass_matrix`, `Whole::nonlinear_effects`, `Whole::forward_dynamics`, on
+/// fixed-size arrays (the configuration as `Whole::CONFIG_NAMES`).
+#[derive(Robot)]
+#[robot(path = "../robots/agebot.yaml", part = "all", no_std)]
+pub struct Whole;
+
 /// The iteration cap of the wrist's DGM: the most Newton steps of each of `Wrist::dgm_from`'s
 /// two solves (the reduced one, then, if it declines, the loop closure). A tick calls it from
 /// the previous solution and, only if that fails, once more from the home pose: at most

@@ -27,6 +27,7 @@ mod rewrite;
 pub mod schedule;
 pub mod sym;
 pub mod trace;
+mod whole_dynamics_items;
 pub mod whole_items;
 
 pub use items::{Options, Source, expand, expand_with};

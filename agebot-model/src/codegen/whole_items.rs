@@ -1,5 +1,6 @@
 //! The generated items of the whole robot (`part = "all"`): its exact hybrid statics, traced
-//! from [`crate::runtime::whole::hybrid_gravity`] on one graph.
+//! from [`crate::runtime::whole::hybrid_gravity`] on one graph, and its dynamics
+//! (`super::whole_dynamics_items`).
 
 use super::emit::{Body, emit};
 use super::items::generated_lints;
@@ -45,7 +46,7 @@ pub fn config_names(robot: &Robot) -> Vec<String> {
 }
 
 /// The whole robot's coordinates as symbols, in the order of [`config_names`].
-fn symbolic(robot: &Robot) -> Coordinates<Sym> {
+pub(super) fn symbolic(robot: &Robot) -> Coordinates<Sym> {
     let mut next = 0u32;
     let mut take = |n: usize| {
         let v = Sym::inputs(next, n);
@@ -104,6 +105,7 @@ pub fn whole_items(robot: &Robot, ident: &Ident, source_name: &str, hash: u64) -
     );
     let hash = Literal::u64_unsuffixed(hash);
     let lints = generated_lints();
+    let dynamics = super::whole_dynamics_items::whole_dynamics_fns(robot);
     quote! {
         #lints
         impl #ident {
@@ -129,6 +131,8 @@ pub fn whole_items(robot: &Robot, ident: &Ident, source_name: &str, hash: u64) -
                 let tau = [#(#outputs),*];
                 if tau.iter().all(|v| v.is_finite()) { ::core::option::Option::Some(tau) } else { ::core::option::Option::None }
             }
+
+            #dynamics
         }
     }
 }

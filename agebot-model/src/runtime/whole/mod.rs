@@ -14,7 +14,8 @@
 //!   frame, and the weight of everything mounted on it (downstream of a mount, at its current
 //!   configuration) as a force at the subtree's centre of gravity on the mount's body. The
 //!   algorithm is [`hybrid_gravity`], generic over the scalar, which the code generator traces
-//!   (`#[robot(part = "all")]`);
+//!   (`#[robot(part = "all")]`), as it traces the dynamics' [`actuator_map`],
+//!   [`configuration_mass_matrix`] and [`configuration_forces`];
 //! - [`inverse_dynamics`]: the actuator forces along a motion, by virtual power over every
 //!   rigid body (a part on a moving mount included), exact: the bodies' motion propagated
 //!   through the mounts ([`motion`]); with it [`actuator_dynamics`] (`M_a`, `h_a` over every
@@ -44,6 +45,7 @@ pub mod motion;
 mod statics;
 #[cfg(feature = "numeric")]
 mod task_rates;
+mod traced_dynamics;
 #[cfg(feature = "numeric")]
 mod workspace;
 
@@ -67,6 +69,7 @@ pub use statics::gravity;
 pub use statics::{Coordinates, PartModels, hybrid_gravity};
 #[cfg(feature = "numeric")]
 pub use task_rates::rpy_derivatives;
+pub use traced_dynamics::{actuator_map, configuration_forces, configuration_mass_matrix};
 #[cfg(feature = "numeric")]
 pub use workspace::{Configuration, Workspace};
 

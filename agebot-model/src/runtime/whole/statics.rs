@@ -99,7 +99,8 @@ impl<T: Real> Subtree<T> {
     }
 }
 
-enum PartData<T: Real> {
+/// A placed part's workspace (frames; parallel: chain Jacobians and closure inverses).
+pub(super) enum PartData<T: Real> {
     Serial(Box<SerialData<T>>),
     Parallel(Box<ParallelData<T>>),
 }
@@ -125,38 +126,7 @@ enum PartData<T: Real> {
 /// If `c` does not match the robot's parts.
 #[must_use]
 pub fn hybrid_gravity<T: Real>(robot: &Robot, models: &PartModels, c: &Coordinates<T>) -> Vec<T> {
-    let n_parts = robot.serial.len() + robot.parallel.len();
-    let mut bases: Vec<Frame<T>> = vec![Frame::identity(); n_parts];
-    let mut data: Vec<Option<PartData<T>>> = (0..n_parts).map(|_| None).collect();
-    for &id in &robot.composition.order {
-        let base = match robot.composition.mount_of(id) {
-            Some(m) => {
-                let parent = bases[index(robot, m.parent)];
-                let site = site_frame(models, m.parent, &data[index(robot, m.parent)], m.site);
-                parent.compose(&site).compose(&lift(&m.transform))
-            }
-            None => Frame::identity(),
-        };
-        bases[index(robot, id)] = base;
-        data[index(robot, id)] = Some(match id {
-            PartId::Serial(i) => {
-                let model = &models.serial[i];
-                let mut d = SerialData::new(model);
-                forward_kinematics(model, &mut d, &c.serial[i]);
-                PartData::Serial(Box::new(d))
-            }
-            PartId::Parallel(i) => {
-                let model = &models.parallel[i];
-                let mut d = ParallelData::new(model);
-                compute_platform_pose(model, &mut d, &c.parallel[i]);
-                d.q.clone_from(&c.chains[i]);
-                compute_chain_jacobians(model, &mut d);
-                compute_closure_inverses(model, &mut d);
-                compute_jacobian_inverse(model, &mut d);
-                PartData::Parallel(Box::new(d))
-            }
-        });
-    }
+    let (bases, mut data) = place(robot, models, c);
     let subtrees = subtrees(robot, models, &bases, &data);
     let g_world = models.gravity.map(T::from_f64);
     let mut out = Vec::new();
@@ -222,6 +192,50 @@ pub fn hybrid_gravity<T: Real>(robot: &Robot, models: &PartModels, c: &Coordinat
     out
 }
 
+/// Every part placed at `c`, indexed as [`index`] (file order, serial parts first): its base
+/// frame in the world and its workspace (serial: forward kinematics; parallel: platform pose,
+/// chain Jacobians, closure inverses and `(J_e^b)^-1`), parents placed first. Straight-line.
+#[allow(clippy::type_complexity)]
+pub(super) fn place<T: Real>(
+    robot: &Robot,
+    models: &PartModels,
+    c: &Coordinates<T>,
+) -> (Vec<Frame<T>>, Vec<Option<PartData<T>>>) {
+    let n_parts = robot.serial.len() + robot.parallel.len();
+    let mut bases: Vec<Frame<T>> = vec![Frame::identity(); n_parts];
+    let mut data: Vec<Option<PartData<T>>> = (0..n_parts).map(|_| None).collect();
+    for &id in &robot.composition.order {
+        let base = match robot.composition.mount_of(id) {
+            Some(m) => {
+                let parent = bases[index(robot, m.parent)];
+                let site = site_frame(models, m.parent, &data[index(robot, m.parent)], m.site);
+                parent.compose(&site).compose(&lift(&m.transform))
+            }
+            None => Frame::identity(),
+        };
+        bases[index(robot, id)] = base;
+        data[index(robot, id)] = Some(match id {
+            PartId::Serial(i) => {
+                let model = &models.serial[i];
+                let mut d = SerialData::new(model);
+                forward_kinematics(model, &mut d, &c.serial[i]);
+                PartData::Serial(Box::new(d))
+            }
+            PartId::Parallel(i) => {
+                let model = &models.parallel[i];
+                let mut d = ParallelData::new(model);
+                compute_platform_pose(model, &mut d, &c.parallel[i]);
+                d.q.clone_from(&c.chains[i]);
+                compute_chain_jacobians(model, &mut d);
+                compute_closure_inverses(model, &mut d);
+                compute_jacobian_inverse(model, &mut d);
+                PartData::Parallel(Box::new(d))
+            }
+        });
+    }
+    (bases, data)
+}
+
 /// The whole robot's static actuator forces at the last [`Workspace::place`]:
 /// [`hybrid_gravity`] at its configuration.
 #[cfg(feature = "numeric")]
@@ -231,7 +245,7 @@ pub fn gravity(robot: &Robot, ws: &mut Workspace) -> Vec<f64> {
     hybrid_gravity(robot, &ws.models, &c)
 }
 
-fn lift<T: Real>(f: &Frame<f64>) -> Frame<T> {
+pub(super) fn lift<T: Real>(f: &Frame<f64>) -> Frame<T> {
     Frame {
         rot: f.rot.map(T::from_f64),
         pos: f.pos.map(T::from_f64),
@@ -239,7 +253,7 @@ fn lift<T: Real>(f: &Frame<f64>) -> Frame<T> {
 }
 
 /// A site of a placed part, in the part's base frame.
-fn site_frame<T: Real>(
+pub(super) fn site_frame<T: Real>(
     models: &PartModels,
     part: PartId,
     data: &Option<PartData<T>>,
@@ -258,7 +272,7 @@ fn site_frame<T: Real>(
 }
 
 /// Index of a part in file order (serial parts first), for per-part tables.
-fn index(robot: &Robot, id: PartId) -> usize {
+pub(super) fn index(robot: &Robot, id: PartId) -> usize {
     match id {
         PartId::Serial(i) => i,
         PartId::Parallel(i) => robot.serial.len() + i,
