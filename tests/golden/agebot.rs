@@ -3227,5 +3227,27 @@ impl ::agebot_model::__private::ParallelBackend for AgebotWrist {
             ),
         )
     }
+    fn actuator_dynamics(
+        &mut self,
+        x: &[f64],
+        xd: &[f64],
+    ) -> Result<
+        (
+            ::agebot_model::__private::nalgebra::DMatrix<f64>,
+            ::agebot_model::__private::nalgebra::DVector<f64>,
+        ),
+        ::agebot_model::__private::RuntimeError,
+    > {
+        let (x, xd) = (
+            &::agebot_model::__private::input::<3>("x", x)?,
+            &::agebot_model::__private::input::<3>("xd", xd)?,
+        );
+        ::agebot_model::__private::check_finite("xd", xd)?;
+        let (m, h) = Self::actuator_dynamics(x, xd)?;
+        Ok((
+            ::agebot_model::__private::nalgebra::DMatrix::from_fn(3, 3, |r, c| m[r][c]),
+            ::agebot_model::__private::nalgebra::DVector::from_column_slice(&h),
+        ))
+    }
 }
 

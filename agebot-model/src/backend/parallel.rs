@@ -102,6 +102,19 @@ pub trait ParallelBackend {
     /// As [`rt::dgm`]; the generated Newton has no damped fallback, so from a far seed it can
     /// stop with [`KinematicsError::NoConvergence`] where the interpreter converges.
     fn dgm(&mut self, q: &[f64], seed: Option<&[f64]>) -> Result<DgmSolution, KinematicsError>;
+    /// The actuator-space mass matrix `M_a(x)` (m x m) and nonlinear effects `h_a(x, xd)`
+    /// (m; N or N m), `tau = M_a qdd + h_a` (the construction of [`rt::actuator_dynamics`]:
+    /// `M_a` as computed, symmetric to rounding).
+    ///
+    /// # Errors
+    /// As [`rt::actuator_dynamics`]: a wrong length or non-finite value, an unreachable or
+    /// singular pose, and [`KinematicsError::Singular`] where the platform coordinates cannot
+    /// carry every acceleration.
+    fn actuator_dynamics(
+        &mut self,
+        x: &[f64],
+        xd: &[f64],
+    ) -> Result<(DMatrix<f64>, DVector<f64>), KinematicsError>;
 }
 
 // The fixed-size results of generated parallel code live in `agebot-rt`, shared with `no_std`
@@ -155,6 +168,14 @@ impl<'m> InterpretedParallel<'m> {
 impl ParallelBackend for InterpretedParallel<'_> {
     fn backend_name(&self) -> &'static str {
         "interpreted"
+    }
+    fn actuator_dynamics(
+        &mut self,
+        x: &[f64],
+        xd: &[f64],
+    ) -> Result<(DMatrix<f64>, DVector<f64>), KinematicsError> {
+        let d = rt::actuator_dynamics(self.model, &mut self.data, x, xd)?;
+        Ok((d.mass_matrix, d.nonlinear_effects))
     }
     fn dim(&self) -> usize {
         self.model.dim()

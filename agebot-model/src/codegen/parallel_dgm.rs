@@ -368,6 +368,12 @@ pub(super) fn backend_impl(model: &ParallelModel, ident: &Ident) -> TokenStream 
                 let solution = Self::dgm_observed(&q, &seed, |r| residuals.push(r))?;
                 Ok(#p::dgm_solution(&solution, &Self::ACTUATED, residuals))
             }
+            fn actuator_dynamics(&mut self, x: &[f64], xd: &[f64]) -> Result<(#p::nalgebra::DMatrix<f64>, #p::nalgebra::DVector<f64>), #p::RuntimeError> {
+                let (x, xd) = (#x, #xd);
+                #p::check_finite("xd", xd)?;
+                let (m, h) = Self::actuator_dynamics(x, xd)?;
+                Ok((#p::nalgebra::DMatrix::from_fn(#ml, #ml, |r, c| m[r][c]), #p::nalgebra::DVector::from_column_slice(&h)))
+            }
         }
     }
 }

@@ -91,6 +91,8 @@ pub(super) fn whole_dynamics_fns(robot: &Robot) -> TokenStream {
     let forces_statements = &forces.statements;
     let (f_out, qdd_out) = forces.outputs.split_at(n);
     let finite = quote! { .iter().all(|v| v.is_finite()) };
+    // Straight-line code, index by index (generated code has no loops).
+    let ks: Vec<_> = (0..n).map(lit).collect();
     quote! {
         #[doc = "`A = dq/du` over the configuration's coordinates (traced from `runtime::whole::actuator_map`)."]
         #[inline]
@@ -135,10 +137,7 @@ pub(super) fn whole_dynamics_fns(robot: &Robot) -> TokenStream {
             let ud = #p::rows(&(a_inv * #p::matrix(&qd.map(|v| [v])))).map(|[v]| v);
             // c(ud): the actuator accelerations of the motion at udd = 0.
             let (_, bias) = Self::configuration_forces(config, &ud, &[0.0; #nl]);
-            let mut rest = [[0.0]; #nl];
-            for k in 0..#nl {
-                rest[k] = [qdd[k] - bias[k]];
-            }
+            let rest = [#([qdd[#ks] - bias[#ks]]),*];
             let udd = #p::rows(&(a_inv * #p::matrix(&rest))).map(|[v]| v);
             let (forces, _) = Self::configuration_forces(config, &ud, &udd);
             let tau = #p::rows(&(a_inv.transpose() * #p::matrix(&forces.map(|v| [v])))).map(|[v]| v);
@@ -168,10 +167,7 @@ pub(super) fn whole_dynamics_fns(robot: &Robot) -> TokenStream {
         pub fn forward_dynamics(config: &[f64; #ncl], qd: &[f64; #nl], tau: &[f64; #nl]) -> ::core::option::Option<[f64; #nl]> {
             let m = Self::mass_matrix(config)?;
             let h = Self::nonlinear_effects(config, qd)?;
-            let mut rhs = [0.0; #nl];
-            for k in 0..#nl {
-                rhs[k] = tau[k] - h[k];
-            }
+            let rhs = [#(tau[#ks] - h[#ks]),*];
             #p::solve_mass_matrix(&m, &rhs).ok()
         }
     }

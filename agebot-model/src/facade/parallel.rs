@@ -4,10 +4,10 @@
 //! The backend computes the DGM and the evaluation. The assembly modes are a global search (a
 //! grid of seeds with the interpreter's damped Newton, each mode verified by the chains' IGMs
 //! on every branch), not a controller's function: generated code has none, so
-//! `assembly_modes` is always the interpreter's, for either backend. So are the actuator-space
-//! `mass_matrix`, `nonlinear_effects` and `forward_dynamics`: read off the interpreter's
-//! inverse dynamics ([`crate::runtime::parallel::actuator_dynamics`]), which generated code has
-//! no counterpart of yet.
+//! `assembly_modes` is always the interpreter's, for either backend. So are
+//! `coriolis_matrix`, `forward_dynamics` and `forward_dynamics_xdd` (the platform accelerations
+//! need the interpreter's `A^-1`); the actuator-space `mass_matrix` and `nonlinear_effects` are
+//! the backend's ([`crate::backend::ParallelBackend::actuator_dynamics`]).
 
 use super::json::{Object, names, vector, vector_rows};
 use super::limits::{LimitViolation, limit_violations};
@@ -288,6 +288,17 @@ impl<'r> ParallelPart<'r> {
                 ..
             }) => (Some(mass_matrix), Some(nonlinear_effects)),
             None => (None, None),
+        };
+        // Generated code has its own M_a and h_a (the same construction): the selected
+        // backend's, absent where it refuses the pose. The forward dynamics and C_a stay the
+        // interpreter's.
+        let (mass_matrix, nonlinear_effects) = if self.backend.backend_name() == "interpreted" {
+            (mass_matrix, nonlinear_effects)
+        } else {
+            match self.backend.actuator_dynamics(&x, xd) {
+                Ok((m, h)) => (Some(m), Some(h)),
+                Err(_) => (None, None),
+            }
         };
         // Issue 17: where M_a is defined, so is C_a (the same checks).
         let coriolis_matrix = mass_matrix
