@@ -3,13 +3,18 @@
 //! interpreter doing the same work with a reused workspace (CRBA, RNEA with qdd = 0, RNEA,
 //! LDL^T of M), and against the floor of one bare `f64::sin_cos` per joint; the AGEBOT
 //! wrist's actuator-space `mass_matrix` and its inverse dynamics from the pose (IGM, IIGM,
-//! closure statics) likewise, against three `sin_cos`. In one run, read as ratios.
+//! closure statics) likewise, against three `sin_cos`; the whole AGEBOT's (the wrist mounted
+//! on the arm) generated `inverse_dynamics` and `mass_matrix` over its seven actuators against
+//! the interpreter's `configuration_inverse_dynamics` and `actuator_dynamics`, against seven
+//! `sin_cos`. In one run, read as ratios.
 //!
 //! Run: `cargo bench --bench dynamics`. Figures and the machine: docs/benchmarks.md.
 
-use agebot::generated::{AgebotWrist, PandaArm, Puma560Arm};
+use agebot::generated::{AgebotWhole, AgebotWrist, PandaArm, Puma560Arm};
+use agebot_model::model::PartId;
 use agebot_model::model::Robot;
 use agebot_model::runtime::parallel::{self as parallel, ParallelData};
+use agebot_model::runtime::whole::{self, Workspace};
 use agebot_model::runtime::{
     SerialData, compute_inverse_dynamics, compute_mass_matrix, compute_nonlinear_effects,
     forward_dynamics,
@@ -151,5 +156,71 @@ fn bench_wrist(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_puma, bench_panda, bench_wrist);
+/// The whole AGEBOT at one configuration of its whole IGM, moving: the generated functions
+/// take the configuration (chain joints included, from the IGM) and the actuator rates; the
+/// interpreter places its workspace at the configuration (the chains' IGMs again) and takes
+/// the configuration's rates.
+fn bench_whole(c: &mut Criterion) {
+    let robot = robot("robots/agebot.yaml");
+    let mut ws = Workspace::new(&robot);
+    let x = [-0.5, 1.7, 0.2, 0.6, 0.2, -0.1, 0.3];
+    let configuration = whole::igm(&robot, &mut ws, &x, None).expect("reachable");
+    let coordinates = ws.coordinates();
+    let mut config = Vec::new();
+    for &id in &robot.composition.order {
+        match id {
+            PartId::Serial(i) => config.extend(&coordinates.serial[i]),
+            PartId::Parallel(i) => config.extend(&coordinates.parallel[i]),
+        }
+    }
+    for &id in &robot.composition.order {
+        if let PartId::Parallel(i) = id {
+            config.extend(coordinates.chains[i].iter().flatten());
+        }
+    }
+    let config: [f64; AgebotWhole::NC] = config.try_into().expect("the layout");
+    let (qd, qdd) = (
+        [0.1, 0.2, -0.1, 0.3, 0.02, -0.01, 0.03],
+        [0.5, -0.4, 0.3, 0.2, 0.1, 0.2, -0.1],
+    );
+    let ud = whole::configuration_rates(&robot, &mut ws, &configuration, &qd).unwrap();
+    let udd = whole::actuator_dynamics(&robot, &mut ws, &configuration, &ud)
+        .unwrap()
+        .configuration_accelerations(&nalgebra::DVector::from_column_slice(&qdd))
+        .unwrap();
+    let udd: Vec<f64> = udd.iter().copied().collect();
+    let mut group = c.benchmark_group("dynamics/whole_agebot");
+    group.bench_function("sin_cos_x7", |b| {
+        b.iter(|| black_box(&x).map(f64::sin_cos));
+    });
+    group.bench_function("generated/inverse_dynamics", |b| {
+        b.iter(|| {
+            AgebotWhole::inverse_dynamics(black_box(&config), black_box(&qd), black_box(&qdd))
+        })
+    });
+    group.bench_function("interpreted/inverse_dynamics", |b| {
+        b.iter(|| {
+            whole::configuration_inverse_dynamics(
+                &robot,
+                &mut ws,
+                black_box(&configuration),
+                black_box(&ud),
+                black_box(&udd),
+            )
+            .map(|t| t[1])
+        })
+    });
+    group.bench_function("generated/mass_matrix", |b| {
+        b.iter(|| AgebotWhole::mass_matrix(black_box(&config)).map(|m| m[0][1]))
+    });
+    group.bench_function("interpreted/mass_matrix", |b| {
+        b.iter(|| {
+            whole::actuator_dynamics(&robot, &mut ws, black_box(&configuration), black_box(&ud))
+                .map(|d| d.mass_matrix[(0, 1)])
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_puma, bench_panda, bench_wrist, bench_whole);
 criterion_main!(benches);

@@ -62,12 +62,15 @@ impl Rng {
     }
 }
 
+/// A generated function of the configuration and two actuator vectors, on slices.
+type Three = fn(&[f64], &[f64], &[f64]) -> Option<Vec<f64>>;
+
 /// The generated functions of one composition, on slices.
 struct Generated {
-    inverse_dynamics: fn(&[f64], &[f64], &[f64]) -> Option<Vec<f64>>,
+    inverse_dynamics: Three,
     mass_matrix: fn(&[f64]) -> Option<Vec<f64>>,
     nonlinear_effects: fn(&[f64], &[f64]) -> Option<Vec<f64>>,
-    forward_dynamics: fn(&[f64], &[f64], &[f64]) -> Option<Vec<f64>>,
+    forward_dynamics: Three,
 }
 
 macro_rules! generated {

@@ -58,6 +58,10 @@ fn parse(v: &str) -> Vec<f64> {
 
 /// The two residuals of one state: `|C qd - (h - h0)|` and `|S + S^T|`, `S = Mdot - 2C`, each
 /// over the largest entry compared (at least 1).
+#[allow(
+    clippy::needless_range_loop,
+    reason = "the skew check reads entries (i, j) and (j, i) of two matrices"
+)]
 fn residuals(selection: &[&str], x: &str, xd: &str) -> (f64, f64) {
     let eval = |extra: &[&str]| {
         let mut a = vec!["eval"];

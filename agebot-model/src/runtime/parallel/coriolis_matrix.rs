@@ -13,7 +13,7 @@ use nalgebra::{DMatrix, DVector};
 /// skew-symmetric along the motion.
 ///
 /// It is the Christoffel-symbol matrix of `M_a` over q (Siciliano et al. eq. 7.45), from the
-/// nonlinear effects by polarisation ([`christoffel_coriolis`]): column j is
+/// nonlinear effects by polarisation (`runtime::christoffel_coriolis`): column j is
 /// `(h_a(qd + s e_j) - h_a(qd - s e_j)) / (4 s)`, each `h_a` at the platform rates
 /// `A^-1 (qd ± s e_j)` that move the actuators so, with the platform acceleration that keeps
 /// the actuators from accelerating. This is not the serial parts' body-Jacobian factorisation

@@ -11,8 +11,8 @@ use nalgebra::DMatrix;
 /// velocities `qd = A ud`, and `Mdot_a - 2 C_a` skew-symmetric along the motion.
 ///
 /// It is the Christoffel-symbol matrix of `M_a` over the actuators (Siciliano et al.
-/// eq. 7.45) from the nonlinear effects by polarisation ([`christoffel_coriolis`]): column j is
-/// `(h_a(qd + s e_j) - h_a(qd - s e_j)) / (4 s)`, each `h_a` the exact one of
+/// eq. 7.45) from the nonlinear effects by polarisation (`runtime::christoffel_coriolis`):
+/// column j is `(h_a(qd + s e_j) - h_a(qd - s e_j)) / (4 s)`, each `h_a` the exact one of
 /// [`actuator_dynamics`] at the configuration rates `A^-1 (qd ± s e_j)`. Units: `M_a`'s per
 /// second. Places `ws` at `config`. Cost: `2 n + 1` [`actuator_dynamics`].
 ///
