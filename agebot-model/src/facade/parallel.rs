@@ -4,10 +4,10 @@
 //! The backend computes the DGM and the evaluation. The assembly modes are a global search (a
 //! grid of seeds with the interpreter's damped Newton, each mode verified by the chains' IGMs
 //! on every branch), not a controller's function: generated code has none, so
-//! `assembly_modes` is always the interpreter's, for either backend. So are the actuator-space
-//! `mass_matrix`, `nonlinear_effects` and `forward_dynamics`: read off the interpreter's
-//! inverse dynamics ([`crate::runtime::parallel::actuator_dynamics`]), which generated code has
-//! no counterpart of yet.
+//! `assembly_modes` is always the interpreter's, for either backend. So are
+//! `coriolis_matrix`, `forward_dynamics` and `forward_dynamics_xdd` (the platform accelerations
+//! need the interpreter's `A^-1`); the actuator-space `mass_matrix` and `nonlinear_effects` are
+//! the backend's ([`crate::backend::ParallelBackend::actuator_dynamics`]).
 
 use super::json::{Object, names, vector, vector_rows};
 use super::limits::{LimitViolation, limit_violations};
@@ -18,7 +18,7 @@ use crate::model::ParallelModel;
 use crate::runtime::KinematicsError;
 use crate::runtime::parallel::{
     ActuatorDynamics, ParallelData, actuator_dynamics, assembly_modes, chains_off_working_mode,
-    dgm, forward_dynamics,
+    coriolis_matrix, dgm, forward_dynamics,
 };
 use nalgebra::{DMatrix, DVector};
 
@@ -78,6 +78,9 @@ pub struct ParallelEvaluation {
     pub mass_matrix: Option<DMatrix<f64>>,
     /// `h_a(x, xd)`; `None` as `mass_matrix`.
     pub nonlinear_effects: Option<DVector<f64>>,
+    /// `C_a(x, xd)`, m x m, the Christoffel-symbol Coriolis matrix in the actuators
+    /// ([`coriolis_matrix`]); `None` as `mass_matrix`.
+    pub coriolis_matrix: Option<DMatrix<f64>>,
     /// With [`State::tau`]: `M_a^-1 (tau - h_a)`.
     pub forward_dynamics: Option<DVector<f64>>,
     /// With [`State::tau`]: the platform accelerations that go with `forward_dynamics`.
@@ -128,6 +131,10 @@ impl ParallelEvaluation {
         }
         if let Some(h) = &self.nonlinear_effects {
             out.insert("nonlinear_effects".into(), vector(h.iter()));
+        }
+        if let Some(c) = &self.coriolis_matrix {
+            let rows: Vec<Vec<f64>> = c.row_iter().map(|r| r.iter().copied().collect()).collect();
+            out.insert("coriolis_matrix".into(), vector_rows(&rows));
         }
         if let Some(qdd) = &self.forward_dynamics {
             out.insert("forward_dynamics".into(), vector(qdd.iter()));
@@ -286,6 +293,21 @@ impl<'r> ParallelPart<'r> {
             }) => (Some(mass_matrix), Some(nonlinear_effects)),
             None => (None, None),
         };
+        // Generated code has its own M_a and h_a (the same construction): the selected
+        // backend's, absent where it refuses the pose. The forward dynamics and C_a stay the
+        // interpreter's.
+        let (mass_matrix, nonlinear_effects) = if self.backend.backend_name() == "interpreted" {
+            (mass_matrix, nonlinear_effects)
+        } else {
+            match self.backend.actuator_dynamics(&x, xd) {
+                Ok((m, h)) => (Some(m), Some(h)),
+                Err(_) => (None, None),
+            }
+        };
+        // Issue 17: where M_a is defined, so is C_a (the same checks).
+        let coriolis_matrix = mass_matrix
+            .as_ref()
+            .and_then(|_| coriolis_matrix(part, &mut data, &x, xd).ok());
         let (forward_dynamics, forward_dynamics_xdd) = match forward {
             Some((qdd, xdd)) => (Some(qdd), Some(xdd)),
             None => (None, None),
@@ -336,6 +358,7 @@ impl<'r> ParallelPart<'r> {
             inverse_dynamics: e.inverse_dynamics,
             mass_matrix,
             nonlinear_effects,
+            coriolis_matrix,
             forward_dynamics,
             forward_dynamics_xdd,
             backend: self.backend.backend_name(),
