@@ -11,7 +11,9 @@
 
 mod parallel;
 
-pub use parallel::{DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick};
+pub use parallel::{
+    AssemblyModes, DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick,
+};
 
 use crate::runtime::KinematicsError;
 use nalgebra::{DMatrix, DVector, Matrix4, Matrix6xX};

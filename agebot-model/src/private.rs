@@ -65,7 +65,11 @@ pub use agebot_rt::{check_mass_pivots, solve_mass_matrix};
 
 // Parallel parts.
 
-pub use crate::backend::{DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick};
+pub use crate::backend::{
+    AssemblyModes, DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick,
+};
+/// The Delta's closed-form DGM: the intersection of three spheres (one implementation).
+pub use agebot_rt::{SphereRoots, three_sphere_roots};
 pub use crate::runtime::parallel::{
     DGM_MAX_ITERATIONS, DgmSolution, FixedSolution, ParallelEvaluation, PrismaticDistanceBranch,
     REGULAR_BOUND_SQUARED, ReducedEquations, ReducedStart, boundary_root, cayley_retraction,

@@ -28,6 +28,7 @@ pub mod igm_numeric;
 mod ldlt;
 pub mod math;
 pub mod so3;
+pub mod spheres;
 mod types;
 
 pub use checks::{
@@ -52,7 +53,10 @@ pub use ldlt::{check_mass_pivots, solve_mass_matrix};
 pub use math::atan2;
 pub use nalgebra;
 pub use so3::{rotation_error, rpy_rotation, so3_log};
-pub use types::{DgmState, ParallelDgm, ParallelIgm, ParallelTick, ReducedStart, SerialTick};
+pub use spheres::{SphereRoots, three_sphere_roots};
+pub use types::{
+    AssemblyModes, DgmState, ParallelDgm, ParallelIgm, ParallelTick, ReducedStart, SerialTick,
+};
 
 /// The interpreter's name for [`wrap_angle`] in parallel chains (generated code of both kinds
 /// calls it by this name).

@@ -106,3 +106,22 @@ pub struct ParallelDgm<const M: usize, const K: usize, const C: usize> {
     /// The loop-closure residual at the solution, m.
     pub residual: f64,
 }
+
+/// Every assembly mode of a parallel part for one set of actuated coordinates, from a closed
+/// form (the Delta's three spheres: at most two), without a heap.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AssemblyModes<const M: usize, const K: usize, const C: usize, const N: usize> {
+    /// The modes; only the first `count` are solutions (the rest repeat the first, or are
+    /// zeros when there is none).
+    pub modes: [ParallelDgm<M, K, C>; N],
+    /// How many modes there are (0 when the chains cannot be assembled).
+    pub count: usize,
+}
+
+impl<const M: usize, const K: usize, const C: usize, const N: usize> AssemblyModes<M, K, C, N> {
+    /// The solutions, sorted as the interpreter's (lexicographically by `x`).
+    #[must_use]
+    pub fn as_slice(&self) -> &[ParallelDgm<M, K, C>] {
+        &self.modes[..self.count.min(N)]
+    }
+}

@@ -106,7 +106,7 @@ pub trait ParallelBackend {
 
 // The fixed-size results of generated parallel code live in `agebot-rt`, shared with `no_std`
 // generated code.
-pub use agebot_rt::{DgmState, ParallelDgm, ParallelIgm, ParallelTick};
+pub use agebot_rt::{AssemblyModes, DgmState, ParallelDgm, ParallelIgm, ParallelTick};
 
 /// The interpreter behind [`ParallelBackend`]: a model and its workspace.
 #[derive(Debug)]

@@ -9,13 +9,24 @@
 //! `e_y` in their plane, `e_z = e_x x e_y`) gives two roots, mirror images through the centres'
 //! plane: the Delta's two assembly modes (Clavel's thesis; Williams, "The Delta parallel
 //! robot: kinematics solutions", 2016, does the same).
+//!
+//! The trilateration is [`agebot_rt::three_sphere_roots`], which generated code calls too; the
+//! sphere centres ([`sphere_centres`]) and each mode's passive joints ([`passive_at`]) are
+//! generic over [`Real`], so generated code is their trace. Each mode's passive joints come
+//! from the known actuated coordinate (the elbow, or the slider, is where `q_i` puts it; the
+//! rod from it to `D_i` gives the universal joint's angles, eq. 22), not from an IGM branch
+//! search: the sphere equation is the rod's length, so every root assembles.
 
 use super::dgm::DgmSolution;
 use super::igm::check_input;
-use super::{ParallelData, chain_igm, compute_platform_pose, wrap_angle};
-use crate::model::{ChainIgm, JointKind, ParallelModel, PlatformMotion};
-use crate::runtime::{KinematicsError, forward_kinematics};
-use nalgebra::Vector3;
+use super::{
+    ParallelData, compute_platform_pose, prismatic_distance_passive, prismatic_distance_rod_at,
+    revolute_distance_passive, wrap_angle,
+};
+use crate::math::{Frame, Real, dh_transform};
+use crate::model::{Chain, ChainIgm, JointKind, ParallelModel, PlatformMotion};
+use crate::runtime::KinematicsError;
+use nalgebra::{Matrix3, Vector3};
 
 /// True when the part has the closed-form DGM of [`dgm_three_spheres`]: a translational
 /// platform with three chains, each with one actuated joint and a closed-form rod chain
@@ -33,40 +44,113 @@ pub fn has_three_sphere_dgm(model: &ParallelModel) -> bool {
         })
 }
 
-/// The sphere of chain `i` for its actuated coordinate `q_i`: its centre (the elbow `E_i`
-/// shifted by `-R_e^b D_i^e`, in F_b) and its radius, the rod length `|a3|` (m).
-fn sphere(
-    model: &ParallelModel,
-    data: &mut ParallelData<f64>,
-    i: usize,
-    q: f64,
-) -> (Vector3<f64>, f64) {
-    let chain = &model.chains[i];
-    let mut joints = vec![0.0; chain.nq()];
-    joints[0] = q;
-    forward_kinematics(&chain.serial, &mut data.chains[i], &joints);
-    let elbow = chain.base.pos + chain.base.rot * data.chains[i].frame(1).pos;
-    let rotation = match &model.motion {
+/// The platform's constant rotation `R_e^b` (the identity unless stated).
+fn platform_rotation(model: &ParallelModel) -> Matrix3<f64> {
+    match &model.motion {
         PlatformMotion::Translational { rotation } => *rotation,
-        _ => nalgebra::Matrix3::identity(),
+        _ => Matrix3::identity(),
+    }
+}
+
+/// The origin of chain `chain`'s F_1 in F_i0 for its actuated coordinate `q1`: the elbow (the
+/// upper arm's end) or the carriage. Only joint 1 moves it.
+fn elbow<T: Real>(chain: &Chain, q1: T) -> Vector3<T> {
+    let c = T::from_f64;
+    let joint = &chain.serial.joints[0];
+    let (sa, ca) = joint.sin_cos_alpha;
+    let link = match joint.kind {
+        JointKind::Revolute => {
+            let (st, ct) = (c(joint.dh.theta) + q1).sin_cos();
+            dh_transform(st, ct, c(joint.dh.d), c(joint.dh.a), c(sa), c(ca))
+        }
+        JointKind::Prismatic => {
+            let (st, ct) = joint.sin_cos_theta;
+            let d = c(joint.dh.d) + q1;
+            dh_transform(c(st), c(ct), d, c(joint.dh.a), c(sa), c(ca))
+        }
     };
-    (
-        elbow - rotation * chain.attach,
-        chain.serial.joints[2].dh.a.abs(),
-    )
+    match &chain.serial.base {
+        Some(base) => Frame {
+            rot: base.rot.map(c),
+            pos: base.pos.map(c),
+        }
+        .compose(&link)
+        .pos,
+        None => link.pos,
+    }
+}
+
+/// The three spheres' centres in F_b for the actuated coordinates `q` (one per chain): the
+/// elbows `E_i` shifted by `-R_e^b D_i^e` (module documentation). Needs
+/// [`has_three_sphere_dgm`].
+#[must_use]
+pub fn sphere_centres<T: Real>(model: &ParallelModel, q: &[T]) -> [Vector3<T>; 3] {
+    let rotation = platform_rotation(model);
+    std::array::from_fn(|i| {
+        let chain = &model.chains[i];
+        let e = elbow(chain, q[i]);
+        let shift = chain.base.pos - rotation * chain.attach;
+        chain.base.rot.map(T::from_f64) * e + shift.map(T::from_f64)
+    })
+}
+
+/// The spheres' radii, the rod lengths `|a3|` (m).
+#[must_use]
+pub fn sphere_radii(model: &ParallelModel) -> [f64; 3] {
+    std::array::from_fn(|i| model.chains[i].serial.joints[2].dh.a.abs())
+}
+
+/// Chain `i`'s passive joints (its universal joint, eq. 22, on the description's
+/// `passive` branch; DH offsets removed, not wrapped) with its actuated coordinate at `q1`
+/// and the platform at the pose of the last [`compute_platform_pose`] in `data`: the rod from
+/// the elbow (or carriage) to `D_i`. `None` for a chain without a rod closed form.
+#[must_use]
+pub fn passive_at<T: Real>(
+    model: &ParallelModel,
+    data: &ParallelData<T>,
+    i: usize,
+    q1: T,
+) -> Option<[T; 2]> {
+    let chain = &model.chains[i];
+    let target = &data.targets[i];
+    match chain.igm {
+        ChainIgm::RevoluteDistance {
+            passive_positive, ..
+        } => {
+            let (s1, c1) = (T::from_f64(chain.serial.joints[0].dh.theta) + q1).sin_cos();
+            Some(revolute_distance_passive(
+                &chain.serial,
+                target,
+                c1,
+                s1,
+                passive_positive,
+            ))
+        }
+        ChainIgm::PrismaticDistance {
+            passive_positive, ..
+        } => {
+            let rod = prismatic_distance_rod_at(&chain.serial, target, q1);
+            Some(prismatic_distance_passive(
+                &chain.serial,
+                &rod,
+                passive_positive,
+            ))
+        }
+        _ => None,
+    }
 }
 
 /// Every assembly mode of a Delta robot for the actuated coordinates `q`, in closed form: the
 /// two intersections of the three spheres (module documentation), sorted by x as
 /// [`super::assembly_modes`]; one when they touch, none when the spheres do not meet. Each
-/// mode's passive coordinates come from its chains' closed-form IGMs on the branch that gives
-/// back `q` (the passive branch of the description).
+/// mode's passive coordinates are the universal joints' angles along its rods
+/// ([`passive_at`], the description's passive branch), revolute angles in (-pi, pi].
 ///
 /// # Errors
 /// [`KinematicsError::Unsupported`] when the part has no such closed form
-/// ([`has_three_sphere_dgm`]) or `q` has the wrong length; [`KinematicsError::NonFinite`];
-/// [`KinematicsError::Singular`] (condition number infinite) when two sphere centres coincide
-/// or the three are collinear (the roots are not isolated).
+/// ([`has_three_sphere_dgm`]); [`KinematicsError::InputLength`] when `q` has the wrong length;
+/// [`KinematicsError::NonFinite`]; [`KinematicsError::Singular`] (condition number infinite)
+/// when two sphere centres coincide or the three are collinear (the roots are not isolated).
 pub fn dgm_three_spheres(
     model: &ParallelModel,
     data: &mut ParallelData<f64>,
@@ -81,102 +165,40 @@ pub fn dgm_three_spheres(
         });
     }
     check_input(model, "q", q)?;
-    let [(p1, r1), (p2, r2), (p3, r3)] = [0, 1, 2].map(|i| sphere(model, data, i, q[i]));
-    let scale = r1.max(r2).max(r3);
-    let singular = KinematicsError::Singular {
-        condition: f64::INFINITY,
-    };
-    let d = (p2 - p1).norm();
-    if d <= 1e-12 * scale {
-        return Err(singular);
+    let centres = sphere_centres(model, q).map(|c| [c.x, c.y, c.z]);
+    let roots = agebot_rt::three_sphere_roots(&centres, &sphere_radii(model))
+        .map_err(KinematicsError::from)?;
+    let mut modes = Vec::with_capacity(roots.count);
+    for o in &roots.points[..roots.count] {
+        compute_platform_pose(model, data, o);
+        let passive = model
+            .chains
+            .iter()
+            .enumerate()
+            .map(|(i, chain)| {
+                let p = passive_at(model, data, i, q[i]).ok_or_else(|| {
+                    KinematicsError::Unsupported {
+                        reason: format!("chain `{}` has no rod closed form", chain.name),
+                    }
+                })?;
+                Ok(p.iter()
+                    .zip(&chain.serial.joints[1..])
+                    .map(|(v, j)| {
+                        if j.kind == JointKind::Revolute {
+                            wrap_angle(*v)
+                        } else {
+                            *v
+                        }
+                    })
+                    .collect())
+            })
+            .collect::<Result<Vec<Vec<f64>>, KinematicsError>>()?;
+        modes.push(DgmSolution {
+            x: o.to_vec(),
+            passive,
+            iterations: 0,
+            residuals: Vec::new(),
+        });
     }
-    let ex = (p2 - p1) / d;
-    let i = ex.dot(&(p3 - p1));
-    let across = p3 - p1 - i * ex;
-    let j = across.norm();
-    if j <= 1e-12 * scale {
-        return Err(singular);
-    }
-    let ey = across / j;
-    let ez = ex.cross(&ey);
-    let x = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d);
-    let y = (r1 * r1 - r3 * r3 + i * i + j * j - 2.0 * i * x) / (2.0 * j);
-    let h2 = r1 * r1 - x * x - y * y;
-    // Rounding on the tangent case (a parallel singularity) is one root, not none.
-    let h = if h2 >= 0.0 {
-        h2.sqrt()
-    } else if h2 >= -1e-12 * scale * scale {
-        0.0
-    } else {
-        return Ok(Vec::new());
-    };
-    let foot = p1 + x * ex + y * ey;
-    let roots: Vec<Vector3<f64>> = if h == 0.0 {
-        vec![foot]
-    } else {
-        vec![foot - h * ez, foot + h * ez]
-    };
-    let mut modes = Vec::new();
-    for o in roots {
-        let x = o.as_slice().to_vec();
-        if let Some(passive) = passive_reproducing(model, data, &x, q) {
-            modes.push(DgmSolution {
-                x,
-                passive,
-                iterations: 0,
-                residuals: Vec::new(),
-            });
-        }
-    }
-    modes.sort_by(|a, b| {
-        a.x.iter()
-            .zip(&b.x)
-            .map(|(u, v)| u.total_cmp(v))
-            .find(|o| o.is_ne())
-            .unwrap_or(std::cmp::Ordering::Equal)
-    });
     Ok(modes)
-}
-
-/// Per chain the passive coordinates at the pose `x` on the branch of its closed form whose
-/// actuated coordinate is `q_i` (the knee, or the slider side, the passive branch the
-/// description's), or `None` when no branch gives it back to 1e-8.
-fn passive_reproducing(
-    model: &ParallelModel,
-    data: &mut ParallelData<f64>,
-    x: &[f64],
-    q: &[f64],
-) -> Option<Vec<Vec<f64>>> {
-    compute_platform_pose(model, data, x);
-    let mut out = Vec::new();
-    for (i, chain) in model.chains.iter().enumerate() {
-        let branches: [ChainIgm; 2] = match chain.igm {
-            ChainIgm::RevoluteDistance {
-                passive_positive, ..
-            } => [true, false].map(|knee_positive| ChainIgm::RevoluteDistance {
-                knee_positive,
-                passive_positive,
-            }),
-            ChainIgm::PrismaticDistance {
-                passive_positive, ..
-            } => [true, false].map(|slider_below| ChainIgm::PrismaticDistance {
-                slider_below,
-                passive_positive,
-            }),
-            _ => return None,
-        };
-        let target = data.targets[i];
-        let revolute = chain.serial.joints[0].kind == JointKind::Revolute;
-        let found = branches.iter().find_map(|igm| {
-            let sol = chain_igm(chain, igm, &mut data.chains[i], &target).ok()?;
-            let d = if revolute {
-                wrap_angle(sol[0] - q[i])
-            } else {
-                sol[0] - q[i]
-            };
-            (d.abs() < 1e-8).then(|| sol[1..].to_vec())
-        })?;
-        out.push(found);
-    }
-    Some(out)
 }

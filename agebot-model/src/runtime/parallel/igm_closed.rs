@@ -77,12 +77,25 @@ pub fn prismatic_distance_with_root<T: Real>(
     slider_below: bool,
     passive_positive: bool,
 ) -> [T; 3] {
+    let (slider, rod_vector) = prismatic_distance_rod(chain, target, root, slider_below);
+    let [q2, q3] = prismatic_distance_passive(chain, &rod_vector, passive_positive);
+    [slider, q2, q3]
+}
+
+/// The passive joints (eq. 22) of [`prismatic_distance`] from the rod `D_i - C` in F_i0 (m):
+/// the DGM knows the slider, so the rod is `(w_x, w_y, w_z - q1)` ([`prismatic_distance_rod`]
+/// otherwise). DH offsets removed.
+#[must_use]
+pub fn prismatic_distance_passive<T: Real>(
+    chain: &SerialModel,
+    rod_vector: &Vector3<T>,
+    passive_positive: bool,
+) -> [T; 2] {
     let c = T::from_f64;
     let [j1, j2, j3] = [&chain.joints[0], &chain.joints[1], &chain.joints[2]];
     let (st, ct) = j1.sin_cos_theta;
     let (sa, ca) = j1.sin_cos_alpha;
     let rod = c(j3.dh.a);
-    let (slider, rod_vector) = prismatic_distance_rod(chain, target, root, slider_below);
     // The rotation of F_1 (constant): Rz(theta1) Rx(alpha1).
     let r1 = dh_transform(st, ct, 0.0, 0.0, sa, ca).rot.map(c);
     let u = r1.transpose() * rod_vector * (T::one() / rod);
@@ -92,7 +105,7 @@ pub fn prismatic_distance_with_root<T: Real>(
     // `|u| = 1` (`root² = l² - w_x² - w_y²`): `(c3, sigma u_z)` is on the unit circle.
     let phi3 = (sigma * u.z).atan2_unit(c3);
     let phi2 = (u.y * branch).atan2(u.x * branch);
-    [slider, phi2 - c(j2.dh.theta), phi3 - c(j3.dh.theta)]
+    [phi2 - c(j2.dh.theta), phi3 - c(j3.dh.theta)]
 }
 
 /// The slider coordinate of eq. 11 and the rod `D_i - C` (F_i0, m) of a P U S chain from the
@@ -116,6 +129,19 @@ pub fn prismatic_distance_rod<T: Real>(
         (w.z + root, -root)
     };
     (slider, Vector3::new(w.x, w.y, rise))
+}
+
+/// The rod `D_i - C` (F_i0, m) of a P U S chain with its slider at `slider` (the joint
+/// coordinate, m): `w - (0, 0, slider)` ([`prismatic_distance`]'s `w`). The DGM's, which
+/// knows the slider.
+#[must_use]
+pub fn prismatic_distance_rod_at<T: Real>(
+    chain: &SerialModel,
+    target: &Vector3<T>,
+    slider: T,
+) -> Vector3<T> {
+    let w = slider_offset(chain, target);
+    Vector3::new(w.x, w.y, w.z - slider)
 }
 
 /// The rod `D_i - C` (F_i0, m) of `chain` at its attachment point `target` from the square

@@ -83,7 +83,7 @@ pub fn revolute_distance_with_root<T: Real>(
     passive_positive: bool,
 ) -> [T; 3] {
     let c = T::from_f64;
-    let [j1, j2, j3] = [&chain.joints[0], &chain.joints[1], &chain.joints[2]];
+    let j1 = &chain.joints[0];
     let w = revolute_distance_offset(chain, target);
     let k = elbow_constant(chain, &w);
     let rho2 = w.x * w.x + w.y * w.y;
@@ -93,6 +93,24 @@ pub fn revolute_distance_with_root<T: Real>(
     let sin1 = (w.y * k - knee * w.x * root) * inverse;
     // `root² = rho² - k²`: `(cos1, sin1)` is on the unit circle.
     let t1 = sin1.atan2_unit(cos1);
+    let [q2, q3] = revolute_distance_passive(chain, target, cos1, sin1, passive_positive);
+    [t1 - c(j1.dh.theta), q2, q3]
+}
+
+/// The passive joints (elbow, eq. 22) of [`revolute_distance`] with the upper arm at `t1`
+/// given by its cosine and sine (`t1 = q1 + theta1_offset`): the DGM knows the actuated angle
+/// and needs only these. `target` is D_i in F_i0; DH offsets removed.
+#[must_use]
+pub fn revolute_distance_passive<T: Real>(
+    chain: &SerialModel,
+    target: &Vector3<T>,
+    cos1: T,
+    sin1: T,
+    passive_positive: bool,
+) -> [T; 2] {
+    let c = T::from_f64;
+    let [j1, j2, j3] = [&chain.joints[0], &chain.joints[1], &chain.joints[2]];
+    let w = revolute_distance_offset(chain, target);
     // The rod `w - E'` in F_1: Rz(t1)^T, then Rx(alpha1)^T.
     let a1 = c(j1.dh.a);
     let (x, y, z) = (cos1 * w.x + sin1 * w.y - a1, cos1 * w.y - sin1 * w.x, w.z);
@@ -105,9 +123,5 @@ pub fn revolute_distance_with_root<T: Real>(
     // `|u| = 1` on the solution: `(c3, sigma u_z)` is on the unit circle.
     let t3 = (sigma * u.z).atan2_unit(c3);
     let t2 = (u.y * branch).atan2(u.x * branch);
-    [
-        t1 - c(j1.dh.theta),
-        t2 - c(j2.dh.theta),
-        t3 - c(j3.dh.theta),
-    ]
+    [t2 - c(j2.dh.theta), t3 - c(j3.dh.theta)]
 }

@@ -80,7 +80,9 @@ pub use dgm_reduced::{
     ReducedEquations, ReducedStart, cayley_retraction, reduced_condition_bound_squared,
     reduced_newton_step, solve_reduced,
 };
-pub use dgm_spheres::{dgm_three_spheres, has_three_sphere_dgm};
+pub use dgm_spheres::{
+    dgm_three_spheres, has_three_sphere_dgm, passive_at, sphere_centres, sphere_radii,
+};
 pub use energy::potential_energy;
 pub use evaluate::{
     ParallelEvaluation, compute_configuration, evaluate, platform_forces, prepare_chains,
@@ -94,11 +96,12 @@ pub use igm::{
 pub use igm_closed::{
     ClosedForm, PrismaticDistanceBranch, planar_rr, planar_rr_radicand, planar_rr_with_root,
     prismatic_distance, prismatic_distance_branch, prismatic_distance_radicand,
-    prismatic_distance_rod, prismatic_distance_with_root,
+    prismatic_distance_passive, prismatic_distance_rod, prismatic_distance_rod_at,
+    prismatic_distance_with_root,
 };
 pub use igm_revolute::{
-    revolute_distance, revolute_distance_offset, revolute_distance_radicand,
-    revolute_distance_with_root,
+    revolute_distance, revolute_distance_offset, revolute_distance_passive,
+    revolute_distance_radicand, revolute_distance_with_root,
 };
 pub use iigm::{
     closure_jacobian, compute_accelerations, compute_chain_jacobians, compute_closure_inverses,
