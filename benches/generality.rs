@@ -178,7 +178,7 @@ fn bench_hexaglide(c: &mut Criterion) {
 }
 
 /// The rotary Delta (issue 18): the tick (IGM + IIGM + gravity), generated and interpreted;
-/// the DGM in closed form (three spheres, the interpreter's; every assembly mode) and by
+/// the DGM in closed form (three spheres, generated and interpreted; every assembly mode) and by
 /// generated Newton from the previous tick along a 1 kHz pick-and-place-like motion; the floor
 /// is one `f64::sin_cos` per motor angle.
 fn bench_delta(c: &mut Criterion) {
@@ -220,6 +220,9 @@ fn bench_delta(c: &mut Criterion) {
         b.iter(|| {
             parallel::dgm_three_spheres(&model, &mut data, black_box(&q)).map(|modes| modes.len())
         });
+    });
+    group.bench_function("generated/dgm_closed_form", |b| {
+        b.iter(|| Delta::dgm_closed_form(black_box(&q)).map(|modes| modes.count))
     });
     let mut k = 0;
     group.bench_function("generated/dgm_from_previous_tick", |b| {

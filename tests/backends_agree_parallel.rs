@@ -17,6 +17,8 @@
 mod common;
 #[path = "backends_agree_parallel/graph_eval.rs"]
 mod graph_eval;
+#[path = "backends_agree_parallel/three_spheres.rs"]
+mod three_spheres;
 
 use agebot::generated::{
     AgebotWrist, Delta, FiveBar, Hexaglide, LinearDelta, ScaraFiveBar, ThreeRrr,

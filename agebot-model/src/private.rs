@@ -68,13 +68,13 @@ pub use agebot_rt::{check_mass_pivots, solve_mass_matrix};
 pub use crate::backend::{
     AssemblyModes, DgmState, ParallelBackend, ParallelDgm, ParallelIgm, ParallelTick,
 };
-/// The Delta's closed-form DGM: the intersection of three spheres (one implementation).
-pub use agebot_rt::{SphereRoots, three_sphere_roots};
 pub use crate::runtime::parallel::{
     DGM_MAX_ITERATIONS, DgmSolution, FixedSolution, ParallelEvaluation, PrismaticDistanceBranch,
     REGULAR_BOUND_SQUARED, ReducedEquations, ReducedStart, boundary_root, cayley_retraction,
     condition_of, newton_direction, solve_reduced, wrap_angle as wrap_chain_angle,
 };
+/// The Delta's closed-form DGM: the intersection of three spheres (one implementation).
+pub use agebot_rt::{SphereRoots, three_sphere_roots};
 // The fallible solvers and reach checks with the generated functions' error.
 pub use agebot_rt::{planar_rr_root, prismatic_distance_root, revolute_distance_root, solve_fixed};
 

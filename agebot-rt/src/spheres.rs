@@ -26,6 +26,9 @@ pub struct SphereRoots {
     pub points: [[f64; 3]; 2],
     /// How many roots there are: 0, 1 or 2.
     pub count: usize,
+    /// Per root the rods' length error `sqrt(sum_i (|o - p_i| - r_i)²)` (m): rounding, the
+    /// loop-closure residual of a mode whose rods point from the elbows to the root.
+    pub residuals: [f64; 2],
 }
 
 fn sub(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
@@ -103,13 +106,28 @@ pub fn three_sphere_roots(
         return Ok(SphereRoots {
             points: [[0.0; 3]; 2],
             count: 0,
+            residuals: [0.0; 2],
         });
     };
     let foot: [f64; 3] = core::array::from_fn(|k| p1[k] + x * ex[k] + y * ey[k]);
+    let residual = |o: &[f64; 3]| {
+        centres
+            .iter()
+            .zip(radii)
+            .map(|(p, r)| {
+                let v = sub(o, p);
+                let e = dot(&v, &v).sqrt() - r;
+                e * e
+            })
+            .sum::<f64>()
+            .sqrt()
+    };
     if h == 0.0 {
+        let e = residual(&foot);
         return Ok(SphereRoots {
             points: [foot; 2],
             count: 1,
+            residuals: [e; 2],
         });
     }
     let below: [f64; 3] = core::array::from_fn(|k| foot[k] - h * ez[k]);
@@ -119,7 +137,11 @@ pub fn three_sphere_roots(
     } else {
         [below, above]
     };
-    Ok(SphereRoots { points, count: 2 })
+    Ok(SphereRoots {
+        points,
+        count: 2,
+        residuals: points.map(|o| residual(&o)),
+    })
 }
 
 #[cfg(test)]
@@ -152,7 +174,12 @@ mod tests {
         // Radius 1: the first two touch at (1, 0, 0) only, which the third passes through.
         let r = three_sphere_roots(&c, &[1.0; 3]).expect("regular");
         assert_eq!(r.count, 1);
-        assert!(r.points[0].iter().zip([1.0, 0.0, 0.0]).all(|(a, b)| (a - b).abs() < 1e-12));
+        assert!(
+            r.points[0]
+                .iter()
+                .zip([1.0, 0.0, 0.0])
+                .all(|(a, b)| (a - b).abs() < 1e-12)
+        );
         let line = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
         assert!(matches!(
             three_sphere_roots(&line, &[1.0; 3]),

@@ -19,6 +19,7 @@ pub mod items;
 pub mod no_std;
 mod parallel_dgm;
 mod parallel_dgm_reduced;
+mod parallel_dgm_spheres;
 mod parallel_dynamics_items;
 mod parallel_emit;
 mod parallel_items;

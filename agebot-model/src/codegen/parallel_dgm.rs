@@ -143,7 +143,8 @@ fn dgm_fns(model: &ParallelModel) -> Result<TokenStream, String> {
     let step = dgm_step_fns(model)?;
     let reduced = super::parallel_dgm_reduced::reduced_dgm_fns(model)?;
     let solve = dgm_solve_fns(model, reduced.is_some())?;
-    Ok(quote! { #step #solve #reduced })
+    let closed_form = super::parallel_dgm_spheres::three_sphere_dgm_fn(model)?;
+    Ok(quote! { #step #solve #reduced #closed_form })
 }
 
 /// `loop_closure`, `dgm_retract`, `dgm_step`.

@@ -656,3 +656,42 @@ pub fn reduced_joints(model: &ParallelModel) -> ParallelTraced {
         chain_joints(model, &data, &roots).concat()
     })
 }
+
+/// The Delta's closed-form DGM ([`crate::runtime::parallel::dgm_three_spheres`]): inputs `q`
+/// (M) and `modes` (the two roots of the trilateration, rows of `O_e`); outputs the three
+/// sphere centres (9, rows; phase 1, from `q` alone), then per mode every chain's joints (2 K
+/// C, row-major: `q_i`, then the passive joints along the rod, not wrapped). The elbows'
+/// `sin_cos(q_i)` are shared by the centres and the passive joints.
+#[must_use]
+pub fn three_sphere_dgm(model: &ParallelModel) -> ParallelTraced {
+    use crate::runtime::parallel::{passive_at, sphere_centres};
+    traced(|inputs| {
+        let q = inputs.group("q", model.dim(), None);
+        let names: Vec<String> = model
+            .chains
+            .iter()
+            .map(|c| format!("{}_{}", c.name, c.serial.joints[0].name))
+            .collect();
+        inputs.name_last(names.into_iter());
+        let modes = inputs.group("modes", 2, Some(3));
+        let mut out: Vec<Sym> = sphere_centres(model, &q)
+            .iter()
+            .flat_map(|c| [c.x, c.y, c.z])
+            .collect();
+        let mut data = ParallelData::<Sym>::new(model);
+        for o in modes.chunks(3) {
+            compute_platform_pose(model, &mut data, o);
+            for (i, chain) in model.chains.iter().enumerate() {
+                let c = model.motion.closure_dim();
+                let mut joints = vec![Sym::from_f64(0.0); c];
+                joints[0] = q[i];
+                if let Some(p) = passive_at(model, &data, i, q[i]) {
+                    joints[1..3].copy_from_slice(&p);
+                }
+                debug_assert_eq!(chain.nq(), 3);
+                out.extend(joints);
+            }
+        }
+        out
+    })
+}

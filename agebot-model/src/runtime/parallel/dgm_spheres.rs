@@ -70,12 +70,14 @@ fn elbow<T: Real>(chain: &Chain, q1: T) -> Vector3<T> {
         }
     };
     match &chain.serial.base {
-        Some(base) => Frame {
-            rot: base.rot.map(c),
-            pos: base.pos.map(c),
+        Some(base) => {
+            Frame {
+                rot: base.rot.map(c),
+                pos: base.pos.map(c),
+            }
+            .compose(&link)
+            .pos
         }
-        .compose(&link)
-        .pos,
         None => link.pos,
     }
 }

@@ -95,8 +95,8 @@ pub use igm::{
 };
 pub use igm_closed::{
     ClosedForm, PrismaticDistanceBranch, planar_rr, planar_rr_radicand, planar_rr_with_root,
-    prismatic_distance, prismatic_distance_branch, prismatic_distance_radicand,
-    prismatic_distance_passive, prismatic_distance_rod, prismatic_distance_rod_at,
+    prismatic_distance, prismatic_distance_branch, prismatic_distance_passive,
+    prismatic_distance_radicand, prismatic_distance_rod, prismatic_distance_rod_at,
     prismatic_distance_with_root,
 };
 pub use igm_revolute::{
