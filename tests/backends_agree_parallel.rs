@@ -17,6 +17,8 @@
 mod common;
 #[path = "backends_agree_parallel/graph_eval.rs"]
 mod graph_eval;
+#[path = "backends_agree_parallel/horizontal_rods.rs"]
+mod horizontal_rods;
 #[path = "backends_agree_parallel/three_spheres.rs"]
 mod three_spheres;
 
