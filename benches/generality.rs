@@ -1,5 +1,5 @@
 //! Criterion benchmarks of the generated code of the robots that show the framework is generic
-//! (the PUMA 560, Panda and UR5 arms, the hexaglide, the rotary Delta, and the whole-robot
+//! (the PUMA 560, Panda and UR5 arms, the hexaglide, the rotary Delta, the 3-RRR, and the whole-robot
 //! statics of the two AGEBOT designs),
 //! read as ratios within one run like the AGEBOT figures
 //! of `benches/kinematics.rs`: against a floor of bare `f64::sin_cos` calls measured in the same
@@ -9,7 +9,7 @@
 //! Run: `cargo bench --bench generality`. Figures and the machine: docs/benchmarks.md.
 
 use agebot::generated::{
-    AgebotWhole, Delta, Hexaglide, PandaArm, Puma560Arm, ScaraWhole, Ur5Arm, Ur5UrdfArm,
+    AgebotWhole, Delta, Hexaglide, PandaArm, Puma560Arm, ScaraWhole, ThreeRrr, Ur5Arm, Ur5UrdfArm,
 };
 use agebot_model::__private::SerialTick;
 use agebot_model::model::Robot;
@@ -234,6 +234,64 @@ fn bench_delta(c: &mut Criterion) {
     group.finish();
 }
 
+/// The 3-RRR (robots/3rrr.yaml, issue 18): the tick (IGM + IIGM + gravity), generated and
+/// interpreted, and the DGM from the previous tick's solution along a 1 kHz motion, generated
+/// (Newton on the loop closure) and interpreted (Newton from the previous pose as the seed);
+/// the floor is one `f64::sin_cos` per actuated joint, as the Delta's.
+fn bench_three_rrr(c: &mut Criterion) {
+    let model = robot("robots/3rrr.yaml").parallel[0].clone();
+    let mut data = ParallelData::new(&model);
+    let home = [model.home[0], model.home[1], model.home[2]];
+    let x: [f64; 3] = [home[0] + 0.01, home[1] - 0.015, home[2] + 0.2];
+    let xd: [f64; 3] = [0.1, -0.05, 0.5];
+    let xdd: [f64; 3] = [1.0, -0.5, 3.0];
+    // 1 kHz along a motion of about 0.1 m/s and 1 rad/s, inside the tested region (±30 mm,
+    // ±0.5 rad about home).
+    let pose = |k: usize| {
+        let t = k as f64 * 1e-3;
+        [
+            home[0] + 0.02 * (5.0 * t).sin(),
+            home[1] + 0.02 * (5.0 * t).cos(),
+            home[2] + 0.4 * (2.5 * t).sin(),
+        ]
+    };
+    let qs: Vec<[f64; 3]> = (0..1024)
+        .map(|k| ThreeRrr::igm(&pose(k)).expect("reachable").q)
+        .collect();
+    let states: Vec<_> = (0..1024)
+        .map(|k| ThreeRrr::dgm(&qs[k], &pose(k)).expect("converges").state)
+        .collect();
+    let q = ThreeRrr::igm(&x).expect("reachable").q;
+    let mut group = c.benchmark_group("3rrr");
+    group.bench_function("sin_cos_x3", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            (q[0].sin_cos(), q[1].sin_cos(), q[2].sin_cos())
+        });
+    });
+    group.bench_function("generated/tick", |b| {
+        b.iter(|| ThreeRrr::tick(black_box(&x), black_box(&xd), black_box(&xdd)))
+    });
+    group.bench_function("interpreted/tick", |b| {
+        b.iter(|| interpreted_parallel_tick(&model, &mut data, &x, &xd, &xdd));
+    });
+    let mut k = 0;
+    group.bench_function("generated/dgm_from_previous_tick", |b| {
+        b.iter(|| {
+            k = (k + 1) % 1023;
+            ThreeRrr::dgm_from(black_box(&qs[k + 1]), &states[k], 10).map(|s| s.x[0])
+        });
+    });
+    let mut k = 0;
+    group.bench_function("interpreted/dgm_from_previous_pose", |b| {
+        b.iter(|| {
+            k = (k + 1) % 1023;
+            parallel::dgm(&model, &mut data, black_box(&qs[k + 1]), Some(&pose(k))).map(|s| s.x[0])
+        });
+    });
+    group.finish();
+}
+
 /// The whole robots' hybrid statics (every part mounted on its parent): the generated
 /// `gravity(config)` against the interpreter's `hybrid_gravity` on the same configuration, for
 /// the standard AGEBOT and the 2SCARA design at the arm scenario's point A.
@@ -289,6 +347,7 @@ criterion_group!(
     bench_ur5_urdf,
     bench_hexaglide,
     bench_delta,
+    bench_three_rrr,
     bench_whole
 );
 criterion_main!(benches);

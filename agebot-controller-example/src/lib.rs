@@ -367,7 +367,7 @@ fn finite(values: &[f64]) -> bool {
 /// The other bundled robots, generated for `no_std` too: not used by the loop, compiled so
 /// that this crate's build checks the generator's `no_std` output on every kind of part it
 /// has (a planar five-bar, a 3-RUS wrist with numeric chain IGMs, a 6R arm with the numeric
-/// serial IGM and forward dynamics), not only on AGEBOT's.
+/// serial IGM and forward dynamics, a Delta with its closed-form DGM), not only on AGEBOT's.
 #[doc(hidden)]
 pub mod other_robots {
     use agebot_derive::Robot;
@@ -387,4 +387,10 @@ pub mod other_robots {
     #[derive(Robot)]
     #[robot(path = "../robots/ur5.yaml", part = "arm", no_std)]
     pub struct Ur5;
+
+    /// `robots/delta.yaml`: a translational platform, with the closed-form DGM (three
+    /// spheres, `dgm_closed_form`).
+    #[derive(Robot)]
+    #[robot(path = "../robots/delta.yaml", part = "delta", no_std)]
+    pub struct Delta;
 }
