@@ -26,8 +26,9 @@ pub struct SphereRoots {
     pub points: [[f64; 3]; 2],
     /// How many roots there are: 0, 1 or 2.
     pub count: usize,
-    /// Per root the rods' length error `sqrt(sum_i (|o - p_i| - r_i)²)` (m): rounding, the
-    /// loop-closure residual of a mode whose rods point from the elbows to the root.
+    /// Per root the rods' length error `sqrt(sum_i (|o - p_i| - r_i)²)` (m, each term to first
+    /// order, `(|o - p_i|² - r_i²) / (2 r_i)`): rounding, the loop-closure residual of a mode
+    /// whose rods point from the elbows to the root.
     pub residuals: [f64; 2],
 }
 
@@ -110,13 +111,15 @@ pub fn three_sphere_roots(
         });
     };
     let foot: [f64; 3] = core::array::from_fn(|k| p1[k] + x * ex[k] + y * ey[k]);
+    // `|v| - r = (|v|² - r²) / (|v| + r)`, and `|v| + r = 2 r` to the relative order of the
+    // error itself (rounding): the rods' length error without a square root per rod.
     let residual = |o: &[f64; 3]| {
         centres
             .iter()
             .zip(radii)
             .map(|(p, r)| {
                 let v = sub(o, p);
-                let e = dot(&v, &v).sqrt() - r;
+                let e = (dot(&v, &v) - r * r) / (2.0 * r);
                 e * e
             })
             .sum::<f64>()
