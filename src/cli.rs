@@ -168,20 +168,26 @@ pub struct OptimiseArgs {
 #[derive(Debug, Args)]
 pub struct CompareArgs {
     /// Two or more robot descriptions (YAML); the claims compare the second with the first.
-    #[arg(required = true, num_args = 2..)]
+    /// Without them, --comparison's designs.
+    #[arg(required_unless_present = "comparison", num_args = 2..)]
     pub designs: Vec<PathBuf>,
+    /// A comparison file (docs/comparison-format.md) stating the designs, the scenarios, the
+    /// payload and the workspace's task group; flags given as well override it. Without it
+    /// (and without --scenario), the file of `comparisons/*.yaml` that names the given designs
+    /// (`comparisons/agebot-2scara.yaml` for the bundled AGEBOT pair, `comparisons/deltas.yaml`
+    /// for the bundled Deltas).
+    #[arg(long, value_name = "FILE")]
+    pub comparison: Option<PathBuf>,
     /// The scenarios to run on every design (each names a task group of every design).
-    /// Default: every `scenarios/*.yaml` (in name order) that every design runs: for the
-    /// bundled AGEBOT designs `agebot-arm.yaml` and `agebot-wrist.yaml`, for the bundled
-    /// Deltas `delta-pick-place.yaml` and `linear-delta-square.yaml`.
+    /// Default: the comparison file's.
     #[arg(long, num_args = 1..)]
     pub scenario: Vec<PathBuf>,
     /// The directory the report is written to (created if missing).
     #[arg(long, default_value = "agebot-out/compare")]
     pub out: PathBuf,
-    /// The payload for the payload-to-moving-mass ratio, kg (the paper's 5 kg).
-    #[arg(long, default_value_t = 5.0, value_parser = parse_positive)]
-    pub payload: f64,
+    /// The payload for the payload-to-moving-mass ratio, kg. Default: the comparison file's.
+    #[arg(long, value_parser = parse_positive)]
+    pub payload: Option<f64>,
     /// The torsional stiffness of every rotary gear, N m/rad.
     #[arg(long, default_value_t = 1e5, value_parser = parse_positive)]
     pub gear_stiffness: f64,
@@ -190,8 +196,8 @@ pub struct CompareArgs {
     pub axis_stiffness: f64,
     /// The task group whose frame's workspace is measured; its first two coordinates must be
     /// its frame's x and y in the world (the figure draws the scenarios' path in that plane).
-    /// Default: `arm` when every design has it (the bundled AGEBOT designs), else the first
-    /// task group of the first design that every design has (`delta` for the bundled Deltas).
+    /// Default: the comparison file's, else the first task group of the first design that
+    /// every design has.
     #[arg(long)]
     pub workspace_group: Option<String>,
     /// The smallest relative difference that decides a claim, as a fraction of the larger of

@@ -381,7 +381,15 @@ fn designs_that_differ_by_numerical_error_show_no_difference() {
     let second = dir.path().join("nudged.yaml");
     std::fs::write(&second, nudged).unwrap();
     let second = second.to_str().unwrap();
-    let report = compare_files("robots/agebot.yaml", second, &dir.path().join("out"), &[]).unwrap();
+    // The bundled pair's settings (comparisons/agebot-2scara.yaml) for these two designs.
+    let settings = ["--comparison", "comparisons/agebot-2scara.yaml"];
+    let report = compare_files(
+        "robots/agebot.yaml",
+        second,
+        &dir.path().join("out"),
+        &settings,
+    )
+    .unwrap();
     assert_eq!(report["assumptions"]["verdict_threshold"], 0.01);
     let claims = report["claims"].as_array().unwrap();
     assert_eq!(claims.len(), 4);
@@ -401,7 +409,7 @@ fn designs_that_differ_by_numerical_error_show_no_difference() {
         "robots/agebot.yaml",
         second,
         &dir.path().join("exact"),
-        &["--verdict-threshold", "0"],
+        &[&settings[..], &["--verdict-threshold", "0"]].concat(),
     )
     .unwrap();
     let rigidity = &exact["claims"][1];
@@ -464,7 +472,14 @@ fn a_workspace_group_without_world_x_and_y_is_refused_clearly() {
         robot,
         robot,
         &dir.path().join("out"),
-        &["--scenario", scenario, "--workspace-group", "slider"],
+        &[
+            "--scenario",
+            scenario,
+            "--payload",
+            "1",
+            "--workspace-group",
+            "slider",
+        ],
     )
     .unwrap_err();
     assert!(!err.contains("panicked"), "{err}");

@@ -3,7 +3,7 @@
 //! - every variant of `KinematicsError` (the list is read from `runtime/error.rs`, so a new
 //!   variant fails here until it is documented) with its exact message for an example;
 //! - every diagnostic message of the validator: the message arguments of `Diagnostic::new` and
-//!   `reject` in `agebot-model/src/model/`, `scenario/` and `sweep/` (and of the URDF importer,
+//!   `reject` in `agebot-model/src/model/`, `scenario/`, `sweep/` and `comparison/` (and of the URDF importer,
 //!   `urdf/import/`) are read
 //!   from the source, and each of their fixed fragments must appear in the catalogue;
 //! - every request error of the command line (`Failure::Request(format!(...))` in `src/`);
@@ -238,6 +238,8 @@ fn every_validation_message_is_catalogued() {
         rust_files(&repo_path("agebot-model/src/scenario")),
         // Sweep files, their `optimise:` section included (docs/errors.md, "Sweep files").
         rust_files(&repo_path("agebot-model/src/sweep")),
+        // Comparison files (docs/errors.md, "Comparison files").
+        rust_files(&repo_path("agebot-model/src/comparison")),
     ];
     for file in files.iter().flatten() {
         let src = std::fs::read_to_string(file).unwrap();

@@ -376,6 +376,8 @@ fn compare_reports_the_effort_margins_that_simulate_reports() {
         file.to_str().unwrap(),
         "--scenario",
         scenario.to_str().unwrap(),
+        "--payload",
+        "5",
         "--out",
         dir.path().join("compare").to_str().unwrap(),
         "--json",

@@ -105,6 +105,8 @@ fn figures_are_compares(dir: &Path, design: &Path, head: &[String], row: &[Strin
         design.to_str().unwrap(),
         "--scenario",
         scenario().to_str().unwrap(),
+        "--payload",
+        "5",
         "--out",
         dir.join("compare").to_str().unwrap(),
         "--json",

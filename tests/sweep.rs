@@ -148,6 +148,8 @@ fn a_sweep_is_deterministic_its_front_is_right_and_its_figures_are_compares() {
         design.to_str().unwrap(),
         "--scenario",
         repo_path("scenarios/agebot-arm.yaml").to_str().unwrap(),
+        "--payload",
+        "5",
         "--out",
         dir.path().join("compare").to_str().unwrap(),
         "--json",

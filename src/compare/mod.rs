@@ -3,6 +3,7 @@
 
 mod plot;
 mod report;
+mod settings;
 
 use crate::cli::CompareArgs;
 use crate::report::Failure;
@@ -39,20 +40,21 @@ pub struct Written {
 const WORKSPACE_DRAWS: usize = 300_000;
 
 pub fn run(args: &CompareArgs) -> Result<(), Failure> {
-    let robots = args
+    let settings = settings::resolve(args)?;
+    let robots = settings
         .designs
         .iter()
         .map(|path| crate::input::robot(path, &crate::cli::UrdfChain::default()).map(|l| l.robot))
         .collect::<Result<Vec<_>, _>>()?;
+    if let Some(file) = &settings.file {
+        file.check_group(&robots)?;
+    }
+    let scenario_files = settings.scenarios.clone().map_err(Failure::Request)?;
     // Each scenario is read once and checked against every design before anything runs.
-    let texts = if args.scenario.is_empty() {
-        default_scenarios(&robots)?
-    } else {
-        args.scenario
-            .iter()
-            .map(|path| crate::input::scenario_text(path))
-            .collect::<Result<Vec<_>, _>>()?
-    };
+    let texts = scenario_files
+        .iter()
+        .map(|path| crate::input::scenario_text(path))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut scenarios = Vec::new();
     for robot in &robots {
         let loaded = texts
@@ -61,7 +63,18 @@ pub fn run(args: &CompareArgs) -> Result<(), Failure> {
             .collect::<Result<Vec<_>, _>>()?;
         scenarios.push(loaded);
     }
-    let group = args
+    // A scenario's name keys its figures (`statics-NAME.svg`) and its columns: two of one
+    // name would overwrite each other's.
+    for (k, s) in scenarios[0].iter().enumerate() {
+        if let Some(j) = scenarios[0][..k].iter().position(|t| t.name == s.name) {
+            return Err(Failure::Request(format!(
+                "`{}` and `{}` are both scenario `{}`; their figures and columns would overwrite each other",
+                texts[j].shown, texts[k].shown, s.name
+            )));
+        }
+    }
+    let payload = settings.payload.clone().map_err(Failure::Request)?;
+    let group = settings
         .workspace_group
         .clone()
         .unwrap_or_else(|| default_workspace_group(&robots));
@@ -91,7 +104,7 @@ pub fn run(args: &CompareArgs) -> Result<(), Failure> {
             .progress_chars("=> "),
     );
     let mut designs = Vec::new();
-    for ((robot, file), scenarios) in robots.into_iter().zip(&args.designs).zip(&scenarios) {
+    for ((robot, file), scenarios) in robots.into_iter().zip(&settings.designs).zip(&scenarios) {
         let mut paths = Vec::new();
         for s in scenarios {
             bar.set_message(format!("{} / {}", robot.name, s.name));
@@ -152,7 +165,7 @@ pub fn run(args: &CompareArgs) -> Result<(), Failure> {
     let report = report::Report::new(
         &designs,
         stiffness,
-        args.payload,
+        &payload,
         args.verdict_threshold,
         &written,
     );
@@ -189,58 +202,14 @@ fn measures_world_xy(robot: &Robot, g: &TaskGroup) -> bool {
     }
 }
 
-/// The x–y points of the scenario that moves the workspace's group, for the workspace figure
-/// (its first two coordinates: [`measures_world_xy`] checked them).
-/// The directory the default scenarios are read from (relative to the working directory, as
-/// the bundled paths always were).
-const SCENARIO_DIR: &str = "scenarios";
-
-/// Without `--scenario`: every `scenarios/*.yaml`, in name order, that loads against every
-/// design (for the bundled AGEBOT pair exactly `agebot-arm.yaml` and `agebot-wrist.yaml`, the
-/// default this replaced).
-fn default_scenarios(robots: &[Robot]) -> Result<Vec<crate::input::Text>, Failure> {
-    let dir = std::path::Path::new(SCENARIO_DIR);
-    let mut paths: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| {
-            Failure::Request(format!(
-                "no --scenario given and `{}` cannot be read: {e}",
-                dir.display()
-            ))
-        })?
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
-        .collect();
-    paths.sort();
-    let mut texts = Vec::new();
-    for path in paths {
-        let text = crate::input::scenario_text(&path)?;
-        if robots
-            .iter()
-            .all(|robot| crate::input::scenario(&text, robot).is_ok())
-        {
-            texts.push(text);
-        }
-    }
-    if texts.is_empty() {
-        return Err(Failure::Request(format!(
-            "no scenario in `{}` runs on every design; name them with --scenario",
-            dir.display()
-        )));
-    }
-    Ok(texts)
-}
-
-/// Without `--workspace-group`: `arm` when every design has it, else the first task group of
-/// the first design that every design has (the check that it measures x and y follows).
+/// Without `--workspace-group` (or a comparison file's): the first task group of the first
+/// design that every design has (the check that it measures x and y follows).
 fn default_workspace_group(robots: &[Robot]) -> String {
     let everywhere = |name: &str| {
         robots
             .iter()
             .all(|r| r.composition.task.iter().any(|g| g.name == name))
     };
-    if everywhere("arm") {
-        return "arm".into();
-    }
     robots
         .first()
         .and_then(|r| {
@@ -250,9 +219,11 @@ fn default_workspace_group(robots: &[Robot]) -> String {
                 .map(|g| g.name.clone())
                 .find(|n| everywhere(n))
         })
-        .unwrap_or_else(|| "arm".into())
+        .unwrap_or_default()
 }
 
+/// The x–y points of the scenario that moves the workspace's group, for the workspace figure
+/// (its first two coordinates: [`measures_world_xy`] checked them).
 fn arm_path(scenarios: &[Scenario], group: &str) -> Vec<(f64, f64)> {
     scenarios
         .iter()

@@ -9,6 +9,8 @@ use serde_json::{Value, json};
 /// The report of a comparison.
 pub struct Report {
     value: Value,
+    /// Where the payload's figure comes from (`the paper's`, `--payload`).
+    source: Option<String>,
 }
 
 fn unit(kind: JointKind) -> &'static str {
@@ -27,10 +29,12 @@ impl Report {
     pub fn new(
         designs: &[Design],
         stiffness: Stiffness,
-        payload: f64,
+        payload: &super::settings::Payload,
         threshold: f64,
         written: &Written,
     ) -> Self {
+        let source = payload.source.clone();
+        let payload = payload.mass;
         let design_values: Vec<Value> = designs.iter().map(|d| design(d, payload)).collect();
         let claims = claims(&design_values, threshold);
         let file = |p: &std::path::Path| {
@@ -57,7 +61,7 @@ impl Report {
                 "statics": written.statics.iter().map(|(s, p)| json!([file(s), file(p)])).collect::<Vec<_>>(),
             },
         });
-        Self { value }
+        Self { value, source }
     }
 
     pub fn json_text(&self) -> String {
@@ -65,11 +69,11 @@ impl Report {
     }
 
     pub fn markdown(&self) -> String {
-        render(&self.value, Style::Markdown)
+        render(&self.value, self.source.as_deref(), Style::Markdown)
     }
 
     pub fn html(&self) -> String {
-        let body = render(&self.value, Style::Html);
+        let body = render(&self.value, self.source.as_deref(), Style::Html);
         format!(
             "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>agebot design comparison</title>\n<style>body{{font-family:sans-serif;max-width:1000px;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}}th{{background:#eee}}td:first-child{{text-align:left}}</style></head><body>\n{body}</body></html>\n"
         )
@@ -302,7 +306,7 @@ enum Style {
 }
 
 /// Markdown and HTML from one walk over the report, so that both show the same figures.
-fn render(v: &Value, style: Style) -> String {
+fn render(v: &Value, source: Option<&str>, style: Style) -> String {
     let mut out = String::new();
     let heading = |out: &mut String, level: usize, text: &str| match style {
         Style::Markdown => out.push_str(&format!("{} {text}\n\n", "#".repeat(level))),
@@ -564,7 +568,10 @@ fn render(v: &Value, style: Style) -> String {
     heading(&mut out, 2, "Assumptions");
     let a = &v["assumptions"];
     let lines = [
-        format!("payload: {} kg (the paper's)", a["payload_kg"]),
+        match source {
+            Some(source) => format!("payload: {} kg ({source})", a["payload_kg"]),
+            None => format!("payload: {} kg", a["payload_kg"]),
+        },
         format!(
             "every rotary gear: {:e} N m/rad; every linear axis: {:e} N/m; links rigid",
             a["gear_stiffness_n_m_per_rad"].as_f64().unwrap_or(0.0),

@@ -14,12 +14,17 @@
 //!   stiffness `K_x = (J K_q^-1 J^T)^-1` (its position block) from stated joint stiffnesses, both
 //!   every [`QUALITY_STRIDE`]-th sample; every parallel part's singular values of `(J_e^b)^-1`;
 //! - the reachable workspace of a group's frame in its x–y plane ([`workspace`]).
+//!
+//! What a comparison runs on (its designs, scenarios, payload and workspace group) is stated
+//! in a comparison file ([`ComparisonFile`], docs/comparison-format.md), not assumed.
 
 mod carriers;
+mod file;
 mod path;
 mod workspace;
 
 pub use carriers::{Carrier, CarrierMotion, carriers, site_name};
+pub use file::{ComparisonDesc, ComparisonFile, MAX_DESIGNS, MAX_SCENARIOS, PayloadDesc};
 pub use path::{PathFigures, QUALITY_STRIDE, SeriesPoint, along_scenario, whole_task_motion};
 pub use workspace::{Workspace2d, workspace};
 
