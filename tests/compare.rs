@@ -500,3 +500,124 @@ fn a_workspace_group_without_world_x_and_y_is_refused_clearly() {
         "{err}"
     );
 }
+
+/// comparison.json's keys, in order, at every level: the report is built from typed results
+/// (src/compare/results.rs) whose field names are these keys, so a renamed field would change
+/// the file other tools read. The lists are the keys the JSON had when it was built by hand.
+#[test]
+fn the_json_keys_are_the_ones_it_always_had() {
+    let (_, report) = bundled_comparison();
+    let keys = |v: &Value| -> Vec<String> {
+        v.as_object()
+            .unwrap_or_else(|| panic!("an object: {v}"))
+            .keys()
+            .cloned()
+            .collect()
+    };
+    assert_eq!(keys(report), ["designs", "assumptions", "claims", "files"]);
+    let mut forces_seen = 0;
+    for d in report["designs"].as_array().unwrap() {
+        assert_eq!(
+            keys(d),
+            [
+                "file",
+                "robot",
+                "moving_mass_kg",
+                "payload_kg",
+                "payload_to_moving_mass",
+                "rotary_gears",
+                "rotary_gears_on_rotating_links",
+                "largest_rotary_peak_static_n_m",
+                "actuators",
+                "scenarios",
+                "workspace"
+            ]
+        );
+        for a in d["actuators"].as_array().unwrap() {
+            assert_eq!(
+                keys(a),
+                [
+                    "name",
+                    "kind",
+                    "unit",
+                    "carried_by",
+                    "carrier_motion",
+                    "scenarios"
+                ]
+            );
+            assert_eq!(keys(&a["scenarios"]), ["agebot-arm", "agebot-wrist"]);
+            for f in a["scenarios"].as_object().unwrap().values() {
+                // The bundled pair states no effort limits (tests/joint_limits.rs has them).
+                assert_eq!(
+                    keys(f),
+                    [
+                        "peak_static",
+                        "rms_static",
+                        "peak_total",
+                        "rms_total",
+                        "dynamic_share"
+                    ]
+                );
+                forces_seen += 1;
+            }
+        }
+        for s in d["scenarios"].as_array().unwrap() {
+            assert_eq!(
+                keys(s),
+                [
+                    "name",
+                    "group",
+                    "samples",
+                    "condition_max",
+                    "condition_mean",
+                    "stiffness_min_n_per_m",
+                    "stiffness_start_n_per_m",
+                    "parallel"
+                ]
+            );
+            for p in s["parallel"].as_array().unwrap() {
+                assert_eq!(keys(p), ["part", "sigma_min", "sigma_max"]);
+            }
+        }
+        assert_eq!(
+            keys(&d["workspace"]),
+            ["group", "area_m2", "cell_m", "draws", "valid"]
+        );
+    }
+    // 7 actuators in each design, 2 scenarios.
+    assert_eq!(forces_seen, 2 * 7 * 2);
+    assert_eq!(
+        keys(&report["assumptions"]),
+        [
+            "payload_kg",
+            "gear_stiffness_n_m_per_rad",
+            "axis_stiffness_n_per_m",
+            "links",
+            "statics",
+            "dynamics",
+            "quality_stride",
+            "verdict_threshold"
+        ]
+    );
+    for c in report["claims"].as_array().unwrap() {
+        assert_eq!(
+            keys(c),
+            [
+                "claim",
+                "supported",
+                "verdict",
+                "statement",
+                "first",
+                "second",
+                "ratio",
+                "relative_difference",
+                "threshold",
+                "measure"
+            ]
+        );
+    }
+    assert_eq!(
+        keys(&report["files"]),
+        ["markdown", "html", "workspace", "statics"]
+    );
+}

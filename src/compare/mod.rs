@@ -3,6 +3,7 @@
 
 mod plot;
 mod report;
+mod results;
 mod settings;
 
 use crate::cli::CompareArgs;
@@ -162,13 +163,13 @@ pub fn run(args: &CompareArgs) -> Result<(), Failure> {
         plot::statics(&designs, k, svg, false).map_err(|e| io(svg, e))?;
         plot::statics(&designs, k, png, true).map_err(|e| io(png, e))?;
     }
-    let report = report::Report::new(
+    let report = report::Report::new(results::Results::new(
         &designs,
         stiffness,
         &payload,
         args.verdict_threshold,
         &written,
-    );
+    ));
     std::fs::write(&written.json, report.json_text())
         .map_err(|e| io(&written.json, e.to_string()))?;
     std::fs::write(&written.markdown, report.markdown())
