@@ -5,7 +5,7 @@
 
 use crate::cli::OptimiseArgs;
 use crate::report::Failure;
-use agebot_model::sweep::{Optimise, Outcome, Sweep};
+use agebot_model::sweep::{Optimise, Outcome, Sweep, status};
 use rayon::prelude::*;
 use search::{Refined, Tried};
 use std::fmt::Write as _;
@@ -124,14 +124,6 @@ fn table(sweep: &Sweep, from: &[&str], runs: &[Refined]) -> Result<String, Failu
         .into_inner()
         .map_err(|e| Failure::Request(format!("cannot write the CSV: {e}")))?;
     Ok(String::from_utf8_lossy(&bytes).into_owned())
-}
-
-fn status(o: &Outcome) -> &'static str {
-    match o {
-        _ if o.feasible() => "feasible",
-        Outcome::Evaluated { .. } => "infeasible",
-        Outcome::Failed(_) => "failed",
-    }
 }
 
 fn summary(

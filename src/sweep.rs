@@ -3,7 +3,7 @@
 
 use crate::cli::SweepArgs;
 use crate::report::Failure;
-use agebot_model::sweep::{Outcome, Sweep, front};
+use agebot_model::sweep::{Outcome, Sweep, front, rows as sweep_rows, status};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::fmt::Write as _;
@@ -92,7 +92,6 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     crate::report::stdout(&summary(&sweep, &outcomes, &pareto, &args.file))
 }
 
-/// The status of a design: `feasible`, `infeasible` (a constraint violated) or `failed`.
 /// A progress bar of `len` steps named `what`, with the time elapsed and left (sweep and
 /// optimise).
 pub(crate) fn progress_bar(what: &str, len: u64) -> ProgressBar {
@@ -115,52 +114,15 @@ pub(crate) fn worker_pool(jobs: Option<usize>) -> Result<rayon::ThreadPool, Fail
         .map_err(|e| Failure::Request(format!("cannot start the worker threads: {e}")))
 }
 
-fn status(o: &Outcome) -> &'static str {
-    match o {
-        _ if o.feasible() => "feasible",
-        Outcome::Evaluated { .. } => "infeasible",
-        Outcome::Failed(_) => "failed",
-    }
-}
-
-/// The rows `rows` of the sweep: design index, parameters, status, objectives, constraint
-/// margins, reason; numbers with Rust's shortest round-trip form (full precision).
+/// The rows `rows` of the sweep as CSV ([`sweep_rows`]: the Python package's chunks write the
+/// same rows).
 fn csv(sweep: &Sweep, outcomes: &[Outcome], rows: &[usize]) -> Result<String, Failure> {
     let mut w = csv::Writer::from_writer(Vec::new());
-    let mut header = vec!["design".to_string()];
-    header.extend(sweep.parameters.iter().map(|p| p.name.clone()));
-    header.push("status".into());
-    header.extend(sweep.objectives.iter().map(|o| o.name.clone()));
-    header.extend(
-        sweep
-            .constraints
-            .iter()
-            .map(|c| format!("margin:{}", c.name)),
-    );
-    header.push("reason".into());
     let error = |e: csv::Error| Failure::Request(format!("cannot write the CSV: {e}"));
-    w.write_record(&header).map_err(error)?;
+    w.write_record(sweep_rows::header(sweep)).map_err(error)?;
     for &i in rows {
-        let mut record = vec![i.to_string()];
-        record.extend(sweep.designs[i].iter().map(|v| format!("{v:?}")));
-        record.push(status(&outcomes[i]).into());
-        match &outcomes[i] {
-            Outcome::Evaluated {
-                objectives,
-                margins,
-            } => {
-                record.extend(objectives.iter().chain(margins).map(|v| format!("{v:?}")));
-                record.push(String::new());
-            }
-            Outcome::Failed(reason) => {
-                record.extend(std::iter::repeat_n(
-                    String::new(),
-                    sweep.objectives.len() + sweep.constraints.len(),
-                ));
-                record.push(reason.clone());
-            }
-        }
-        w.write_record(&record).map_err(error)?;
+        w.write_record(sweep_rows::row(sweep, i, &outcomes[i]))
+            .map_err(error)?;
     }
     let bytes = w
         .into_inner()

@@ -7,6 +7,11 @@
 //! float64 arrays, the rest as Python scalars, strings, booleans, lists and dicts. The numbers
 //! are the command line's (one code path). Errors raise `agebot.ModelError`, a `ValueError`
 //! whose message is the command line's. Loading and evaluating run with the GIL released.
+//!
+//! `agebot.Sweep.from_path(path)` reads a sweep file as `agebot sweep` does, and
+//! `sweep.rows(start, end)` evaluates designs `start..end`, returning their rows as
+//! `designs.csv` has them: the pieces a distributed scheduler (Dask) runs in chunks
+//! (docs/distributed-sweeps.md).
 
 use agebot_model::facade::json::{Object, check_finite};
 use agebot_model::{Elbow, Error, PartKind, State, UrdfChain};
@@ -380,10 +385,85 @@ fn matrix(items: &[Value]) -> Option<Vec<Vec<f64>>> {
 }
 
 /// The Python module `agebot._agebot`, re-exported by the package `agebot`.
+/// A sweep file (docs/sweep-format.md), read and checked as `agebot sweep` reads it: its base
+/// robot, scenarios, parameters and designs (in the command line's order, deterministic for a
+/// seed).
+#[pyclass(module = "agebot", frozen)]
+struct Sweep {
+    inner: Arc<agebot_model::sweep::Sweep>,
+    path: std::path::PathBuf,
+}
+
+#[pymethods]
+impl Sweep {
+    /// Reads and checks the sweep file at `path`, its robot and its scenarios (relative paths
+    /// resolved against the sweep file's directory). Raises ModelError with every problem
+    /// found, each at its file:line:column.
+    #[staticmethod]
+    fn from_path(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
+        let sweep = py
+            .detach(|| agebot_model::sweep::Sweep::from_path(&path))
+            .map_err(|e| ModelError::new_err(e.to_string()))?;
+        Ok(Self {
+            inner: Arc::new(sweep),
+            path,
+        })
+    }
+
+    /// The number of designs (rows of `designs.csv`).
+    #[getter]
+    fn design_count(&self) -> usize {
+        self.inner.designs.len()
+    }
+
+    fn __len__(&self) -> usize {
+        self.inner.designs.len()
+    }
+
+    /// The header of `designs.csv`: `design`, the parameters, `status`, the objectives,
+    /// `margin:NAME` per constraint, `reason`.
+    #[getter]
+    fn header(&self) -> Vec<String> {
+        agebot_model::sweep::rows::header(&self.inner)
+    }
+
+    /// Evaluates designs `start..end` (0-based, `end` excluded) one after the other, with the
+    /// GIL released, and returns their rows as `designs.csv` has them: lists of strings, the
+    /// numbers in their shortest round-trip form, a failed design's reason last. Raises
+    /// ModelError for a range outside `0..=len(sweep)` or with `start > end`.
+    fn rows(&self, py: Python<'_>, start: usize, end: usize) -> PyResult<Vec<Vec<String>>> {
+        let n = self.inner.designs.len();
+        if start > end || end > n {
+            return Err(ModelError::new_err(format!(
+                "`{}`: designs {start}..{end} are not a range of its {n} designs (0 <= start <= end <= {n})",
+                self.path.display()
+            )));
+        }
+        let sweep = Arc::clone(&self.inner);
+        Ok(py.detach(move || {
+            (start..end)
+                .map(|i| {
+                    let outcome = sweep.evaluate(&sweep.designs[i]);
+                    agebot_model::sweep::rows::row(&sweep, i, &outcome)
+                })
+                .collect()
+        }))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "agebot.Sweep({:?}, designs={})",
+            self.path.display().to_string(),
+            self.inner.designs.len()
+        )
+    }
+}
+
 #[pymodule]
 fn _agebot(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Robot>()?;
     m.add_class::<Part>()?;
+    m.add_class::<Sweep>()?;
     m.add("ModelError", m.py().get_type::<ModelError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

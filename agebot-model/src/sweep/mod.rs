@@ -13,6 +13,7 @@ mod objectives;
 mod optimise;
 mod pareto;
 mod path;
+pub mod rows;
 mod sampler;
 
 pub use desc::{
@@ -25,6 +26,7 @@ pub use optimise::{
 };
 pub use pareto::{dominates, front};
 pub use path::ParamPath;
+pub use rows::status;
 pub use sampler::{Values, grid, latin_hypercube};
 
 use crate::comparison::{Stiffness, along_scenario};

@@ -7,9 +7,10 @@
     >>> e["gravity"]          # numpy float64 array, N or N m
 
 `Part.evaluate` returns the object `agebot eval --json` prints (docs/eval-json.md) as a dict;
-errors raise `ModelError` (a `ValueError`) with the command line's message.
+errors raise `ModelError` (a `ValueError`) with the command line's message. `Sweep` reads a
+sweep file and evaluates ranges of its designs (`agebot.distributed_sweep` runs them on Dask).
 """
 
-from ._agebot import ModelError, Part, Robot, __version__
+from ._agebot import ModelError, Part, Robot, Sweep, __version__
 
-__all__ = ["ModelError", "Part", "Robot", "__version__"]
+__all__ = ["ModelError", "Part", "Robot", "Sweep", "__version__"]

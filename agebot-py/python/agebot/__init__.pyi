@@ -71,3 +71,24 @@ class Part:
     ) -> dict[str, Any]:
         """The keys of `agebot eval --json` (docs/eval-json.md): numpy float64 arrays for
         vectors and matrices, Python scalars, strings and booleans as the JSON has them."""
+
+class Sweep:
+    """A sweep file (docs/sweep-format.md), read and checked as `agebot sweep` reads it; its
+    designs in the command line's order (deterministic for a seed)."""
+
+    @staticmethod
+    def from_path(path: Union[str, PathLike[str]]) -> Sweep:
+        """Reads and checks the sweep file, its robot and its scenarios; raises ModelError
+        with every problem found, each at its file:line:column."""
+    @property
+    def design_count(self) -> int:
+        """The number of designs (rows of designs.csv)."""
+    def __len__(self) -> int: ...
+    @property
+    def header(self) -> list[str]:
+        """designs.csv's header: `design`, the parameters, `status`, the objectives,
+        `margin:NAME` per constraint, `reason`."""
+    def rows(self, start: int, end: int) -> list[list[str]]:
+        """Designs `start..end` (end excluded) evaluated with the GIL released, as designs.csv's
+        rows (strings: numbers in their shortest round-trip form, a failed design's reason
+        last); raises ModelError for a range outside 0 <= start <= end <= len(sweep)."""
