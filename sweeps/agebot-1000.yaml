@@ -10,13 +10,13 @@ payload: 5
 parameters:
   - name: L2
     path: serial.arm.joints.theta1.a
-    range: [0.60, 0.74]
+    range: [0.68, 0.76]
     tied:
       - {path: serial.arm.joints.theta1.link.mass, per_unit: 158.2}    # kg/m: 106 kg / 0.67 m
       - {path: "serial.arm.joints.theta1.link.cg[0]", per_unit: -0.28976}  # -0.19414 m / 0.67 m
   - name: L3
     path: serial.arm.joints.theta2.a
-    range: [0.40, 0.48]
+    range: [0.45, 0.50]
     tied:
       - {path: serial.arm.joints.theta2.link.mass, per_unit: 118.18}   # 52 kg / 0.44 m
       - {path: "serial.arm.joints.theta2.link.cg[0]", per_unit: -0.30061}  # -0.13227 m / 0.44 m
@@ -24,7 +24,6 @@ objectives:
   - moving_mass
   - peak_static.arm.theta1
   - peak_total.arm.theta1
-  - {name: stiffness_min, goal: max}
   - condition_max
 constraints:
   - {objective: peak_static.arm.theta1, max: 1750}   # N m: a gearbox rating, say

@@ -13,7 +13,7 @@ fn the_timed_sweep_loads_with_a_thousand_designs_in_range() {
         Sweep::from_path(repo_path("sweeps/agebot-1000.yaml")).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(sweep.designs.len(), 1000);
     assert_eq!(sweep.scenarios.len(), 2);
-    let ranges = [(0.60, 0.74), (0.40, 0.48)];
+    let ranges = [(0.68, 0.76), (0.45, 0.50)];
     for d in &sweep.designs {
         assert_eq!(d.len(), 2);
         for (v, (lo, hi)) in d.iter().zip(ranges) {
