@@ -1,6 +1,7 @@
 # The timing check of issue 20: 1,000 variants of the standard AGEBOT on the paper's two
 # scenarios (the arm's path A-B-C-D and the wrist's three rotations, the whole robot each
-# time), the arm's two link lengths drawn by a Latin hypercube around the paper's values, the
+# time), the arm's two link lengths drawn by a Latin hypercube at and above the paper's (shorter
+# links cannot reach the arm scenario's point C), the
 # links' masses and centres of gravity tied to their lengths as in agebot-arm-lengths.yaml.
 # docs/benchmarks.md gives its time and the command; no test or CI job runs it (a test only
 # checks that it loads and has 1,000 designs: tests/sweep_benchmark_file.rs).
