@@ -200,6 +200,8 @@ fn measures_world_xy(robot: &Robot, g: &TaskGroup) -> bool {
         TaskSource::Part(PartId::Parallel(i)) => {
             matches!(robot.parallel[*i].motion.coordinate_names(), ["x", "y", ..])
         }
+        // A kind of task group a later model adds is not drawn until it is known to be x, y.
+        _ => false,
     }
 }
 

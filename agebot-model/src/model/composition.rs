@@ -57,6 +57,7 @@ pub struct Mount {
 
 /// What a task group measures.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum TaskSource {
     /// The part's own coordinates relative to its base: a serial part's task coordinates, a
     /// parallel part's platform coordinates X.
