@@ -3,17 +3,8 @@
 mod common;
 
 use common::run_agebot as agebot;
+use common::run_json as json;
 use serde_json::Value;
-
-fn json(args: &[&str]) -> Value {
-    let out = agebot(args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
 
 /// `json(args)` again with `--tau` (before the trailing `--json`), the values printed with
 /// every digit (serde's shortest round-trip form).

@@ -11,23 +11,13 @@
 
 mod common;
 
-use common::run_agebot as agebot;
+use common::run_json as json;
 use serde_json::Value;
 
 const TOLERANCE: f64 = 1e-9;
 
 /// Time step of the differences (s); see agebot-model/tests/actuator_coriolis_matrix.rs.
 const H: f64 = 1e-4;
-
-fn json(args: &[&str]) -> Value {
-    let out = agebot(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
 
 fn numbers(v: &Value) -> Vec<f64> {
     v.as_array()

@@ -9,18 +9,8 @@
 
 mod common;
 
-use common::run_agebot as agebot;
+use common::run_json as json;
 use serde_json::Value;
-
-fn json(args: &[&str]) -> Value {
-    let out = agebot(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
 
 fn numbers(v: &Value) -> Vec<f64> {
     v.as_array()

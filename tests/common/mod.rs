@@ -15,6 +15,18 @@ pub fn run_agebot(args: &[&str]) -> std::process::Output {
         .expect("the agebot binary runs")
 }
 
+/// Runs `agebot` with `args` (an `eval ... --json` request), asserts that it succeeded, and
+/// parses its standard output as one JSON object.
+pub fn run_json(args: &[&str]) -> serde_json::Value {
+    let out = run_agebot(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
+}
+
 /// A file of the repository.
 pub fn repo_path(relative: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(relative)
