@@ -34,7 +34,9 @@ fn same_pose(model: &ParallelModel, a: &[f64], b: &[f64], tol: f64) -> bool {
             a[..3].iter().zip(&b[..3]).all(|(u, v)| (u - v).abs() < tol)
                 && (rotation_xyz(&a[3..]) - rotation_xyz(&b[3..])).amax() < tol
         }
-        other => unimplemented!("a new platform motion needs its pose comparison: {other:?}"),
+        // `PlatformMotion` is `#[non_exhaustive]`: a motion added later fails here until
+        // this oracle states it.
+        other => panic!("no oracle for platform motion {other:?}: add its pose comparison"),
     }
 }
 

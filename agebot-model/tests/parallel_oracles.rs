@@ -157,7 +157,9 @@ fn check_jacobian_inverse(m: &Mechanism, u: &[f64]) {
                 _ => 0.0,
             })
         }
-        other => unimplemented!("a new platform motion needs its rates here: {other:?}"),
+        // `PlatformMotion` is `#[non_exhaustive]`: a motion added later fails here until
+        // this oracle states it.
+        other => panic!("no oracle for platform motion {other:?}: add its rates here"),
     };
     let fd = igm_jacobian(&model, &mut data, &x, 1e-6);
     let expected = &jinv * rates;
@@ -223,7 +225,9 @@ fn check_virtual_work(m: &Mechanism, u: &[f64], v: &[f64], wrench: &[f64]) {
                 Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)]),
             )
         }
-        other => unimplemented!("a new platform motion needs its displacement here: {other:?}"),
+        // `PlatformMotion` is `#[non_exhaustive]`: a motion added later fails here until
+        // this oracle states it.
+        other => panic!("no oracle for platform motion {other:?}: add its displacement here"),
     };
     let work_actuators = tau.dot(&dq);
     let work_platform =

@@ -125,16 +125,18 @@ impl<'a> State<'a> {
             ("tau", self.tau),
             ("wrench", self.wrench),
         ];
-        for (name, values) in vectors {
-            if let Some((k, v)) = values
-                .unwrap_or_default()
-                .iter()
-                .enumerate()
-                .find(|(_, v)| !v.is_finite())
-            {
-                return Err(format!("--{name} value {} (`{v}`) is not finite", k + 1));
-            }
-        }
-        Ok(())
+        let named = vectors.map(|(name, values)| (name, values.unwrap_or_default()));
+        first_non_finite(&named)
     }
+}
+
+/// `Err` naming the first value of `named` that is not finite: `--q value 2 (`NaN`) is not
+/// finite` (the facade's evaluations and ticks say it alike).
+pub(super) fn first_non_finite(named: &[(&str, &[f64])]) -> Result<(), String> {
+    for (name, values) in named {
+        if let Some((k, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(format!("--{name} value {} (`{v}`) is not finite", k + 1));
+        }
+    }
+    Ok(())
 }

@@ -12,6 +12,7 @@
 //! warm-starts, where `evaluate` starts afresh: those agree to the IGM's tolerance
 //! (agebot-model/tests/facade_tick.rs checks both).
 
+use super::state::first_non_finite;
 use super::{Error, ParallelPart, SerialPart};
 use crate::runtime::parallel::{
     compute_configuration, compute_gravity as parallel_gravity, compute_inverse_dynamics,
@@ -52,17 +53,9 @@ pub struct ParallelTick<'p> {
     pub inverse_dynamics: &'p DVector<f64>,
 }
 
-/// `Err` naming the first value that is not finite, in [`super::State::check_finite`]'s words.
+/// `Err` naming the first value that is not finite, in the evaluation's words.
 fn check_finite(file: &str, named: &[(&str, &[f64])]) -> Result<(), Error> {
-    for (name, values) in named {
-        if let Some((k, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(Error::request(
-                file,
-                format!("--{name} value {} (`{v}`) is not finite", k + 1),
-            ));
-        }
-    }
-    Ok(())
+    first_non_finite(named).map_err(|m| Error::request(file, m))
 }
 
 impl SerialPart<'_> {

@@ -341,7 +341,9 @@ pub fn body_poses(
             Vector3::new(x[0], x[1], 0.0),
             rotation_xyz(&[0.0, 0.0, x[2]]),
         ),
-        other => unimplemented!("a new platform motion needs its poses here: {other:?}"),
+        // `PlatformMotion` is `#[non_exhaustive]`: a motion added later fails here until
+        // this oracle states it.
+        other => panic!("no oracle for platform motion {other:?}: add its poses here"),
     };
     out.push((origin + rot * model.platform.cg, rot));
     out
